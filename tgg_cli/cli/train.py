@@ -1,0 +1,60 @@
+"""`tgg train detector|tracker|dcg` — fit the shipped models from the corpus."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from tgg_cli.cli._common import err_console, handle_errors
+
+train_app = typer.Typer(help="Train the detector, the sentence tracker or the DCG; the "
+                        "parameters are written into tgg_cli/models/.", no_args_is_help=True)
+
+DEFAULT_CORPUS = Path("recordings/corpus")
+
+
+@train_app.command("detector")
+@handle_errors
+def detector(
+    corpus_dir: Path = typer.Argument(DEFAULT_CORPUS, help="A built corpus (tgg corpus build)."),
+    out: Path = typer.Option(None, "-o", "--out", help="Model file (default: the shipped one)."),
+    seed: int = typer.Option(0, help="Random seed."),
+) -> None:
+    """Train the colour-histogram SVM detector from the corpus's label frames."""
+    from tgg_cli.perception.training import train_detector
+
+    path = train_detector(corpus_dir, out=out, seed=seed)
+    err_console.print(f"wrote {path}")
+
+
+@train_app.command("tracker")
+@handle_errors
+def tracker(
+    corpus_dir: Path = typer.Argument(DEFAULT_CORPUS, help="A built corpus (tgg corpus build)."),
+    out: Path = typer.Option(None, "-o", "--out", help="Parameter file (default: the shipped one)."),
+    seed: int = typer.Option(0, help="Random seed."),
+) -> None:
+    """Learn the predicate HMMs by EM from captioned seed clips (no track labels)."""
+    from tgg_cli.tracker.training import train_tracker
+
+    path = train_tracker(corpus_dir, out=out, seed=seed)
+    err_console.print(f"wrote {path}")
+
+
+@train_app.command("dcg")
+@handle_errors
+def dcg(
+    data_dir: Path = typer.Argument(Path("corpus/dcg"), help="DCG training instructions."),
+    out: Path = typer.Option(None, "-o", "--out", help="Weight file (default: the shipped one)."),
+    l2: float = typer.Option(1.0, help="L2 regularisation strength."),
+) -> None:
+    """Fit the DCG's log-linear factors with L-BFGS."""
+    from tgg_cli.imperative.training import train_dcg
+
+    path = train_dcg(data_dir, out=out, l2=l2)
+    err_console.print(f"wrote {path}")
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(train_app, name="train")
