@@ -1,0 +1,188 @@
+"""The fact state K: a belief P(σ(o)) for every fact predicate σ and object o.
+
+Paper §3.1 (eq. 3) and §3.3.4: factual groundings are assumed uncorrelated, so
+the belief over each grounding variable σ(o) is updated independently by a
+binary Bayes filter that starts from a uniform prior (0.5).  A declarative
+statement asserting σ of a noun phrase is a *measurement*: the declarative
+grounding gives, for each object o, the probability r(o) that o is (one of)
+what the noun phrase refers to, and the update multiplies the odds of σ(o) by
+the likelihood ratio
+
+    L(o) = P(z | σ(o)=true) / P(z | σ(o)=false)
+         = (r·α + (1-r)·½) / (r·(1-α) + (1-r)·½)
+
+where α is the reliability of a statement (the probability that what a person
+asserts of the thing they refer to is true).  A negated statement swaps α and
+1-α.  Before each measurement a small transition pulls the beliefs of the
+updated fact towards ½ (a two-state Markov chain that flips with probability
+ε), so that a later statement can change a fact.  docs/model.md derives this.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+from tgg_cli.errors import InputError
+
+SCHEMA_VERSION = 1
+PRIOR = 0.5                       # uniform prior of every σ(o)
+_EPS = 1e-6                       # beliefs are kept in [_EPS, 1-_EPS]
+
+
+class FactState:
+    """Independent binary Bayes filters over fact groundings σ(o).
+
+    Parameters
+    ----------
+    reliability : float, in (0.5, 1)
+        α, the probability that a statement is true of the object it refers to.
+    forgetting : float, in [0, 0.5)
+        ε, the per-statement probability that a fact changed since it was last
+        heard; applied to every object's belief of the fact being updated.
+    """
+
+    def __init__(self, reliability: float = 0.95, forgetting: float = 0.05) -> None:
+        if not 0.5 < reliability < 1.0:
+            raise ValueError(f"reliability must be in (0.5, 1), got {reliability}")
+        if not 0.0 <= forgetting < 0.5:
+            raise ValueError(f"forgetting must be in [0, 0.5), got {forgetting}")
+        self.reliability = reliability
+        self.forgetting = forgetting
+        self.beliefs_: dict[str, dict[str, float]] = {}
+        self.n_updates_ = 0
+
+    # -- the filter -----------------------------------------------------------------
+    def likelihood_ratio(self, r: float, *, negated: bool = False) -> float:
+        """P(z | σ(o)=true) / P(z | σ(o)=false) for a referent probability ``r``."""
+        r = min(max(float(r), 0.0), 1.0)
+        a = 1.0 - self.reliability if negated else self.reliability
+        return (r * a + (1.0 - r) * 0.5) / (r * (1.0 - a) + (1.0 - r) * 0.5)
+
+    def update(self, fact: str, referent: Mapping[str, float], *, negated: bool = False) -> None:
+        """Fuse one statement "σ holds (or, negated, does not hold) of the referent".
+
+        Parameters
+        ----------
+        fact : str
+            The fact predicate σ, e.g. ``"Mine"`` or ``"Snack"``.
+        referent : mapping object id -> float in [0, 1]
+            r(o), the probability that o is (one of) what the subject refers to.
+            Several objects may have r near 1 ("the box and the can are my
+            snack"); objects not listed have r = 0 and keep their belief apart
+            from the forgetting transition.
+        negated : bool
+            The statement denies σ ("the cup is not mine").
+        """
+        if not fact:
+            raise InputError("a fact needs a name")
+        table = self.beliefs_.setdefault(fact, {})
+        eps = self.forgetting
+        for o in table:  # transition: facts may have changed since they were heard
+            table[o] = (1.0 - eps) * table[o] + eps * (1.0 - table[o])
+        for o, r in referent.items():
+            r = float(r)
+            if not math.isfinite(r) or r < 0.0 or r > 1.0 + 1e-9:
+                raise InputError(f"referent probability of {o} for {fact} must be in [0, 1], got {r}")
+            if r <= 0.0:
+                continue
+            b = table.get(o, PRIOR)
+            odds = b / (1.0 - b) * self.likelihood_ratio(r, negated=negated)
+            table[o] = min(max(odds / (1.0 + odds), _EPS), 1.0 - _EPS)
+        self.n_updates_ += 1
+
+    # -- queries --------------------------------------------------------------------
+    def belief(self, fact: str, objects: Iterable[str] | None = None) -> dict[str, float]:
+        """P(σ(o)) per object; objects never mentioned get the prior ½.
+
+        With ``objects`` the result covers exactly those ids; otherwise only the
+        objects the fact has been stated of (an empty dict for an unknown fact).
+        """
+        table = self.beliefs_.get(fact, {})
+        if objects is None:
+            return dict(table)
+        return {o: table.get(o, PRIOR) for o in objects}
+
+    def facts(self) -> dict[str, dict[str, float]]:
+        """fact -> object id -> belief, for every fact heard so far."""
+        return {f: dict(sorted(t.items())) for f, t in sorted(self.beliefs_.items())}
+
+    def known(self, fact: str) -> bool:
+        return fact in self.beliefs_
+
+    def copy(self) -> FactState:
+        k = FactState(self.reliability, self.forgetting)
+        k.beliefs_ = {f: dict(t) for f, t in self.beliefs_.items()}
+        k.n_updates_ = self.n_updates_
+        return k
+
+    # -- persistence ----------------------------------------------------------------
+    def to_json(self) -> dict[str, Any]:
+        return {"schema_version": SCHEMA_VERSION, "reliability": self.reliability,
+                "forgetting": self.forgetting, "n_updates": self.n_updates_,
+                "facts": self.facts()}
+
+    def save(self, path: str | Path) -> Path:
+        """Write K as JSON atomically (temp file + os.replace); returns the path."""
+        path = Path(path)
+        if path.parent and not path.parent.exists():
+            raise InputError(f"folder {path.parent} does not exist")
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                json.dump(self.to_json(), f, indent=2, sort_keys=True)
+                f.write("\n")
+            os.replace(tmp, path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+        return path
+
+    @classmethod
+    def from_json(cls, doc: Any, *, source: str = "fact state") -> FactState:
+        if not isinstance(doc, dict):
+            raise InputError(f"{source}: not a fact state (expected a JSON object)")
+        version = doc.get("schema_version")
+        if version != SCHEMA_VERSION:
+            raise InputError(f"{source}: schema_version {version!r} is not {SCHEMA_VERSION}")
+        try:
+            k = cls(float(doc.get("reliability", 0.95)), float(doc.get("forgetting", 0.05)))
+            facts = doc.get("facts", {})
+            if not isinstance(facts, dict):
+                raise TypeError("facts")
+            for fact, table in facts.items():
+                if not isinstance(table, dict):
+                    raise TypeError(fact)
+                beliefs = {str(o): float(b) for o, b in table.items()}
+                if any(not (0.0 <= b <= 1.0) for b in beliefs.values()):
+                    raise ValueError(f"belief of {fact} outside [0, 1]")
+                k.beliefs_[str(fact)] = {o: min(max(b, _EPS), 1 - _EPS) for o, b in beliefs.items()}
+            k.n_updates_ = int(doc.get("n_updates", 0))
+        except (TypeError, ValueError) as e:
+            raise InputError(f"{source}: malformed fact state ({e})") from None
+        return k
+
+    @classmethod
+    def load(cls, path: str | Path) -> FactState:
+        """Read a file written by :meth:`save`; a missing or bad file is an InputError."""
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except FileNotFoundError:
+            raise InputError(f"fact state {path} does not exist") from None
+        except (OSError, UnicodeDecodeError) as e:
+            raise InputError(f"cannot read fact state {path}: {e}") from None
+        try:
+            doc = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise InputError(f"fact state {path} is not JSON: {e.msg} at line {e.lineno}") from None
+        return cls.from_json(doc, source=str(path))
+
+    def __repr__(self) -> str:
+        return f"FactState({len(self.beliefs_)} facts, {self.n_updates_} updates)"
