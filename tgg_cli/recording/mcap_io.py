@@ -1,0 +1,246 @@
+"""Low-level MCAP I/O: a streaming chunked writer and index helpers for the reader.
+
+The ``mcap`` package's writer compresses every chunk with zstd's default level (3),
+which costs more than the whole rest of ingest for raw 16-bit depth.  This writer is
+the same format with the level chosen by the caller (1 by default: ~2.5x faster,
+~25 % larger depth), message records packed directly into the chunk buffer, and every
+index the seeking reader uses (message indexes, chunk indexes, statistics, summary
+offsets, metadata indexes).  Reading goes through ``mcap.reader.make_reader``.
+
+Spec: https://mcap.dev/spec.  Integers are little-endian.
+"""
+
+from __future__ import annotations
+
+import struct
+import zlib
+from collections import defaultdict
+from typing import IO
+
+import numpy as np
+import zstandard
+from mcap.data_stream import RecordBuilder
+from mcap.opcode import Opcode
+from mcap.records import (
+    Channel,
+    ChunkIndex,
+    DataEnd,
+    Footer,
+    Header,
+    Metadata,
+    MetadataIndex,
+    Schema,
+    Statistics,
+    SummaryOffset,
+)
+
+MAGIC = b"\x89MCAP0\r\n"
+FOOTER_AND_MAGIC = 1 + 8 + 8 + 8 + 4 + len(MAGIC)
+
+_MSG_HEAD = struct.Struct("<BQHIQQ")   # opcode, length, channel_id, sequence, log, publish
+_MSG_FIXED = 2 + 4 + 8 + 8
+
+
+class McapStreamWriter:
+    """Write an MCAP file front to back, one zstd chunk at a time.
+
+    Parameters
+    ----------
+    stream : binary file opened for writing (seekable or not)
+    chunk_size : target uncompressed bytes per chunk
+    zstd_level : zstd compression level of the chunks (1 = fast, 3 = zstd's default)
+    profile, library : the Header record's fields
+    """
+
+    def __init__(self, stream: IO[bytes], *, chunk_size: int = 4 << 20, zstd_level: int = 1,
+                 profile: str = "", library: str = "tgg") -> None:
+        self.chunk_size = chunk_size
+        self.zstd_level = zstd_level
+        self.profile = profile
+        self.library = library
+        self._stream = stream
+        self._offset = 0
+        self._compressor = zstandard.ZstdCompressor(level=zstd_level)
+        self._schemas: dict[int, Schema] = {}
+        self._channels: dict[int, Channel] = {}
+        self._chunk_parts: list[bytes] = []
+        self._chunk_len = 0
+        self._chunk_start = self._chunk_end = 0
+        self._chunk_index: dict[int, list[tuple[int, int]]] = {}
+        self._chunk_indexes: list[ChunkIndex] = []
+        self._metadata_indexes: list[MetadataIndex] = []
+        self._counts: dict[int, int] = defaultdict(int)
+        self._n_messages = 0
+        self._start = self._end = 0
+        self._started = self._finished = False
+
+    # --- records outside chunks -------------------------------------------------------------
+    def _write(self, data: bytes) -> None:
+        self._stream.write(data)
+        self._offset += len(data)
+
+    def _write_record(self, record) -> None:
+        b = RecordBuilder()
+        record.write(b)
+        self._write(b.end())
+
+    def start(self) -> None:
+        self._write(MAGIC)
+        self._write_record(Header(profile=self.profile, library=self.library))
+        self._started = True
+
+    def register_schema(self, name: str, encoding: str, data: bytes) -> int:
+        """Add a schema; returns its id (> 0)."""
+        sid = len(self._schemas) + 1
+        self._schemas[sid] = Schema(id=sid, name=name, encoding=encoding, data=bytes(data))
+        self._write_record(self._schemas[sid])
+        return sid
+
+    def register_channel(self, topic: str, message_encoding: str, schema_id: int,
+                         metadata: dict[str, str] | None = None) -> int:
+        """Add a channel; returns its id (> 0)."""
+        cid = len(self._channels) + 1
+        self._channels[cid] = Channel(id=cid, topic=topic, message_encoding=message_encoding,
+                                      schema_id=schema_id, metadata=dict(metadata or {}))
+        self._write_record(self._channels[cid])
+        return cid
+
+    def add_metadata(self, name: str, data: dict[str, str]) -> None:
+        self._finish_chunk()
+        offset = self._offset
+        b = RecordBuilder()
+        Metadata(name=name, metadata=dict(data)).write(b)
+        raw = b.end()
+        self._write(raw)
+        self._metadata_indexes.append(MetadataIndex(offset=offset, length=len(raw), name=name))
+
+    # --- messages ---------------------------------------------------------------------------
+    def add_message(self, channel_id: int, log_time: int, data: bytes | memoryview,
+                    publish_time: int | None = None, sequence: int = 0) -> None:
+        """Append one message to the current chunk (``log_time`` in ns)."""
+        if publish_time is None:
+            publish_time = log_time
+        head = _MSG_HEAD.pack(Opcode.MESSAGE, _MSG_FIXED + len(data), channel_id, sequence,
+                              log_time, publish_time)
+        if not self._chunk_parts:
+            self._chunk_start = self._chunk_end = log_time
+        else:
+            self._chunk_start = min(self._chunk_start, log_time)
+            self._chunk_end = max(self._chunk_end, log_time)
+        self._chunk_index.setdefault(channel_id, []).append((log_time, self._chunk_len))
+        self._chunk_parts.append(head)
+        self._chunk_parts.append(bytes(data))
+        self._chunk_len += len(head) + len(data)
+        if self._n_messages == 0:
+            self._start = self._end = log_time
+        else:
+            self._start = min(self._start, log_time)
+            self._end = max(self._end, log_time)
+        self._n_messages += 1
+        self._counts[channel_id] += 1
+        if self._chunk_len >= self.chunk_size:
+            self._finish_chunk()
+
+    def _finish_chunk(self) -> None:
+        if not self._chunk_parts:
+            return
+        raw = b"".join(self._chunk_parts)
+        self._chunk_parts.clear()
+        compressed = self._compressor.compress(raw)
+        chunk_start = self._offset
+        compression = b"zstd"
+        head = struct.pack("<BQQQQI", Opcode.CHUNK,
+                           8 + 8 + 8 + 4 + 4 + len(compression) + 8 + len(compressed),
+                           self._chunk_start, self._chunk_end, len(raw), zlib.crc32(raw))
+        self._write(head + struct.pack("<I", len(compression)) + compression
+                    + struct.pack("<Q", len(compressed)))
+        self._write(compressed)
+        chunk_length = self._offset - chunk_start
+        offsets: dict[int, int] = {}
+        index_start = self._offset
+        parts = []
+        pos = index_start
+        for cid, entries in self._chunk_index.items():
+            arr = np.asarray(entries, dtype="<u8").tobytes()
+            rec = struct.pack("<BQHI", Opcode.MESSAGE_INDEX, 2 + 4 + len(arr), cid,
+                              len(arr)) + arr
+            offsets[cid] = pos
+            pos += len(rec)
+            parts.append(rec)
+        self._write(b"".join(parts))
+        self._chunk_indexes.append(ChunkIndex(
+            message_start_time=self._chunk_start, message_end_time=self._chunk_end,
+            chunk_start_offset=chunk_start, chunk_length=chunk_length,
+            message_index_offsets=offsets, message_index_length=self._offset - index_start,
+            compression="zstd", compressed_size=len(compressed), uncompressed_size=len(raw)))
+        self._chunk_index = {}
+        self._chunk_len = 0
+
+    # --- end --------------------------------------------------------------------------------
+    def finish(self) -> None:
+        """Write the last chunk, the summary section and the footer (does not close)."""
+        if self._finished:
+            return
+        self._finish_chunk()
+        self._write_record(DataEnd(data_section_crc=0))
+        summary_start = self._offset
+        groups: list[tuple[int, list]] = [
+            (Opcode.SCHEMA, list(self._schemas.values())),
+            (Opcode.CHANNEL, list(self._channels.values())),
+            (Opcode.STATISTICS, [Statistics(
+                message_count=self._n_messages, schema_count=len(self._schemas),
+                channel_count=len(self._channels), attachment_count=0,
+                metadata_count=len(self._metadata_indexes),
+                chunk_count=len(self._chunk_indexes), message_start_time=self._start,
+                message_end_time=self._end, channel_message_counts=dict(self._counts))]),
+            (Opcode.CHUNK_INDEX, self._chunk_indexes),
+            (Opcode.METADATA_INDEX, self._metadata_indexes),
+        ]
+        b = RecordBuilder()
+        offsets = []
+        for opcode, records in groups:
+            if not records:
+                continue
+            g0 = b.count
+            for r in records:
+                r.write(b)
+            offsets.append(SummaryOffset(group_opcode=opcode, group_start=summary_start + g0,
+                                         group_length=b.count - g0))
+        summary_offset_start = summary_start + b.count
+        for o in offsets:
+            o.write(b)
+        summary = b.end()
+        crc = zlib.crc32(summary)
+        crc = zlib.crc32(struct.pack("<BQQQ", Opcode.FOOTER, 8 + 8 + 4, summary_start,
+                                     summary_offset_start), crc)
+        self._write(summary)
+        self._write_record(Footer(summary_start=summary_start,
+                                  summary_offset_start=summary_offset_start, summary_crc=crc))
+        self._write(MAGIC)
+        self._finished = True
+
+
+def read_message_index_times(stream: IO[bytes], chunk_indexes: list[ChunkIndex],
+                             channel_ids: set[int]) -> np.ndarray:
+    """log_time [ns] of every message on ``channel_ids``, from the message indexes.
+
+    Reads only the small MessageIndex records after each chunk (16 bytes per message),
+    never a chunk's data.  Returns an unsorted int64 array, shape (n_messages,).
+    """
+    out = []
+    for ci in chunk_indexes:
+        for cid, offset in ci.message_index_offsets.items():
+            if cid not in channel_ids:
+                continue
+            stream.seek(offset)
+            head = stream.read(1 + 8 + 2 + 4)
+            if len(head) < 15 or head[0] != Opcode.MESSAGE_INDEX:
+                raise ValueError(f"bad message index at byte {offset}")
+            (n,) = struct.unpack_from("<I", head, 11)
+            body = stream.read(n)
+            if len(body) < n:
+                raise ValueError(f"message index at byte {offset} is truncated")
+            out.append(np.frombuffer(body, dtype="<u8").reshape(-1, 2)[:, 0])
+    if not out:
+        return np.zeros(0, dtype=np.int64)
+    return np.concatenate(out).astype(np.int64)
