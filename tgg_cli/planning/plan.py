@@ -1,0 +1,449 @@
+"""Motion plans for Baxter: end-effector waypoints per action, placo IK, timing.
+
+A plan turns a grounded command (action, target objects, destination) into a joint
+trajectory of one arm.  Per action the gripper visits (world frame, metres):
+
+* ``pick-up``: pre-grasp 10 cm back along the approach axis, descend to the grasp
+  point (the object's top centre, ``grasp_depth`` down), close, lift 15 cm.
+* ``place``: pick up, carry the object 15 cm above the destination, lower it until
+  its base is ``release_height`` above the destination, open, retreat.
+* ``pack-up``: ``place`` into the bin (:data:`tgg_cli.scene.BIN_CENTRE`), one target
+  after another.
+* ``point``: the gripper ``point_distance`` (25 cm) from the object's centre with its
+  axis through the centre, coming down at 45 degrees.
+
+The approach axis points down, tilted towards the object as seen from the shoulder
+by the smallest of ``tilts`` that reaches; the arm is the one on the object's side,
+else the other.  Straight segments are cut every ``segment_step`` metres and solved
+one after another (each from the previous solution), so the gripper moves along
+lines.  Timing: each move follows a cosine velocity profile whose peak is at most
+``velocity_fraction`` of every joint's URDF velocity limit.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tgg_cli import scene
+from tgg_cli.errors import InputError, PlanningError
+from tgg_cli.recording.types import ROBOT_ACTIONS, WorldObject
+
+from . import robot as R
+
+ACTIONS = frozenset(ROBOT_ACTIONS)
+GRIPPER_OPEN = 0.020833   # finger joint value, fully open [m]
+GRIPPER_CLOSED = 0.0
+
+
+@dataclass
+class PlannerConfig:
+    """Hyper-parameters of the waypoint planner."""
+
+    tilts_deg: tuple[float, ...] = (0.0, 20.0, 40.0, 60.0)  # approach tilts from vertical to try
+    point_elevations_deg: tuple[float, ...] = (45.0, 30.0, 60.0)  # pointing axis below horizontal
+    point_distance: float = 0.25       # gripper to object centre when pointing [m]
+    pregrasp_offset: float = 0.10      # pre-grasp distance back along the approach axis [m]
+    grasp_depth: float = 0.03          # grasp point below the object's top (at most half its height) [m]
+    lift_height: float = 0.15          # lift and carry height of the object's base [m]
+    release_height: float = 0.005      # object base above the destination when the gripper opens [m]
+    segment_step: float = 0.05         # straight segments are solved every this many metres
+    position_tolerance: float = 0.005  # largest IK position error accepted [m]
+    axis_tolerance: float = np.radians(3.0)  # largest IK axis error accepted [rad]
+    velocity_fraction: float = 0.6     # peak joint speed as a fraction of the URDF limit
+    gripper_time: float = 0.4          # time to open or close the gripper [s]
+    hold_time: float = 0.5             # time the final pose is held [s]
+    dt: float = 0.02                   # trajectory sample period [s]
+    max_reach: float = 1.15            # farther from both shoulders than this is out of reach [m]
+
+    def __post_init__(self):
+        if not self.tilts_deg or self.dt <= 0 or not 0 < self.velocity_fraction <= 1:
+            raise ValueError("invalid planner configuration")
+
+
+@dataclass
+class Plan:
+    """A grounded command and the arm trajectory that carries it out.
+
+    Attributes
+    ----------
+    times : array, shape (n_samples,)
+        Sample times [s] from the start of the plan.
+    q : array, shape (n_samples, len(joint_names))
+        Joint values: the arm's seven joints [rad], then its finger joint [m]
+        (0 closed, 0.0208 open).
+    waypoints : list of dict
+        ``{"name", "t", "position", "axis"}`` for every end-effector waypoint.
+    events : list of dict
+        ``{"t", "gripper": "close" | "open", "target"}``, when the gripper closes
+        on or releases a target.
+    """
+
+    action: str
+    targets: list[WorldObject]
+    objects: list[WorldObject]
+    destination: tuple[float, float, float] | None = None
+    arm: str = "left"
+    joint_names: list[str] = field(default_factory=list)
+    times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    q: np.ndarray = field(default_factory=lambda: np.zeros((0, 8)))
+    waypoints: list[dict[str, Any]] = field(default_factory=list)
+    events: list[dict[str, Any]] = field(default_factory=list)
+    ik_error_m: float = 0.0
+    ik_ms: list[float] = field(default_factory=list)   # IK time per waypoint [ms] (not serialised)
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1]) if len(self.times) else 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "action": self.action,
+            "targets": [{"id": o.id, "class": o.cls, "position": [float(v) for v in o.position],
+                         "size": [float(v) for v in o.extent]} for o in self.targets],
+            "destination": None if self.destination is None else [float(v) for v in self.destination],
+            "objects": [o.to_json() for o in self.objects],
+            "arm": self.arm,
+            "joint_names": list(self.joint_names),
+            "times": [round(float(t), 4) for t in self.times],
+            "q": [[round(float(v), 5) for v in row] for row in self.q],
+            "waypoints": self.waypoints,
+            "events": self.events,
+            "ik_error_m": float(self.ik_error_m),
+        }
+
+    @classmethod
+    def from_json(cls, d: Any) -> Plan:
+        """Read a PLAN.json document; one without a trajectory is planned here."""
+        if not isinstance(d, dict):
+            raise InputError("a plan must be a JSON object")
+        action = d.get("action")
+        if action not in ACTIONS:
+            raise InputError(f"plan action must be one of {sorted(ACTIONS)}, got {action!r}")
+        try:
+            objects = [WorldObject.from_json(o) for o in d.get("objects") or []]
+            by_id = {o.id: o for o in objects}
+            targets = []
+            for t in d.get("targets") or []:
+                if t.get("id") in by_id and "position" not in t:
+                    targets.append(by_id[t["id"]])
+                    continue
+                size = t.get("size")
+                extent = size if isinstance(size, list | tuple) else \
+                    (by_id[t["id"]].extent if t.get("id") in by_id else (0.06, 0.06, 0.06))
+                base = by_id.get(t.get("id"))
+                targets.append(WorldObject(
+                    id=str(t["id"]), cls=str(t.get("class", base.cls if base else "object")),
+                    colour=base.colour if base else None, size=base.size if base else None,
+                    position=tuple(float(v) for v in t["position"]),  # type: ignore[arg-type]
+                    extent=tuple(float(v) for v in extent),  # type: ignore[arg-type]
+                    on=base.on if base else "table"))
+            dest = d.get("destination")
+            destination = None if dest is None else tuple(float(v) for v in dest)
+            if destination is not None and len(destination) != 3:
+                raise ValueError("destination must be [x, y, z]")
+            for o in targets + objects:
+                if len(o.position) != 3 or len(o.extent) != 3 or min(o.extent) <= 0:
+                    raise ValueError(f"object {o.id}: position and size need 3 values, size > 0")
+        except (KeyError, TypeError, ValueError, AttributeError) as e:
+            raise InputError(f"bad plan: {e}") from None
+        if not targets:
+            raise InputError("a plan needs at least one target")
+        ids = {o.id for o in objects}
+        objects = objects + [t for t in targets if t.id not in ids]
+        if "q" not in d:
+            return make_plan(action, targets, objects, destination)  # type: ignore[arg-type]
+        try:
+            q = np.asarray(d["q"], float)
+            times = np.asarray(d["times"], float)
+            names = [str(n) for n in d["joint_names"]]
+            arm = str(d.get("arm", "left"))
+            if arm not in R.ARMS or q.ndim != 2 or q.shape != (len(times), len(names)) \
+                    or len(times) < 2 or np.any(np.diff(times) <= 0) or not np.all(np.isfinite(q)):
+                raise ValueError("trajectory arrays do not match")
+            if names[:7] != R.arm_joint_names(arm):
+                raise ValueError(f"joint_names must start with the {arm} arm's joints")
+        except (KeyError, TypeError, ValueError) as e:
+            raise InputError(f"bad plan trajectory: {e}") from None
+        return cls(action=action, targets=targets, objects=objects,
+                   destination=destination,  # type: ignore[arg-type]
+                   arm=arm, joint_names=names, times=times, q=q,
+                   waypoints=list(d.get("waypoints", [])), events=list(d.get("events", [])),
+                   ik_error_m=float(d.get("ik_error_m", 0.0)))
+
+
+# --- geometry of the waypoints --------------------------------------------------------
+
+def _radial(shoulder: np.ndarray, p: np.ndarray) -> np.ndarray:
+    r = np.array([p[0] - shoulder[0], p[1] - shoulder[1], 0.0])
+    n = np.linalg.norm(r)
+    return r / n if n > 1e-6 else np.array([1.0, 0.0, 0.0])
+
+
+def approach_axis(shoulder: np.ndarray, p: np.ndarray, tilt_deg: float) -> np.ndarray:
+    """Gripper axis pointing down, tilted by ``tilt_deg`` away from the shoulder, shape (3,)."""
+    t = np.radians(tilt_deg)
+    return np.sin(t) * _radial(shoulder, p) + np.array([0.0, 0.0, -np.cos(t)])
+
+
+def _bottom(o: WorldObject) -> np.ndarray:
+    return np.asarray(o.position, float) - np.array([0.0, 0.0, o.extent[2] / 2])
+
+
+class _Planner:
+    """Solves the waypoint chain of one arm, keeping joint knots per move."""
+
+    def __init__(self, model: R.BaxterModel, arm: str, cfg: PlannerConfig):
+        self.model, self.arm, self.cfg = model, arm, cfg
+        self.q = R.rest_posture(arm)
+        self.p = model.gripper_pose(arm, self.q)[:3, 3]
+        self.moves: list[tuple[str, list[np.ndarray], float]] = []   # (kind, knots, finger)
+        self.waypoints: list[dict[str, Any]] = []
+        self.ik_err = 0.0
+        self.ik_ms: list[float] = []
+        self.finger = GRIPPER_OPEN
+        self.events: list[tuple[int, str, str]] = []   # (move index, close|open, target id)
+
+    def line(self, name: str, target: np.ndarray, axis: np.ndarray) -> None:
+        """Move the gripper along a straight line to ``target`` with axis ``axis``."""
+        cfg = self.cfg
+        target = np.asarray(target, float)
+        n = max(1, int(np.ceil(np.linalg.norm(target - self.p) / cfg.segment_step)))
+        first = not self.moves
+        knots = [self.q.copy()]
+        t0 = time.perf_counter()
+        for k in range(1, n + 1):
+            p = self.p + (target - self.p) * k / n
+            steps, iters = (10, 15) if (first and k == 1) else (3, 8)
+            q, err, ang = self.model.solve(self.arm, knots[-1], p, axis, steps, iters)
+            if err > cfg.position_tolerance or ang > cfg.axis_tolerance:
+                raise _Unreachable(name, err)
+            self.ik_err = max(self.ik_err, err)
+            knots.append(q)
+        self.ik_ms.append((time.perf_counter() - t0) * 1e3 / n)
+        self.moves.append(("line", knots, self.finger))
+        self.q, self.p = knots[-1], target
+        self.waypoints.append({"name": name, "position": [round(float(v), 4) for v in target],
+                               "axis": [round(float(v), 4) for v in axis]})
+
+    def gripper(self, action: str, target: str) -> None:
+        self.finger = GRIPPER_CLOSED if action == "close" else GRIPPER_OPEN
+        self.events.append((len(self.moves), action, target))
+        self.moves.append((action, [self.q.copy(), self.q.copy()], self.finger))
+
+    def hold(self) -> None:
+        self.moves.append(("hold", [self.q.copy(), self.q.copy()], self.finger))
+
+    # --- actions --------------------------------------------------------------
+    def pick(self, obj: WorldObject, tilt: float) -> tuple[np.ndarray, float]:
+        """Grasp ``obj`` and lift it; returns (gripper-minus-object-base offset, tilt)."""
+        cfg = self.cfg
+        c = np.asarray(obj.position, float)
+        h = obj.extent[2]
+        grasp = c + np.array([0.0, 0.0, h / 2 - min(cfg.grasp_depth, h / 2)])
+        axis = approach_axis(self.model.shoulder(self.arm), c, tilt)
+        self.line(f"pre-grasp {obj.id}", grasp - cfg.pregrasp_offset * axis, axis)
+        self.line(f"grasp {obj.id}", grasp, axis)
+        self.gripper("close", obj.id)
+        self.line(f"lift {obj.id}", grasp + np.array([0.0, 0.0, cfg.lift_height]), axis)
+        return grasp - _bottom(obj), tilt
+
+    def put(self, obj: WorldObject, offset: np.ndarray, tilt: float, base: np.ndarray) -> None:
+        """Carry the held ``obj`` so that its base comes to ``base``, release, retreat."""
+        cfg = self.cfg
+        up = np.array([0.0, 0.0, 1.0])
+        axis = approach_axis(self.model.shoulder(self.arm), base, tilt)
+        lift_z = max(base[2], scene.TABLE_TOP_Z) + cfg.lift_height
+        above = np.array([base[0], base[1], max(lift_z, self.p[2] - offset[2])]) + offset
+        self.line(f"carry {obj.id}", above, axis)
+        release = base + offset + cfg.release_height * up
+        self.line(f"lower {obj.id}", release, axis)
+        self.gripper("open", obj.id)
+        self.line(f"retreat {obj.id}", release - cfg.pregrasp_offset * axis + 0.05 * up, axis)
+
+    def point(self, obj: WorldObject, elevation: float) -> None:
+        c = np.asarray(obj.position, float)
+        e = np.radians(elevation)
+        axis = np.cos(e) * _radial(self.model.shoulder(self.arm), c) + np.array([0, 0, -np.sin(e)])
+        p = c - self.cfg.point_distance * axis
+        if p[2] < scene.TABLE_TOP_Z + 0.05:
+            raise _Unreachable(f"point {obj.id}", np.inf)
+        self.gripper("close", "")      # a closed gripper points
+        self.events.pop()
+        self.line(f"point {obj.id}", p, axis)
+        self.hold()
+
+    # --- timing -----------------------------------------------------------------
+    def trajectory(self) -> tuple[np.ndarray, np.ndarray, list[dict[str, Any]], list[float]]:
+        """Sample the moves; returns (times, q (n, 8), events with times, waypoint times)."""
+        cfg = self.cfg
+        limits = R.urdf_joint_limits()
+        vmax = np.array([limits[n][2] for n in R.arm_joint_names(self.arm)]) * cfg.velocity_fraction
+        times, rows, events, wp_times = [0.0], [np.r_[self.moves[0][1][0], GRIPPER_OPEN]], [], []
+        finger = GRIPPER_OPEN
+        t = 0.0
+        for i, (kind, knots, f_end) in enumerate(self.moves):
+            K = np.asarray(knots)
+            seg = np.abs(np.diff(K, axis=0))                      # (n_seg, 7)
+            lengths = seg.max(axis=1) + 1e-9
+            u = np.r_[0.0, np.cumsum(lengths)] / lengths.sum()   # path parameter at the knots
+            # cosine profile s(t) = (1 - cos(pi t / T)) / 2: peak ds/dt = pi / (2 T)
+            dq_du = seg / np.diff(u)[:, None]
+            T = np.pi / 2 * float(np.max(dq_du / vmax)) if kind == "line" else 0.0
+            if kind in ("close", "open"):
+                T = cfg.gripper_time
+            elif kind == "hold":
+                T = cfg.hold_time
+            T = max(T, 0.3)
+            n = max(2, int(np.ceil(T / cfg.dt)))
+            for k in range(1, n + 1):
+                tau = k / n
+                s = (1 - np.cos(np.pi * tau)) / 2
+                qa = np.array([np.interp(s, u, K[:, j]) for j in range(K.shape[1])])
+                fv = finger + (f_end - finger) * (tau if kind in ("close", "open") else 1.0)
+                times.append(t + tau * T)
+                rows.append(np.r_[qa, fv])
+            for idx, action, target in self.events:
+                if idx == i:
+                    events.append({"t": round(t + T, 4), "gripper": action, "target": target})
+            t += T
+            finger = f_end
+            if kind == "line":
+                wp_times.append(round(t, 4))
+        return np.asarray(times), np.asarray(rows), events, wp_times
+
+
+class _Unreachable(Exception):
+    def __init__(self, waypoint: str, err: float):
+        super().__init__(waypoint)
+        self.waypoint, self.err = waypoint, err
+
+
+def _bin_slots(n: int) -> list[np.ndarray]:
+    """Bases for ``n`` objects in the bin, spread along y, shape (3,) each."""
+    bx, by, bz = scene.BIN_CENTRE
+    inner = scene.BIN_SIZE[1] - 2 * scene.BIN_WALL
+    if n == 1:
+        return [np.array([bx, by, bz])]
+    offs = np.linspace(-inner / 4, inner / 4, n) if n <= 3 else np.zeros(n)
+    return [np.array([bx, by + o, bz]) for o in offs]
+
+
+def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject],
+              destination: tuple[float, float, float] | None = None,
+              config: PlannerConfig | None = None) -> Plan:
+    """Plan ``action`` on ``targets`` for Baxter.
+
+    Parameters
+    ----------
+    action : str
+        One of ``"pick-up"``, ``"place"``, ``"pack-up"``, ``"point"``.
+    targets : list of WorldObject
+        The grounded target objects (one for pick-up and point; place moves each
+        target to ``destination``; pack-up puts every target in the bin).
+    objects : list of WorldObject
+        Every object in the scene (simulated as obstacles).
+    destination : (x, y, z) or None
+        ``place`` only: where the object's base (bottom centre) should come to rest.
+
+    Raises
+    ------
+    PlanningError
+        When no arm reaches every waypoint ("target 1.3 m from the shoulder, beyond reach").
+    InputError
+        For an unknown action, no target, or a place without destination.
+    """
+    cfg = config or PlannerConfig()
+    if action not in ACTIONS:
+        raise InputError(f"action must be one of {sorted(ACTIONS)}, got {action!r}")
+    if not targets:
+        raise InputError(f"{action} needs at least one target")
+    if action == "place" and destination is None:
+        raise InputError("place needs a destination [x, y, z]")
+    if action in ("pick-up", "point") and len(targets) > 1:
+        targets = targets[:1]
+    model = R.baxter()
+    ids = {o.id for o in objects}
+    objects = list(objects) + [t for t in targets if t.id not in ids]
+
+    # check the reach before trying the IK
+    dist = {arm: model.shoulder(arm) for arm in R.ARMS}
+    goals = [np.asarray(t.position, float) for t in targets]
+    if action == "pack-up":
+        goals.append(np.asarray(scene.BIN_CENTRE, float))
+    elif action == "place":
+        goals.append(np.asarray(destination, float))
+    for g in goals:
+        d = min(float(np.linalg.norm(g - dist[a])) for a in R.ARMS)
+        if d > cfg.max_reach:
+            what = "target" if any(np.allclose(g, t.position) for t in targets) else "destination"
+            raise PlanningError(f"{what} {d:.1f} m from the shoulder, beyond reach")
+
+    side = "left" if float(np.mean([t.position[1] for t in targets])) >= 0 else "right"
+    arms = [side, "right" if side == "left" else "left"]
+    if action == "pack-up":
+        arms = ["left", "right"]          # the bin is on the robot's left
+    worst = None
+    for arm in arms:
+        options = cfg.point_elevations_deg if action == "point" else cfg.tilts_deg
+        for opt in options:
+            pl = _Planner(model, arm, cfg)
+            try:
+                if action == "point":
+                    pl.point(targets[0], opt)
+                elif action == "pick-up":
+                    pl.pick(targets[0], opt)
+                    pl.hold()
+                else:
+                    bases = _bin_slots(len(targets)) if action == "pack-up" else \
+                        [np.asarray(destination, float)] * len(targets)
+                    for t, base in zip(targets, bases, strict=True):
+                        offset, tilt = pl.pick(t, opt)
+                        pl.put(t, offset, tilt, base)
+            except _Unreachable as e:
+                if worst is None or not np.isfinite(worst[1]) or e.err < worst[1]:
+                    worst = (e.waypoint, e.err)
+                continue
+            times, q, events, wp_times = pl.trajectory()
+            for w, t in zip(pl.waypoints, wp_times, strict=True):
+                w["t"] = t
+            return Plan(action=action, targets=list(targets), objects=objects,
+                        destination=None if destination is None else
+                        tuple(float(v) for v in destination),  # type: ignore[arg-type]
+                        arm=arm, joint_names=[*R.arm_joint_names(arm), R.finger_joint(arm)],
+                        times=times, q=q, waypoints=pl.waypoints, events=events,
+                        ik_error_m=pl.ik_err, ik_ms=pl.ik_ms)
+    waypoint = worst[0] if worst else "target"
+    g = np.asarray(targets[0].position, float)
+    if waypoint.startswith(("carry", "lower", "retreat")):
+        g = np.asarray(scene.BIN_CENTRE if action == "pack-up" else destination, float)
+        what = "bin" if action == "pack-up" else "destination"
+    else:
+        what = "target"
+    d = min(float(np.linalg.norm(g - dist[a])) for a in R.ARMS)
+    raise PlanningError(f"{what} {d:.1f} m from the shoulder, beyond reach ({waypoint})")
+
+
+def example_objects() -> list[WorldObject]:
+    """A small scene on the default table: a red box, a green can, a yellow fruit."""
+    z = scene.TABLE_TOP_Z
+    return [
+        WorldObject("o1", "box", "red", "large", (0.72, 0.12, z + 0.06), (0.06, 0.10, 0.12)),
+        WorldObject("o2", "can", "green", "small", (0.78, -0.15, z + 0.05), (0.066, 0.066, 0.10)),
+        WorldObject("o3", "fruit", "yellow", "small", (0.66, -0.02, z + 0.035), (0.07, 0.07, 0.07)),
+    ]
+
+
+def example_plan(action: str) -> Plan:
+    """A valid plan of ``action`` in :func:`example_objects`'s scene."""
+    if action not in ACTIONS:
+        raise InputError(f"action must be one of {sorted(ACTIONS)}, got {action!r}")
+    objs = example_objects()
+    if action == "pack-up":
+        return make_plan(action, [objs[0], objs[1]], objs)
+    if action == "place":
+        return make_plan(action, [objs[1]], objs, (0.70, -0.30, scene.TABLE_TOP_Z))
+    return make_plan(action, [objs[0]], objs)
