@@ -421,3 +421,32 @@ def test_simplify_merges_close_vertices():
 def test_importing_viz_does_not_import_rerun():
     code = "import sys, tgg_cli.viz; assert 'rerun' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True, timeout=60)
+
+
+def test_log_recording_streams_a_whole_mcap(tmp_path):
+    from tgg_cli.recording import RecordingWriter
+    from tgg_cli.recording.reader import Recording
+    from tgg_cli.recording.types import FrameDetections
+
+    rng = np.random.default_rng(SEED)
+    K = default_intrinsics(32, 24)
+    with RecordingWriter(tmp_path / "r.mcap") as w:
+        w.write_calibration(0.0, K)
+        w.write_transform(0.0, camera_pose())
+        w.write_world_model(0.0, _objects())
+        for i in range(6):
+            w.write_frame(i / 15.0, rng.integers(0, 256, (24, 32, 3), dtype=np.uint8),
+                          np.full((24, 32), 900, np.uint16))
+        w.write_detections(FrameDetections(0.0, [_detection((1, 1, 9, 9), {"cup": 1.0},
+                                                            {"red": 1.0}, (0.8, 0, -0.1), 0.9)]))
+        w.write_utterance(0.3, "The cup is my snack.")
+    log = RerunLog(blueprint=False, max_fps=7.5)
+    n = log.log_recording(Recording(tmp_path / "r.mcap"))
+    assert n == 3                                  # 15 fps halved by max_fps
+    ents = rrd_entity_paths(log.save(tmp_path / "r.rrd"))
+    assert ents["world/camera/image"]["rows"] == 3
+    assert ents["world/camera/depth"]["rows"] == 3
+    for e in ("world/camera", "world/objects/o1", "world/objects/o2", "utterances",
+              "world/camera/image/detections", "world/scene/table"):
+        assert e in ents, e
+    assert "Transform3D:translation" in ents["world/camera"]["columns"]

@@ -171,18 +171,21 @@ class RerunLog:
         return self._rr.escape_entity_path_part(str(name))
 
     # --- camera --------------------------------------------------------------
-    def log_camera(self, intrinsics: Intrinsics, world_from_camera: Any,
+    def log_camera(self, intrinsics: Intrinsics, world_from_camera: Any | None,
                    t: float | None = None) -> None:
         """The camera's pose and pinhole at ``world/camera`` (static unless t is given).
 
         world_from_camera : array, shape (4, 4), maps camera-frame points into the world
-            (camera: X right, Y down, Z forward — OpenCV, as tgg_cli.scene.camera_pose)
+            (camera: X right, Y down, Z forward — OpenCV, as tgg_cli.scene.camera_pose);
+            None logs the pinhole only (the camera then sits at the world origin)
         """
         rr = self._rr
         static = self._time(t)
-        T = _as_pose(world_from_camera, "world_from_camera")
+        if world_from_camera is not None:
+            T = _as_pose(world_from_camera, "world_from_camera")
+            self._log("world/camera", rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
+                      static=static)
         self._log("world/camera",
-                  rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
                   rr.Pinhole(image_from_camera=intrinsics.K,
                              resolution=[intrinsics.width, intrinsics.height],
                              camera_xyz=rr.ViewCoordinates.RDF, image_plane_distance=0.25),
@@ -441,6 +444,37 @@ class RerunLog:
                 self._log(f"world/robot/{self._part(link)}",
                           rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]))
         return len(steps)
+
+    # --- a whole recording ------------------------------------------------------
+    def log_recording(self, recording: Any, detections: Iterable[Any] | None = None,
+                      start: float | None = None, end: float | None = None,
+                      scene: bool = True) -> int:
+        """Everything a recording holds: calibration and camera pose, RGB-D frames
+        (``start <= t <= end``, subject to ``max_fps``), the world model, the utterances
+        and the detections (``detections`` — FrameDetections — or else the recording's
+        ``/perception/detections`` cache, if any).
+
+        recording : a :class:`tgg_cli.recording.Recording` (streams; frames are not kept)
+        scene : also log the default table and bin (:meth:`log_scene`)
+        Returns the number of camera frames logged.
+        """
+        self._check_open()
+        K = recording.calibration()
+        if K is not None:
+            self.log_camera(K, recording.camera_pose())
+        if scene:
+            self.log_scene()
+        self.log_world(recording.world_model())
+        for u in recording.utterances():
+            self.log_utterance(u.t, u.speaker, u.text)
+        n = 0
+        for frame in recording.frames(start, end):
+            n += bool(self.log_frame(frame.t, frame.color, frame.depth_mm))
+        dets = recording.detections() if detections is None else detections
+        for fd in dets or []:
+            if (start is None or fd.t >= start) and (end is None or fd.t <= end):
+                self.log_detections(fd.t, fd.detections)
+        return n
 
     # --- output ------------------------------------------------------------
     def save(self, path: str | os.PathLike) -> Path:
