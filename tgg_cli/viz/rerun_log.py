@@ -329,7 +329,7 @@ class RerunLog:
         rr = self._rr
         self._time(t)
         for form in logical_forms:
-            self._log("grounding/parse", rr.TextLog(str(form), level="DEBUG"))
+            self._log("grounding/parse", rr.TextLog(str(form), level="INFO"))
 
     def log_grounding_graph(self, t: float, graph: Mapping[str, Any]) -> None:
         """The DCG's grounding graph at ``grounding/graph``: phrases (blue), their
