@@ -1,0 +1,654 @@
+"""The temporal grounding filter (paper §3.1-§3.3): one step per utterance.
+
+For each utterance in time order the :class:`TemporalGrounder`
+
+1. parses it into clauses (``tgg_cli.language.parse``; a parse error makes the
+   step "not-understood");
+2. grounds each clause's *declarative* part: the perceptual predicates go to the
+   sentence tracker over the accrued detections (lazily, only now that an
+   utterance needs them: past events over the frames before the utterance,
+   static descriptions over the last ``static_window`` seconds), fact predicates
+   are looked up in the fact state K, pronouns resolve to the previous
+   utterance's referent; together they give, per variable, the probability that
+   each object is (one of) its referents;
+3. a declarative clause is a measurement that updates K
+   (:meth:`FactState.update`); a future-tense one ("the box I will put down is
+   my snack") stays *pending* and is resolved against the frames that follow;
+4. an imperative clause goes to the DCG conditioned on those declarative
+   groundings, and, unless the answer is unsafe ("ambiguous" / "no-referent"),
+   to the planner.
+
+Only K is carried between utterances; the detections stay as raw context.
+"""
+
+from __future__ import annotations
+
+import bisect
+import json
+import os
+import tempfile
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tgg_cli.errors import GroundingError, InputError, ParseError, PlanningError
+from tgg_cli.imperative.dcg import DCG, set_variables
+from tgg_cli.imperative.symbols import ACTION_NAMES
+from tgg_cli.knowledge import FactState
+from tgg_cli.language.forms import (
+    ANAPHORA,
+    CLASSES,
+    EVENTS,
+    PERCEPTUAL,
+    PROPERTIES,
+    Clause,
+    ParsedUtterance,
+    Phrase,
+    Predicate,
+    is_fact,
+)
+from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
+from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
+
+STATUSES = frozenset({"ok", "ambiguous", "no-referent", "not-understood"})
+_STATIC = (CLASSES | PROPERTIES) - {"Human", "Robot", "Table", "Bin"}
+_NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
+
+
+@dataclass
+class GroundingStep:
+    """The outcome of one utterance."""
+
+    t: float
+    utterance: str
+    mood: str | None                       # "imperative" | "declarative" | None (not parsed)
+    status: str                            # one of STATUSES
+    action: str | None = None              # commands: "pick-up" | "point" | "pack-up" | "place"
+    targets: list[str] = field(default_factory=list)
+    destination: str | None = None         # "region:table" | "region:bin" | "region:on:o2"
+    confidence: float | None = None
+    runner_up: dict[str, Any] | None = None
+    evidence: dict[str, Any] | None = None  # {"t0", "t1", "source"}: what decided it
+    question: str | None = None            # status "ambiguous": what to ask the person
+    message: str | None = None             # why not ok, in words
+    facts: list[dict[str, Any]] = field(default_factory=list)    # K updates of this step
+    referents: dict[str, dict[str, float]] = field(default_factory=dict)
+    pending: bool = False                  # a future-tense statement not yet resolved
+    resolved_at: float | None = None
+    plan: str | None = None                # path of the PLAN.json written
+    plan_error: str | None = None
+    graph: dict[str, Any] | None = None    # the DCG's grounding graph (for the viz)
+
+    def to_json(self, *, graph: bool = False) -> dict[str, Any]:
+        d: dict[str, Any] = {"t": round(self.t, 3), "utterance": self.utterance,
+                             "mood": self.mood, "status": self.status}
+        if self.mood == "imperative":
+            d.update(action=self.action, targets=list(self.targets),
+                     destination=self.destination,
+                     confidence=None if self.confidence is None else round(self.confidence, 4),
+                     runner_up=self.runner_up, evidence=self.evidence, plan=self.plan)
+            if self.plan_error:
+                d["plan_error"] = self.plan_error
+        elif self.evidence is not None:
+            d["evidence"] = self.evidence
+        if self.question:
+            d["question"] = self.question
+        if self.message:
+            d["message"] = self.message
+        if self.facts:
+            d["facts"] = self.facts
+        if self.pending or self.resolved_at is not None:
+            d["pending"] = self.pending
+            d["resolved_at"] = self.resolved_at
+        d["referents"] = {v: {o: round(p, 4) for o, p in r.items()}
+                          for v, r in self.referents.items()}
+        if graph and self.graph is not None:
+            d["graph"] = self.graph
+        return d
+
+
+@dataclass
+class GroundingReport:
+    steps: list[GroundingStep]
+    facts: dict[str, dict[str, float]]
+
+    def to_json(self, *, graph: bool = False) -> dict[str, Any]:
+        return {"steps": [s.to_json(graph=graph) for s in self.steps],
+                "facts": {f: {o: round(b, 4) for o, b in t.items()} for f, t in self.facts.items()}}
+
+
+@dataclass
+class _Pending:
+    """A future-tense declarative clause waiting for the frames that show its event."""
+
+    clause: Clause
+    t: float
+    step: GroundingStep
+    antecedent: dict[str, float] | None = None
+
+
+def _question(a: WorldObject, b: WorldObject) -> str:
+    """"Which cup: the red one or the green one?" for two competing objects."""
+    if a.cls == b.cls:
+        head = f"Which {a.cls}"
+        if a.colour and b.colour and a.colour != b.colour:
+            return f"{head}: the {a.colour} one or the {b.colour} one?"
+        if a.size and b.size and a.size != b.size:
+            return f"{head}: the {a.size} one or the {b.size} one?"
+        left, right = (a, b) if a.position[1] >= b.position[1] else (b, a)
+        return f"{head}: the one on the left ({left.id}) or the one on the right ({right.id})?"
+    da = " ".join(w for w in (a.colour, a.cls) if w)
+    db = " ".join(w for w in (b.colour, b.cls) if w)
+    return f"Which one: the {da} or the {db}?"
+
+
+def _static_holds(p: Predicate, o: WorldObject) -> bool:
+    n = p.name
+    if n in ("Fruit", "Cup", "Box", "Can", "Block", "Tray"):
+        return o.cls == n.lower()
+    if n in ("Red", "Green", "Yellow"):
+        return o.colour == n.lower()
+    if n in ("Small", "Large"):
+        return o.size == n.lower()
+    return True   # Object, superlatives: no constraint without detections
+
+
+class TemporalGrounder:
+    """The filter over one recording's utterances, one :meth:`step` at a time.
+
+    Parameters
+    ----------
+    world : list of WorldObject
+        The object symbols with their initial poses.
+    detections : sequence of FrameDetections
+        All frames' detections in time order (Z_0:T); only those before an
+        utterance are read when grounding it (those after it only to resolve a
+        pending future-tense statement).
+    state : FactState or None
+        K_{t-1}; a fresh one (uniform prior) when None.  Updated in place.
+    dcg, tracker, parser :
+        The factors; loaded lazily (shipped parameters) when None.
+    beam : int
+        DCG beam width.
+    plans_dir : path or None
+        Where to write PLAN.json files for grounded commands.
+    ambiguity_ratio : float
+        A singular reference is ambiguous when the runner-up object's
+        probability is at least this fraction of the best one's.
+    membership : float
+        A set-valued reference ("my snack") includes objects whose probability
+        is at least this.
+    min_confidence : float
+        Below this DCG confidence a command is "ambiguous".
+    static_window : float
+        Seconds before an utterance over which static descriptions are tracked.
+    horizon : float or None
+        Seconds of past context for events (None: since the start).
+    """
+
+    def __init__(self, world: list[WorldObject], detections: Sequence[FrameDetections], *,
+                 state: FactState | None = None, dcg: DCG | None = None,
+                 tracker: Any = None, parser: Callable[[str], ParsedUtterance] | None = None,
+                 beam: int = 8, plans_dir: str | Path | None = None,
+                 ambiguity_ratio: float = 0.5, membership: float = 0.8,
+                 min_confidence: float = 0.5, static_window: float = 1.0,
+                 horizon: float | None = None) -> None:
+        if beam < 1:
+            raise InputError(f"beam width must be at least 1, got {beam}")
+        if not 0.0 < ambiguity_ratio < 1.0:
+            raise InputError(f"ambiguity_ratio must be in (0, 1), got {ambiguity_ratio}")
+        self.world = list(world)
+        self.objects = {o.id: o for o in self.world}
+        self.frames = sorted(detections, key=lambda f: f.t)
+        self._times = [f.t for f in self.frames]
+        self.state = state if state is not None else FactState()
+        self.beam = beam
+        self.plans_dir = Path(plans_dir) if plans_dir is not None else None
+        self.ambiguity_ratio = ambiguity_ratio
+        self.membership = membership
+        self.min_confidence = min_confidence
+        self.static_window = static_window
+        self.horizon = horizon
+        self._dcg = dcg
+        self._tracker = tracker
+        self._parser = parser
+        self.steps_: list[GroundingStep] = []
+        self.pending_: list[_Pending] = []
+        self.antecedent_: dict[str, float] | None = None   # the last referent, for pronouns
+        self._antecedent_pending: _Pending | None = None
+        self._antecedent_evidence: dict[str, Any] | None = None
+        self.fact_evidence_: dict[str, dict[str, Any]] = {}
+
+    # -- factors, loaded when first needed -------------------------------------------------
+    @property
+    def dcg(self) -> DCG:
+        if self._dcg is None:
+            self._dcg = DCG.load()
+        return self._dcg
+
+    @property
+    def tracker(self) -> Any:
+        if self._tracker is None:
+            from tgg_cli.tracker import SentenceTracker
+
+            self._tracker = SentenceTracker.load()
+        return self._tracker
+
+    def parse(self, text: str) -> ParsedUtterance:
+        if self._parser is None:
+            from tgg_cli.language import parse
+
+            self._parser = parse
+        return self._parser(text)
+
+    # -- the filter step -------------------------------------------------------------------
+    def step(self, utterance: Utterance) -> GroundingStep:
+        """Ground one utterance given K and the frames up to its time."""
+        t = float(utterance.t)
+        self._resolve_pending(t)
+        try:
+            parsed = self.parse(utterance.text)
+        except ParseError as e:
+            step = GroundingStep(t, utterance.text, None, "not-understood", message=str(e))
+            self.steps_.append(step)
+            return step
+        clauses = list(parsed.clauses)
+        if not clauses:
+            step = GroundingStep(t, utterance.text, None, "not-understood",
+                                 message="no clause to ground")
+            self.steps_.append(step)
+            return step
+        imperative = [c for c in clauses if c.mood == "imperative"]
+        step = GroundingStep(t, utterance.text, "imperative" if imperative else "declarative", "ok")
+        for clause in clauses:
+            if clause.mood == "declarative":
+                self._declarative(clause, t, step)
+            else:
+                self._imperative(clause, t, step)
+            if step.status != "ok":
+                break
+        self.steps_.append(step)
+        return step
+
+    def finish(self, t_end: float | None = None) -> None:
+        """Resolve what is still pending against every frame (end of the recording)."""
+        t = t_end if t_end is not None else (self._times[-1] + 1e-6 if self._times else 0.0)
+        self._resolve_pending(t, final=True)
+
+    def report(self) -> GroundingReport:
+        return GroundingReport(list(self.steps_), self.state.facts())
+
+    # -- declarative grounding -------------------------------------------------------------
+    def _window(self, clause: Clause, t: float, after: float | None = None) -> tuple[float, float]:
+        if after is not None:
+            return after, t
+        if any(p.name in EVENTS for p in clause.predicates):
+            t0 = self._times[0] if self._times else 0.0
+            if self.horizon is not None:
+                t0 = max(t0, t - self.horizon)
+            return t0, t
+        return max(0.0, t - self.static_window), t
+
+    def _frames_in(self, t0: float, t1: float) -> list[FrameDetections]:
+        i = bisect.bisect_left(self._times, t0)
+        j = bisect.bisect_right(self._times, t1)
+        return self.frames[i:j]
+
+    def _perceptual(self, clause: Clause, t: float, after: float | None = None
+                    ) -> tuple[dict[str, dict[str, float]], dict[str, Any] | None]:
+        """Per-variable distributions from the sentence tracker (and its event span)."""
+        preds = [p for p in clause.predicates if p.name in PERCEPTUAL]
+        if not preds:
+            return {}, None
+        t0, t1 = self._window(clause, t, after)
+        has_event = any(p.name in EVENTS for p in preds)
+        if not self._frames_in(t0, t1):
+            if has_event:
+                return {v: {} for p in preds if p.name in EVENTS for v in p.args}, None
+            return self._static(preds), {"t0": t0, "t1": t1, "source": "world model"}
+        try:
+            # the tracker ties tracks to symbols at the first frame and reads nothing
+            # after the window's end; the same list each time keeps its lattice cached
+            res = self.tracker.ground(self.frames, preds, self.world, window=(t0, t1))
+        except (GroundingError, InputError):
+            if has_event:
+                return {v: {} for p in preds if p.name in EVENTS for v in p.args}, None
+            return self._static(preds), {"t0": t0, "t1": t1, "source": "world model"}
+        dists = {v: {o: float(p) for o, p in d.items() if o in self.objects}
+                 for v, d in res.distributions.items()}
+        span = getattr(res, "event_span", None)
+        ev = None
+        if has_event and span is not None:
+            ev = {"t0": round(float(span[0]), 3), "t1": round(float(span[1]), 3), "source": "event"}
+        elif not has_event:
+            ev = {"t0": round(t0, 3), "t1": round(t1, 3), "source": "scene"}
+        return dists, ev
+
+    def _static(self, preds: list[Predicate]) -> dict[str, dict[str, float]]:
+        """Without frames: static descriptions against the world model's initial poses."""
+        out: dict[str, dict[str, float]] = {}
+        for v in {a for p in preds for a in p.args}:
+            mine = [p for p in preds if p.args == (v,)]
+            if any(p.name in _NON_OBJECT for p in mine):
+                continue
+            ok = [o for o in self.world if all(_static_holds(p, o) != p.negated for p in mine)]
+            for p in preds:
+                if p.name == "On" and p.args[0] == v:
+                    sup = [q.name for q in preds if q.args == (p.args[1],)]
+                    if "Table" in sup:
+                        ok = [o for o in ok if o.on == "table"]
+                    else:
+                        sups = {o.id for o in self.world
+                                if all(_static_holds(q, o) for q in preds if q.args == (p.args[1],))}
+                        ok = [o for o in ok if o.on in sups]
+            out[v] = {o.id: 1.0 / len(ok) for o in ok} if ok else {}
+        return out
+
+    def _referents(self, clause: Clause, t: float, after: float | None = None
+                   ) -> tuple[dict[str, dict[str, float]], dict[str, dict[str, float]],
+                              dict[str, Any] | None]:
+        """(distributions, memberships, evidence) per object variable of a clause.
+
+        ``distributions[v]``: P(o is the referent of v), summing to 1;
+        ``memberships[v]``: the value handed to the DCG and to K: the distribution for a
+        singular description, the probability that o belongs to the set for a plural or
+        fact description (perceptual compatibility relative to the best × the facts).
+        """
+        dists, ev = self._perceptual(clause, t, after)
+        variables = list(clause.variables())
+        if clause.tree is not None:
+            for ph in _phrases(clause.tree):
+                if ph.var and ph.var not in variables:
+                    variables.append(ph.var)
+        set_vars = set_variables(clause)
+        uniform = {o.id: 1.0 / max(1, len(self.world)) for o in self.world}
+        by_var: dict[str, list[Predicate]] = {}
+        for p in clause.predicates:
+            for a in p.args[:1]:
+                by_var.setdefault(a, []).append(p)
+        conj = _conjunctions(clause.tree)
+        out_d: dict[str, dict[str, float]] = {}
+        out_m: dict[str, dict[str, float]] = {}
+        for v in variables:
+            preds = by_var.get(v, [])
+            if any(p.name in _NON_OBJECT for p in preds if len(p.args) == 1):
+                continue
+            if v in conj:
+                continue
+            d = dict(dists.get(v, uniform)) if any(p.name in PERCEPTUAL for p in preds) \
+                or v in dists else dict(uniform)
+            ana = [p for p in preds if p.name in ANAPHORA]
+            if ana:
+                ante = self.antecedent_ or {}
+                if len(ante) > 1:
+                    set_vars.add(v)
+                for p in ana:
+                    if p.name == "Anaphor":
+                        d = {o: d.get(o, 0.0) * ante.get(o, 0.0) for o in d}
+                    else:   # Other: not the antecedent
+                        d = {o: d.get(o, 0.0) * (1.0 - ante.get(o, 0.0)) for o in d}
+                if ev is None and self._antecedent_evidence is not None:
+                    ev = self._antecedent_evidence
+            z = sum(d.values())
+            d = {o: p / z for o, p in d.items()} if z > 0 else {}
+            facts = [p for p in preds if is_fact(p.name) and len(p.args) == 1]
+            if facts or v in set_vars:
+                mx = max(d.values()) if d else 0.0
+                m = {o: p / mx for o, p in d.items()} if mx > 0 else {}
+                for p in facts:
+                    b = self.state.belief(p.name, list(m))
+                    m = {o: r * ((1.0 - b[o]) if p.negated else b[o]) for o, r in m.items()}
+                    if ev is None and p.name in self.fact_evidence_:
+                        ev = self.fact_evidence_[p.name]
+                out_m[v] = m
+                zm = sum(m.values())
+                out_d[v] = {o: r / zm for o, r in m.items()} if zm > 0 else {}
+            else:
+                out_d[v] = d
+                out_m[v] = d
+        for v, kids in conj.items():   # "the box and the can": the union of the conjuncts
+            m: dict[str, float] = {}
+            for k in kids:
+                for o, r in out_m.get(k, {}).items():
+                    rel = r / max(out_m[k].values()) if k not in set_vars else r
+                    m[o] = max(m.get(o, 0.0), rel)
+            out_m[v] = m
+            zm = sum(m.values())
+            out_d[v] = {o: r / zm for o, r in m.items()} if zm > 0 else {}
+        return out_d, out_m, ev
+
+    def _subject_vars(self, clause: Clause) -> list[str]:
+        vs: list[str] = []
+        for a in clause.asserts:
+            for v in a.args[:1]:
+                if v not in vs:
+                    vs.append(v)
+        return vs
+
+    def _declarative(self, clause: Clause, t: float, step: GroundingStep,
+                     after: float | None = None, pending: _Pending | None = None) -> None:
+        future = any(p.name in EVENTS and p.tense == "future" for p in clause.predicates)
+        if future and after is None:
+            pend = _Pending(clause, t, step)
+            self.pending_.append(pend)
+            step.pending = True
+            self._antecedent_pending = pend
+            self.antecedent_ = None
+            return
+        dists, members, ev = self._referents(clause, t, after)
+        subjects = self._subject_vars(clause)
+        step.referents.update({v: members[v] for v in subjects if v in members})
+        if ev is not None:
+            step.evidence = ev
+        for a in clause.asserts:
+            v = a.args[0] if a.args else None
+            if v is None or v not in members:
+                continue
+            r = self._measurement(v, clause, dists, members)
+            if not r or max(r.values()) <= 0.0:
+                step.status, step.message = "no-referent", f"nothing matches the subject of {a}"
+                return
+            self.state.update(a.name, r, negated=a.negated)
+            self.fact_evidence_[a.name] = {"t0": round(t, 3), "t1": round(t, 3),
+                                           "source": "statement", "utterance": step.utterance}
+            step.facts.append({"fact": a.name, "negated": a.negated,
+                               "referent": {o: round(p, 4) for o, p in r.items() if p > 1e-4}})
+        if subjects and subjects[0] in members:
+            self.antecedent_ = dict(members[subjects[0]])
+            self._antecedent_evidence = ev
+            self._antecedent_pending = None
+
+    def _measurement(self, v: str, clause: Clause, dists: Mapping[str, Mapping[str, float]],
+                     members: Mapping[str, Mapping[str, float]]) -> dict[str, float]:
+        """r(o) for K: singular subjects give their distribution, sets their membership."""
+        if v in set_variables(clause) or v in _conjunctions(clause.tree):
+            return dict(members.get(v, {}))
+        return dict(dists.get(v, {}))
+
+    def _resolve_pending(self, t: float, final: bool = False) -> None:
+        keep: list[_Pending] = []
+        for pend in self.pending_:
+            frames = self._frames_in(pend.t, t)
+            if not frames:
+                keep.append(pend)
+                continue
+            dists, _, ev = self._referents(pend.clause, t, after=pend.t)
+            subj = self._subject_vars(pend.clause)
+            seen = ev is not None and ev.get("source") == "event" and subj \
+                and dists.get(subj[0])
+            if not seen and not final:
+                keep.append(pend)
+                continue
+            before = len(pend.step.facts)
+            self._declarative(pend.clause, t, pend.step, after=pend.t, pending=pend)
+            pend.step.pending = False
+            pend.step.resolved_at = round(t, 3)
+            if len(pend.step.facts) == before and pend.step.status == "ok":
+                pend.step.message = "the announced event was not seen"
+        self.pending_ = keep
+
+    # -- imperative grounding --------------------------------------------------------------
+    def _imperative(self, clause: Clause, t: float, step: GroundingStep) -> None:
+        if clause.tree is None:
+            step.status, step.message = "not-understood", "no phrase tree for the command"
+            return
+        if self._antecedent_pending is not None and any(
+                p.name in ANAPHORA for p in clause.predicates):
+            step.status = "no-referent"
+            step.message = "the event the pronoun refers to has not happened yet"
+            return
+        dists, members, ev = self._referents(clause, t)
+        step.referents = {v: {o: p for o, p in m.items() if p > 1e-4} for v, m in members.items()}
+        step.evidence = ev
+        conj = _conjunctions(clause.tree)
+        set_vars = set_variables(clause) | set(conj)
+        for v in [k for t in clause.target or [] for k in (*conj.get(t, []), t)]:
+            verdict = self._check_reference(v, clause, dists, members, set_vars)
+            if verdict is not None:
+                step.status, step.message, step.question = verdict
+                step.action = ACTION_NAMES.get(clause.action or "")
+                return
+        g = self.dcg.ground(clause, self.world, members, beam=self.beam)
+        step.action, step.targets, step.destination = g.action, list(g.targets), g.destination
+        step.confidence, step.runner_up, step.graph = g.confidence, g.runner_up, g.graph
+        if not g.targets:
+            step.status, step.message = "no-referent", "no object fits the command"
+            return
+        if g.confidence < self.min_confidence:
+            step.status = "ambiguous"
+            alt = (g.runner_up or {}).get("targets") or []
+            a = self.objects.get(g.targets[0])
+            b = self.objects.get(alt[0]) if alt else None
+            step.question = _question(a, b) if a and b and a.id != b.id else \
+                "Which object do you mean?"
+            step.message = f"confidence {g.confidence:.2f} below {self.min_confidence}"
+            return
+        self.antecedent_ = dict.fromkeys(g.targets, 1.0)
+        self._antecedent_evidence = ev
+        self._antecedent_pending = None
+        if self.plans_dir is not None and g.action is not None:
+            self._plan(step, g.action, g.targets, g.destination)
+
+    def _check_reference(self, v: str, clause: Clause, dists: Mapping[str, Mapping[str, float]],
+                         members: Mapping[str, Mapping[str, float]], set_vars: set[str]
+                         ) -> tuple[str, str, str | None] | None:
+        """Safety before the DCG: (status, message, question) when a target is unsafe."""
+        facts = [p.name for p in clause.predicates if p.args == (v,) and is_fact(p.name)
+                 and not p.negated]
+        unknown = [f for f in facts if not self.state.known(f)]
+        if unknown:
+            return "no-referent", f"nothing is known to be {unknown[0]}", None
+        if v in set_vars:
+            m = members.get(v, {})
+            if not m or max(m.values()) < 0.05:
+                return "no-referent", f"no object fits {v}", None
+            if max(m.values()) < self.membership:
+                top = sorted(m.items(), key=lambda kv: -kv[1])
+                close = [o for o, p in top if p >= self.ambiguity_ratio * top[0][1]]
+                if len(close) >= 2:
+                    q = _question(self.objects[close[0]], self.objects[close[1]])
+                    return "ambiguous", "no object is clearly meant", q
+                if top[0][1] < 0.5:
+                    return "no-referent", "no object is known to fit", None
+            return None
+        d = dists.get(v, {})
+        if not d or max(d.values()) <= 0.0:
+            return "no-referent", f"no object fits {v}", None
+        top = sorted(d.items(), key=lambda kv: -kv[1])
+        if len(top) > 1 and top[1][1] >= self.ambiguity_ratio * top[0][1]:
+            q = _question(self.objects[top[0][0]], self.objects[top[1][0]])
+            return "ambiguous", f"{top[0][0]} and {top[1][0]} fit equally well", q
+        return None
+
+    def _destination_point(self, dest: str | None, targets: list[str]
+                           ) -> tuple[float, float, float] | None:
+        if dest is None:
+            return None
+        if dest == "region:bin":
+            return (float(BIN_CENTRE[0]), float(BIN_CENTRE[1]), float(BIN_CENTRE[2]))
+        if dest.startswith("region:on:"):
+            o = self.objects[dest.split(":", 2)[2]]
+            return (o.position[0], o.position[1], o.position[2] + o.extent[2] / 2)
+        # on the table: the free workspace spot farthest from every other object
+        others = [o for o in self.world if o.id not in targets]
+        best, best_d = (0.8, 0.0), -1.0
+        for i in range(8):
+            for j in range(8):
+                x = WORKSPACE_X[0] + (WORKSPACE_X[1] - WORKSPACE_X[0]) * i / 7
+                y = WORKSPACE_Y[0] + (WORKSPACE_Y[1] - WORKSPACE_Y[0]) * j / 7
+                d = min(((x - o.position[0]) ** 2 + (y - o.position[1]) ** 2 for o in others),
+                        default=1.0)
+                if d > best_d:
+                    best, best_d = (x, y), d
+        return (best[0], best[1], TABLE_TOP_Z)
+
+    def _plan(self, step: GroundingStep, action: str, targets: list[str], dest: str | None) -> None:
+        from tgg_cli.planning import make_plan
+
+        assert self.plans_dir is not None
+        try:
+            plan = make_plan(action, [self.objects[o] for o in targets], self.world,
+                             self._destination_point(dest, targets) if action == "place" else None)
+        except (PlanningError, InputError) as e:
+            step.plan_error = str(e)
+            return
+        self.plans_dir.mkdir(parents=True, exist_ok=True)
+        path = self.plans_dir / f"PLAN_{len(self.steps_):03d}_{step.t:07.2f}.json"
+        fd, tmp = tempfile.mkstemp(prefix=".plan.", suffix=".tmp", dir=self.plans_dir)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                json.dump(plan.to_json(), f, indent=2)
+                f.write("\n")
+            os.replace(tmp, path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+        step.plan = str(path)
+
+
+def _phrases(tree: Phrase) -> list[Phrase]:
+    out = [tree]
+    for c in tree.children:
+        out.extend(_phrases(c))
+    return out
+
+
+def _conjunctions(tree: Phrase | None) -> dict[str, list[str]]:
+    """CONJ variable -> the variables of its conjuncts."""
+    if tree is None:
+        return {}
+    out: dict[str, list[str]] = {}
+    for ph in _phrases(tree):
+        if ph.kind == "CONJ" and ph.var:
+            out[ph.var] = [c.var for c in ph.children if c.var]
+    return out
+
+
+def ground_recording(rec_path: str | Path, *, state: FactState | None = None, beam: int = 8,
+                     plans_dir: str | Path | None = None,
+                     grounder_kwargs: dict[str, Any] | None = None) -> GroundingReport:
+    """Run the filter over every utterance of a recording, in time order.
+
+    Detections come from the ``/perception/detections`` cache when present, else
+    from the detector (``tgg_cli.perception.detect_recording``).  ``state`` (K) is
+    updated in place; the caller saves it.
+    """
+    from tgg_cli.recording import Recording
+
+    rec = Recording(rec_path)
+    world = rec.world_model()
+    if not world:
+        raise InputError(f"{rec_path}: no world model (/world/objects); cannot ground")
+    detections = rec.detections()
+    if detections is None:
+        from tgg_cli.perception import detect_recording
+
+        detections = detect_recording(rec)
+    grounder = TemporalGrounder(world, detections, state=state, beam=beam, plans_dir=plans_dir,
+                                **(grounder_kwargs or {}))
+    for u in sorted(rec.utterances(), key=lambda u: u.t):
+        grounder.step(u)
+    grounder.finish(max(rec.duration_s, grounder._times[-1] if grounder._times else 0.0))
+    return grounder.report()
