@@ -1,9 +1,188 @@
-"""`tgg ingest` — placeholder until its issue lands."""
+"""`tgg ingest` and `tgg info` — make a recording, look inside one."""
 
 from __future__ import annotations
 
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
 import typer
+
+from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json, warn
+
+
+class SourceFormat(StrEnum):
+    tum = "tum"
+    images = "images"
+    video = "video"
+    ros2 = "ros2"
+
+
+class TranscriptFormat(StrEnum):
+    srt = "srt"
+    vtt = "vtt"
+    jsonl = "jsonl"
+    plain = "plain"
+
+
+def ingest_command(
+    source: Path = typer.Argument(None, help="TUM RGB-D folder, video file, ROS 2 .mcap bag, or "
+                                  "a folder with rgb/ (or color/) and depth/ image folders."),
+    out: Path = typer.Option(..., "-o", "--out", help="The recording to write (.mcap)."),
+    fmt: SourceFormat = typer.Option(None, "--format", help="Kind of SOURCE (default: detect)."),
+    color: Path = typer.Option(None, "--color", help="Folder of colour images."),
+    depth: Path = typer.Option(None, "--depth", help="Folder of 16-bit depth images."),
+    fps: float = typer.Option(None, "--fps", help="Frame rate, when file names or the video "
+                              "carry no times."),
+    depth_scale: float = typer.Option(None, "--depth-scale", help="Depth image units per metre "
+                                      "(default: 5000 for TUM, 1000 = millimetres otherwise)."),
+    color_topic: str = typer.Option(None, "--color-topic", help="ROS 2 colour image topic."),
+    depth_topic: str = typer.Option(None, "--depth-topic", help="ROS 2 depth image topic."),
+    utterances: Path = typer.Option(None, "--utterances", "-u", help="Transcript: SRT, WebVTT, "
+                                    "JSONL ({\"t\", \"text\", \"speaker\"}) or 'SECONDS TEXT' lines."),
+    transcript_format: TranscriptFormat = typer.Option(None, "--transcript-format",
+                                                       help="Transcript format (default: detect)."),
+    say: list[str] = typer.Option(None, "--say", help="An utterance 'SECONDS:TEXT' (repeatable)."),
+    intrinsics: str = typer.Option(None, "--intrinsics", help="fx,fy,cx,cy or a ROS "
+                                   "camera_info YAML file."),
+    camera_pose: str = typer.Option(None, "--camera-pose", help="world_from_camera as 16 "
+                                    "row-major numbers or a JSON/YAML 4x4 (default: the scene's "
+                                    "camera)."),
+    objects: Path = typer.Option(None, "--objects", help="JSON list of world objects (id, class, "
+                                 "position, ...) with their initial poses."),
+    png: bool = typer.Option(False, "--png", help="Store colour losslessly (PNG, not JPEG)."),
+    jpeg_quality: int = typer.Option(90, "--jpeg-quality", min=1, max=100, help="JPEG quality."),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
+    skip_bad: bool = typer.Option(False, "--skip-bad", help="Skip unreadable frames with a "
+                                  "warning instead of stopping."),
+    max_frames: int = typer.Option(None, "--max-frames", help="Stop after N frames."),
+    as_json: bool = typer.Option(False, "--json", help="Print the summary as one JSON document."),
+) -> None:
+    """Turn RGB-D frames and a transcript into a tgg recording (MCAP)."""
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeRemainingColumn,
+    )
+
+    from tgg_cli.recording.ingest import IngestConfig, ingest
+
+    cfg = IngestConfig(
+        fmt=fmt.value if fmt else None, color_dir=color, depth_dir=depth, fps=fps,
+        depth_scale=depth_scale, color_topic=color_topic, depth_topic=depth_topic,
+        utterances=utterances,
+        transcript_format=transcript_format.value if transcript_format else None,
+        say=list(say or []), intrinsics=intrinsics, camera_pose=camera_pose, objects=objects,
+        png=png, jpeg_quality=jpeg_quality, force=force, skip_bad=skip_bad,
+        max_frames=max_frames)
+    columns = (TextColumn("ingest"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"),
+               TimeRemainingColumn())
+    with Progress(*columns, console=err_console, transient=True,
+                  disable=not err_console.is_terminal) as bar:
+        task = bar.add_task("ingest", total=None)
+
+        def progress(done: int, total: int | None) -> None:
+            bar.update(task, completed=done, total=total)
+
+        summary = ingest(source, out, cfg, progress=progress, warn=warn)
+    if as_json:
+        print_json(summary)
+    else:
+        render_summary(summary, title=f"wrote {summary['path']}")
+
+
+def info_command(
+    recording: Path = typer.Argument(..., help="A tgg recording (.mcap)."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Show a recording: channels, duration, frames, utterances, world objects."""
+    from tgg_cli.errors import RecordingError
+    from tgg_cli.recording import Recording, salvage
+
+    try:
+        summary = Recording(recording).summary()
+    except RecordingError as e:
+        if not Path(recording).is_file():
+            raise
+        s = salvage(recording)
+        if as_json:
+            print_json({"error": str(e), "salvaged": s})
+        n_utt = len(s["utterances"])
+        counts = ", ".join(f"{t} {c['count']}" for t, c in s["channels"].items()) or "nothing"
+        raise RecordingError(
+            f"{e}; could still read {s['frames']} frames ({s['duration_s']:.2f} s), "
+            f"{n_utt} utterance(s); messages: {counts}") from None
+    if as_json:
+        print_json(summary)
+    else:
+        render_summary(summary, title=str(summary["path"]))
+
+
+def render_summary(s: dict[str, Any], title: str) -> None:
+    """A one-screen table of a recording's summary (stdout)."""
+    from rich.table import Table
+
+    size = s.get("frame_size")
+    head = Table.grid(padding=(0, 2))
+    head.add_column(style="bold")
+    head.add_column()
+    head.add_row("recording", title)
+    head.add_row("duration", f"{s['duration_s']:.2f} s")
+    frames = f"{s['frames']}"
+    if size:
+        frames += f"  {size[0]}x{size[1]}"
+    if s.get("fps"):
+        frames += f"  {s['fps']:.2f} fps"
+    if s.get("color_format"):
+        frames += f"  colour {s['color_format']}"
+    head.add_row("frames", frames)
+    k = s.get("calibration")
+    if k:
+        head.add_row("intrinsics", f"fx {k['fx']:.1f}  fy {k['fy']:.1f}  cx {k['cx']:.1f}  "
+                                   f"cy {k['cy']:.1f}")
+    if "elapsed_s" in s:
+        rate = f"  ({s['ingest_fps']} frames/s)" if s.get("ingest_fps") else ""
+        head.add_row("took", f"{s['elapsed_s']:.2f} s{rate}")
+        if s.get("skipped"):
+            head.add_row("skipped", f"{len(s['skipped'])} unreadable frame(s)")
+    out_console.print(head)
+
+    ch = Table(title="channels", title_justify="left", box=None, pad_edge=False)
+    ch.add_column("topic")
+    ch.add_column("schema")
+    ch.add_column("messages", justify="right")
+    for topic, c in s["channels"].items():
+        ch.add_row(topic, c["schema"], str(c["count"]))
+    out_console.print(ch)
+
+    utts = s.get("utterances") or []
+    if utts:
+        ut = Table(title="utterances", title_justify="left", box=None, pad_edge=False)
+        ut.add_column("t [s]", justify="right")
+        ut.add_column("speaker")
+        ut.add_column("text")
+        shown = utts if len(utts) <= 12 else utts[:11]
+        for u in shown:
+            ut.add_row(f"{u['t']:.2f}", u["speaker"], u["text"])
+        if len(shown) < len(utts):
+            ut.add_row("…", "", f"{len(utts) - len(shown)} more")
+        out_console.print(ut)
+
+    objs = s.get("objects") or []
+    if objs:
+        ot = Table(title="world objects", title_justify="left", box=None, pad_edge=False)
+        for col in ("id", "class", "colour", "size", "position [m]", "on"):
+            ot.add_column(col)
+        for o in objs[:12]:
+            pos = ", ".join(f"{v:.2f}" for v in o["position"])
+            ot.add_row(o["id"], o["class"], o.get("colour") or "-", o.get("size") or "-", pos,
+                       str(o.get("on") or "-"))
+        out_console.print(ot)
 
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``."""
+    """Add ``ingest`` and ``info`` to ``app``."""
+    app.command("ingest")(handle_errors(ingest_command))
+    app.command("info")(handle_errors(info_command))
