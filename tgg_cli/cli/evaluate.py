@@ -1,9 +1,130 @@
-"""`tgg evaluate` — placeholder until its issue lands."""
+"""`tgg eval corpus` — the whole pipeline on the whole corpus, beside the paper's table."""
 
 from __future__ import annotations
 
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
 import typer
+
+from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json
+
+eval_app = typer.Typer(help="Evaluate the pipeline on the corpus (paper §4.2).",
+                       no_args_is_help=True)
+
+
+class Executor(StrEnum):
+    process = "process"
+    ray = "ray"
+    serial = "serial"
+
+
+@eval_app.command("corpus")
+@handle_errors
+def corpus(
+    corpus_dir: Path = typer.Argument(Path("recordings/corpus"),
+                                      help="A built corpus (default recordings/corpus/)."),
+    workers: int = typer.Option(2, "--workers", "-j", min=1, help="Worker processes."),
+    executor: Executor = typer.Option(Executor.process, help="Where episodes run."),
+    address: str = typer.Option(None, help="Ray cluster HOST:PORT (with --executor ray)."),
+    simulate: bool = typer.Option(True, "--simulate/--no-simulate",
+                                  help="Simulate the plans of correctly grounded commands."),
+    limit: int = typer.Option(None, min=1, help="Only the first N episodes."),
+    build: bool = typer.Option(True, "--build/--no-build",
+                               help="Build the corpus first when DIR has none."),
+    rrd: Path = typer.Option(None, "--rrd", help="Write a Rerun recording of the first "
+                             "failing episode (or the first episode) here."),
+    json_out: bool = typer.Option(False, "--json", help="Print one JSON document."),
+) -> None:
+    """Ground every corpus episode and compare action + targets with the annotation."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from tgg_cli.evaluation import evaluate_corpus
+
+    if not (corpus_dir / "index.json").exists():
+        if not build:
+            from tgg_cli.errors import InputError
+
+            raise InputError(f"{corpus_dir}: no corpus here; build it with "
+                             f"`tgg corpus build -o {corpus_dir}`")
+        err_console.print(f"no corpus at {corpus_dir}: building it first "
+                          f"(`tgg corpus build -o {corpus_dir}`)…")
+        from tgg_cli.corpus import build_corpus
+
+        build_corpus(corpus_dir, workers=workers, progress=True)
+
+    with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("{task.fields[acc]}"), TimeElapsedColumn(),
+                  console=err_console, transient=True) as bar:
+        task = bar.add_task("eval", total=None, acc="")
+        seen = {"n": 0, "ok": 0}
+
+        def on_result(r: dict[str, Any]) -> None:
+            seen["n"] += 1
+            seen["ok"] += int(r["correct"])
+            bar.update(task, advance=1, acc=f"{seen['ok']}/{seen['n']} correct")
+
+        from tgg_cli.evaluation.runner import episode_paths
+
+        n = len(episode_paths(corpus_dir))
+        bar.update(task, total=min(n, limit) if limit else n)
+        report = evaluate_corpus(corpus_dir, workers=workers, executor=executor.value,
+                                 address=address, simulate=simulate, limit=limit,
+                                 on_result=on_result)
+    doc = report.to_json()
+    if rrd is not None:
+        from tgg_cli.grounding import ground_recording
+
+        eps = report.episodes
+        pick = next((e for e in eps if not e["correct"]), eps[0] if eps else None)
+        if pick is not None:
+            ground_recording(pick["path"], rrd=rrd)
+            err_console.print(f"wrote {rrd} ({pick['episode']}); open it with `rerun {rrd}`")
+    if json_out:
+        print_json(doc)
+    else:
+        print_report(doc)
+
+
+def print_report(doc: dict[str, Any]) -> None:
+    from rich.table import Table
+
+    acc = doc["accuracy_detail"]
+    t = Table(title=f"tgg eval corpus — {doc['episodes']} episodes", title_justify="left")
+    for c in ("", "correct", "accuracy", "95 % CI", "paper"):
+        t.add_column(c, justify="right" if c else "left")
+    for k, label in (("all", "overall"), ("short", "short"), ("long", "long")):
+        a = acc[k]
+        t.add_row(label, f"{a['correct']}/{a['n']}", f"{100 * a['accuracy']:.1f} %",
+                  f"{100 * a['ci95'][0]:.1f}–{100 * a['ci95'][1]:.1f} %",
+                  f"{100 * doc['paper'][k]:.1f} %")
+    t.add_row("chance", "", f"{100 * doc['chance']:.1f} %", "", "3.7 %")
+    if doc["plan_success"] is not None:
+        s = doc["plan_success_detail"]
+        t.add_row("plan success", f"{s['correct']}/{s['n']}", f"{100 * s['accuracy']:.1f} %",
+                  f"{100 * s['ci95'][0]:.1f}–{100 * s['ci95'][1]:.1f} %", "")
+    out_console.print(t)
+    for title, key in (("per action", "per_action"), ("per construction", "per_construction")):
+        tt = Table(title=title, title_justify="left")
+        tt.add_column("")
+        tt.add_column("correct", justify="right")
+        tt.add_column("accuracy", justify="right")
+        for name, a in doc[key].items():
+            tt.add_row(name, f"{a['correct']}/{a['n']}", f"{100 * a['accuracy']:.1f} %")
+        out_console.print(tt)
+    if doc["failures"]:
+        ft = Table(title=f"failures ({len(doc['failures'])})", title_justify="left")
+        for c in ("episode", "stage", "utterance", "expected", "got", "detail"):
+            ft.add_column(c, overflow="fold")
+        for f in doc["failures"]:
+            exp = f"{f['expected']['action']} {','.join(f['expected']['targets'])}"
+            got = f"{f['got']['action']} {','.join(f['got']['targets'])}" if f["got"] else f["status"]
+            ft.add_row(f["episode"], str(f["stage"]), f["utterance"], exp, got, f["detail"])
+        out_console.print(ft)
+    out_console.print(f"{doc['seconds']:.1f} s in all, {doc['seconds_per_episode']:.2f} s "
+                      "per episode (worker time)")
 
 
 def register(app: typer.Typer) -> None:
-    """Add this module's commands to ``app``."""
+    app.add_typer(eval_app, name="eval")

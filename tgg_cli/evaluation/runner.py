@@ -1,0 +1,268 @@
+"""`tgg eval corpus`: ground every corpus episode and compare with its annotation.
+
+A command counts as correct only when both the action and the target set are
+right, as in the paper (§4.2).  Episodes run in worker processes (or as Ray tasks);
+each worker returns a plain dict so that any executor can carry it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections import defaultdict
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tgg_cli.errors import InputError, TggError
+from tgg_cli.evaluation.diagnose import failure_stage
+from tgg_cli.evaluation.stats import CHANCE, PAPER, rate
+
+EXECUTORS = frozenset({"process", "ray", "serial"})
+DEFAULT_CORPUS = Path("recordings/corpus")
+
+
+@dataclass
+class EvalReport:
+    """Everything `tgg eval corpus` prints."""
+
+    episodes: list[dict[str, Any]]
+    seconds: float
+    simulate: bool
+    corpus: str = ""
+    by_kind: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    def accuracy(self, key: Callable[[dict[str, Any]], bool] | None = None) -> dict[str, Any]:
+        eps = [e for e in self.episodes if key is None or key(e)]
+        return rate(sum(e["correct"] for e in eps), len(eps))
+
+    def to_json(self) -> dict[str, Any]:
+        eps = self.episodes
+        acc = {"all": self.accuracy(), "short": self.accuracy(lambda e: e["kind"] == "short"),
+               "long": self.accuracy(lambda e: e["kind"] == "long")}
+        per_action: dict[str, Any] = {}
+        for a in sorted({e["expected"]["action"] for e in eps}):
+            per_action[a] = self.accuracy(lambda e, a=a: e["expected"]["action"] == a)
+        per_cons: dict[str, Any] = {}
+        for c in sorted({c for e in eps for c in e["construction"]}):
+            per_cons[c] = self.accuracy(lambda e, c=c: c in e["construction"])
+        sims = [e for e in eps if e.get("sim_success") is not None]
+        sim = rate(sum(bool(e["sim_success"]) for e in sims), len(sims))
+        stages: dict[str, int] = defaultdict(int)
+        for e in eps:
+            if not e["correct"]:
+                stages[e["stage"]] += 1
+        return {
+            "accuracy": {k: v["accuracy"] for k, v in acc.items()},
+            "accuracy_detail": acc,
+            "paper": PAPER,
+            "chance": CHANCE,
+            "episodes": len(eps),
+            "per_action": per_action,
+            "per_construction": per_cons,
+            "plan_success": sim["accuracy"] if sims else None,
+            "plan_success_detail": sim,
+            "failure_stages": dict(stages),
+            "failures": [
+                {k: e[k] for k in ("episode", "kind", "utterance", "expected", "got", "status",
+                                   "stage", "detail")}
+                for e in eps if not e["correct"]
+            ],
+            "seconds": self.seconds,
+            "seconds_per_episode": (sum(e["seconds"] for e in eps) / len(eps)) if eps else 0.0,
+        }
+
+
+def evaluate_episode(path: str, simulate: bool = True) -> dict[str, Any]:
+    """Ground one corpus episode; compare its command with the annotation.
+
+    Returns a JSON-able dict (one per annotated command; corpus episodes have one).
+    Never raises for a bad episode: the error becomes the episode's failure.
+    """
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from tgg_cli.grounding import ground_recording
+    from tgg_cli.recording import Recording
+
+    t0 = time.perf_counter()
+    name = Path(path).stem
+    try:
+        rec = Recording(path)
+        anns = rec.annotations()
+        world = rec.world_model()
+    except TggError as e:
+        return _broken(name, path, str(e), t0)
+    if not anns:
+        return _broken(name, path, "no /corpus/annotation in the recording", t0)
+    ann = anns[-1]
+    base = {
+        "episode": ann.episode or name, "path": str(path), "kind": ann.kind or "short",
+        "construction": list(ann.construction), "utterance": ann.utterance,
+        "expected": {"action": ann.action, "targets": sorted(ann.targets)},
+    }
+    try:
+        report = ground_recording(path)
+    except TggError as e:
+        return {**base, "got": None, "status": "error", "correct": False, "stage": "parse",
+                "detail": str(e), "seconds": time.perf_counter() - t0, "sim_success": None}
+    steps = report.to_json()["steps"]
+    step = _command_step(steps, ann)
+    got = None
+    if step is not None and step.get("mood") == "imperative":
+        got = {"action": step.get("action"), "targets": sorted(step.get("targets") or [])}
+    correct = bool(step and step.get("status") == "ok" and got == base["expected"])
+    stage, detail = (None, "") if correct else failure_stage(rec, world, steps, step, ann)
+    out = {**base, "got": got, "status": step.get("status") if step else "missing",
+           "correct": correct, "stage": stage, "detail": detail, "sim_success": None,
+           "sim_message": ""}
+    if correct and simulate:
+        out["sim_success"], out["sim_message"] = _simulate(step, world)
+    out["seconds"] = time.perf_counter() - t0
+    return out
+
+
+def _command_step(steps: list[dict[str, Any]], ann) -> dict[str, Any] | None:
+    """The grounding step of the annotated command (same text, nearest time)."""
+    cands = [s for s in steps if s.get("mood") == "imperative"] or steps
+    if not cands:
+        return None
+    same = [s for s in cands if _norm(s.get("utterance", "")) == _norm(ann.utterance)]
+    pool = same or cands
+    return min(pool, key=lambda s: abs(float(s.get("t", 0.0)) - ann.t))
+
+
+def _norm(s: str) -> str:
+    return " ".join(s.lower().split())
+
+
+def _simulate(step: dict[str, Any], world) -> tuple[bool | None, str]:
+    from tgg_cli.planning import Plan, make_plan, simulate
+
+    try:
+        if step.get("plan"):
+            plan = Plan.from_json(step["plan"])
+        else:
+            objects = {o.id: o for o in world}
+            targets = [objects[i] for i in step.get("targets") or [] if i in objects]
+            plan = make_plan(step["action"], targets, list(world))
+        res = simulate(plan)
+        return bool(res.success), res.message
+    except TggError as e:
+        return False, str(e)
+
+
+def _broken(name: str, path: str, msg: str, t0: float) -> dict[str, Any]:
+    return {"episode": name, "path": str(path), "kind": "short", "construction": [],
+            "utterance": "", "expected": {"action": None, "targets": []}, "got": None,
+            "status": "error", "correct": False, "stage": "recording", "detail": msg,
+            "sim_success": None, "sim_message": "", "seconds": time.perf_counter() - t0}
+
+
+def episode_paths(corpus_dir: Path) -> list[Path]:
+    """The episode recordings of a built corpus, in index order."""
+    corpus_dir = Path(corpus_dir)
+    index = corpus_dir / "index.json"
+    if not index.exists():
+        raise InputError(f"{corpus_dir}: no index.json — build the corpus first with "
+                         f"`tgg corpus build -o {corpus_dir}`")
+    try:
+        doc = json.loads(index.read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        raise InputError(f"{index}: unreadable index ({e})") from None
+    paths = []
+    for ep in doc.get("episodes", []):
+        rel = ep.get("path") or ep.get("recording") or f"episodes/{ep['id']}.mcap"
+        p = corpus_dir / rel
+        paths.append(p)
+    if not paths:
+        raise InputError(f"{index}: lists no episodes")
+    missing = [p for p in paths if not p.exists()]
+    if missing:
+        raise InputError(f"{corpus_dir}: {len(missing)} episode recordings missing "
+                         f"(first: {missing[0]}); rebuild with `tgg corpus build`")
+    return paths
+
+
+def evaluate_corpus(corpus_dir: Path = DEFAULT_CORPUS, *, workers: int = 2,
+                    executor: str = "process", address: str | None = None,
+                    simulate: bool = True, limit: int | None = None,
+                    on_result: Callable[[dict[str, Any]], None] | None = None) -> EvalReport:
+    """Evaluate every episode of a built corpus.
+
+    Parameters
+    ----------
+    executor : {"process", "ray", "serial"}
+        Worker processes on this machine, Ray tasks (``address`` of a running
+        cluster, or a local instance), or in this process.
+    on_result : callable, optional
+        Called with each episode's result as it arrives (for a progress bar).
+    """
+    if executor not in EXECUTORS:
+        raise InputError(f"executor must be one of {sorted(EXECUTORS)}, got {executor!r}")
+    paths = episode_paths(corpus_dir)
+    if limit is not None:
+        paths = paths[:limit]
+    t0 = time.perf_counter()
+    args = [str(p) for p in paths]
+    if executor == "serial" or (executor == "process" and workers <= 1):
+        results = _collect((evaluate_episode(a, simulate) for a in args), on_result)
+    elif executor == "process":
+        results = _run_pool(args, simulate, workers, on_result)
+    else:
+        results = _run_ray(args, simulate, address, on_result)
+    order = {a: i for i, a in enumerate(args)}
+    results.sort(key=lambda r: order.get(r["path"], 0))
+    return EvalReport(results, time.perf_counter() - t0, simulate, str(corpus_dir))
+
+
+def _collect(it: Iterable[dict[str, Any]], cb) -> list[dict[str, Any]]:
+    out = []
+    for r in it:
+        out.append(r)
+        if cb:
+            cb(r)
+    return out
+
+
+def _run_pool(args: list[str], simulate: bool, workers: int, cb) -> list[dict[str, Any]]:
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    ctx = mp.get_context("forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                             initializer=_worker_init) as pool:
+        futs = [pool.submit(evaluate_episode, a, simulate) for a in args]
+        return _collect((f.result() for f in as_completed(futs)), cb)
+
+
+def _worker_init() -> None:
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+
+def _run_ray(args: list[str], simulate: bool, address: str | None, cb) -> list[dict[str, Any]]:
+    try:
+        import ray
+    except ImportError:
+        raise InputError("--executor ray needs the 'cluster' extra: pip install 'tgg[cluster]'") from None
+    started = False
+    if not ray.is_initialized():
+        kw: dict[str, Any] = {"address": address} if address else {
+            "num_cpus": os.cpu_count() or 1, "include_dashboard": False}
+        ray.init(ignore_reinit_error=True, log_to_driver=False, logging_level="ERROR", **kw)
+        started = True
+    try:
+        task = ray.remote(evaluate_episode)
+        pending = [task.remote(a, simulate) for a in args]
+        out = []
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            for r in ray.get(done):
+                out.append(r)
+                if cb:
+                    cb(r)
+        return out
+    finally:
+        if started:
+            ray.shutdown()
