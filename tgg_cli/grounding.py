@@ -48,7 +48,7 @@ from tgg_cli.language.forms import (
     Predicate,
     is_fact,
 )
-from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
+from tgg_cli.recording.types import OBJECT_CLASSES, FrameDetections, Utterance, WorldObject
 from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 
 STATUSES = frozenset({"ok", "ambiguous", "no-referent", "not-understood"})
@@ -378,6 +378,7 @@ class TemporalGrounder:
                 continue
             d = dict(dists.get(v, uniform)) if any(p.name in PERCEPTUAL for p in preds) \
                 or v in dists else dict(uniform)
+            d = self._symbol_mask(d, preds)
             ana = [p for p in preds if p.name in ANAPHORA]
             if ana:
                 ante = self.antecedent_ or {}
@@ -417,6 +418,36 @@ class TemporalGrounder:
             zm = sum(m.values())
             out_d[v] = {o: r / zm for o, r in m.items()} if zm > 0 else {}
         return out_d, out_m, ev
+
+    def _symbol_mask(self, d: dict[str, float], preds: list[Predicate]) -> dict[str, float]:
+        """Zero the objects whose symbol contradicts a class / colour / size predicate.
+
+        The world model's symbols carry their class, colour and size (paper §2); a
+        symbol whose known attribute differs cannot be the referent, whatever the
+        detections look like.  Unknown attributes (None, or a class outside the
+        detector's) do not constrain.
+        """
+        out = dict(d)
+        for p in preds:
+            if len(p.args) != 1 or p.name not in _STATIC:
+                continue
+            for oid in list(out):
+                o = self.objects.get(oid)
+                if o is None:
+                    continue
+                n = p.name.lower()
+                if p.name in ("Fruit", "Cup", "Box", "Can", "Block", "Tray"):
+                    known = o.cls in OBJECT_CLASSES
+                    holds = o.cls == n
+                elif p.name in ("Red", "Green", "Yellow"):
+                    known, holds = o.colour is not None, o.colour == n
+                elif p.name in ("Small", "Large"):
+                    known, holds = o.size is not None, o.size == n
+                else:
+                    continue
+                if known and holds == p.negated:
+                    out[oid] = 0.0
+        return out
 
     def _subject_vars(self, clause: Clause) -> list[str]:
         vs: list[str] = []

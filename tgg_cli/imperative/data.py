@@ -394,7 +394,8 @@ def simulate_referents(clause: Clause, scene: Scene, seed: int,
     """The declarative groundings the filter would give (tracker + fact state), with noise.
 
     Set variables (plural, facts) get membership probabilities (members 0.8-0.99,
-    perceptually compatible non-members about 0.5, others below 0.1); singular
+    perceptually compatible non-members 0.3-0.78, e.g. an object a fact was only
+    ambiguously stated of, others below 0.1); singular
     variables get a distribution peaked on their referent (second best below
     half the best, as the filter reports anything closer as ambiguous).  One
     variable described by static properties only (class, colour, size) has no
@@ -423,7 +424,7 @@ def simulate_referents(clause: Clause, scene: Scene, seed: int,
         compat = {o for o in objects if v not in classes or objs[o].cls == classes[v]}
         if v in set_vars or len(members) > 1:
             out[v] = {o: (rng.uniform(0.8, 0.99) if o in vals else
-                          rng.uniform(0.3, 0.6) if o in compat else rng.uniform(0.0, 0.1))
+                          rng.uniform(0.3, 0.78) if o in compat else rng.uniform(0.0, 0.1))
                       for o in objects}
         else:
             w = {o: (rng.uniform(3.0, 20.0) if o in vals else

@@ -97,7 +97,7 @@ def _object_features(f: Features, ctx: PhraseContext, cand: Symbol,
         f[f"{pk}|{mode}|margin"] = p - second
         if mx > 0 and p >= mx:
             f[f"{pk}|{mode}|ismax"] = 1.0
-        for th in (0.25, 0.5, 0.75, 0.9):
+        for th in (0.25, 0.5, 0.75, 0.8, 0.9):
             if p >= th:
                 f[f"{pk}|{mode}|p>={th}"] = 1.0
             if rel >= th:

@@ -1,0 +1,237 @@
+"""The temporal filter: the paper's worked examples (a-e) on scripted inputs, safety.
+
+The sentence tracker and (until it lands) the parser are replaced by small
+stand-ins here, so these tests check the filter's own logic: K updates, pending
+future statements, pronouns, aggregation, fusion, ambiguity and no-referent.
+The recordings built by the corpus module are exercised in
+test_grounding_examples.py.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass, field
+
+import pytest
+from test_dcg import _np, _Vars, standin_parse
+from typer.testing import CliRunner
+
+from tgg_cli.cli import app
+from tgg_cli.errors import ParseError
+from tgg_cli.grounding import TemporalGrounder
+from tgg_cli.imperative import data
+from tgg_cli.imperative.dcg import DCG
+from tgg_cli.imperative.training import train_dcg
+from tgg_cli.knowledge import FactState
+from tgg_cli.language.forms import EVENTS, Assertion, Clause, ParsedUtterance, Predicate
+from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
+
+
+# -- stand-ins ---------------------------------------------------------------------------
+def parse(text: str) -> ParsedUtterance:
+    """The DCG tests' stand-in plus declaratives "NP is/are mine | my N"."""
+    t = text.lower().strip().rstrip(".")
+    m = re.match(r"^(.*) (is|are) (mine|my \w+)$", t)
+    if not m:
+        return standin_parse(text)
+    subj, _, pred = m.groups()
+    vs, preds, plural = _Vars(), [], []
+    future = " i will put down" in subj
+    subj = subj.replace(" i will put down", " that i put down")
+    np_ = _np(subj, vs, preds, plural)
+    if future:
+        preds = [Predicate(p.name, p.args, "future") if p.name in EVENTS else p for p in preds]
+    fact = "Mine" if pred == "mine" else pred.split()[1].capitalize()
+    if np_.kind == "CONJ":
+        asserts = [Assertion(fact, (c.var,)) for c in np_.children]
+    else:
+        asserts = [Assertion(fact, (np_.var,))]
+    return ParsedUtterance(text, [Clause("declarative", preds, asserts, plural=plural,
+                                         tree=np_, text=text)])
+
+
+@dataclass
+class ScriptedTracker:
+    """Grounds static predicates in the world model and events in a script of
+    (event, object id, t0, t1), as the sentence tracker would from the frames."""
+
+    events: list[tuple[str, str, float, float]] = field(default_factory=list)
+    calls: list[tuple[float, float]] = field(default_factory=list)
+
+    def ground(self, frames, predicates, world, window):
+        self.calls.append(window)
+        t0, t1 = window
+        by_id = {o.id: o for o in world}
+        out, span = {}, None
+        variables = {a for p in predicates for a in p.args}
+        for v in variables:
+            unary = [p for p in predicates if p.args == (v,)]
+            if any(p.name in ("Human", "Table") for p in unary):
+                continue
+            ok = []
+            for o in world:
+                good = True
+                for p in unary:
+                    n = p.name.lower()
+                    if n in ("fruit", "cup", "box", "can"):
+                        good &= o.cls == n
+                    elif n in ("red", "green", "yellow"):
+                        good &= o.colour == n
+                for p in predicates:
+                    if p.name == "On" and p.args[0] == v:
+                        good &= o.on == "table"
+                    if p.name in EVENTS and p.args[-1] == v:
+                        hits = [e for e in self.events if e[0] == p.name and e[1] == o.id
+                                and e[2] >= t0 and e[3] <= t1]
+                        good &= bool(hits)
+                        if hits:
+                            span = hits[0][2:]
+                if good:
+                    ok.append(o.id)
+            w = {o: (1.0 if o in ok else 0.01) for o in by_id}
+            z = sum(w.values())
+            out[v] = {o: x / z for o, x in w.items()}
+        return type("R", (), {"distributions": out, "event_span": span, "log_score": 0.0})()
+
+
+def _world():
+    return [WorldObject("o1", "box", "red", "large", (0.8, 0.2, -0.04), (0.16, 0.06, 0.22)),
+            WorldObject("o2", "box", "yellow", "large", (0.7, -0.2, -0.04), (0.16, 0.06, 0.22)),
+            WorldObject("o3", "can", "red", "small", (0.9, 0.0, -0.09), (0.07, 0.07, 0.12)),
+            WorldObject("o4", "cup", "red", "small", (0.75, 0.05, -0.1), (0.08, 0.08, 0.1)),
+            WorldObject("o5", "cup", "green", "small", (0.85, -0.1, -0.1), (0.08, 0.08, 0.1)),
+            WorldObject("o6", "fruit", "green", "small", (0.7, 0.3, -0.11), (0.07, 0.07, 0.07)),
+            WorldObject("o7", "fruit", "red", "small", (0.9, 0.3, -0.11), (0.07, 0.07, 0.07)),
+            WorldObject("o8", "fruit", "green", "small", (0.8, 0.0, 0.1), (0.07, 0.07, 0.07),
+                        on="o1")]
+
+
+def _frames(t_end=10.0, fps=15.0):
+    return [FrameDetections(i / fps) for i in range(int(t_end * fps) + 1)]
+
+
+@pytest.fixture(scope="module")
+def dcg(tmp_path_factory):
+    d = tmp_path_factory.mktemp("dcg")
+    data.write_instructions(d / "train.jsonl", data.generate_instructions(200, seed=21))
+    return DCG.load(train_dcg(d, out=d / "dcg.json", parser=standin_parse))
+
+
+def _run(dcg, lines, events=(), state=None, world=None):
+    g = TemporalGrounder(world or _world(), _frames(), state=state, dcg=dcg,
+                         tracker=ScriptedTracker(list(events)), parser=parse)
+    steps = [g.step(Utterance(t, text)) for t, text in lines]
+    g.finish()
+    return g, steps
+
+
+# -- the paper's worked examples (Fig. 4 a-e) ----------------------------------------------
+def test_a_fact_then_command(dcg):
+    world = [o for o in _world() if o.id != "o2"]   # one box
+    g, s = _run(dcg, [(1.0, "The box on the table is my snack."), (3.0, "Pick up my snack.")],
+                world=world)
+    assert s[0].status == "ok" and s[0].facts[0]["fact"] == "Snack"
+    assert (s[1].status, s[1].action, s[1].targets) == ("ok", "pick-up", ["o1"])
+    assert g.state.belief("Snack")["o1"] > 0.8
+
+
+def test_b_past_event_disambiguates(dcg):
+    g, s = _run(dcg, [(5.0, "Lift the box that I put down.")],
+                events=[("PutDown", "o2", 1.0, 2.5)])
+    assert (s[0].status, s[0].action, s[0].targets) == ("ok", "pick-up", ["o2"])
+    assert s[0].evidence == {"t0": 1.0, "t1": 2.5, "source": "event"}
+    assert g._tracker.calls[0] == (0.0, 5.0)       # the whole past, nothing after
+
+
+def test_c_aggregate_fact(dcg):
+    _, s = _run(dcg, [(1.0, "The yellow box and the can are my snack."),
+                      (3.0, "Pack up my snack.")])
+    assert (s[1].status, s[1].action, s[1].targets) == ("ok", "pack-up", ["o2", "o3"])
+
+
+def test_d_future_statement_then_pronoun(dcg):
+    g, s = _run(dcg, [(1.0, "The box I will put down is my snack."), (6.0, "Pick it up.")],
+                events=[("PutDown", "o1", 2.0, 4.0)])
+    assert s[0].pending is False and s[0].resolved_at == 6.0
+    assert g.state.belief("Snack")["o1"] > 0.8
+    assert (s[1].status, s[1].action, s[1].targets) == ("ok", "pick-up", ["o1"])
+
+
+def test_d_pronoun_before_the_event_is_not_a_guess(dcg):
+    _, s = _run(dcg, [(1.0, "The box I will put down is my snack."), (1.5, "Pick it up.")],
+                events=[("PutDown", "o1", 2.0, 4.0)])
+    assert s[1].status == "no-referent" and not s[1].targets
+    assert s[0].resolved_at is not None        # resolved at the end of the recording
+
+
+def test_e_partial_statements_fuse(dcg):
+    lines = [(1.0, "The fruit on the table is mine."), (2.0, "The green fruit is mine."),
+             (3.0, "Point at my fruit.")]
+    _, s = _run(dcg, lines)
+    assert (s[2].status, s[2].action, s[2].targets) == ("ok", "point", ["o6"])
+
+
+def test_e_one_partial_statement_is_ambiguous(dcg):
+    _, s = _run(dcg, [(1.0, "The fruit on the table is mine."), (3.0, "Point at my fruit.")])
+    assert s[1].status == "ambiguous" and not s[1].targets
+    assert s[1].question == "Which fruit: the green one or the red one?" or \
+        s[1].question == "Which fruit: the red one or the green one?"
+
+
+# -- safety ------------------------------------------------------------------------------
+def test_ambiguous_reference_asks(dcg):
+    _, s = _run(dcg, [(1.0, "Pick up the cup.")])
+    assert s[0].status == "ambiguous" and s[0].plan is None
+    assert s[0].question in ("Which cup: the red one or the green one?",
+                             "Which cup: the green one or the red one?")
+
+
+def test_nothing_matches_is_no_referent(dcg):
+    _, s = _run(dcg, [(1.0, "Pick up my snack.")])
+    assert s[0].status == "no-referent"
+    _, s = _run(dcg, [(4.0, "Lift the yellow can.")])
+    assert s[0].status == "no-referent" and not s[0].targets
+    _, s = _run(dcg, [(4.0, "Lift the cup that I put down.")])     # no event seen
+    assert s[0].status in ("ambiguous", "no-referent") and not s[0].targets
+
+
+def test_unparsable_is_not_understood(dcg):
+    _, s = _run(dcg, [(1.0, "Colourless green ideas sleep furiously.")])
+    assert s[0].status == "not-understood" and s[0].mood is None
+
+
+def test_negation_and_state_carry_over(dcg, tmp_path):
+    k = FactState()
+    world = [o for o in _world() if o.id != "o2"]
+    _run(dcg, [(1.0, "The box is my snack.")], state=k, world=world)
+    k.save(tmp_path / "K.json")
+    k2 = FactState.load(tmp_path / "K.json")
+    _, s = _run(dcg, [(1.0, "Pick up my snack.")], state=k2, world=world)
+    assert s[0].targets == ["o1"]
+
+
+def test_step_json_shape(dcg):
+    g, _ = _run(dcg, [(1.0, "Pick up the green cup."), (2.0, "Pick up the cup.")])
+    doc = g.report().to_json()
+    json.dumps(doc)
+    st = doc["steps"][0]
+    for key in ("t", "utterance", "mood", "status", "action", "targets", "confidence",
+                "runner_up", "evidence"):
+        assert key in st
+    assert st["targets"] == ["o5"] and doc["steps"][1]["question"]
+
+
+def test_parse_error_stand_in_raises():
+    with pytest.raises(ParseError):
+        parse("hello there")
+
+
+# -- the command line ----------------------------------------------------------------------
+def test_cli_bad_inputs(tmp_path):
+    r = CliRunner().invoke(app, ["ground", str(tmp_path / "missing.mcap")])
+    assert r.exit_code == 2
+    bad = tmp_path / "x.mcap"
+    bad.write_bytes(b"not an mcap")
+    r = CliRunner().invoke(app, ["ground", str(bad), "--json"])
+    assert r.exit_code == 2 and "Traceback" not in r.output
