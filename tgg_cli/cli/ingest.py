@@ -111,8 +111,9 @@ def info_command(
             print_json({"error": str(e), "salvaged": s})
         n_utt = len(s["utterances"])
         counts = ", ".join(f"{t} {c['count']}" for t, c in s["channels"].items()) or "nothing"
+        detail = f" ({s['error']})" if s["error"] else ""
         raise RecordingError(
-            f"{e}; could still read {s['frames']} frames ({s['duration_s']:.2f} s), "
+            f"{e}{detail}; could still read {s['frames']} frames ({s['duration_s']:.2f} s), "
             f"{n_utt} utterance(s); messages: {counts}") from None
     if as_json:
         print_json(summary)

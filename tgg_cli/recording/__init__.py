@@ -9,7 +9,8 @@ reader, and the ingest sources behind ``tgg ingest``.
 """
 
 from tgg_cli.recording.edit import copy_with_detections
-from tgg_cli.recording.reader import Frame, Recording, salvage
+from tgg_cli.recording.reader import Frame, Recording
+from tgg_cli.recording.salvage import salvage
 from tgg_cli.recording.schemas import (
     ANNOTATION_TOPIC,
     CALIBRATION_TOPIC,

@@ -8,7 +8,6 @@ does not grow with the recording's length.
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import struct
@@ -401,58 +400,3 @@ def raw_depth_to_mm(data, width: int, height: int, step: int, encoding: str, whe
         mm = np.nan_to_num(arr.astype(np.float64) * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
         return np.clip(np.rint(mm), 0, 65535).astype(np.uint16)
     return arr.astype(np.uint16, copy=False)
-
-
-# --- damaged files -------------------------------------------------------------------------
-
-
-def salvage(path) -> dict[str, Any]:
-    """Read a damaged MCAP front to back until it breaks.
-
-    Returns ``{"error": what is wrong or None, "channels": {topic: {"schema", "count"}},
-    "frames": colour-or-depth message times seen, "duration_s", "utterances": [...]}`` —
-    what could still be read.
-    """
-    p = Path(path)
-    channels: dict[int, Any] = {}
-    schemas: dict[int, str] = {}
-    counts: dict[int, int] = {}
-    frame_times: set[int] = set()
-    utterances = []
-    first = last = None
-    error = None
-    try:
-        with open(p, "rb") as f:
-            for rec in StreamReader(io.BufferedReader(f), validate_crcs=True).records:
-                kind = type(rec).__name__
-                if kind == "Schema":
-                    schemas[rec.id] = rec.name
-                elif kind == "Channel":
-                    channels[rec.id] = rec
-                elif kind == "Message":
-                    counts[rec.channel_id] = counts.get(rec.channel_id, 0) + 1
-                    first = rec.log_time if first is None else min(first, rec.log_time)
-                    last = rec.log_time if last is None else max(last, rec.log_time)
-                    ch = channels.get(rec.channel_id)
-                    if ch is not None and ch.topic in (S.COLOR_TOPIC, S.DEPTH_TOPIC):
-                        frame_times.add(rec.log_time)
-                    elif ch is not None and ch.topic == S.UTTERANCE_TOPIC:
-                        try:
-                            log = pb.decode_log(rec.data)
-                            utterances.append((rec.log_time, log.message, log.name))
-                        except RecordingError:
-                            pass
-    except (*_ERRORS, RecordingError) as e:
-        name = type(e).__name__
-        error = "ends before its end (truncated)" if name == "EndOfFile" else f"{name}: {e}"
-    start = first or 0
-    return {
-        "path": str(p),
-        "error": error,
-        "frames": len(frame_times),
-        "duration_s": ((last - start) / 1e9) if last is not None else 0.0,
-        "channels": {ch.topic: {"schema": schemas.get(ch.schema_id, ""),
-                                "count": counts.get(cid, 0)} for cid, ch in channels.items()},
-        "utterances": [{"t": (t - start) / 1e9, "text": m, "speaker": s}
-                       for t, m, s in sorted(utterances)],
-    }
