@@ -180,7 +180,8 @@ class TemporalGrounder:
         A set-valued reference ("my snack") includes objects whose probability
         is at least this.
     min_confidence : float
-        Below this DCG confidence a command is "ambiguous".
+        Below this DCG confidence (best outcome's beam mass against the
+        runner-up's) a command is "ambiguous".
     static_window : float
         Seconds before an utterance over which static descriptions are tracked.
     horizon : float or None
@@ -192,7 +193,7 @@ class TemporalGrounder:
                  tracker: Any = None, parser: Callable[[str], ParsedUtterance] | None = None,
                  beam: int = 8, plans_dir: str | Path | None = None,
                  ambiguity_ratio: float = 0.5, membership: float = 0.8,
-                 min_confidence: float = 0.5, static_window: float = 1.0,
+                 min_confidence: float = 0.6, static_window: float = 1.0,
                  horizon: float | None = None) -> None:
         if beam < 1:
             raise InputError(f"beam width must be at least 1, got {beam}")

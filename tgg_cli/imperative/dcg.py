@@ -11,7 +11,9 @@ where Φ_c(i) are the true correspondences chosen for the phrase's children and
 search over the joint assignment of all φ: phrases are visited in topological
 (post-)order, and each hypothesis on the beam is extended by the k best
 assignments of the next phrase's correspondence variables (an exact k-best
-enumeration over independent binaries given the children).
+enumeration over independent binaries given the children).  The final beam's
+probability mass is summed per *outcome* (action, targets, destination); the
+confidence is the best outcome's mass against the runner-up's, m1 / (m1 + m2).
 """
 
 from __future__ import annotations
@@ -42,7 +44,7 @@ class ImperativeGrounding:
     action: str | None                 # "pick-up" | "point" | "pack-up" | "place"
     targets: list[str]                 # object ids, sorted
     destination: str | None            # "region:table" | "region:bin" | "region:on:o2" | None
-    confidence: float                  # P(this outcome) among the beam's hypotheses
+    confidence: float                  # P(best outcome | best or runner-up outcome), beam mass
     runner_up: dict[str, Any] | None   # the next-best outcome {action, targets, destination, confidence}
     graph: dict[str, Any] = field(default_factory=dict)   # phrases, candidates, true correspondences
     constraints: list[str] = field(default_factory=list)  # true planner constraints of the VP
@@ -250,11 +252,13 @@ class DCG:
             o = outcome(a)
             mass[o] = mass.get(o, 0.0) + math.exp(s - m) / z
         ranked = sorted(mass.items(), key=lambda kv: -kv[1])
-        (act, targets, dest), conf = ranked[0]
-        runner = None
+        (act, targets, dest), m1 = ranked[0]
+        conf, runner = 1.0, None
         if len(ranked) > 1:
-            (a2, t2, d2), c2 = ranked[1]
-            runner = {"action": a2, "targets": list(t2), "destination": d2, "confidence": c2}
+            (a2, t2, d2), m2 = ranked[1]
+            conf = m1 / (m1 + m2)
+            runner = {"action": a2, "targets": list(t2), "destination": d2,
+                      "confidence": m2 / (m1 + m2)}
         best = hyps[0][1]
         constraints = sorted(cands[root][j].name for j in best[root]
                              if cands[root][j].kind == "constraint")
