@@ -235,3 +235,47 @@ def test_cli_bad_inputs(tmp_path):
     bad.write_bytes(b"not an mcap")
     r = CliRunner().invoke(app, ["ground", str(bad), "--json"])
     assert r.exit_code == 2 and "Traceback" not in r.output
+
+
+def _real_parser_or_skip():
+    try:
+        from tgg_cli.language import parse
+    except ImportError:
+        pytest.skip("the parser (tgg_cli.language.parse) is not importable yet")
+    return parse
+
+
+def _recording(tmp_path, lines):
+    from tgg_cli.recording import RecordingWriter
+    from tgg_cli.tracker.synthetic import generate_episode
+
+    ep = generate_episode(["PutDown", "Slide"], seed=5, n_objects=4, clip_seconds=2.5)
+    path = tmp_path / "rec.mcap"
+    with RecordingWriter(path) as w:
+        w.write_world_model(0.0, ep.world)
+        for f in ep.frames:
+            w.write_detections(f)
+        for t, text in lines:
+            w.write_utterance(t, text)
+    return path, ep
+
+
+def test_cli_end_to_end_with_state_and_plans(tmp_path):
+    _real_parser_or_skip()
+    from tgg_cli.imperative.dcg import DEFAULT_PATH
+
+    if not DEFAULT_PATH.exists():
+        pytest.skip("no shipped DCG weights yet")
+    path, ep = _recording(tmp_path, [(5.0, "Pick up the thing."), (5.1, "Point at my snack.")])
+    target = next(o for o in ep.world if o.id == ep.script[0][1])
+    k = FactState()
+    k.update("Snack", {target.id: 1.0})
+    k.save(tmp_path / "K.json")
+    r = CliRunner().invoke(app, ["ground", str(path), "--json", "--state", str(tmp_path / "K.json")])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert [s["status"] for s in doc["steps"]][1] == "ok"
+    assert doc["steps"][1]["targets"] == [target.id]
+    assert "Snack" in json.loads((tmp_path / "K.json").read_text())["facts"]
+    r = CliRunner().invoke(app, ["ground", str(path)])
+    assert r.exit_code == 0 and "Point at my snack" in r.stdout
