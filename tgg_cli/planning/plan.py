@@ -207,8 +207,10 @@ class _Planner:
         self.finger = GRIPPER_OPEN
         self.events: list[tuple[int, str, str]] = []   # (move index, close|open, target id)
 
-    def line(self, name: str, target: np.ndarray, axis: np.ndarray) -> None:
-        """Move the gripper along a straight line to ``target`` with axis ``axis``."""
+    def line(self, name: str, target: np.ndarray, axis: np.ndarray,
+             orientation: np.ndarray | None = None) -> None:
+        """Move the gripper along a straight line to ``target`` with axis ``axis``
+        (and, holding an object, the whole ``orientation``, 3x3)."""
         cfg = self.cfg
         target = np.asarray(target, float)
         n = max(1, int(np.ceil(np.linalg.norm(target - self.p) / cfg.segment_step)))
@@ -218,7 +220,8 @@ class _Planner:
         for k in range(1, n + 1):
             p = self.p + (target - self.p) * k / n
             steps, iters = (10, 15) if (first and k == 1) else (3, 8)
-            q, err, ang = self.model.solve(self.arm, knots[-1], p, axis, steps, iters)
+            q, err, ang = self.model.solve(self.arm, knots[-1], p, axis, steps, iters,
+                                           orientation)
             if err > cfg.position_tolerance or ang > cfg.axis_tolerance:
                 raise _Unreachable(name, err)
             self.ik_err = max(self.ik_err, err)
@@ -238,8 +241,9 @@ class _Planner:
         self.moves.append(("hold", [self.q.copy(), self.q.copy()], self.finger))
 
     # --- actions --------------------------------------------------------------
-    def pick(self, obj: WorldObject, tilt: float) -> tuple[np.ndarray, float]:
-        """Grasp ``obj`` and lift it; returns (gripper-minus-object-base offset, tilt)."""
+    def pick(self, obj: WorldObject, tilt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Grasp ``obj`` and lift it; returns (gripper-minus-object-base offset,
+        gripper orientation at the grasp, 3x3)."""
         cfg = self.cfg
         c = np.asarray(obj.position, float)
         h = obj.extent[2]
@@ -248,19 +252,31 @@ class _Planner:
         self.line(f"pre-grasp {obj.id}", grasp - cfg.pregrasp_offset * axis, axis)
         self.line(f"grasp {obj.id}", grasp, axis)
         self.gripper("close", obj.id)
-        self.line(f"lift {obj.id}", grasp + np.array([0.0, 0.0, cfg.lift_height]), axis)
-        return grasp - _bottom(obj), tilt
+        R_grasp = self.model.gripper_pose(self.arm, self.q)[:3, :3]
+        self.line(f"lift {obj.id}", grasp + np.array([0.0, 0.0, cfg.lift_height]), axis, R_grasp)
+        return grasp - _bottom(obj), R_grasp
 
-    def put(self, obj: WorldObject, offset: np.ndarray, tilt: float, base: np.ndarray) -> None:
-        """Carry the held ``obj`` so that its base comes to ``base``, release, retreat."""
+    def put(self, obj: WorldObject, offset: np.ndarray, R_grasp: np.ndarray,
+            base: np.ndarray) -> None:
+        """Carry the held ``obj`` so that its base comes to ``base``, release, retreat.
+
+        The gripper keeps its grasp orientation up to a turn about the vertical (so
+        the object stays upright), turned as much as the direction from the shoulder
+        turns between the grasp and the destination."""
         cfg = self.cfg
         up = np.array([0.0, 0.0, 1.0])
-        axis = approach_axis(self.model.shoulder(self.arm), base, tilt)
+        sh = self.model.shoulder(self.arm)
+        r0, r1 = _radial(sh, self.p), _radial(sh, base)
+        psi = np.arctan2(r0[0] * r1[1] - r0[1] * r1[0], r0 @ r1)
+        Rz = np.array([[np.cos(psi), -np.sin(psi), 0.0], [np.sin(psi), np.cos(psi), 0.0],
+                       [0.0, 0.0, 1.0]])
+        R_put = Rz @ R_grasp
+        axis = R_put[:, 2]
         lift_z = max(base[2], scene.TABLE_TOP_Z) + cfg.lift_height
         above = np.array([base[0], base[1], max(lift_z, self.p[2] - offset[2])]) + offset
-        self.line(f"carry {obj.id}", above, axis)
+        self.line(f"carry {obj.id}", above, axis, R_put)
         release = base + offset + cfg.release_height * up
-        self.line(f"lower {obj.id}", release, axis)
+        self.line(f"lower {obj.id}", release, axis, R_put)
         self.gripper("open", obj.id)
         self.line(f"retreat {obj.id}", release - cfg.pregrasp_offset * axis + 0.05 * up, axis)
 
@@ -401,8 +417,8 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
                     bases = _bin_slots(len(targets)) if action == "pack-up" else \
                         [np.asarray(destination, float)] * len(targets)
                     for t, base in zip(targets, bases, strict=True):
-                        offset, tilt = pl.pick(t, opt)
-                        pl.put(t, offset, tilt, base)
+                        offset, R_grasp = pl.pick(t, opt)
+                        pl.put(t, offset, R_grasp, base)
             except _Unreachable as e:
                 if worst is None or not np.isfinite(worst[1]) or e.err < worst[1]:
                     worst = (e.waypoint, e.err)

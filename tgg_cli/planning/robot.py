@@ -212,12 +212,16 @@ def robot_visual_meshes() -> list[tuple[str, Path, np.ndarray]]:
 
 
 class BaxterModel:
-    """Baxter loaded by placo, with one IK solver per arm.
+    """Baxter loaded by placo, with two IK solvers per arm.
 
     Each solver masks every joint but its arm's seven, enforces joint limits, keeps
-    the collision pairs of :func:`collision_pairs` apart by ``collision_margin`` and
-    has a position task and an axis-alignment task on the gripper frame, plus a weak
-    posture task towards :data:`REST_POSTURE`.
+    the collision pairs of :func:`collision_pairs` apart by ``collision_margin``
+    (a hard constraint, so also the arm off the table and the bin) and has a
+    position task on the gripper frame.  The free-gripper solver adds an
+    axis-alignment task (the roll about the gripper axis is left free, which widens
+    the reach); the holding solver adds a full orientation task, so that a held
+    object stays upright.  An optional posture task draws towards
+    :data:`READY_POSTURE` (off by default: it shortens the reach).
 
     Parameters
     ----------
@@ -244,29 +248,36 @@ class BaxterModel:
             robot.load_collision_pairs(str(pairs_path))
             self.robots_[arm] = robot
             self.set_posture(robot, {a: rest_posture(a) for a in ARMS})
-            solver = placo.KinematicsSolver(robot)
-            solver.mask_fbase(True)
-            solver.enable_joint_limits(True)
             mine = set(arm_joint_names(arm))
-            for j in robot.joint_names():
-                if j not in mine:
-                    solver.mask_dof(j)
             frame = gripper_frame(arm)
-            pos = solver.add_position_task(frame, robot.get_T_world_frame(frame)[:3, 3])
-            pos.configure("gripper_position", "soft", 1.0)
-            axis = solver.add_axisalign_task(frame, np.array([0.0, 0.0, 1.0]),
-                                             np.array([0.0, 0.0, -1.0]))
-            axis.configure("gripper_axis", "soft", 1.0)
-            posture = solver.add_joints_task()
-            posture.set_joints(dict(zip(arm_joint_names(arm), ready_posture(arm), strict=True)))
-            posture.configure("posture", "soft", max(posture_weight, 1e-9))
-            coll = solver.add_avoid_self_collisions_constraint()
-            coll.self_collisions_margin = collision_margin
-            coll.self_collisions_trigger = 0.05
-            coll.configure("avoid_collisions", "hard")
-            solver.add_regularization_task(1e-5)
-            self.solvers_[arm] = solver
-            self.tasks_[arm] = (pos, axis)
+            for mode in ("axis", "frame"):
+                solver = placo.KinematicsSolver(robot)
+                solver.mask_fbase(True)
+                solver.enable_joint_limits(True)
+                for j in robot.joint_names():
+                    if j not in mine:
+                        solver.mask_dof(j)
+                pos = solver.add_position_task(frame, robot.get_T_world_frame(frame)[:3, 3])
+                pos.configure("gripper_position", "soft", 1.0)
+                if mode == "axis":       # free gripper: only its axis is set
+                    ori = solver.add_axisalign_task(frame, np.array([0.0, 0.0, 1.0]),
+                                                    np.array([0.0, 0.0, -1.0]))
+                    ori.configure("gripper_axis", "soft", 1.0)
+                else:                    # holding an object: the whole orientation is set
+                    ori = solver.add_orientation_task(frame, np.eye(3))
+                    ori.configure("gripper_orientation", "soft", 1.0)
+                if posture_weight > 0:
+                    posture = solver.add_joints_task()
+                    posture.set_joints(dict(zip(arm_joint_names(arm), ready_posture(arm),
+                                                strict=True)))
+                    posture.configure("posture", "soft", posture_weight)
+                coll = solver.add_avoid_self_collisions_constraint()
+                coll.self_collisions_margin = collision_margin
+                coll.self_collisions_trigger = 0.05
+                coll.configure("avoid_collisions", "hard")
+                solver.add_regularization_task(1e-5)
+                self.solvers_[arm, mode] = solver
+                self.tasks_[arm, mode] = (pos, ori)
 
     @staticmethod
     def set_posture(robot, arms: dict[str, np.ndarray]) -> None:
@@ -286,19 +297,27 @@ class BaxterModel:
         return robot.get_T_world_frame(gripper_frame(arm)).copy()
 
     def solve(self, arm: str, q_start: np.ndarray, position: np.ndarray, axis: np.ndarray,
-              steps: int = 1, iterations: int = 12) -> tuple[np.ndarray, float, float]:
+              steps: int = 1, iterations: int = 12, orientation: np.ndarray | None = None
+              ) -> tuple[np.ndarray, float, float]:
         """IK for one waypoint, from ``q_start`` (shape (7,)).
 
-        The target moves from the current gripper position to ``position`` over
-        ``steps`` solver steps (continuation), then ``iterations`` more steps settle.
+        The gripper frame goes to ``position`` (shape (3,)) with its z axis along
+        ``axis`` (shape (3,)); with ``orientation`` (3x3, whose third column must be
+        ``axis``) the whole frame orientation is set.  The target moves from the
+        current gripper position to ``position`` over ``steps`` solver steps
+        (continuation), then ``iterations`` more steps settle.
         Returns (q, position error [m], axis error [rad]).
         """
-        robot, solver = self.robots_[arm], self.solvers_[arm]
-        pos, ax = self.tasks_[arm]
+        mode = "axis" if orientation is None else "frame"
+        robot, solver = self.robots_[arm], self.solvers_[arm, mode]
+        pos, ori = self.tasks_[arm, mode]
         self.set_posture(robot, {arm: q_start})
         frame = gripper_frame(arm)
         p0 = robot.get_T_world_frame(frame)[:3, 3].copy()
-        ax.targetAxis_world = np.asarray(axis, float)
+        if orientation is None:
+            ori.targetAxis_world = np.asarray(axis, float)
+        else:
+            ori.R_world_frame = np.asarray(orientation, float)
         for k in range(1, steps + iterations + 1):
             pos.target_world = p0 + (position - p0) * min(1.0, k / steps)
             try:

@@ -52,8 +52,8 @@ class SimConfig:
     timestep: float = 0.004          # physics step [s]
     settle_time: float = 0.3         # objects settle before the plan starts [s]
     end_time: float = 0.8            # the last command is held this long after the plan [s]
-    kp_shoulder: float = 1500.0      # position gain of s0, s1, e0, e1 [N m / rad]
-    kp_wrist: float = 400.0          # position gain of w0, w1, w2 [N m / rad]
+    kp_shoulder: float = 3000.0      # position gain of s0, s1, e0, e1 [N m / rad]
+    kp_wrist: float = 800.0          # position gain of w0, w1, w2 [N m / rad]
     damping_ratio: float = 1.0       # joint damping as a fraction of critical (unit inertia)
     grasp_slack: float = 0.015       # gripper tip may be this far outside the target's box [m]
     lift_min: float = 0.10           # pick-up: object base this far above the table [m]
@@ -177,10 +177,10 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None):
             j.range = list(limits[j.name][:2])
             j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
             j.armature = 0.05 if "finger" not in j.name else 0.01
-            kp = _gain(j.name, cfg)
-            j.damping = [2 * cfg.damping_ratio * float(np.sqrt(kp)), 0.0, 0.0]
+            j.damping = [0.5, 0.0, 0.0]
+        kp = _gain(j.name, cfg)
         a = spec.add_actuator(name=j.name, target=j.name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        a.set_to_position(kp=_gain(j.name, cfg))
+        a.set_to_position(kp=kp, kv=_kv(j.name, cfg))
     world = spec.worldbody
     world.add_light(pos=[0.5, 0, 2.0], dir=[0, 0, -1], castshadow=False)
     world.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[3, 3, 0.1],
@@ -206,7 +206,7 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None):
             gt, size = mujoco.mjtGeom.mjGEOM_BOX, list(ex)
         b.add_geom(name=f"obj_{o.id}", type=gt, size=size, rgba=rgba, mass=0.15,
                    contype=_OBJECT, conaffinity=_ARM | _STATIC | _OBJECT | _HELD,
-                   friction=[1.0, 0.005, 0.0001], condim=4)
+                   friction=[1.0, 0.01, 0.01], condim=6)
         for arm in R.ARMS:
             spec.add_equality(name=f"grasp_{arm}_{o.id}", type=mujoco.mjtEq.mjEQ_WELD,
                               objtype=mujoco.mjtObj.mjOBJ_BODY, name1=R.gripper_frame(arm),
@@ -215,6 +215,12 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None):
         return spec.compile()
     except Exception as e:  # mujoco raises ValueError for a bad model
         raise InputError(f"cannot build the simulation: {e}") from None
+
+
+def _kv(joint: str, cfg: SimConfig) -> float:
+    """Velocity gain: ``damping_ratio`` of critical for a unit (0.02 for fingers) inertia."""
+    inertia = 0.02 if "finger" in joint else 1.0
+    return 2 * cfg.damping_ratio * float(np.sqrt(_gain(joint, cfg) * inertia))
 
 
 def _gain(joint: str, cfg: SimConfig) -> float:
@@ -290,6 +296,9 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     out_t, out_q = [], []
     poses: dict[str, list[np.ndarray]] = {o.id: [] for o in plan.objects}
     t_plan = plan.times
+    qd_ref = np.diff(plan.q, axis=0) / np.diff(t_plan)[:, None]          # (n - 1, n_joints)
+    kv_over_kp = np.array([_kv(n, cfg) / _gain(n, cfg) for n in plan.joint_names])
+    ff = np.vstack([qd_ref, qd_ref[-1:] * 0]) * kv_over_kp
     wall0 = time.perf_counter()
     ev_i = 0
     for step in range(n_settle + n_steps_plan + n_end):
@@ -298,7 +307,8 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
         k = int(np.clip(np.searchsorted(t_plan, tc) - 1, 0, len(t_plan) - 2))
         w = (tc - t_plan[k]) / (t_plan[k + 1] - t_plan[k])
         target = plan.q[k] * (1 - w) + plan.q[k + 1] * w
-        data.ctrl[act_cols] = target
+        # PD with velocity feed-forward: kp (q_ref - q) + kv (qd_ref - qd)
+        data.ctrl[act_cols] = target + ff[k] * (0.0 <= t <= plan.duration)
         data.ctrl[aid[mimic]] = -target[-1]
         while ev_i < len(events) and t >= events[ev_i]["t"]:
             ev = events[ev_i]
@@ -404,14 +414,14 @@ def _weld(model, data, name: str, b1: int, b2: int, on: bool) -> None:
 
     eq = model.equality(name).id
     if on:
-        # weld data: anchor (3), pose of body1 in body2's frame (3 + 4), torque scale
-        q2_inv = np.zeros(4)
-        mujoco.mju_negQuat(q2_inv, data.xquat[b2])
+        # weld data: anchor (3), pose of body2 in body1's frame (3 + 4), torque scale
+        q1_inv = np.zeros(4)
+        mujoco.mju_negQuat(q1_inv, data.xquat[b1])
         rel_q = np.zeros(4)
-        mujoco.mju_mulQuat(rel_q, q2_inv, data.xquat[b1])
-        R2 = data.xmat[b2].reshape(3, 3)
+        mujoco.mju_mulQuat(rel_q, q1_inv, data.xquat[b2])
+        R1 = data.xmat[b1].reshape(3, 3)
         model.eq_data[eq, 0:3] = 0.0
-        model.eq_data[eq, 3:6] = R2.T @ (data.xpos[b1] - data.xpos[b2])
+        model.eq_data[eq, 3:6] = R1.T @ (data.xpos[b2] - data.xpos[b1])
         model.eq_data[eq, 6:10] = rel_q
         model.eq_data[eq, 10] = 1.0
     data.eq_active[eq] = 1 if on else 0
