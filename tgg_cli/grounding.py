@@ -505,10 +505,10 @@ class TemporalGrounder:
             if not frames:
                 keep.append(pend)
                 continue
-            dists, _, ev = self._referents(pend.clause, t, after=pend.t)
+            dists, members, ev = self._referents(pend.clause, t, after=pend.t)
             subj = self._subject_vars(pend.clause)
-            seen = ev is not None and ev.get("source") == "event" and subj \
-                and dists.get(subj[0])
+            seen = bool(ev is not None and ev.get("source") == "event" and subj
+                        and self._singled_out(subj[0], pend.clause, dists, members))
             if not seen and not final:
                 keep.append(pend)
                 continue
@@ -519,6 +519,22 @@ class TemporalGrounder:
             if len(pend.step.facts) == before and pend.step.status == "ok":
                 pend.step.message = "the announced event was not seen"
         self.pending_ = keep
+
+    def _singled_out(self, v: str, clause: Clause, dists: Mapping[str, Mapping[str, float]],
+                     members: Mapping[str, Mapping[str, float]]) -> bool:
+        """Do the frames single out v's referent (the announced event has been seen)?
+
+        The tracker always finds *some* best path for an event, so an event is taken
+        as seen only when it picks one object clearly (runner-up below
+        ``ambiguity_ratio`` of the best), or, for a set, some object reaches the
+        membership threshold.
+        """
+        if v in set_variables(clause):
+            m = members.get(v, {})
+            return bool(m) and max(m.values()) >= self.membership
+        top = sorted(dists.get(v, {}).values(), reverse=True)
+        return bool(top) and top[0] > 0 and (len(top) < 2 or
+                                             top[1] < self.ambiguity_ratio * top[0])
 
     # -- imperative grounding --------------------------------------------------------------
     def _imperative(self, clause: Clause, t: float, step: GroundingStep) -> None:
