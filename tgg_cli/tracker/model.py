@@ -1,0 +1,510 @@
+"""The sentence tracker (paper §3.3.2, after Barbu et al. 2013).
+
+Given the detections of past frames and the perceptual predicates of a
+declarative form, it builds one factorial HMM:
+
+* one **tracker** chain per participant variable, whose state at frame t is the
+  detection it follows or "unseen"; emission = detection likelihood for the
+  variable's class, colour and size (+ one-state static predicates), transition =
+  motion coherence between consecutive 3-D positions;
+* one **event** chain per multi-state event predicate, observing its argument
+  tracks (:mod:`tgg_cli.tracker.predicates`);
+* one-state static relations as pairwise factors between trackers,
+
+and runs factorised Viterbi over it (:mod:`tgg_cli.tracker.viterbi`).  Tracks tie
+to the world model's object symbols through their position at frame 0 of
+``frames`` (which should be the recording's start, where the world model's
+initial poses hold): the answer per variable is a distribution over object ids,
+the normalised max-marginals of that tie.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tgg_cli.errors import InputError, ModelError
+from tgg_cli.language.forms import EVENTS, PERCEPTUAL, RELATIONS, SUPERLATIVES, Predicate
+from tgg_cli.recording.types import FrameDetections, WorldObject
+from tgg_cli.tracker.lattice import DetectionLattice
+from tgg_cli.tracker.predicates import (
+    ACTIONS,
+    CLASS_OF,
+    COLOUR_OF,
+    FIXED_SYMBOLS,
+    SIZE_OF,
+    EventHMM,
+    attribute_log_prob,
+    fixed_box,
+    pair_features,
+    patient_features,
+    relation_log_score,
+    superlative_log_score,
+)
+from tgg_cli.tracker.viterbi import Component, Factor, ViterbiResult, factorial_viterbi
+
+MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+DEFAULT_PATH = MODELS_DIR / "tracker.json"
+FORMAT = "tgg.tracker/1"
+
+
+@dataclass
+class TrackerResult:
+    """What the sentence tracker found.
+
+    distributions : variable -> object id -> probability (normalised max-marginals);
+        "human" for Human variables, "table" / "robot" / "bin" for fixed symbols
+    tracks : variable -> detection index per frame of the window (None = unseen)
+    event_span : (start, end) [s] of the event's core states, None without an event
+    log_score : the best joint path's score
+    scores : variable -> object id -> log max-marginal (before normalisation)
+    times : the window's frame times [s]
+    event_states : "PickUp(x,y)" -> event HMM (base) state per frame of the window
+    """
+
+    distributions: dict[str, dict[str, float]]
+    tracks: dict[str, list[int | None]]
+    event_span: tuple[float, float] | None
+    log_score: float
+    scores: dict[str, dict[str, float]] = field(default_factory=dict)
+    times: list[float] = field(default_factory=list)
+    event_states: dict[str, list[int]] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"distributions": self.distributions, "tracks": self.tracks,
+                "event_span": list(self.event_span) if self.event_span else None,
+                "log_score": self.log_score}
+
+
+@dataclass
+class EventSlot:
+    """An event predicate placed in the joint model."""
+
+    predicate: Predicate
+    model: EventHMM
+    agent: str | None       # tracked variable, or None
+    patient: str
+    component: int
+
+
+@dataclass
+class Problem:
+    """One grounding problem: the lattice, the factorial HMM and its bookkeeping."""
+
+    lat: DetectionLattice
+    w0: int                                  # first frame of the window
+    variables: list[str]                     # every variable, in order of appearance
+    fixed: dict[str, str]                    # variable -> fixed symbol (table, robot, bin)
+    humans: set[str]
+    tracked: list[str]                       # variables with a tracker chain, in component order
+    events: list[EventSlot]
+    components: list[Component]
+    factors: list[Factor]
+    identity: dict[str, np.ndarray]          # object variable -> (S, n_objects) tie scores
+    object_ids: list[str]
+
+
+class SentenceTracker:
+    """Joint tracking and event recognition for one declarative form.
+
+    Parameters (hyper-parameters; the learned ones are the event HMMs'):
+    motion_sigma : m, positional noise between consecutive frames
+    max_speed : m/s, speed that the motion model tolerates
+    p_miss : P(tracked -> unseen) per frame
+    p_stay_unseen : P(unseen -> unseen) per frame
+    unseen_base, unseen_per_attribute : log-score of "unseen" per frame, plus per
+        attribute predicate (what a perfect detection would have scored)
+    identity_sigma : m, spread of a frame-0 detection around its object's initial pose
+    identity_unseen : log-score of tying an object to a track unseen at frame 0
+    attribute_mismatch : log-score when the world model's known class/colour/size
+        of an object contradicts the variable's predicate
+    static_weight : total weight of one static relation over the window
+    relation_scale : m, softness of static relations
+    temperature : of the normalised max-marginals
+    velocity_lag : s, baseline of the per-detection velocity estimate
+    """
+
+    def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
+                 max_speed: float = 0.6, p_miss: float = 0.05, p_stay_unseen: float = 0.8,
+                 unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
+                 identity_sigma: float = 0.06, identity_unseen: float = -6.0,
+                 attribute_mismatch: float = -2.3, static_weight: float = 5.0,
+                 relation_scale: float = 0.015, temperature: float = 1.0,
+                 velocity_lag: float = 0.2) -> None:
+        from tgg_cli.tracker.priors import prior_events
+
+        self.events = dict(events) if events is not None else prior_events()
+        self.motion_sigma = motion_sigma
+        self.max_speed = max_speed
+        self.p_miss = p_miss
+        self.p_stay_unseen = p_stay_unseen
+        self.unseen_base = unseen_base
+        self.unseen_per_attribute = unseen_per_attribute
+        self.identity_sigma = identity_sigma
+        self.identity_unseen = identity_unseen
+        self.attribute_mismatch = attribute_mismatch
+        self.static_weight = static_weight
+        self.relation_scale = relation_scale
+        self.temperature = temperature
+        self.velocity_lag = velocity_lag
+        self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
+
+    HYPER = ("motion_sigma", "max_speed", "p_miss", "p_stay_unseen", "unseen_base",
+             "unseen_per_attribute", "identity_sigma", "identity_unseen", "attribute_mismatch",
+             "static_weight", "relation_scale", "temperature", "velocity_lag")
+
+    # ------------------------------------------------------------------ io
+    @classmethod
+    def load(cls, path: str | Path | None = None) -> SentenceTracker:
+        """Load parameters (default: the shipped tgg_cli/models/tracker.json)."""
+        p = Path(path) if path is not None else DEFAULT_PATH
+        if not p.exists():
+            if path is None:
+                return cls()                 # nothing shipped yet: the hand prior
+            raise ModelError(f"tracker parameters not found: {p}")
+        try:
+            doc = json.loads(p.read_text())
+        except (OSError, json.JSONDecodeError) as e:
+            raise ModelError(f"cannot read tracker parameters {p}: {e}") from None
+        if doc.get("format") != FORMAT:
+            raise ModelError(f"{p}: not a {FORMAT} file")
+        events = {n: EventHMM.from_json(n, d) for n, d in doc.get("events", {}).items()}
+        hyper = {k: float(v) for k, v in doc.get("hyper", {}).items() if k in cls.HYPER}
+        return cls(events or None, **hyper)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"format": FORMAT, "hyper": {k: getattr(self, k) for k in self.HYPER},
+                "events": {n: m.to_json() for n, m in sorted(self.events.items())}}
+
+    def save(self, path: str | Path, extra: dict[str, Any] | None = None) -> Path:
+        """Write the parameters atomically (temp file + rename)."""
+        p = Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        doc = self.to_json()
+        if extra:
+            doc.update(extra)
+        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=p.name, suffix=".tmp")
+        with os.fdopen(fd, "w") as f:
+            json.dump(doc, f, indent=1)
+        os.replace(tmp, p)
+        return p
+
+    # ------------------------------------------------------------------ api
+    def lattice(self, frames: Sequence[FrameDetections] | DetectionLattice) -> DetectionLattice:
+        """The padded lattice of ``frames`` (cached for the last list seen)."""
+        if isinstance(frames, DetectionLattice):
+            return frames
+        key = (id(frames), len(frames))
+        if self._lattice_cache is not None and self._lattice_cache[:2] == key:
+            return self._lattice_cache[2]
+        lat = DetectionLattice.from_frames(frames, self.velocity_lag)
+        self._lattice_cache = (*key, lat)
+        return lat
+
+    def ground(self, frames: Sequence[FrameDetections] | DetectionLattice,
+               predicates: list[Predicate], world: list[WorldObject], *,
+               window: tuple[float, float] | None = None) -> TrackerResult:
+        """Ground the perceptual predicates of a form over ``frames``.
+
+        frames : the accrued detections, from the recording's start (or a lattice)
+        predicates : the form; fact predicates are ignored here
+        world : the object symbols with their initial poses
+        window : (start, end) [s] where the described event / state is looked for;
+            frames after ``end`` are not read; ``start == end`` means "now"
+        """
+        prob = self.build(self.lattice(frames), predicates, world, window=window)
+        vit = factorial_viterbi(prob.components, prob.factors, prob.lat.n_frames)
+        return self.result(prob, vit)
+
+    def action_scores(self, frames: Sequence[FrameDetections] | DetectionLattice,
+                      world: list[WorldObject], *, window: tuple[float, float] | None = None
+                      ) -> dict[str, dict[str, float]]:
+        """Event name -> object id -> log-score of "the person <event> the object".
+
+        The five actions of the corpus; the best-scoring (event, object) pair is
+        the one that best explains the clip.
+        """
+        lat = self.lattice(frames)
+        out: dict[str, dict[str, float]] = {}
+        for name in ACTIONS:
+            form = [Predicate("Human", ("x",)), Predicate(name, ("x", "y"), "past"),
+                    Predicate("Object", ("y",))]
+            res = self.ground(lat, form, world, window=window)
+            out[name] = res.scores.get("y", {})
+        return out
+
+    # ------------------------------------------------------------------ model
+    def build(self, lat_full: DetectionLattice, predicates: list[Predicate],
+              world: list[WorldObject], *, window: tuple[float, float] | None = None) -> Problem:
+        """Assemble the factorial HMM of one form over the lattice."""
+        preds = [p for p in predicates if p.name in PERCEPTUAL]
+        T_all = lat_full.n_frames
+        if window is not None:
+            a, b = float(window[0]), float(window[1])
+            if b < a:
+                raise InputError(f"window ends before it starts: {window}")
+            T = max(1, int(np.searchsorted(lat_full.t, b + 1e-9, side="right")))
+            w0 = min(int(np.searchsorted(lat_full.t, a - 1e-9, side="left")), T - 1)
+            if a == b:
+                w0 = T - 1
+        else:
+            T, w0 = T_all, 0
+        lat = lat_full.slice(0, T)
+        S = lat.n_states
+
+        variables: list[str] = []
+        for p in preds:
+            for v in p.args:
+                if v not in variables:
+                    variables.append(v)
+        fixed = {p.args[0]: FIXED_SYMBOLS[p.name] for p in preds
+                 if p.name in FIXED_SYMBOLS and p.args}
+        humans = {p.args[0] for p in preds if p.name == "Human" and p.args}
+        tracked = [v for v in variables if v not in fixed]
+        comp = {v: k for k, v in enumerate(tracked)}
+
+        # window weights of the one-state static predicates
+        wt = np.zeros(T)
+        wt[w0:] = self.static_weight / (T - w0)
+
+        components: list[Component] = []
+        factors: list[Factor] = []
+        trans = self._transitions(lat)
+        object_ids = [o.id for o in world]
+        identity: dict[str, np.ndarray] = {}
+        for v in tracked:
+            unary, n_attr = self._unary(lat, v, preds, humans, wt)
+            factors.append(Factor((comp[v],), _const(unary)))
+            if v in humans:
+                init = np.zeros(S)
+            else:
+                ident = self._identity(lat, v, preds, world, n_attr)
+                identity[v] = ident
+                init = ident.max(axis=1) if ident.shape[1] else np.zeros(S)
+            components.append(Component(S, trans, init, np.zeros(S)))
+
+        # static relations between two tracked variables
+        for p in preds:
+            if p.name not in RELATIONS or len(p.args) != 2:
+                continue
+            a, b = p.args
+            if a in comp and b in comp and a != b:
+                factors.append(self._relation_factor(lat, p, comp[a], comp[b], wt))
+
+        events: list[EventSlot] = []
+        for p in preds:
+            if p.name not in EVENTS or p.negated or p.name not in self.events:
+                continue
+            agent = p.args[0] if len(p.args) >= 2 else None
+            patient = p.args[1] if len(p.args) >= 2 else (p.args[0] if p.args else None)
+            if patient is None or patient not in comp:
+                continue
+            if agent is not None and agent not in comp:
+                agent = None
+            model = self.events[p.name]
+            k = len(components)
+            components.append(Component(model.n_states, model.log_transmat, model.log_init,
+                                        model.log_final))
+            events.append(EventSlot(p, model, agent, patient, k))
+            factors.append(self._event_factor(lat, model, None if agent is None else comp[agent],
+                                              comp[patient], k, w0))
+        if not components:
+            # nothing to track (e.g. only "the table"): a trivial one-state chain
+            components.append(Component(1, np.zeros((1, 1)), np.zeros(1), np.zeros(1)))
+        return Problem(lat, w0, variables, fixed, humans, tracked, events, components, factors,
+                       identity, object_ids)
+
+    def result(self, prob: Problem, vit: ViterbiResult) -> TrackerResult:
+        """Turn a Viterbi answer into distributions, tracks and the event span."""
+        lat, w0, D = prob.lat, prob.w0, prob.lat.n_detections
+        mm = vit.max_marginal0
+        K = mm.ndim
+        distributions: dict[str, dict[str, float]] = {}
+        scores: dict[str, dict[str, float]] = {}
+        tracks: dict[str, list[int | None]] = {}
+        for k, v in enumerate(prob.tracked):
+            path = vit.path[w0:, k]
+            tracks[v] = [None if s >= D else int(s) for s in path]
+            if v in prob.humans:
+                distributions[v] = {"human": 1.0}
+                continue
+            ident = prob.identity[v]
+            if ident.shape[1] == 0:
+                distributions[v] = {}
+                continue
+            Mk = mm.max(axis=tuple(a for a in range(K) if a != k))    # (S,)
+            top = ident.max(axis=1)
+            ok = np.isfinite(top) & np.isfinite(Mk)
+            base = np.where(ok, Mk - np.where(ok, top, 0.0), -np.inf)
+            sc = base[:, None] + ident                                # (S, n_objects)
+            s = sc.max(axis=0)
+            scores[v] = {o: float(x) for o, x in zip(prob.object_ids, s, strict=True)}
+            z = (s - s.max()) / self.temperature
+            p = np.exp(z)
+            p /= p.sum()
+            distributions[v] = {o: float(x) for o, x in zip(prob.object_ids, p, strict=True)}
+        for v, sym in prob.fixed.items():
+            distributions[v] = {sym: 1.0}
+        span = None
+        states: dict[str, list[int]] = {}
+        times = lat.t[w0:]
+        for ev in prob.events:
+            q = ev.model.base_of[vit.path[w0:, ev.component]]
+            states[str(ev.predicate)] = [int(x) for x in q]
+            core = np.flatnonzero((q > 0) & (q < ev.model.n_base - 1))
+            if core.size:
+                s0, s1 = float(times[core[0]]), float(times[core[-1]])
+                span = (s0, s1) if span is None else (min(span[0], s0), max(span[1], s1))
+        return TrackerResult(distributions, tracks, span, vit.log_score, scores,
+                             [float(x) for x in times], states)
+
+    # ------------------------------------------------------------------ factors
+    def _transitions(self, lat: DetectionLattice):
+        """Tracker transitions, time-varying: callable (t0, t1) -> (t1-t0, S, S)."""
+        D = lat.n_detections
+        log_keep, log_miss = np.log1p(-self.p_miss), np.log(self.p_miss)
+        log_stay, log_back = np.log(self.p_stay_unseen), np.log1p(-self.p_stay_unseen)
+        cache: dict[tuple[int, int], np.ndarray] = {}
+
+        def fn(t0: int, t1: int) -> np.ndarray:
+            if (t0, t1) in cache:
+                return cache[(t0, t1)]
+            idx = np.arange(t0, t1)
+            prev = np.maximum(idx - 1, 0)
+            dt = np.maximum(lat.t[idx] - lat.t[prev], 1e-3)
+            sig2 = (self.motion_sigma ** 2 + (self.max_speed * dt) ** 2)[:, None, None]
+            c_now, c_prev = lat.centre[idx], lat.centre[prev]
+            d2 = ((c_prev[:, :, None, :] - c_now[:, None, :, :]) ** 2).sum(-1)
+            A = np.full((t1 - t0, D + 1, D + 1), -np.inf)
+            ok = lat.valid[prev][:, :, None] & lat.valid[idx][:, None, :]
+            A[:, :D, :D] = np.where(ok, log_keep - 0.5 * d2 / sig2, -np.inf)
+            A[:, :D, D] = log_miss
+            n_now = np.maximum(lat.valid[idx].sum(axis=1), 1)
+            A[:, D, :D] = np.where(lat.valid[idx], (log_back - np.log(n_now))[:, None], -np.inf)
+            A[:, D, D] = log_stay
+            cache.clear()
+            cache[(t0, t1)] = A
+            return A
+
+        return fn
+
+    def _unary(self, lat: DetectionLattice, v: str, preds: list[Predicate], humans: set[str],
+               wt: np.ndarray) -> tuple[np.ndarray, int]:
+        """Tracker emission of variable v, shape (T, S), and its number of attributes."""
+        T, D = lat.n_frames, lat.n_detections
+        seen = np.log(np.clip(lat.score, 1e-3, 1.0))
+        n_attr = 0
+        has_class = v in humans
+        for p in preds:
+            if p.args != (v,):
+                continue
+            if p.name in CLASS_OF or p.name in COLOUR_OF or p.name in SIZE_OF or p.name in (
+                    "Object", "Tray"):
+                lp = attribute_log_prob(lat, p.name, p.negated)
+                if lp is not None:
+                    seen = seen + lp
+                    n_attr += 1
+                    has_class |= p.name in CLASS_OF or p.name in ("Object", "Tray")
+            elif p.name in SUPERLATIVES:
+                seen = seen + wt[:, None] * superlative_log_score(lat, p.name, 0.02)
+        if not has_class:
+            seen = seen + attribute_log_prob(lat, "Object")
+            n_attr += 1
+        # relations whose other argument is a fixed symbol (the table, the robot, the bin)
+        fixed_of = {p.args[0]: FIXED_SYMBOLS[p.name] for p in preds
+                    if p.name in FIXED_SYMBOLS and p.args}
+        box = {"centre": lat.centre, "extent": lat.extent}
+        unseen = np.full(T, self.unseen_base + self.unseen_per_attribute * n_attr)
+        for p in preds:
+            if p.name not in RELATIONS or len(p.args) != 2 or v not in p.args:
+                continue
+            other = p.args[1] if p.args[0] == v else p.args[0]
+            if other not in fixed_of:
+                continue
+            fb = fixed_box(fixed_of[other])
+            ll = (relation_log_score(p.name, box, fb, self.relation_scale) if p.args[0] == v
+                  else relation_log_score(p.name, fb, box, self.relation_scale))
+            if p.negated:
+                ll = np.log(np.clip(-np.expm1(ll), 1e-9, 1.0))
+            seen = seen + wt[:, None] * ll
+            unseen = unseen + wt * np.log(0.5)
+        out = np.empty((T, D + 1))
+        out[:, :D] = np.where(lat.valid, seen, -np.inf)
+        out[:, D] = unseen
+        return out, n_attr
+
+    def _identity(self, lat: DetectionLattice, v: str, preds: list[Predicate],
+                  world: list[WorldObject], n_attr: int) -> np.ndarray:
+        """Tie scores of frame-0 states to object symbols, shape (S, n_objects)."""
+        D = lat.n_detections
+        if not world:
+            return np.zeros((D + 1, 0))
+        pos = np.array([o.position for o in world], float)                # (O, 3)
+        d2 = ((lat.centre[0][:, None, :] - pos[None]) ** 2).sum(-1)        # (D, O)
+        out = np.empty((D + 1, len(world)))
+        out[:D] = -0.5 * d2 / self.identity_sigma ** 2
+        out[:D][~lat.valid[0]] = -np.inf
+        out[D] = self.identity_unseen
+        # what the world model already knows about each object's class, colour, size
+        prior = np.zeros(len(world))
+        for p in preds:
+            if p.args != (v,) or p.negated:
+                continue
+            for j, o in enumerate(world):
+                if p.name in CLASS_OF and o.cls and o.cls != CLASS_OF[p.name]:
+                    prior[j] += self.attribute_mismatch
+                elif p.name in COLOUR_OF and o.colour and o.colour != COLOUR_OF[p.name]:
+                    prior[j] += self.attribute_mismatch
+                elif p.name in SIZE_OF and o.size and o.size != SIZE_OF[p.name]:
+                    prior[j] += self.attribute_mismatch
+        return out + prior[None, :]
+
+    def _relation_factor(self, lat: DetectionLattice, p: Predicate, ka: int, kb: int,
+                         wt: np.ndarray) -> Factor:
+        D = lat.n_detections
+        scale = self.relation_scale
+
+        def fn(t0: int, t1: int) -> np.ndarray:
+            c, e = lat.centre[t0:t1], lat.extent[t0:t1]
+            a = {"centre": c[:, :, None, :], "extent": e[:, :, None, :]}
+            b = {"centre": c[:, None, :, :], "extent": e[:, None, :, :]}
+            ll = relation_log_score(p.name, a, b, scale)                # (Tc, D, D)
+            if p.negated:
+                ll = np.log(np.clip(-np.expm1(ll), 1e-9, 1.0))
+            out = np.full((t1 - t0, D + 1, D + 1), np.log(0.5))
+            out[:, :D, :D] = ll
+            out = out * wt[t0:t1, None, None]
+            return out if ka < kb else np.swapaxes(out, 1, 2)
+
+        return Factor((min(ka, kb), max(ka, kb)), fn)
+
+    def _event_factor(self, lat: DetectionLattice, model: EventHMM, ka: int | None, kb: int,
+                      kq: int, w0: int) -> Factor:
+        """Event HMM emission over (agent, patient, event state)."""
+
+        def fn(t0: int, t1: int) -> np.ndarray:
+            pf = patient_features(lat, t0, t1)
+            pair = pair_features(lat, t0, t1) if ka is not None else None
+            ll = model.log_emission(pf, pair)                           # (Tc, Sa|1, Sb, Q)
+            if w0 > t0:
+                ll[: min(w0, t1) - t0, ..., 1:] = -np.inf                # event inside the window
+            if ka is None:
+                return ll[:, 0]
+            return ll if ka < kb else np.swapaxes(ll, 1, 2)
+
+        axes = (kb, kq) if ka is None else (min(ka, kb), max(ka, kb), kq)
+        return Factor(axes, fn)
+
+
+def _const(arr: np.ndarray):
+    def fn(t0: int, t1: int) -> np.ndarray:
+        return arr[t0:t1]
+
+    return fn
