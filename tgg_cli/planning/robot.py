@@ -13,6 +13,8 @@ self-collision constraint also keeps the arm off the table and the bin.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import functools
 import hashlib
 import os
@@ -211,6 +213,28 @@ def robot_visual_meshes() -> list[tuple[str, Path, np.ndarray]]:
     return out
 
 
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Silence what C++ code (placo's load-time self-collision report) writes on the
+    standard streams: stdout must carry nothing but ``--json`` output."""
+    libc = ctypes.CDLL(None)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    libc.fflush(None)
+    saved = [os.dup(1), os.dup(2)]
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
+        yield
+    finally:
+        libc.fflush(None)
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, devnull):
+            os.close(fd)
+
+
 class BaxterModel:
     """Baxter loaded by placo, with two IK solvers per arm.
 
@@ -241,7 +265,9 @@ class BaxterModel:
         self.solvers_ = {}
         self.tasks_ = {}
         for arm in ARMS:
-            robot = placo.RobotWrapper(str(planner_urdf()), int(placo.Flags.collision_as_visual))
+            with _quiet_stdout():
+                robot = placo.RobotWrapper(str(planner_urdf()),
+                                           int(placo.Flags.collision_as_visual))
             pairs_path = write_cached(f"pairs_{arm}.json",
                                       "[" + ",".join(f'["{a}","{b}"]' for a, b in
                                                      collision_pairs(arm)) + "]")
@@ -358,5 +384,9 @@ def link_poses(q: np.ndarray, joint_names) -> dict[str, np.ndarray]:
         if name.endswith("gripper_l_finger_joint"):
             robot.set_joint(name.replace("_l_finger", "_r_finger"), -float(v))
     robot.update_kinematics()
-    names = {link for link, _, _ in robot_visual_meshes()}
-    return {n: robot.get_T_world_frame(n).copy() for n in sorted(names)}
+    return {n: robot.get_T_world_frame(n).copy() for n in _visual_links()}
+
+
+@functools.lru_cache(maxsize=1)
+def _visual_links() -> tuple[str, ...]:
+    return tuple(sorted({link for link, _, _ in robot_visual_meshes()}))
