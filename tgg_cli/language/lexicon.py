@@ -212,6 +212,7 @@ _add("MIDDLE", "middle center centre", "Middle")
 _add("BY", "by")
 _add("FOR", "for")
 _add("SEP", ".")
+_add("COMMA", ",")
 
 UNKNOWN = Entry("UNK")
 

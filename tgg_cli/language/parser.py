@@ -49,8 +49,8 @@ _CONTRACTIONS: tuple[tuple[re.Pattern[str], str], ...] = tuple(
         (r"\bafter that\b", "then"),
     ))
 _SENTENCE_END = re.compile(r"[.!?;:]+")
-_WORD = re.compile(r"[^\W_]+(?:[-'][^\W_]+)*|\.")
-_CLAUSE_LINKS = frozenset({".", "and", "then"})
+_WORD = re.compile(r"[^\W_]+(?:[-'][^\W_]+)*|[.,]")
+_CLAUSE_LINKS = frozenset({".", ",", "and", "then"})
 _VOCATIVES = frozenset({"robot", "baxter"})
 _COMMAND_CATEGORIES = frozenset({"V_PICK", "V_LIFT", "V_PUT", "V_PLACE", "V_POINT",
                                  "V_SHOW", "V_PACK", "V_MOVE"})
@@ -82,13 +82,17 @@ def normalise(text: str) -> list[str]:
                 (i + 1 == len(words) or words[i + 1] in _CLAUSE_LINKS):
             continue
         out.append(w)
-    # collapse repeated sentence ends
+    # collapse repeated sentence ends; a comma survives only between words
     collapsed: list[str] = []
     for w in out:
-        if w == "." and (not collapsed or collapsed[-1] == "."):
+        if w in ".," and (not collapsed or collapsed[-1] in ".,"):
+            if w == "." and collapsed and collapsed[-1] == ",":
+                collapsed[-1] = "."
             continue
+        if w in ("and", "then") and collapsed and collapsed[-1] == ",":
+            collapsed.pop()
         collapsed.append(w)
-    while collapsed and collapsed[-1] == ".":
+    while collapsed and collapsed[-1] in ".,":
         collapsed.pop()
     return collapsed
 
@@ -108,7 +112,8 @@ def _drop_openings(words: list[str]) -> list[str]:
                     break
             else:
                 if words[i] in _VOCATIVES and i + 1 < n and (
-                        LEXICON.get(words[i + 1]) is not None
+                        words[i + 1] == ","
+                        or LEXICON.get(words[i + 1]) is not None
                         and LEXICON[words[i + 1]].category in _COMMAND_CATEGORIES
                         or any(tuple(words[i + 1:i + 1 + len(o)]) == o for o in OPENINGS)):
                     i += 1
@@ -159,11 +164,22 @@ def parse(text: str, *, cache: bool = True) -> ParsedUtterance:
     if not isinstance(text, str):
         raise ParseError(f"an utterance must be text, not {type(text).__name__}")
     words = normalise(text)
-    if not [w for w in words if w != "."]:
+    if not [w for w in words if w not in ".,"]:
         raise ParseError(f"nothing to parse in {text.strip()[:60]!r}")
     if len(words) > MAX_WORDS:
         raise ParseError(f"utterance too long to parse ({len(words)} words; at most "
                          f"{MAX_WORDS})")
+    if "," in words:
+        # a comma may separate clauses or list items ("the box, the can and the
+        # cup"); elsewhere speech-to-text puts them anywhere: then parse without
+        try:
+            return _parse_words(words, text, cache)
+        except ParseError:
+            words = [w for w in words if w != ","]
+    return _parse_words(words, text, cache)
+
+
+def _parse_words(words: list[str], text: str, cache: bool) -> ParsedUtterance:
     toks = tokenise(words)
     categories = tuple(c for c, _, _ in toks)
     norm_words = [w for _, w, _ in toks]
@@ -195,7 +211,7 @@ _EXPECTED_HINTS = {
     "MINE": "'mine'", "MIDDLE": "'middle'", "LEFT": "'left'", "RIGHT": "'right'",
     "UP": "'up'", "DOWN": "'down'", "AWAY": "'away'", "BACK": "'back'", "OUT": "'out'",
     "FROM": "'from'", "TOWARD": "'toward'", "AT": "'at'", "TO": "'to'", "OF": "'of'",
-    "BY": "'by'", "FOR": "'for'",
+    "BY": "'by'", "FOR": "'for'", "COMMA": "a comma",
 }
 _HINT_ORDER = list(_EXPECTED_HINTS)
 
