@@ -123,10 +123,12 @@ def standin_parse(text: str) -> ParsedUtterance:
 def _parser():
     try:
         from tgg_cli.language import parse
-        parse("pick up the red cup")
-        return parse
-    except (ImportError, AttributeError):
-        return standin_parse
+    except ImportError:
+        try:
+            from tgg_cli.language.parser import parse
+        except ImportError:
+            return standin_parse
+    return parse
 
 
 PARSE = _parser()

@@ -29,7 +29,7 @@ from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
 
 
 # -- stand-ins ---------------------------------------------------------------------------
-def parse(text: str) -> ParsedUtterance:
+def standin_full_parse(text: str) -> ParsedUtterance:
     """The DCG tests' stand-in plus declaratives "NP is/are mine | my N"."""
     t = text.lower().strip().rstrip(".")
     m = re.match(r"^(.*) (is|are) (mine|my \w+)$", t)
@@ -49,6 +49,20 @@ def parse(text: str) -> ParsedUtterance:
         asserts = [Assertion(fact, (np_.var,))]
     return ParsedUtterance(text, [Clause("declarative", preds, asserts, plural=plural,
                                          tree=np_, text=text)])
+
+
+def _real_parser():
+    try:
+        from tgg_cli.language import parse as real
+    except ImportError:
+        try:
+            from tgg_cli.language.parser import parse as real
+        except ImportError:
+            return None
+    return real
+
+
+parse = _real_parser() or standin_full_parse
 
 
 @dataclass
@@ -113,6 +127,12 @@ def _frames(t_end=10.0, fps=15.0):
 
 @pytest.fixture(scope="module")
 def dcg(tmp_path_factory):
+    """The shipped DCG with the real parser; a small one trained here otherwise."""
+    if parse is not standin_full_parse:
+        from tgg_cli.imperative.dcg import DEFAULT_PATH
+
+        if DEFAULT_PATH.exists():
+            return DCG.load()
     d = tmp_path_factory.mktemp("dcg")
     data.write_instructions(d / "train.jsonl", data.generate_instructions(200, seed=21))
     return DCG.load(train_dcg(d, out=d / "dcg.json", parser=standin_parse))
@@ -224,7 +244,7 @@ def test_step_json_shape(dcg):
 
 def test_parse_error_stand_in_raises():
     with pytest.raises(ParseError):
-        parse("hello there")
+        standin_full_parse("hello there")
 
 
 # -- the command line ----------------------------------------------------------------------

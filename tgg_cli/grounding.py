@@ -238,8 +238,10 @@ class TemporalGrounder:
 
     def parse(self, text: str) -> ParsedUtterance:
         if self._parser is None:
-            from tgg_cli.language import parse
-
+            try:
+                from tgg_cli.language import parse
+            except ImportError:     # the package may not re-export it
+                from tgg_cli.language.parser import parse
             self._parser = parse
         return self._parser(text)
 
@@ -648,6 +650,7 @@ class TemporalGrounder:
             with os.fdopen(fd, "w", encoding="utf-8") as f:
                 json.dump(plan.to_json(), f, indent=2)
                 f.write("\n")
+            os.chmod(tmp, 0o644)
             os.replace(tmp, path)
         except BaseException:
             if os.path.exists(tmp):

@@ -35,14 +35,9 @@ from pathlib import Path
 from typing import Any
 
 from tgg_cli.errors import InputError
-from tgg_cli.imperative.dcg import make_context, postorder, set_variables
+from tgg_cli.imperative.dcg import make_context, phrase_candidates, postorder, set_variables
 from tgg_cli.imperative.features import Features, factor_features
-from tgg_cli.imperative.symbols import (
-    ACTION_CONSTRAINTS,
-    Symbol,
-    candidates_for,
-    world_symbols,
-)
+from tgg_cli.imperative.symbols import ACTION_CONSTRAINTS, Symbol, world_symbols
 from tgg_cli.language.forms import Clause, Phrase, is_fact
 from tgg_cli.recording.types import COLOURS, OBJECT_CLASSES, WorldObject
 from tgg_cli.scene import TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
@@ -393,9 +388,11 @@ def simulate_referents(clause: Clause, scene: Scene, seed: int,
                        sat: dict[str, set[str]] | None = None) -> dict[str, dict[str, float]]:
     """The declarative groundings the filter would give (tracker + fact state), with noise.
 
-    Set variables (plural, facts) get membership probabilities (members 0.8-0.99,
-    perceptually compatible non-members 0.3-0.78, e.g. an object a fact was only
-    ambiguously stated of, others below 0.1); singular
+    Set variables get membership probabilities: for a fact, members 0.8-0.99,
+    perceptually compatible non-members 0.3-0.78 (e.g. an object the fact was only
+    ambiguously stated of); for a pronoun, the antecedent's objects 0.9-1, others
+    below 0.05; for a plural description, members 0.7-1 and compatible others
+    below 0.5 (relative to the best); incompatible objects below 0.1; singular
     variables get a distribution peaked on their referent (second best below
     half the best, as the filter reports anything closer as ambiguous).  One
     variable described by static properties only (class, colour, size) has no
@@ -422,9 +419,16 @@ def simulate_referents(clause: Clause, scene: Scene, seed: int,
             out[v] = {o: 1.0 / len(objects) for o in objects}
             continue
         compat = {o for o in objects if v not in classes or objs[o].cls == classes[v]}
+        preds = [p.name for p in clause.predicates if p.args == (v,)]
+        if any(is_fact(n) for n in preds):      # beliefs of K × perceptual compatibility
+            lo, hi, lo_c, hi_c = 0.8, 0.99, 0.3, 0.78
+        elif "Anaphor" in preds:                 # the antecedent's objects
+            lo, hi, lo_c, hi_c = 0.9, 1.0, 0.0, 0.05
+        else:                                    # a plural description: relative to the best
+            lo, hi, lo_c, hi_c = 0.7, 1.0, 0.0, 0.5
         if v in set_vars or len(members) > 1:
-            out[v] = {o: (rng.uniform(0.8, 0.99) if o in vals else
-                          rng.uniform(0.3, 0.78) if o in compat else rng.uniform(0.0, 0.1))
+            out[v] = {o: (rng.uniform(lo, hi) if o in vals else
+                          rng.uniform(lo_c, hi_c) if o in compat else rng.uniform(0.0, 0.1))
                       for o in objects}
         else:
             w = {o: (rng.uniform(3.0, 20.0) if o in vals else
@@ -467,7 +471,7 @@ def factor_examples(inst: dict[str, Any], clause: Clause) -> Iterator[FactorExam
         for i, p in enumerate(phrases):
             kids = [(c, labels[idx[id(c)]]) for c in p.children]
             ctx = make_context(p, kids, clause, referents, set_vars)
-            for s in candidates_for(p.kind, gamma):
+            for s in phrase_candidates(p, clause, gamma):
                 yield FactorExample(factor_features(ctx, s, objs), int(s in labels[i]), inst["id"])
 
     return gen()

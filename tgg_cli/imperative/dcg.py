@@ -102,6 +102,23 @@ def make_context(phrase: Phrase, children: list[tuple[Phrase, frozenset[Symbol]]
                          parser_action=clause.action if phrase.kind == "VP" else None)
 
 
+FIXED_CLASSES = frozenset({"Human", "Robot", "Table", "Bin"})
+
+
+def fixed_variables(clause: Clause) -> set[str]:
+    """Variables that denote a fixed symbol (the person, the robot, the table, the bin)."""
+    return {p.args[0] for p in clause.predicates if p.name in FIXED_CLASSES and len(p.args) == 1}
+
+
+def phrase_candidates(phrase: Phrase, clause: Clause, gamma: dict[str, list[Symbol]],
+                      fixed: set[str] | None = None) -> list[Symbol]:
+    """The candidate symbols of one phrase; none for a noun phrase of a fixed symbol."""
+    fixed = fixed_variables(clause) if fixed is None else fixed
+    if phrase.var is not None and phrase.var in fixed and phrase.kind != "VP":
+        return []
+    return candidates_for(phrase.kind, gamma)
+
+
 def kbest_assignments(logits: list[float], k: int) -> list[tuple[float, frozenset[int]]]:
     """The k most probable assignments of independent binaries, by exact enumeration.
 
@@ -198,7 +215,8 @@ class DCG:
         set_vars = set_variables(clause)
         phrases = postorder(clause.tree)
         index = {id(p): i for i, p in enumerate(phrases)}
-        cands = [candidates_for(p.kind, gamma) for p in phrases]
+        fixed = fixed_variables(clause)
+        cands = [phrase_candidates(p, clause, gamma, fixed) for p in phrases]
         cache: dict[tuple[int, tuple[frozenset[Symbol], ...]], list[float]] = {}
 
         # a hypothesis: (log score, tuple of true-index sets, one per visited phrase)

@@ -6,7 +6,8 @@ phrase's variable (paper eq. 9).  Its features conjoin the phrase's words with
 the candidate's properties (class, colour, size, what it stands on, region and
 action names), the children's true groundings, and the declarative grounding
 probability of the candidate for the phrase's variable.  Features are sparse:
-a mapping name -> value (mostly 1.0).
+a mapping name -> value (mostly 1.0).  Each word also contributes its lexicon
+lexeme ("mugs" -> Cup), so that synonyms and plurals share weights.
 """
 
 from __future__ import annotations
@@ -21,12 +22,35 @@ from tgg_cli.recording.types import WorldObject
 
 Features = dict[str, float]
 
+# lexeme -> the candidate property value it names
+_LEX_VALUES: dict[str, dict[str, str]] = {
+    "cls": {"Fruit": "fruit", "Cup": "cup", "Box": "box", "Can": "can", "Block": "block",
+            "Tray": "tray"},
+    "col": {"Red": "red", "Green": "green", "Yellow": "yellow"},
+    "size": {"Small": "small", "Large": "large"},
+}
+
 
 def phrase_words(phrase: Phrase) -> list[str]:
     """The phrase's own words, lower-cased, multi-word tokens split."""
     out: list[str] = []
     for w in phrase.words:
         out.extend(str(w).lower().split())
+    return out
+
+
+def lexemes(words: list[str]) -> list[str]:
+    """The lexicon's canonical names of the words ("mugs" -> "Cup", "big" -> "Large").
+
+    Word features generalise to synonyms and plural forms through these.
+    """
+    from tgg_cli.language.lexicon import lookup
+
+    out = []
+    for w in words:
+        name = lookup(w).name
+        if name and name not in out:
+            out.append(name)
     return out
 
 
@@ -53,10 +77,13 @@ class PhraseContext:
     is_set: bool = False              # plural NP or fact NP: may denote several objects
     parser_action: str | None = None  # the parser's action for the clause (PickUp, ...)
     words: list[str] = field(default_factory=list)
+    lex: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         if not self.words:
             self.words = phrase_words(self.phrase)
+        if not self.lex:
+            self.lex = lexemes(self.words)
 
 
 def factor_features(ctx: PhraseContext, cand: Symbol, world: Mapping[str, WorldObject]) -> Features:
@@ -83,6 +110,15 @@ def _object_features(f: Features, ctx: PhraseContext, cand: Symbol,
         f[f"w|{w}|col|{o.colour}"] = 1.0
         f[f"w|{w}|size|{o.size}"] = 1.0
         f[f"w|{w}|obj"] = 1.0
+    for x in ctx.lex:
+        f[f"lex|{x}|cls|{o.cls}"] = 1.0
+        f[f"lex|{x}|col|{o.colour}"] = 1.0
+        f[f"lex|{x}|size|{o.size}"] = 1.0
+        # the word names a property the candidate has (or lacks)
+        for prop, value in (("cls", o.cls), ("col", o.colour), ("size", o.size)):
+            named = _LEX_VALUES[prop].get(x)
+            if named is not None and value is not None:
+                f[f"{pk}|{prop}|{'match' if named == value else 'miss'}"] = 1.0
     mode = "set" if ctx.is_set else "one"
     ref = ctx.referent
     if ref:
@@ -158,6 +194,8 @@ def _command_features(f: Features, ctx: PhraseContext, cand: Symbol) -> None:
     tag = f"{cand.kind[:3]}|{cand.name}"
     for w in ctx.words:
         f[f"w|{w}|{tag}"] = 1.0
+    for x in ctx.lex:
+        f[f"lex|{x}|{tag}"] = 1.0
     for a, b in zip(ctx.words, ctx.words[1:], strict=False):
         f[f"ww|{a}_{b}|{tag}"] = 1.0
     if ctx.parser_action:

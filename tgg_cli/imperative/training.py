@@ -36,8 +36,10 @@ Parser = Callable[[str], Any]
 
 
 def _default_parser() -> Parser:
-    from tgg_cli.language import parse
-
+    try:
+        from tgg_cli.language import parse
+    except ImportError:     # the package may not re-export it
+        from tgg_cli.language.parser import parse
     return parse
 
 
@@ -163,6 +165,7 @@ def train_dcg(data_dir: str | Path, out: str | Path | None = None, l2: float = 1
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             json.dump(dcg.to_json(), f, indent=1, sort_keys=True)
             f.write("\n")
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
