@@ -3,6 +3,8 @@
 * ``dcg_accuracy``: exact match (action, targets, destination) of the shipped DCG
   on ``corpus/dcg/test*.jsonl``, parsed by the real parser, with the simulated
   declarative groundings of :mod:`tgg_cli.imperative.data`.
+* ``synthetic_grounding_accuracy``: of those timed commands whose answer is
+  unique, the share grounded "ok" to the right object (tracker + DCG together).
 * ``latency_ms_median`` / ``latency_ms_p95``: wall time of one
   ``TemporalGrounder.step`` for a command (parse + sentence tracker over the
   cached detections + fact lookup + DCG), over 10 s of context (synthetic
@@ -50,6 +52,7 @@ def latency(n_episodes: int, beam: int) -> dict:
     dcg, tracker = DCG.load(), SentenceTracker.load()
     times: list[float] = []
     statuses: dict[str, int] = {}
+    checked = correct = 0
     rng = np.random.default_rng(0)
     for e in range(n_episodes):
         actions = [str(a) for a in rng.choice(sorted(EVENT_WORDS), size=4)]
@@ -60,17 +63,23 @@ def latency(n_episodes: int, beam: int) -> dict:
         commands = []
         for action, oid, _, _ in ep.script:
             o = by_id[oid]
-            commands.append(f"pick up the {o.cls} {EVENT_WORDS[action]}")
-            commands.append(f"point at the {o.colour} {o.cls}")
-        for text in commands:
+            commands.append((f"pick up the {o.cls} {EVENT_WORDS[action]}", oid))
+            unique = sum(x.cls == o.cls and x.colour == o.colour for x in ep.world) == 1
+            commands.append((f"point at the {o.colour} {o.cls}", oid if unique else None))
+        for text, truth in commands:
             t = time.perf_counter()
             s = g.step(Utterance(t_now, text))
             times.append((time.perf_counter() - t) * 1000.0)
             statuses[s.status] = statuses.get(s.status, 0) + 1
+            if truth is not None:
+                checked += 1
+                correct += s.status == "ok" and s.targets == [truth]
     return {"n_commands": len(times), "context_s": 10.0,
             "latency_ms_median": statistics.median(times),
             "latency_ms_p95": float(np.percentile(times, 95)),
-            "latency_ms_max": max(times), "statuses": statuses}
+            "latency_ms_max": max(times), "statuses": statuses,
+            "synthetic_grounding_accuracy": correct / checked if checked else 0.0,
+            "synthetic_checked": checked}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -85,6 +94,8 @@ def main(argv: list[str] | None = None) -> int:
            "latency_ms_median": lat["latency_ms_median"], "latency_ms_p95": lat["latency_ms_p95"],
            "latency_ms_max": lat["latency_ms_max"], "n_commands": lat["n_commands"],
            "context_s": lat["context_s"], "beam": args.beam, "statuses": lat["statuses"],
+           "synthetic_grounding_accuracy": lat["synthetic_grounding_accuracy"],
+           "synthetic_checked": lat["synthetic_checked"],
            "dcg_wrong": acc["wrong"][:10]}
     if args.json:
         sys.stdout.write(json.dumps(doc, indent=2) + "\n")
@@ -96,6 +107,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'latency p95 [ms]':<28}{lat['latency_ms_p95']:>12.1f}{'<= 200':>12}")
     print(f"{'commands timed':<28}{lat['n_commands']:>12d}   over {lat['context_s']:.0f} s "
           f"of context, beam {args.beam}")
+    print(f"{'grounded right (synthetic)':<28}{lat['synthetic_grounding_accuracy'] * 100:>11.1f}%"
+          f"{'':>12}   ({lat['synthetic_checked']} commands with a unique answer; "
+          f"tracker + DCG end to end)")
     for w in acc["wrong"][:10]:
         print("  wrong:", w)
     return 0
