@@ -63,7 +63,9 @@ def latency(n_episodes: int, beam: int) -> dict:
         commands = []
         for action, oid, _, _ in ep.script:
             o = by_id[oid]
-            commands.append((f"pick up the {o.cls} {EVENT_WORDS[action]}", oid))
+            same = {x for a, x, _, _ in ep.script if a == action and by_id[x].cls == o.cls}
+            commands.append((f"pick up the {o.cls} {EVENT_WORDS[action]}",
+                             oid if len(same) == 1 else None))
             unique = sum(x.cls == o.cls and x.colour == o.colour for x in ep.world) == 1
             commands.append((f"point at the {o.colour} {o.cls}", oid if unique else None))
         for text, truth in commands:
