@@ -360,3 +360,24 @@ def test_bad_intrinsics_string(tum, tmp_path):
     with pytest.raises(InputError, match="fx,fy,cx,cy"):
         ingest(tum, tmp_path / "r.mcap", IngestConfig(intrinsics="1,2,x,4"))
     assert files_in(tmp_path) == [tum.name]
+
+
+def test_png_passthrough_checks_crc(tum, tmp_path):
+    bad = sorted((tum / "rgb").iterdir())[5]
+    data = bytearray(bad.read_bytes())
+    data[len(data) // 2] ^= 0xFF            # damage inside IDAT: only the CRC can tell
+    bad.write_bytes(bytes(data))
+    r = run("ingest", tum, "-o", tmp_path / "r.mcap", "--png")
+    assert r.exit_code == 2 and bad.name in error_line(r) and "CRC" in error_line(r)
+    assert not (tmp_path / "r.mcap").exists()
+
+
+def test_workers_give_the_same_recording(tum, tmp_path):
+    a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
+    assert run("ingest", tum, "-o", a).exit_code == 0
+    assert run("ingest", tum, "-o", b, "--workers", "3").exit_code == 0
+    fa, fb = list(Recording(a).frames()), list(Recording(b).frames())
+    assert [f.t for f in fa] == [f.t for f in fb]
+    for x, y in zip(fa, fb, strict=True):
+        np.testing.assert_array_equal(x.color, y.color)
+        np.testing.assert_array_equal(x.depth_mm, y.depth_mm)

@@ -56,6 +56,8 @@ def ingest_command(
     skip_bad: bool = typer.Option(False, "--skip-bad", help="Skip unreadable frames with a "
                                   "warning instead of stopping."),
     max_frames: int = typer.Option(None, "--max-frames", help="Stop after N frames."),
+    workers: int = typer.Option(1, "--workers", min=1, help="Threads decoding source images "
+                                "ahead of the writer (same output for any number)."),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as one JSON document."),
 ) -> None:
     """Turn RGB-D frames and a transcript into a tgg recording (MCAP)."""
@@ -76,7 +78,7 @@ def ingest_command(
         transcript_format=transcript_format.value if transcript_format else None,
         say=list(say or []), intrinsics=intrinsics, camera_pose=camera_pose, objects=objects,
         png=png, jpeg_quality=jpeg_quality, force=force, skip_bad=skip_bad,
-        max_frames=max_frames)
+        max_frames=max_frames, workers=workers)
     columns = (TextColumn("ingest"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"),
                TimeRemainingColumn())
     with Progress(*columns, console=err_console, transient=True,

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable
+from collections import deque
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -21,7 +23,7 @@ import numpy as np
 from tgg_cli.errors import InputError
 from tgg_cli.recording.calibration import parse_camera_pose, parse_intrinsics
 from tgg_cli.recording.reader import Recording
-from tgg_cli.recording.sources import BadFrameError, detect_format, open_source
+from tgg_cli.recording.sources import BadFrameError, SourceFrame, detect_format, open_source
 from tgg_cli.recording.transcripts import parse_say, read_transcript
 from tgg_cli.recording.types import Utterance, WorldObject
 from tgg_cli.recording.writer import RecordingWriter, check_output_path
@@ -53,12 +55,15 @@ class IngestConfig:
     force: bool = False                 # overwrite OUT
     skip_bad: bool = False              # skip unreadable frames with a warning
     max_frames: int | None = None       # stop after this many frames
+    workers: int = 1                    # threads decoding frames ahead of the writer
 
     def __post_init__(self) -> None:
         if self.fps is not None and not self.fps > 0:
             raise InputError(f"--fps must be > 0, got {self.fps}")
         if self.depth_scale is not None and not self.depth_scale > 0:
             raise InputError(f"--depth-scale must be > 0, got {self.depth_scale}")
+        if self.workers < 1:
+            raise InputError(f"--workers must be >= 1, got {self.workers}")
         if self.max_frames is not None and self.max_frames < 1:
             raise InputError(f"--max-frames must be >= 1, got {self.max_frames}")
 
@@ -117,7 +122,7 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
     fmt = cfg.fmt or detect_format(source, cfg.color_dir)
     src = open_source(fmt, source, color_dir=cfg.color_dir, depth_dir=cfg.depth_dir,
                       fps=cfg.fps, depth_scale=cfg.depth_scale, color_topic=cfg.color_topic,
-                      depth_topic=cfg.depth_topic)
+                      depth_topic=cfg.depth_topic, keep_png=cfg.png)
     for w in src.warnings():
         _warn(w)
     utterances: list[Utterance] = []
@@ -138,11 +143,13 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
     n = 0
     next_utt = 0
     try:
-        for sf in src.frames():
+        for sf, loaded in _load_frames(src.frames(), cfg.workers):
             if cfg.max_frames is not None and n >= cfg.max_frames:
                 break
             try:
-                color, depth = sf.load()
+                if isinstance(loaded, BaseException):
+                    raise loaded
+                color, depth = loaded
             except BadFrameError as e:
                 if not cfg.skip_bad:
                     raise
@@ -201,6 +208,42 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
         "ingest_fps": round(n / elapsed, 1) if elapsed > 0 else None,
     })
     return summary
+
+
+def _load_frames(frames: Iterator[SourceFrame], workers: int):
+    """``(frame, (color, depth) or the exception its load raised)`` in source order.
+
+    With ``workers > 1`` up to ``2 * workers`` frames decode ahead in threads (OpenCV
+    releases the GIL); the order, and so the output file, is the same as with one.
+    """
+    if workers <= 1:
+        for sf in frames:
+            try:
+                yield sf, sf.load()
+            except BadFrameError as e:
+                yield sf, e
+        return
+
+    def load(sf: SourceFrame):
+        try:
+            return sf.load()
+        except BadFrameError as e:
+            return e
+
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        queue: deque = deque()
+        try:
+            for sf in frames:
+                queue.append((sf, pool.submit(load, sf)))
+                if len(queue) >= 2 * workers:
+                    head, fut = queue.popleft()
+                    yield head, fut.result()
+            while queue:
+                head, fut = queue.popleft()
+                yield head, fut.result()
+        finally:
+            for _, fut in queue:
+                fut.cancel()
 
 
 def _frame_shape(color: np.ndarray | None, depth: np.ndarray | None, name: str) -> tuple[int, int]:

@@ -358,17 +358,25 @@ class Recording:
 # --- image decoding ------------------------------------------------------------------------
 
 
+_IMREAD_RGB = getattr(cv2, "IMREAD_COLOR_RGB", None)
+
+
 def decode_color(data: bytes, where: str) -> np.ndarray:
     """A foxglove.CompressedImage message -> RGB uint8 array, shape (H, W, 3)."""
     try:
         msg = pb.decode_compressed_image(data)
     except RecordingError as e:
         raise RecordingError(f"{where}: colour message cannot be decoded ({e})") from None
-    img = cv2.imdecode(np.frombuffer(msg.data, np.uint8), cv2.IMREAD_COLOR)
+    buf = np.frombuffer(msg.data, np.uint8)
+    if _IMREAD_RGB is not None:
+        img = cv2.imdecode(buf, _IMREAD_RGB)
+    else:  # OpenCV < 4.10
+        img = cv2.imdecode(buf, cv2.IMREAD_COLOR)
+        img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB) if img is not None else None
     if img is None:
         raise RecordingError(f"{where}: colour image ({msg.format or 'unknown format'}) "
                              f"cannot be decoded")
-    return cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+    return img
 
 
 def decode_depth(data: bytes, where: str) -> np.ndarray:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import os
 import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
@@ -22,6 +23,23 @@ from tgg_cli.recording import schemas as S
 from tgg_cli.recording.mcap_io import McapStreamWriter
 from tgg_cli.recording.types import Annotation, FrameDetections, WorldObject
 from tgg_cli.scene import Intrinsics
+
+
+@dataclass
+class EncodedColor:
+    """A colour image kept in its file encoding, stored as it is (no decode/re-encode).
+
+    data : the encoded bytes; format : "png" or "jpeg"; width, height : pixels
+    """
+
+    data: bytes
+    format: str
+    width: int
+    height: int
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        return (self.height, self.width, 3)
 
 
 def check_output_path(path: str | os.PathLike, force: bool) -> Path:
@@ -154,17 +172,23 @@ class RecordingWriter:
             raise InputError(f"world_from_camera must be a finite 4x4 matrix, got shape {T.shape}")
         self._put(S.TF_TOPIC, ns := self._ns(t), S.encode_transform(ns, T))
 
-    def write_frame(self, t: float, color: np.ndarray | None, depth_mm: np.ndarray | None) -> None:
+    def write_frame(self, t: float, color: np.ndarray | EncodedColor | None,
+                    depth_mm: np.ndarray | None) -> None:
         """One camera frame.
 
-        color : array, shape (H, W, 3), uint8, RGB — or None
+        color : array, shape (H, W, 3), uint8, RGB — or an already encoded
+                :class:`EncodedColor` (stored as it is) — or None
         depth_mm : array, shape (H, W), uint16, millimetres, 0 = no reading — or None
         Both share one log_time, so the reader pairs them back.
         """
         if color is None and depth_mm is None:
             raise InputError("a frame needs colour, depth or both")
         size = None
-        if color is not None:
+        if isinstance(color, EncodedColor):
+            if color.format not in ("png", "jpeg"):
+                raise InputError(f"encoded colour must be png or jpeg, got {color.format!r}")
+            size = (color.height, color.width)
+        elif color is not None:
             color = np.asarray(color)
             if color.dtype != np.uint8 or color.ndim != 3 or color.shape[2] != 3:
                 raise InputError(f"colour must be HxWx3 uint8 RGB, got {color.dtype} {color.shape}")
@@ -179,7 +203,9 @@ class RecordingWriter:
                                  f"{size[1]}x{size[0]} differ in size")
             size = depth_mm.shape
         ns = self._ns(t)
-        if color is not None:
+        if isinstance(color, EncodedColor):
+            self._put(S.COLOR_TOPIC, ns, S.encode_compressed_image(ns, color.data, color.format))
+        elif color is not None:
             bgr = cv2.cvtColor(color, cv2.COLOR_RGB2BGR)
             if self.png:
                 ok, buf = cv2.imencode(".png", bgr, [cv2.IMWRITE_PNG_COMPRESSION, 1])

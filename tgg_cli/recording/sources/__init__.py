@@ -16,6 +16,7 @@ from pathlib import Path
 from tgg_cli.errors import InputError
 from tgg_cli.recording.sources.base import (
     BadFrameError,
+    EncodedColor,
     Source,
     SourceFrame,
     associate,
@@ -62,7 +63,7 @@ def _image_subfolders(folder: Path) -> tuple[Path, Path | None] | None:
 def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
                 depth_dir: Path | None = None, fps: float | None = None,
                 depth_scale: float | None = None, color_topic: str | None = None,
-                depth_topic: str | None = None) -> Source:
+                depth_topic: str | None = None, keep_png: bool = False) -> Source:
     """Build the source of kind ``fmt`` (validates its layout; loads no image)."""
     if fmt not in SOURCE_FORMATS:
         raise InputError(f"unknown --format {fmt!r}; expected one of {sorted(SOURCE_FORMATS)}")
@@ -73,7 +74,7 @@ def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
 
         if source is None or not source.is_dir():
             raise InputError(f"{source}: a TUM RGB-D source must be a folder")
-        return TumSource(source, depth_scale=depth_scale or 5000.0)
+        return TumSource(source, depth_scale=depth_scale or 5000.0, keep_png=keep_png)
     if fmt == "images":
         from tgg_cli.recording.sources.images import ImageFolderSource
 
@@ -84,7 +85,8 @@ def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
             color_dir, depth_dir = found[0], depth_dir or found[1]
         if color_dir is None:
             raise InputError("--color DIR is needed for an image-folder source")
-        return ImageFolderSource(color_dir, depth_dir, fps=fps, depth_scale=depth_scale or 1000.0)
+        return ImageFolderSource(color_dir, depth_dir, fps=fps, depth_scale=depth_scale or 1000.0,
+                                 keep_png=keep_png)
     if fmt == "video":
         from tgg_cli.recording.sources.video import VideoSource
 
@@ -101,6 +103,7 @@ def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
 __all__ = [
     "SOURCE_FORMATS",
     "BadFrameError",
+    "EncodedColor",
     "Source",
     "SourceFrame",
     "associate",

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import re
+import struct
+import zlib
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,6 +13,7 @@ import cv2
 import numpy as np
 
 from tgg_cli.errors import InputError
+from tgg_cli.recording.writer import EncodedColor
 from tgg_cli.scene import Intrinsics
 
 IMAGE_SUFFIXES = frozenset({".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".ppm", ".pgm"})
@@ -53,9 +56,54 @@ class Source:
         return []
 
 
-def read_color_image(path: Path) -> np.ndarray:
-    """An image file -> RGB uint8, shape (H, W, 3).  Raises BadFrameError."""
+_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def png_passthrough(data: bytes, where) -> EncodedColor | None:
+    """``data`` as an :class:`EncodedColor` if it is an 8-bit RGB PNG, else None.
+
+    Every chunk's CRC is checked and IEND must be present, so a truncated or damaged
+    file is still caught (BadFrameError) without decoding the pixels.
+    """
+    if not data.startswith(_PNG_SIGNATURE):
+        return None
+    i, n = len(_PNG_SIGNATURE), len(data)
+    width = height = 0
+    ok_kind = seen_idat = False
+    while True:
+        if i + 12 > n:
+            raise BadFrameError(f"{where}: truncated PNG (no IEND)")
+        length, kind = struct.unpack_from(">I4s", data, i)
+        end = i + 8 + length
+        if end + 4 > n:
+            raise BadFrameError(f"{where}: truncated PNG (chunk {kind!r} cut short)")
+        (crc,) = struct.unpack_from(">I", data, end)
+        if zlib.crc32(data[i + 4:end]) != crc:
+            raise BadFrameError(f"{where}: corrupt PNG (chunk {kind!r} fails its CRC)")
+        if kind == b"IHDR":
+            width, height, depth, colour_type = struct.unpack_from(">IIBB", data, i + 8)
+            ok_kind = depth == 8 and colour_type == 2
+        elif kind == b"IDAT":
+            seen_idat = True
+        elif kind == b"IEND":
+            break
+        i = end + 4
+    if not seen_idat or width == 0 or height == 0:
+        raise BadFrameError(f"{where}: PNG without image data")
+    return EncodedColor(data, "png", width, height) if ok_kind else None
+
+
+def read_color_image(path: Path, keep_png: bool = False) -> np.ndarray | EncodedColor:
+    """An image file -> RGB uint8, shape (H, W, 3).  Raises BadFrameError.
+
+    keep_png : return an 8-bit RGB PNG undecoded (:class:`EncodedColor`, CRC-checked),
+               for recordings that store colour as PNG anyway
+    """
     data = _read_bytes(path)
+    if keep_png:
+        kept = png_passthrough(data, path)
+        if kept is not None:
+            return kept
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise BadFrameError(f"{path}: unreadable or corrupt image")

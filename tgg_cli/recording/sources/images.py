@@ -32,13 +32,15 @@ class ImageFolderSource(Source):
     depth_dir : folder of 16-bit depth images, or None
     fps : frame rate; when given, times are index / fps and pairing is by position
     depth_scale : depth units per metre (1000 = millimetres)
+    keep_png : pass 8-bit RGB PNGs through undecoded (for PNG recordings)
     """
 
     kind = "images"
 
     def __init__(self, color_dir: Path, depth_dir: Path | None = None, fps: float | None = None,
-                 depth_scale: float = 1000.0, max_diff_s: float = 0.02):
+                 depth_scale: float = 1000.0, max_diff_s: float = 0.02, keep_png: bool = False):
         self.color_dir = Path(color_dir)
+        self.keep_png = keep_png
         self.depth_dir = Path(depth_dir) if depth_dir is not None else None
         self.fps = fps
         self.depth_scale = depth_scale
@@ -93,7 +95,7 @@ class ImageFolderSource(Source):
             d = self.depth_files_[j] if j is not None else None
 
             def load(c=c, d=d):
-                color = read_color_image(c)
+                color = read_color_image(c, self.keep_png)
                 depth = read_depth_image(d, self.depth_scale) if d is not None else None
                 return color, depth
 

@@ -57,12 +57,15 @@ class TumSource(Source):
     folder : the dataset folder (holds rgb.txt, depth.txt, rgb/, depth/)
     depth_scale : depth PNG units per metre (5000 for TUM)
     max_diff_s : largest colour-depth time difference that still pairs [s]
+    keep_png : pass 8-bit RGB PNGs through undecoded (for PNG recordings)
     """
 
     kind = "tum"
 
-    def __init__(self, folder: Path, depth_scale: float = 5000.0, max_diff_s: float = 0.02):
+    def __init__(self, folder: Path, depth_scale: float = 5000.0, max_diff_s: float = 0.02,
+                 keep_png: bool = False):
         self.folder = Path(folder)
+        self.keep_png = keep_png
         self.depth_scale = depth_scale
         self.max_diff_s = max_diff_s
         self.color_ns_, self.color_files_ = read_tum_list(self.folder / "rgb.txt")
@@ -87,7 +90,7 @@ class TumSource(Source):
             depth_path = self.folder / self.depth_files_[j]
 
             def load(c=color_path, d=depth_path):
-                return read_color_image(c), read_depth_image(d, self.depth_scale)
+                return read_color_image(c, self.keep_png), read_depth_image(d, self.depth_scale)
 
             yield SourceFrame(int(self.color_ns_[i]), str(color_path), load)
 
