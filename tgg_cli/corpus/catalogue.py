@@ -65,6 +65,8 @@ class ObjectKind:
 CATALOGUE: dict[str, ObjectKind] = {k.name: k for k in (
     ObjectKind("red-apple", "fruit", "red", "large", "sphere", (0.080, 0.080, 0.080), 0.20, "apple"),
     ObjectKind("green-lime", "fruit", "green", "small", "sphere", (0.052, 0.052, 0.052), 0.07, "lime"),
+    ObjectKind("green-apple", "fruit", "green", "large", "sphere", (0.076, 0.076, 0.076), 0.18,
+               "apple"),
     ObjectKind("yellow-lemon", "fruit", "yellow", "small", "ellipsoid", (0.072, 0.054, 0.054), 0.10,
                "lemon"),
     ObjectKind("red-cup", "cup", "red", "large", "open-cylinder", (0.090, 0.090, 0.100), 0.12, "mug"),

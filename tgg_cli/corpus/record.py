@@ -177,6 +177,34 @@ def _seg_lut(sim: TabletopSim) -> np.ndarray:
     return lut
 
 
+class _Projector:
+    """World points -> pixel coordinates with the recording's intrinsics and pose."""
+
+    def __init__(self, intr, world_from_camera: np.ndarray):
+        self.K = intr.K
+        self.cam_from_world = np.linalg.inv(world_from_camera)
+
+    def box(self, centre: np.ndarray, extent: np.ndarray) -> np.ndarray:
+        """(4,) image box x0, y0, x1, y1 of an axis-aligned world box's 8 corners."""
+        corners = centre + 0.5 * extent * np.array(
+            [[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        c = corners @ self.cam_from_world[:3, :3].T + self.cam_from_world[:3, 3]
+        uv = (c @ self.K.T)[:, :2] / np.maximum(c[:, 2:3], 1e-6)
+        return np.array([uv[:, 0].min(), uv[:, 1].min(), uv[:, 0].max(), uv[:, 1].max()])
+
+
+def _arm_overlaps(seg: np.ndarray, proj: _Projector, sim: TabletopSim) -> bool:
+    """Whether the arm's pixels overlap any object's projected box (then it may hide one)."""
+    arm = (seg == SEG_HAND) | (seg == SEG_ARM)
+    rows, cols = np.flatnonzero(arm.any(axis=1)), np.flatnonzero(arm.any(axis=0))
+    ax0, ax1, ay0, ay1 = cols[0], cols[-1] + 1, rows[0], rows[-1] + 1
+    for o in sim.ids:
+        x0, y0, x1, y1 = proj.box(sim.position(o), sim.world_extent(o))
+        if x0 < ax1 and ax0 < x1 and y0 < ay1 and ay0 < y1:
+            return True
+    return False
+
+
 def _boxes(seg: np.ndarray, n_obj: int) -> np.ndarray:
     """(n_obj + 1, 4) boxes of the visible pixels of each object and the hand, NaN if unseen."""
     out = np.full((n_obj + 1, 4), np.nan, np.float32)
@@ -241,6 +269,7 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     seg_frames, segs = [], []
     clip_frames: list[tuple[int, int]] = []
     script: HandScript | None = None
+    proj = _Projector(intr, scene.camera_pose())
     with RecordingWriter(mcap_path, force=force, jpeg_quality=jpeg_quality,
                          zstd_level=3) as w, RGBDCamera(sim.model, width, height) as cam:
         w.write_calibration(0.0, intr)
@@ -268,10 +297,10 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
             colour, depth = cam.render(sim.data)
             seg = lut[cam.segment(sim.data)]
             counts = np.bincount(seg.ravel(), minlength=SEG_OBJECT0 + n_obj)
-            if counts[SEG_HAND] + counts[SEG_ARM] > 0:
+            if counts[SEG_HAND] + counts[SEG_ARM] > 0 and _arm_overlaps(seg, proj, sim):
                 bare = np.bincount(lut[cam.segment(sim.data, arm=False)].ravel(),
                                    minlength=SEG_OBJECT0 + n_obj)
-            else:
+            else:   # the arm covers no object: nothing is hidden by it
                 bare = counts
             with np.errstate(divide="ignore", invalid="ignore"):
                 V[:, f] = np.where(bare[SEG_OBJECT0:SEG_OBJECT0 + n_obj] > 0,

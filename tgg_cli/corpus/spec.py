@@ -249,6 +249,15 @@ def _check_hand(objs: list[ObjectSpec], acts: list[ActionSpec], where: str) -> N
                 held = a.object
 
 
+def _yaml_on(d: Any) -> Any:
+    """YAML 1.1 reads the key ``on`` as the boolean True; give it its name back."""
+    if isinstance(d, dict):
+        return {("on" if k is True else k): _yaml_on(v) for k, v in d.items()}
+    if isinstance(d, list):
+        return [_yaml_on(v) for v in d]
+    return d
+
+
 def load_spec(path: str | Path) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
     """Read a spec file: (clips, episodes)."""
     p = Path(path)
@@ -261,7 +270,7 @@ def load_spec(path: str | Path) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
         else:
             import yaml
 
-            doc = yaml.safe_load(text)
+            doc = _yaml_on(yaml.safe_load(text))
     except Exception as e:  # noqa: BLE001 - any parser error is bad input
         raise InputError(f"{p}: cannot parse spec: {str(e).splitlines()[0]}") from None
     if isinstance(doc, list):

@@ -35,6 +35,7 @@ from tgg_cli.corpus.catalogue import (
     ObjectKind,
 )
 
+SUBSTEPS = 10            # physics steps per camera frame
 ARM_GROUP = 2            # geom group of the person's arm and hand
 HAND_SIZE = (0.085, 0.075, 0.026)   # palm box full size along hand x, y, z [m]
 FOREARM_LENGTH = 0.27
@@ -143,7 +144,7 @@ def build_mjcf(objects: list[PlacedObject], *, width: int = scene.CAMERA_WIDTH,
     arm_attr = f'contype="0" conaffinity="0" group="{ARM_GROUP}"'
     d = 0.55 * light
     return f"""<mujoco model="tgg-tabletop">
-  <option timestep="{1.0 / (scene.CAMERA_FPS * 16):.8f}" integrator="implicitfast"/>
+  <option timestep="{1.0 / (scene.CAMERA_FPS * SUBSTEPS):.8f}" integrator="implicitfast"/>
   <visual>
     <global offwidth="{max(width, 640)}" offheight="{max(height, 480)}"/>
     <quality shadowsize="0" offsamples="0"/>
