@@ -32,8 +32,8 @@ class DetectionLattice:
     colour : array, shape (T, D, 3) — P(colour) in COLOURS order
     size : array, shape (T, D, 2) — P(size) in SIZES order
     score : array, shape (T, D) — P(object or hand)
-    velocity : array, shape (T, D, 3) — [m/s], from the most similar detection
-        about ``velocity_lag`` seconds earlier (0 where none is close)
+    velocity : array, shape (T, D, 3) — [m/s], central difference between the
+        most similar detections about ``velocity_lag`` s before and after
     """
 
     t: np.ndarray
@@ -71,7 +71,7 @@ class DetectionLattice:
 
     @classmethod
     def from_frames(cls, frames: Sequence[FrameDetections] | DetectionLattice,
-                    velocity_lag: float = 0.2) -> DetectionLattice:
+                    velocity_lag: float = 0.25) -> DetectionLattice:
         """Pad a sequence of frames (sorted by time) into a lattice."""
         if isinstance(frames, DetectionLattice):
             return frames
@@ -117,34 +117,39 @@ class DetectionLattice:
         return lat
 
 
-def estimate_velocity(lat: DetectionLattice, lag: float = 0.2, gate: float = 0.25,
+def estimate_velocity(lat: DetectionLattice, lag: float = 0.25, gate: float = 0.25,
                       appearance_weight: float = 0.15) -> np.ndarray:
-    """Velocity of every detection from its most similar detection ``lag`` s earlier.
+    """Velocity of every detection by a central difference over +-``lag`` seconds.
 
-    Similarity = 3-D distance + ``appearance_weight`` * (1 - class agreement);
-    no velocity (0) when the best match is farther than ``gate`` metres.
+    Each detection is matched to its most similar detection about ``lag`` s
+    earlier and later (similarity = 3-D distance + ``appearance_weight`` *
+    (1 - class agreement); no match beyond ``gate`` metres); the velocity is the
+    displacement between the two matches over their time difference (one-sided
+    at the ends of the sequence, 0 without any match).
     Returns an array, shape (T, D, 3) [m/s].
     """
     T, D = lat.valid.shape
-    prev = np.searchsorted(lat.t, lat.t - lag, side="right") - 1
-    prev = np.clip(prev, 0, None)
-    prev = np.minimum(prev, np.arange(T) - 1)
-    ok_t = prev >= 0
-    prev = np.clip(prev, 0, None)
-    vel = np.zeros((T, D, 3))
-    chunk = 8192
-    for a in range(0, T, chunk):
-        b = min(T, a + chunk)
-        p = prev[a:b]
-        c_now, c_prev = lat.centre[a:b], lat.centre[p]
-        dist = np.linalg.norm(c_now[:, :, None, :] - c_prev[:, None, :, :], axis=-1)
-        agree = np.einsum("tdc,tec->tde", lat.cls[a:b], lat.cls[p])
-        cost = dist + appearance_weight * (1.0 - agree)
-        cost = np.where(lat.valid[p][:, None, :], cost, np.inf)
-        j = cost.argmin(axis=2)                                        # (Tc, D)
-        best_dist = np.take_along_axis(dist, j[:, :, None], axis=2)[..., 0]
-        matched = np.take_along_axis(c_prev, j[:, :, None].repeat(3, axis=2), axis=1)
-        dt = (lat.t[a:b] - lat.t[p])[:, None, None]
-        good = (ok_t[a:b, None] & lat.valid[a:b] & (best_dist < gate))[..., None] & (dt > 0)
-        vel[a:b] = np.where(good, (c_now - matched) / np.where(dt > 0, dt, 1.0), 0.0)
-    return vel
+    idx = np.arange(T)
+    before = np.minimum(np.searchsorted(lat.t, lat.t - lag, side="right") - 1, idx - 1)
+    after = np.maximum(np.searchsorted(lat.t, lat.t + lag, side="left"), idx + 1)
+    disp = np.zeros((T, D, 3))
+    dt = np.zeros((T, D))
+    for other, sign in ((before, -1.0), (after, 1.0)):
+        ok_t = (other >= 0) & (other < T)
+        o = np.clip(other, 0, T - 1)
+        for a in range(0, T, 8192):
+            b = min(T, a + 8192)
+            p = o[a:b]
+            c_now, c_o = lat.centre[a:b], lat.centre[p]
+            dist = np.linalg.norm(c_now[:, :, None, :] - c_o[:, None, :, :], axis=-1)
+            agree = np.einsum("tdc,tec->tde", lat.cls[a:b], lat.cls[p])
+            cost = np.where(lat.valid[p][:, None, :], dist + appearance_weight * (1.0 - agree),
+                            np.inf)
+            j = cost.argmin(axis=2)                                        # (Tc, D)
+            best = np.take_along_axis(dist, j[:, :, None], axis=2)[..., 0]
+            matched = np.take_along_axis(c_o, j[:, :, None].repeat(3, axis=2), axis=1)
+            good = ok_t[a:b, None] & lat.valid[a:b] & (best < gate)
+            step = sign * (matched - c_now)                                # forward in time
+            disp[a:b] += np.where(good[..., None], step, 0.0)
+            dt[a:b] += np.where(good, np.abs(lat.t[p] - lat.t[a:b])[:, None], 0.0)
+    return np.where(dt[..., None] > 0, disp / np.maximum(dt, 1e-9)[..., None], 0.0)

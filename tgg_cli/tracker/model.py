@@ -137,7 +137,7 @@ class SentenceTracker:
                  identity_sigma: float = 0.06, identity_unseen: float = -6.0,
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
                  relation_scale: float = 0.015, temperature: float = 1.0,
-                 velocity_lag: float = 0.2) -> None:
+                 velocity_lag: float = 0.25) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()

@@ -46,13 +46,21 @@ class Example:
 class GaussianPrior:
     """Normal-inverse-gamma prior on a diagonal Gaussian, with its mode at
     (``mu0``, ``var0``): ``kappa0`` pseudo-observations behind the mean, shape
-    ``alpha0`` of the inverse-gamma prior on each variance."""
+    ``alpha0`` of the inverse-gamma prior on each variance; truncated to a trust
+    region (mean within ``mean_radius`` prior std of ``mu0``, std within
+    ``std_range`` times the prior std) so that training refines a state without
+    letting it drift into describing generic, motionless frames."""
 
     def __init__(self, mu0: np.ndarray, var0: np.ndarray, kappa0: float = 2.0,
-                 alpha0: float = 5.0) -> None:
+                 alpha0: float = 5.0, mean_radius: float = 0.1,
+                 std_range: tuple[float, float] = (0.6, 1.4)) -> None:
         self.mu0, self.var0 = np.asarray(mu0, float), np.asarray(var0, float)
         self.kappa0, self.alpha0 = kappa0, alpha0
         self.beta0 = self.var0 * (2 * alpha0 + 3) / 2
+        # support of the (truncated) prior: a trust region around the hand prior
+        sd0 = np.sqrt(self.var0)
+        self.mu_lo, self.mu_hi = self.mu0 - mean_radius * sd0, self.mu0 + mean_radius * sd0
+        self.var_lo, self.var_hi = (std_range[0] * sd0) ** 2, (std_range[1] * sd0) ** 2
 
     def log_prob(self, mu: np.ndarray, var: np.ndarray) -> float:
         return float((-0.5 * np.log(var / self.kappa0)
@@ -64,9 +72,12 @@ class GaussianPrior:
         ok = ~np.isnan(X)
         n = ok.sum(axis=0)
         mu = (self.kappa0 * self.mu0 + np.where(ok, X, 0.0).sum(axis=0)) / (self.kappa0 + n)
+        # the mean's optimum does not depend on the variance, so clipping one and
+        # then the other gives the maximum over the prior's support
+        mu = np.clip(mu, self.mu_lo, self.mu_hi)
         ss = (np.where(ok, X - mu, 0.0) ** 2).sum(axis=0)
         var = (2 * self.beta0 + self.kappa0 * (mu - self.mu0) ** 2 + ss) / (n + 2 * self.alpha0 + 3)
-        return mu, var
+        return mu, np.clip(var, self.var_lo, self.var_hi)
 
 
 class EventPrior:
@@ -76,7 +87,7 @@ class EventPrior:
     per self-loop (``stay_strength`` pseudo-transitions, mode at the hand-set
     probability).  The background (before/after) state is fixed."""
 
-    def __init__(self, model: EventHMM, kappa0: float = 2.0, alpha0: float = 5.0,
+    def __init__(self, model: EventHMM, kappa0: float = 10.0, alpha0: float = 20.0,
                  stay_strength: float = 10.0) -> None:
         self.mask = (model.means_ != model.means_[:1]) | (model.stds_ != model.stds_[:1])
         self.mask[0] = self.mask[-1] = False
