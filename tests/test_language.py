@@ -151,6 +151,14 @@ TABLE = [
     ('the fruit that is mine is fresh', [D('Fruit(x) ∧ Mine(x)', ['Fresh(x)'])]),
     ('Pick up the box and the can and put them in the bin.', [I('Box(x) ∧ Can(y)', 'PickUp', ['x', 'y']), I('Anaphor(x) ∧ Bin(y)', 'Place', ['x'], dest='y', plural=['x'])]),
     ('pick up the box then point at the cup', [I('Box(x)', 'PickUp', ['x']), I('Cup(x)', 'Point', ['x'])]),
+    ('The box on the table belongs to me.', [D('Box(x) ∧ On(x,y) ∧ Table(y)', ['Mine(x)'])]),
+    ("the cup doesn't belong to you", [D('Cup(x)', ['¬Yours(x)'])]),
+    ('the person moved the cup toward the robot', [D('Human(x) ∧ MoveToward(x,y) ∧ Cup(y)', [], tense='past')]),
+    ('the person moved the red box away from the robot', [D('Human(x) ∧ MoveAwayFrom(x,y) ∧ Red(y) ∧ Box(y)', [], tense='past')]),
+    ('The object that the person picked up and the red cup are my snack.', [D('Human(x) ∧ PickUp(x,y) ∧ Object(y) ∧ Red(z) ∧ Cup(z)', ['Snack(y)', 'Snack(z)'], tense='past')]),
+    ('the fruit, the box and the can are my snack', [D('Fruit(x) ∧ Box(y) ∧ Can(z)', ['Snack(x)', 'Snack(y)', 'Snack(z)'])]),
+    ('the red cup is mine, pick it up', [D('Red(x) ∧ Cup(x)', ['Mine(x)']), I('Anaphor(x)', 'PickUp', ['x'])]),
+    ('hey robot, grab the cup', [I('Cup(x)', 'PickUp', ['x'])]),
 ]
 
 
@@ -327,3 +335,25 @@ def test_error_message_is_one_line():
 def test_cache_gives_the_same_as_a_fresh_parse():
     for s in ("pick up the red cup", "pick up the green box", "lift the box I put down"):
         assert parse(s).to_json() == parse(s, cache=False).to_json()
+
+
+def test_corpus_dcg_instructions_parse_with_their_action():
+    """Every instruction of the DCG corpus parses, with the annotated action."""
+    import json
+    from pathlib import Path
+
+    files = sorted(Path(__file__).parents[1].glob("corpus/dcg/*.jsonl"))
+    if not files:
+        pytest.skip("no DCG corpus in this checkout")
+    actions = {"pick-up": "PickUp", "point": "Point", "pack-up": "PackUp", "place": "Place"}
+    n = 0
+    for f in files:
+        for line in f.read_text("utf-8").splitlines():
+            d = json.loads(line)
+            clauses = parse(d["text"]).clauses
+            imperative = [c for c in clauses if c.mood == "imperative"]
+            assert imperative, d["text"]
+            if d["truth"]["action"] in actions:
+                assert imperative[-1].action == actions[d["truth"]["action"]], d["text"]
+            n += 1
+    assert n > 0

@@ -172,6 +172,8 @@ for _forms in (("pack", "packs", "packed", "packed", "packing"),
                ("stow", "stows", "stowed", "stowed", "stowing")):
     _verb("V_PACK", "PackUp", *_forms)
 
+_verb("BELONG", "Mine", "belong", "belongs", "belonged", "belonged", "belonging")
+
 # --- auxiliaries (form = the tense they give) ----------------------------------------
 _add("AUX", "will shall", None, "future")
 _add("BE", "am is are", None, "present")

@@ -331,6 +331,16 @@ class Semantics:
         return Clause(mood="declarative", predicates=preds, asserts=asserts,
                       tree=_aggregate(subjects) if subjects else None)
 
+    def belongs(self, tree: Tree) -> Clause:
+        """"X belongs to me" = "X is mine"; "X belongs to you" = "X is yours"."""
+        nps_t, vgroup_t, *_, owner = tree.children
+        subjects = self.nps(nps_t)
+        negated = any(t.type == "NOT" for t in vgroup_t.children)
+        name = "Yours" if owner.type == "YOU" else "Mine"
+        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
+                      asserts=[Assertion(name, (s.var,), negated) for s in subjects],
+                      tree=_aggregate(subjects))
+
     def complement(self, tree: Tree) -> tuple[list[str], tuple[str, ...], list[Predicate]]:
         """What a copula complement says: predicate names, extra arguments (a
         relation's object) and the predicates describing that object."""
