@@ -381,3 +381,26 @@ def test_workers_give_the_same_recording(tum, tmp_path):
     for x, y in zip(fa, fb, strict=True):
         np.testing.assert_array_equal(x.color, y.color)
         np.testing.assert_array_equal(x.depth_mm, y.depth_mm)
+
+
+def test_format_override(tum, tmp_path):
+    # the TUM folder also has rgb/ + depth/ image folders, but their names carry times
+    out = tmp_path / "r.mcap"
+    r = run("ingest", tum, "--format", "images", "-o", out, "--depth-scale", 5000, "--json")
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.stdout)["format"] == "images"
+    assert Recording(out).n_frames() == 8
+    r = run("ingest", tum / "rgb", "--format", "tum", "-o", tmp_path / "s.mcap")
+    assert r.exit_code == 2 and "rgb.txt: no such file" in error_line(r)
+    r = run("ingest", tum, "--format", "video", "-o", tmp_path / "s.mcap")
+    assert r.exit_code == 2 and "must be a file" in error_line(r)
+
+
+def test_max_frames_and_late_utterance_warning(tum, tmp_path):
+    out = tmp_path / "r.mcap"
+    r = run("ingest", tum, "-o", out, "--max-frames", 3, "--say", "9:far too late", "--json")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert doc["frames"] == 3
+    assert any("after the last frame" in w for w in doc["warnings"])
+    assert Recording(out).utterances()[0].t == 9.0
