@@ -219,6 +219,7 @@ class TemporalGrounder:
         self.antecedent_: dict[str, float] | None = None   # the last referent, for pronouns
         self._antecedent_pending: _Pending | None = None
         self._antecedent_evidence: dict[str, Any] | None = None
+        self._antecedent_plural = False
         self.fact_evidence_: dict[str, dict[str, Any]] = {}
 
     # -- factors, loaded when first needed -------------------------------------------------
@@ -385,7 +386,7 @@ class TemporalGrounder:
             ana = [p for p in preds if p.name in ANAPHORA]
             if ana:
                 ante = self.antecedent_ or {}
-                if len(ante) > 1:
+                if self._antecedent_plural:
                     set_vars.add(v)
                 for p in ana:
                     if p.name == "Anaphor":
@@ -475,6 +476,9 @@ class TemporalGrounder:
         step.referents.update({v: members[v] for v in subjects if v in members})
         if ev is not None:
             step.evidence = ev
+        # one measurement per asserted fact: "the box and the can are my snack" asserts
+        # Snack of both conjuncts, fused (max) into one referent
+        grouped: dict[tuple[str, bool], dict[str, float]] = {}
         for a in clause.asserts:
             v = a.args[0] if a.args else None
             if v is None or v not in members:
@@ -483,13 +487,28 @@ class TemporalGrounder:
             if not r or max(r.values()) <= 0.0:
                 step.status, step.message = "no-referent", f"nothing matches the subject of {a}"
                 return
-            self.state.update(a.name, r, negated=a.negated)
-            self.fact_evidence_[a.name] = {"t0": round(t, 3), "t1": round(t, 3),
-                                           "source": "statement", "utterance": step.utterance}
-            step.facts.append({"fact": a.name, "negated": a.negated,
+            g = grouped.setdefault((a.name, a.negated), {})
+            for o, p in r.items():
+                g[o] = max(g.get(o, 0.0), p)
+        for (name, negated), r in grouped.items():
+            self.state.update(name, r, negated=negated)
+            self.fact_evidence_[name] = {"t0": round(t, 3), "t1": round(t, 3),
+                                         "source": "statement", "utterance": step.utterance}
+            step.facts.append({"fact": name, "negated": negated,
                                "referent": {o: round(p, 4) for o, p in r.items() if p > 1e-4}})
-        if subjects and subjects[0] in members:
-            self.antecedent_ = dict(members[subjects[0]])
+        subs = [v for v in subjects if v in members]
+        if subs:
+            plural = len(subs) > 1 or subs[0] in set_variables(clause)
+            if plural:
+                ante: dict[str, float] = {}
+                for v in subs:
+                    mx = max(members[v].values(), default=0.0)
+                    for o, p in members[v].items():
+                        rel = p / mx if mx > 0 and v not in set_variables(clause) else p
+                        ante[o] = max(ante.get(o, 0.0), rel)
+            else:
+                ante = dict(dists.get(subs[0], {}))
+            self.antecedent_, self._antecedent_plural = ante, plural
             self._antecedent_evidence = ev
             self._antecedent_pending = None
 
@@ -575,6 +594,7 @@ class TemporalGrounder:
             step.message = f"confidence {g.confidence:.2f} below {self.min_confidence}"
             return
         self.antecedent_ = dict.fromkeys(g.targets, 1.0)
+        self._antecedent_plural = len(g.targets) > 1
         self._antecedent_evidence = ev
         self._antecedent_pending = None
         if self.plans_dir is not None and g.action is not None:
