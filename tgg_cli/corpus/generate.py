@@ -388,9 +388,13 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
     h = _History(sc)
     sentences: list[SentenceSpec] = []
     paper = i < len(LONG_TYPES)   # the first of each type uses the paper's sentences
-    if typ == "future-pronoun" and paper:
-        boxes = [j for j, v in sc.o.items() if v.kind.cls == "box"]
-        a = boxes[int(rng.integers(2))]
+    # more of the paper's sentences: "the fruit I placed on the table is my snack" (i = 6),
+    # "the box I put down on the table is mine" (i = 12), example (e) (i = 7)
+    placed = {6: "fruit", 12: "box"}.get(i)
+    paper_e = i == 7
+    if (typ == "future-pronoun" and paper) or placed:
+        boxes = [j for j, v in sc.o.items() if v.kind.cls == (placed or "box")]
+        a = boxes[int(rng.integers(len(boxes)))]
         if held is not None:
             sc.o[held].support = "table"
         if any(v.support == a for v in sc.o.values()) or sc.o[a].support != "table":
@@ -411,10 +415,17 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
     if typ == "event-fact":
         ev = _pick(rng, h.events)
         got = _event_np(gt, ev.object, ev.action, after(ev.clip), rng)
+        if placed:
+            ev = h.events[0]
+            ref = {"class": placed, "event": "put-down", "on": "table"}
+            got = None
+            if ev.action == "put-down" and gt.resolve(ref, after(ev.clip)) == {ev.object}:
+                got = ({"fruit": "the fruit I placed on the table",
+                        "box": "the box I put down on the table"}[placed], ref)
         if got is None:
             return None
         np_text, ref = got
-        fact = _pick(rng, ["snack", "mine"])
+        fact = {"fruit": "snack", "box": "mine"}.get(placed or "", _pick(rng, ["snack", "mine"]))
         sentences.append(SentenceSpec(_cap(_pick(rng, T["facts"][fact]["is"]).format(np=np_text)),
                                       after=ev.clip, fact=fact, refer=ref,
                                       construction=["past-event"]))
@@ -440,17 +451,35 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
         if paper:
             opts = [x for x in opts if sc.kinds[x[0]].colour == "green"
                     and sc.kinds[x[0]].cls == "fruit"] or opts
+        if paper_e:   # "The fruit on the table is mine." "The green fruit is mine."
+            fact = "mine"
+            lime = next(o for o in sc.ids if sc.kinds[o].name == "green-lime")
+            r2 = {"class": "fruit", "on": "table"}
+            r1 = {"class": "fruit", "colour": "green"}
+            t1 = after(c1)
+            if not (gt.resolve(r2, t1) & gt.resolve(r1, t1) == {lime}
+                    and len(gt.resolve(r2, t1)) >= 2):
+                return None
+            sentences.append(SentenceSpec("The fruit on the table is mine.", after=c1,
+                                          fact=fact, refer=r2, construction=["relation"]))
+            sentences.append(SentenceSpec("The green fruit is mine.", after=n - 1, fact=fact,
+                                          refer=r1))
+            gt.state(fact, r2, t1)
+            gt.state(fact, r1, after(n - 1))
+            k = sc.kinds[lime]
+            opts = [(lime, r1, r2)]
         if not opts:
             return None
         o, r1, r2 = _pick(rng, opts)
         k = sc.kinds[o]
-        s1 = _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {k.colour} object"))
-        s2 = _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {k.cls} on the table"))
-        sentences.append(SentenceSpec(s1, after=c1, fact=fact, refer=r1))
-        sentences.append(SentenceSpec(s2, after=n - 1, fact=fact, refer=r2,
-                                      construction=["relation"]))
-        gt.state(fact, r1, after(c1))
-        gt.state(fact, r2, after(n - 1))
+        if not paper_e:
+            s1 = _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {k.colour} object"))
+            s2 = _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {k.cls} on the table"))
+            sentences.append(SentenceSpec(s1, after=c1, fact=fact, refer=r1))
+            sentences.append(SentenceSpec(s2, after=n - 1, fact=fact, refer=r2,
+                                          construction=["relation"]))
+            gt.state(fact, r1, after(c1))
+            gt.state(fact, r2, after(n - 1))
         cls = "object" if fact == "oldest" else k.cls
         cnp = _pick(rng, T["facts"][fact]["np"]).format(cls=cls)
         cref = {"fact": fact} if cls == "object" else {"fact": fact, "class": cls}
@@ -544,10 +573,15 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
             cref["class"] = cls
         construction = ["fact-lookup", "relation"]
     action = "pick-up" if (paper and typ in ("future-pronoun", "relation-fact")) else \
-        "point" if (paper and typ == "fusion") else _pick(rng, ["pick-up", "point", "pack-up"])
+        "point" if ((paper or paper_e) and typ == "fusion") else \
+        "pack-up" if placed == "fruit" else _pick(rng, ["pick-up", "point", "pack-up"])
     if typ == "aggregate":
         action = "pack-up" if paper or rng.random() < 0.6 else _pick(rng, ["point", "pick-up"])
-    if cnp is None:
+    if paper_e:
+        text = "Point at my fruit."
+    elif placed == "fruit":
+        text = "Pack up my snack."
+    elif cnp is None:
         text = _pick(rng, T["pronoun_commands"][action])
     else:
         text = _command_text(action, cnp, rng)
