@@ -69,6 +69,19 @@ class DetectionLattice:
         return DetectionLattice(*(getattr(self, f)[t0:t1] for f in (
             "t", "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity")))
 
+    def gather(self, cand: np.ndarray) -> DetectionLattice:
+        """The sub-lattice of candidate detections ``cand``, shape (T, k) (-1 = none):
+        slot j of frame t is detection ``cand[t, j]`` of this lattice."""
+        c = np.clip(cand, 0, None)
+        rows = np.arange(self.n_frames)[:, None]
+
+        def g(a: np.ndarray) -> np.ndarray:
+            return a[rows, c]
+
+        valid = g(self.valid) & (cand >= 0)
+        return DetectionLattice(self.t, valid, g(self.centre), g(self.extent), g(self.cls),
+                                g(self.colour), g(self.size), g(self.score), g(self.velocity))
+
     @classmethod
     def from_frames(cls, frames: Sequence[FrameDetections] | DetectionLattice,
                     velocity_lag: float = 0.25) -> DetectionLattice:
@@ -84,22 +97,19 @@ class DetectionLattice:
         if np.any(np.diff(t) < 0):
             raise InputError("frames are not in time order")
         n = int(counts.sum())
-        flat_c = np.empty((n, 3))
-        flat_e = np.empty((n, 3))
-        flat_cls = np.zeros((n, len(DETECTOR_CLASSES)))
-        flat_col = np.zeros((n, len(COLOURS)))
-        flat_size = np.zeros((n, len(SIZES)))
-        flat_s = np.empty(n)
-        i = 0
-        for f in frames:
-            for d in f.detections:
-                flat_c[i] = d.centre
-                flat_e[i] = d.extent
-                flat_cls[i] = [d.cls.get(c, 0.0) for c in DETECTOR_CLASSES]
-                flat_col[i] = [d.colour.get(c, 0.0) for c in COLOURS]
-                flat_size[i] = [d.size.get(c, 0.0) for c in SIZES]
-                flat_s[i] = d.score
-                i += 1
+        dets = [d for f in frames for d in f.detections]
+        if n:
+            flat_c = np.array([d.centre for d in dets], float).reshape(n, 3)
+            flat_e = np.array([d.extent for d in dets], float).reshape(n, 3)
+            flat_cls = np.array([[d.cls.get(c, 0.0) for c in DETECTOR_CLASSES] for d in dets])
+            flat_col = np.array([[d.colour.get(c, 0.0) for c in COLOURS] for d in dets])
+            flat_size = np.array([[d.size.get(c, 0.0) for c in SIZES] for d in dets])
+            flat_s = np.array([d.score for d in dets], float)
+        else:
+            flat_c, flat_e = np.zeros((0, 3)), np.zeros((0, 3))
+            flat_cls = np.zeros((0, len(DETECTOR_CLASSES)))
+            flat_col, flat_size = np.zeros((0, len(COLOURS))), np.zeros((0, len(SIZES)))
+            flat_s = np.zeros(0)
         row = np.repeat(np.arange(T), counts)
         col = np.arange(n) - np.repeat(np.cumsum(counts) - counts, counts)
         valid = np.zeros((T, D), bool)

@@ -98,7 +98,7 @@ class EventSlot:
 class Problem:
     """One grounding problem: the lattice, the factorial HMM and its bookkeeping."""
 
-    lat: DetectionLattice
+    lat: DetectionLattice                    # all detections of frames 0..T-1
     w0: int                                  # first frame of the window
     variables: list[str]                     # every variable, in order of appearance
     fixed: dict[str, str]                    # variable -> fixed symbol (table, robot, bin)
@@ -107,8 +107,10 @@ class Problem:
     events: list[EventSlot]
     components: list[Component]
     factors: list[Factor]
-    identity: dict[str, np.ndarray]          # object variable -> (S, n_objects) tie scores
+    identity: dict[str, np.ndarray]          # object variable -> (S_v, n_objects) tie scores
     object_ids: list[str]
+    var_lat: dict[str, DetectionLattice] = field(default_factory=dict)  # candidates of each variable
+    candidates: dict[str, np.ndarray] = field(default_factory=dict)     # (T, k): detection indices
 
 
 class SentenceTracker:
@@ -129,6 +131,10 @@ class SentenceTracker:
     relation_scale : m, softness of static relations
     temperature : of the normalised max-marginals
     velocity_lag : s, baseline of the per-detection velocity estimate
+    max_candidates : detections per frame a described variable (a class plus at
+        least one property, or the person) may follow: its best-scoring ones
+        (candidate pruning; 0 = all)
+    max_candidates_generic : the same for a variable with at most a class
     """
 
     def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
@@ -137,7 +143,8 @@ class SentenceTracker:
                  identity_sigma: float = 0.06, identity_unseen: float = -6.0,
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
                  relation_scale: float = 0.015, temperature: float = 1.0,
-                 velocity_lag: float = 0.25) -> None:
+                 velocity_lag: float = 0.25, max_candidates: int = 4,
+                 max_candidates_generic: int = 8) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()
@@ -154,11 +161,14 @@ class SentenceTracker:
         self.relation_scale = relation_scale
         self.temperature = temperature
         self.velocity_lag = velocity_lag
+        self.max_candidates = max_candidates
+        self.max_candidates_generic = max_candidates_generic
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
     HYPER = ("motion_sigma", "max_speed", "p_miss", "p_stay_unseen", "unseen_base",
              "unseen_per_attribute", "identity_sigma", "identity_unseen", "attribute_mismatch",
-             "static_weight", "relation_scale", "temperature", "velocity_lag")
+             "static_weight", "relation_scale", "temperature", "velocity_lag", "max_candidates",
+             "max_candidates_generic")
 
     # ------------------------------------------------------------------ io
     @classmethod
@@ -176,7 +186,11 @@ class SentenceTracker:
         if doc.get("format") != FORMAT:
             raise ModelError(f"{p}: not a {FORMAT} file")
         events = {n: EventHMM.from_json(n, d) for n, d in doc.get("events", {}).items()}
-        hyper = {k: float(v) for k, v in doc.get("hyper", {}).items() if k in cls.HYPER}
+        hyper: dict[str, Any] = {k: float(v) for k, v in doc.get("hyper", {}).items()
+                                 if k in cls.HYPER}
+        for k in ("max_candidates", "max_candidates_generic"):
+            if k in hyper:
+                hyper[k] = int(hyper[k])
         return cls(events or None, **hyper)
 
     def to_json(self) -> dict[str, Any]:
@@ -276,19 +290,32 @@ class SentenceTracker:
 
         components: list[Component] = []
         factors: list[Factor] = []
-        trans = self._transitions(lat)
         object_ids = [o.id for o in world]
         identity: dict[str, np.ndarray] = {}
+        var_lat: dict[str, DetectionLattice] = {}
+        candidates: dict[str, np.ndarray] = {}
         for v in tracked:
-            unary, n_attr = self._unary(lat, v, preds, humans, wt)
+            unary_full, n_attr = self._unary(lat, v, preds, humans, wt)
+            # candidate pruning: the variable's best detections in each frame
+            k = lat.n_detections
+            limit = self.max_candidates if (n_attr > 1 or v in humans) else self.max_candidates_generic
+            if limit and limit < k:
+                k = int(limit)
+            order = np.argsort(-unary_full[:, :-1], axis=1, kind="stable")[:, :k]
+            top = np.take_along_axis(unary_full[:, :-1], order, axis=1)
+            cand = np.where(np.isfinite(top), order, -1)
+            lv = lat.gather(cand)
+            var_lat[v], candidates[v] = lv, cand
+            unary = np.concatenate([np.where(cand >= 0, top, -np.inf), unary_full[:, -1:]], axis=1)
+            S = lv.n_states
             factors.append(Factor((comp[v],), _const(unary)))
             if v in humans:
                 init = np.zeros(S)
             else:
-                ident = self._identity(lat, v, preds, world, n_attr)
+                ident = self._identity(lv, v, preds, world)
                 identity[v] = ident
                 init = ident.max(axis=1) if ident.shape[1] else np.zeros(S)
-            components.append(Component(S, trans, init, np.zeros(S)))
+            components.append(Component(S, self._transitions(lv), init, np.zeros(S)))
 
         # static relations between two tracked variables
         for p in preds:
@@ -296,7 +323,8 @@ class SentenceTracker:
                 continue
             a, b = p.args
             if a in comp and b in comp and a != b:
-                factors.append(self._relation_factor(lat, p, comp[a], comp[b], wt))
+                factors.append(self._relation_factor(var_lat[a], var_lat[b], p, comp[a], comp[b],
+                                                     wt))
 
         events: list[EventSlot] = []
         for p in preds:
@@ -306,32 +334,36 @@ class SentenceTracker:
             patient = p.args[1] if len(p.args) >= 2 else (p.args[0] if p.args else None)
             if patient is None or patient not in comp:
                 continue
-            if agent is not None and agent not in comp:
+            if agent is not None and (agent not in comp or agent == patient):
                 agent = None
             model = self.events[p.name]
             k = len(components)
             components.append(Component(model.n_states, model.log_transmat, model.log_init,
                                         model.log_final))
             events.append(EventSlot(p, model, agent, patient, k))
-            factors.append(self._event_factor(lat, model, None if agent is None else comp[agent],
-                                              comp[patient], k, w0))
+            factors.append(self._event_factor(
+                None if agent is None else var_lat[agent], var_lat[patient], model,
+                None if agent is None else comp[agent], comp[patient], k, w0))
         if not components:
             # nothing to track (e.g. only "the table"): a trivial one-state chain
             components.append(Component(1, np.zeros((1, 1)), np.zeros(1), np.zeros(1)))
         return Problem(lat, w0, variables, fixed, humans, tracked, events, components, factors,
-                       identity, object_ids)
+                       identity, object_ids, var_lat, candidates)
 
     def result(self, prob: Problem, vit: ViterbiResult) -> TrackerResult:
         """Turn a Viterbi answer into distributions, tracks and the event span."""
-        lat, w0, D = prob.lat, prob.w0, prob.lat.n_detections
+        lat, w0 = prob.lat, prob.w0
         mm = vit.max_marginal0
         K = mm.ndim
         distributions: dict[str, dict[str, float]] = {}
         scores: dict[str, dict[str, float]] = {}
         tracks: dict[str, list[int | None]] = {}
         for k, v in enumerate(prob.tracked):
-            path = vit.path[w0:, k]
-            tracks[v] = [None if s >= D else int(s) for s in path]
+            cand = prob.candidates[v]
+            path = vit.path[:, k]
+            kk = cand.shape[1]
+            det = np.where(path < kk, cand[np.arange(len(path)), np.minimum(path, kk - 1)], -1)
+            tracks[v] = [None if d < 0 else int(d) for d in det[w0:]]
             if v in prob.humans:
                 distributions[v] = {"human": 1.0}
                 continue
@@ -441,7 +473,7 @@ class SentenceTracker:
         return out, n_attr
 
     def _identity(self, lat: DetectionLattice, v: str, preds: list[Predicate],
-                  world: list[WorldObject], n_attr: int) -> np.ndarray:
+                  world: list[WorldObject]) -> np.ndarray:
         """Tie scores of frame-0 states to object symbols, shape (S, n_objects)."""
         D = lat.n_detections
         if not world:
@@ -466,32 +498,31 @@ class SentenceTracker:
                     prior[j] += self.attribute_mismatch
         return out + prior[None, :]
 
-    def _relation_factor(self, lat: DetectionLattice, p: Predicate, ka: int, kb: int,
-                         wt: np.ndarray) -> Factor:
-        D = lat.n_detections
+    def _relation_factor(self, lat_a: DetectionLattice, lat_b: DetectionLattice, p: Predicate,
+                         ka: int, kb: int, wt: np.ndarray) -> Factor:
+        Da, Db = lat_a.n_detections, lat_b.n_detections
         scale = self.relation_scale
 
         def fn(t0: int, t1: int) -> np.ndarray:
-            c, e = lat.centre[t0:t1], lat.extent[t0:t1]
-            a = {"centre": c[:, :, None, :], "extent": e[:, :, None, :]}
-            b = {"centre": c[:, None, :, :], "extent": e[:, None, :, :]}
-            ll = relation_log_score(p.name, a, b, scale)                # (Tc, D, D)
+            a = {"centre": lat_a.centre[t0:t1, :, None, :], "extent": lat_a.extent[t0:t1, :, None, :]}
+            b = {"centre": lat_b.centre[t0:t1, None, :, :], "extent": lat_b.extent[t0:t1, None, :, :]}
+            ll = relation_log_score(p.name, a, b, scale)                # (Tc, Da, Db)
             if p.negated:
                 ll = np.log(np.clip(-np.expm1(ll), 1e-9, 1.0))
-            out = np.full((t1 - t0, D + 1, D + 1), np.log(0.5))
-            out[:, :D, :D] = ll
+            out = np.full((t1 - t0, Da + 1, Db + 1), np.log(0.5))
+            out[:, :Da, :Db] = ll
             out = out * wt[t0:t1, None, None]
             return out if ka < kb else np.swapaxes(out, 1, 2)
 
         return Factor((min(ka, kb), max(ka, kb)), fn)
 
-    def _event_factor(self, lat: DetectionLattice, model: EventHMM, ka: int | None, kb: int,
-                      kq: int, w0: int) -> Factor:
+    def _event_factor(self, lat_a: DetectionLattice | None, lat_b: DetectionLattice,
+                      model: EventHMM, ka: int | None, kb: int, kq: int, w0: int) -> Factor:
         """Event HMM emission over (agent, patient, event state)."""
 
         def fn(t0: int, t1: int) -> np.ndarray:
-            pf = patient_features(lat, t0, t1)
-            pair = pair_features(lat, t0, t1) if ka is not None else None
+            pf = patient_features(lat_b, t0, t1)
+            pair = pair_features(lat_a, lat_b, t0, t1) if lat_a is not None else None
             ll = model.log_emission(pf, pair)                           # (Tc, Sa|1, Sb, Q)
             if w0 > t0:
                 ll[: min(w0, t1) - t0, ..., 1:] = -np.inf                # event inside the window

@@ -176,35 +176,39 @@ def patient_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
     return out
 
 
-def pair_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
-    """Agent x patient features, shape (t1-t0, D+1, D+1, 2): distance and closing rate."""
-    Tc, D = t1 - t0, lat.n_detections
-    c, v = lat.centre[t0:t1], lat.velocity[t0:t1]
-    diff = c[:, :, None, :] - c[:, None, :, :]                  # (Tc, Da, Db, 3)
-    dist = np.linalg.norm(diff, axis=-1)
-    dv = v[:, :, None, :] - v[:, None, :, :]
-    closing = np.einsum("tabk,tabk->tab", diff, dv) / np.maximum(dist, 1e-3)
-    out = np.full((Tc, D + 1, D + 1, 2), np.nan)
-    out[:, :D, :D, 0] = dist
-    out[:, :D, :D, 1] = closing
+def pair_features(lat_a: DetectionLattice, lat_b: DetectionLattice, t0: int, t1: int
+                  ) -> np.ndarray:
+    """Agent x patient features, shape (t1-t0, Da+1, Db+1, 2): centre distance and
+    its rate of change; NaN where either is unseen."""
+    Da, Db = lat_a.n_detections, lat_b.n_detections
+    ca, va = lat_a.centre[t0:t1], lat_a.velocity[t0:t1]
+    cb, vb = lat_b.centre[t0:t1], lat_b.velocity[t0:t1]
+    diff = ca[:, :, None, :] - cb[:, None, :, :]                 # (Tc, Da, Db, 3)
+    dist = np.sqrt((diff * diff).sum(-1))
+    dv = va[:, :, None, :] - vb[:, None, :, :]
+    closing = (diff * dv).sum(-1) / np.maximum(dist, 1e-3)
+    out = np.full((t1 - t0, Da + 1, Db + 1, 2), np.nan)
+    out[:, :Da, :Db, 0] = dist
+    out[:, :Da, :Db, 1] = closing
     return out
 
 
-def features_along(lat: DetectionLattice, agent: np.ndarray | None,
-                   patient: np.ndarray) -> np.ndarray:
-    """EVENT_FEATURES along given tracks (state index per frame), shape (T, 7)."""
-    T = lat.n_frames
+def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
+                   agent: np.ndarray | None, patient: np.ndarray) -> np.ndarray:
+    """EVENT_FEATURES along given tracks (slot index per frame in each variable's
+    lattice, the slot count = unseen), shape (T, 7), NaN where unseen."""
+    T = lat_b.n_frames
     ts = np.arange(T)
-    pf = patient_features(lat, 0, T)[ts, patient]               # (T, 5)
+    pf = patient_features(lat_b, 0, T)[ts, patient]             # (T, 5)
     out = np.full((T, len(EVENT_FEATURES)), np.nan)
     out[:, :N_PATIENT] = pf
-    if agent is not None:
-        D = lat.n_detections
-        seen = (agent < D) & (patient < D)
-        a, b = np.minimum(agent, D - 1), np.minimum(patient, D - 1)
-        diff = lat.centre[ts, a] - lat.centre[ts, b]
+    if agent is not None and lat_a is not None:
+        Da, Db = lat_a.n_detections, lat_b.n_detections
+        seen = (agent < Da) & (patient < Db)
+        a, b = np.minimum(agent, Da - 1), np.minimum(patient, Db - 1)
+        diff = lat_a.centre[ts, a] - lat_b.centre[ts, b]
         dist = np.linalg.norm(diff, axis=-1)
-        dv = lat.velocity[ts, a] - lat.velocity[ts, b]
+        dv = lat_a.velocity[ts, a] - lat_b.velocity[ts, b]
         closing = np.einsum("tk,tk->t", diff, dv) / np.maximum(dist, 1e-3)
         out[:, N_PATIENT] = np.where(seen, dist, np.nan)
         out[:, N_PATIENT + 1] = np.where(seen, closing, np.nan)

@@ -157,7 +157,9 @@ def fit_events(tracker: SentenceTracker, examples: Sequence[Example], n_iter: in
             comp = {v: k for k, v in enumerate(prob.tracked)}
             for ev in prob.events:
                 agent = None if ev.agent is None else vit.path[:, comp[ev.agent]]
-                feats = features_along(prob.lat, agent, vit.path[:, comp[ev.patient]])
+                lat_a = None if ev.agent is None else prob.var_lat[ev.agent]
+                feats = features_along(lat_a, prob.var_lat[ev.patient], agent,
+                                       vit.path[:, comp[ev.patient]])
                 X.setdefault(ev.model.name, []).append(feats)
                 Q.setdefault(ev.model.name, []).append(vit.path[:, ev.component])
         total += sum(priors[n].log_prob(m) for n, m in st.events.items() if n in priors)

@@ -104,9 +104,9 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     component k to the last axis; after K steps the layout is back in order.
     Cost per frame: ``sum_k N * n_k``, never ``N**2``.
 
-    Instead of K back-pointer tables the pass keeps ``G_t`` (shifted to a maximum
-    of 0, float32): the path is read forwards as ``s_t = argmax_{s''} sum_k
-    log A_k(s_{t-1,k}, s''_k) + G_t(s'')``, one length-N vector per frame.
+    Instead of K back-pointer tables the pass keeps ``G_t`` (N floats per frame):
+    the path is read forwards as ``s_t = argmax_{s''} sum_k log A_k(s_{t-1,k},
+    s''_k) + G_t(s'')``, one length-N vector per frame.
     """
     K = len(components)
     sizes = tuple(int(c.n) for c in components)
@@ -117,7 +117,10 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     static = [None if callable(c.log_trans) else np.asarray(c.log_trans, float)
               for c in components]
     static_T = [None if a is None else np.ascontiguousarray(a.T) for a in static]
-    G_store = np.empty((T, N), dtype=np.float32)
+    # left-to-right chains (stay or advance one state): max over two successors only
+    band = [None if a is None or not _is_bidiagonal(a) else
+            (np.diag(a).copy()[:, None], np.diag(a, 1).copy()[:, None]) for a in static]
+    G_store = np.empty((T, N))
 
     beta = _outer_sum([np.asarray(c.log_final, float) for c in components], sizes)
     L = _chunk_len(N * max(sizes))
@@ -129,10 +132,15 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
                np.swapaxes(np.asarray(components[k].log_trans(t_lo, t_hi), float), 1, 2)  # type: ignore[operator]
                for k in range(K)]
         for t in range(t_hi - 1, t_lo - 1, -1):                    # t = successor frame
-            G = E[t - t_lo] + beta
-            top = G.max()
-            G_store[t] = G - top if np.isfinite(top) else G
+            G = np.add(E[t - t_lo], beta, out=G_store[t])
             for k in range(K):
+                bk = band[k]
+                if bk is not None:
+                    Gk = G.reshape(sizes[k], -1)
+                    out = Gk + bk[0]
+                    np.maximum(out[:-1], Gk[1:] + bk[1], out=out[:-1])
+                    G = out.T                                       # (rest, s_k)
+                    continue
                 AkT = A_T[k] if static_T[k] is not None else A_T[k][t - t_lo]
                 # (s''_k, rest, 1) + (s''_k, 1, s_k) -> max over s''_k -> (rest, s_k)
                 G = (G.reshape(sizes[k], -1)[:, :, None] + AkT[:, None, :]).max(axis=0)
@@ -149,6 +157,14 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     path[0] = np.unravel_index(best, sizes)
     _decode(components, static, G_store, sizes, path, L)
     return ViterbiResult(log_score, path, mm0)
+
+
+def _is_bidiagonal(a: np.ndarray) -> bool:
+    n = a.shape[0]
+    if n < 2:
+        return False
+    mask = np.eye(n, dtype=bool) | np.eye(n, k=1, dtype=bool)
+    return bool(np.all(np.isneginf(a[~mask])))
 
 
 def _outer_sum(vectors: Sequence[np.ndarray], sizes: tuple[int, ...]) -> np.ndarray:
@@ -181,7 +197,7 @@ def _decode(components: Sequence[Component], static: list[np.ndarray | None],
              np.asarray(components[k].log_trans(t_lo, t_hi), float)  # type: ignore[operator]
              for k in range(K)]
         for t in range(t_lo, t_hi):
-            row = G_store[t].reshape(sizes).astype(float)
+            row = G_store[t].reshape(sizes)
             for k in range(K):
                 Ak = A[k] if static[k] is not None else A[k][t - t_lo]
                 row = row + Ak[cur[k]].reshape(shapes[k])
