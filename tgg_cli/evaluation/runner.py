@@ -140,8 +140,11 @@ def _simulate(step: dict[str, Any], world) -> tuple[bool | None, str]:
     from tgg_cli.planning import Plan, make_plan, simulate
 
     try:
-        if step.get("plan"):
-            plan = Plan.from_json(step["plan"])
+        plan_ref = step.get("plan")
+        if isinstance(plan_ref, dict):
+            plan = Plan.from_json(plan_ref)
+        elif isinstance(plan_ref, str) and Path(plan_ref).exists():
+            plan = Plan.from_json(json.loads(Path(plan_ref).read_text()))
         else:
             objects = {o.id: o for o in world}
             targets = [objects[i] for i in step.get("targets") or [] if i in objects]

@@ -1,0 +1,71 @@
+"""One Rerun recording of a grounded recording: what `--rrd` writes on `tgg ground`/`tgg eval`.
+
+It replays the recording (camera, depth, detections, world, utterances) and, for
+each grounding step, its parse, its DCG grounding graph, the fact beliefs K after
+it, the chosen target(s) and the Baxter plan (simulated when a result is given).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from tgg_cli.recording.types import FrameDetections
+
+
+def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
+                        detections: list[FrameDetections] | None = None,
+                        sims: Mapping[int, Any] | None = None,
+                        initial_state: Any | None = None) -> Path:
+    """Write ``out`` (.rrd) for a grounded recording and return its path.
+
+    report : tgg_cli.grounding.GroundingReport (its ``steps``)
+    sims : step index -> tgg_cli.planning.SimResult, for plans that were simulated
+    initial_state : FactState K before the run (``--state``), so the curves start there
+    """
+    from tgg_cli.knowledge import FactState
+    from tgg_cli.language import parse
+    from tgg_cli.recording import Recording
+    from tgg_cli.viz import RerunLog
+
+    rec = Recording(rec_path)
+    world = rec.world_model()
+    log = RerunLog(app_id="tgg", recording_id=Path(rec_path).stem)
+    log.log_recording(rec, detections if detections is not None else rec.detections())
+    state = initial_state.copy() if initial_state is not None else FactState()
+    if state.facts():
+        log.log_facts(0.0, state.facts())
+    plan_logged = False
+    for i, step in enumerate(report.steps):
+        t = float(step.t)
+        try:
+            log.log_parse(t, [f"{c.mood}: {c.logical_form}"
+                              + (f"  asserts {', '.join(map(str, c.asserts))}" if c.asserts else "")
+                              for c in parse(step.utterance).clauses])
+        except Exception:  # noqa: BLE001 - an unparseable utterance has no parse to show
+            log.log_parse(t, [f"not understood: {step.message or step.utterance}"])
+        if step.graph:
+            log.log_grounding_graph(t, step.graph)
+        if step.facts:
+            for upd in step.facts:
+                state.update(upd["fact"], upd["referent"], negated=upd.get("negated", False))
+            log.log_facts(float(step.resolved_at or t), state.facts())
+        if step.mood == "imperative" and step.status == "ok" and step.targets:
+            log.log_target(t, list(step.targets), world, action=step.action)
+            if not plan_logged:
+                plan_logged = _log_plan(log, step, (sims or {}).get(i), t)
+    return log.save(out)
+
+
+def _log_plan(log: Any, step: Any, sim: Any, t0: float) -> bool:
+    """Animate the first command's Baxter plan (the robot meshes are large)."""
+    from tgg_cli.planning import Plan, link_poses, robot_visual_meshes
+
+    if not step.plan or not Path(step.plan).exists():
+        return False
+    plan = Plan.from_json(json.loads(Path(step.plan).read_text()))
+    times, q = (sim.times, sim.q) if sim is not None else (plan.times, plan.q)
+    log.log_plan(t0, times, q, plan.joint_names, link_poses, robot_visual_meshes())
+    return True
