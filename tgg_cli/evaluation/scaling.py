@@ -323,9 +323,9 @@ class NoStateStrategy:
                 queries.append(q)
         if not queries:
             return None
-        c0 = time.perf_counter()
+        c0 = time.process_time()
         best = self.joint_map(logp, queries)
-        self.last_joint_ms_ = 1000.0 * (time.perf_counter() - c0)
+        self.last_joint_ms_ = 1000.0 * (time.process_time() - c0)
         self.last_assignment_ = [self.perception.ids[i] for i in best]
         return self.last_assignment_[-1]
 
@@ -618,7 +618,8 @@ class ScalingResult:
     """Per step t = 1..N: time [ms] and stored state per strategy, plus the fits."""
 
     t: list[int]
-    ms: dict[str, list[float]]
+    ms: dict[str, list[float]]               # CPU time [ms] (the machine may be shared)
+    wall_ms: dict[str, list[float]]          # wall-clock time [ms]
     state_bytes: dict[str, list[int]]
     state_entries: dict[str, list[int]]
     retained_bytes: dict[str, list[int]]     # raw observations kept (L, Z) per strategy
@@ -640,6 +641,7 @@ class ScalingResult:
     def to_json(self) -> dict[str, Any]:
         def strat(s: str) -> dict[str, Any]:
             d: dict[str, Any] = {"ms": [round(x, 3) for x in self.ms[s]],
+                                 "wall_ms": [round(x, 3) for x in self.wall_ms[s]],
                                  "state_bytes": self.state_bytes[s],
                                  "state_entries": self.state_entries[s],
                                  "retained_bytes": self.retained_bytes[s],
@@ -694,6 +696,8 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     n_objects : o, objects on the table
     joint_cap : most joint assignments the no-state strategy enumerates per step
     repeats : passes over the whole history; each step's time is the minimum
+    Times are the process's CPU time (``time.process_time``), which a machine
+    shared with other jobs disturbs less than the wall clock (also reported).
     tuple_objects : object counts of the storage-vs-tuples sweep (full state)
     tuple_utterances : history length of each sweep scenario
     tracker, parser : the factors (shipped sentence tracker, tgg parser when None)
@@ -720,7 +724,8 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     frame_bytes = np.cumsum([_json_bytes(f.to_json()) for f in sc.frames])
     text_bytes = np.cumsum([len(u.text.encode()) for u in sc.utterances])
     N = len(sc.utterances)
-    ms = {s: [math.inf] * N for s in STRATEGIES}
+    ms = {s: [math.inf] * N for s in STRATEGIES}          # CPU time of the process
+    wall_ms = {s: [math.inf] * N for s in STRATEGIES}     # wall clock
     update_ms = [math.inf] * N
     sizes: dict[str, list[tuple[int, int]]] = {s: [] for s in STRATEGIES}
     refs: dict[str, list[str | None]] = {s: [] for s in STRATEGIES}
@@ -746,18 +751,20 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
             z = sc.frames[: ends[k]]                   # Z_0:t, as it has arrived
             gc.collect()
             gc.disable()                               # no collector pauses inside a timing
-            c0 = time.perf_counter()
+            c0, w0 = time.process_time(), time.perf_counter()
             r_ns = nost.step(z, sc.utterances[: k + 1])
-            c1 = time.perf_counter()
+            c1, w1 = time.process_time(), time.perf_counter()
             r_tgg = tgg.step(z, u)
-            c2 = time.perf_counter()
+            c2, w2 = time.process_time(), time.perf_counter()
             full.observe(sc.frames[starts[k]: ends[k]])
-            c3 = time.perf_counter()
+            c3, w3 = time.process_time(), time.perf_counter()
             r_full = full.step(u)
-            c4 = time.perf_counter()
+            c4, w4 = time.process_time(), time.perf_counter()
             gc.enable()
-            for s, dt in (("no_state", c1 - c0), ("tgg", c2 - c1), ("full_state", c4 - c3)):
+            for s, dt, dw in (("no_state", c1 - c0, w1 - w0), ("tgg", c2 - c1, w2 - w1),
+                              ("full_state", c4 - c3, w4 - w3)):
                 ms[s][k] = min(ms[s][k], 1000.0 * dt)
+                wall_ms[s][k] = min(wall_ms[s][k], 1000.0 * dw)
             update_ms[k] = min(update_ms[k], 1000.0 * (c3 - c2))
             joint_ms[k] = min(joint_ms[k], nost.last_joint_ms_)
             if rep == 0:
@@ -792,6 +799,7 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
         tuples["full_state_bytes"].append(fs.state_size()[0])
         tuples["tgg_bytes"].append(tg.state_size()[0])
     ts = list(range(1, N + 1))
+    late = (N - 1) // 2
     events = [any(q.has_event for q in clause_queries(parser(u.text))) for u in sc.utterances]
     state_bytes = {s: [b for b, _ in sizes[s]] for s in STRATEGIES}
     state_entries = {s: [e for _, e in sizes[s]] for s in STRATEGIES}
@@ -804,6 +812,8 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
         "full_state_bytes_vs_t": loglog_slope(ts, state_bytes["full_state"]),
         "full_state_bytes_vs_tuples": loglog_slope(tuples["tuples"], tuples["full_state_bytes"]),
         "tgg_ms_linear_r2": linear_r2(ts, ms["tgg"]),
+        # the later half of the history, where constant overheads matter least
+        "no_state_ms_vs_t_late": loglog_slope(ts[late:], ms["no_state"][late:]),
         # the steps that read the whole past (an event to find), where the bounds bite
         "no_state_event_ms_vs_t": loglog_slope([t for t in ts if events[t - 1]],
                                                [m for m, e in zip(ms["no_state"], events,
@@ -814,9 +824,10 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     }
     slopes = {k: round(v, 3) if math.isfinite(v) else float("nan") for k, v in slopes.items()}
     checks = {
-        "tgg_linear_in_t": bool(0.5 <= slopes["tgg_ms_vs_t"] <= 1.3),
-        "no_state_superlinear": bool(slopes["no_state_ms_vs_t"] > 1.3
-                                     and slopes["no_state_ms_vs_t"] > slopes["tgg_ms_vs_t"] + 0.3),
+        "tgg_linear_in_t": bool(0.6 <= slopes["tgg_event_ms_vs_t"] <= 1.3),
+        "no_state_superlinear": bool(slopes["no_state_ms_vs_t_late"] >= 1.5
+                                     and slopes["no_state_ms_vs_t_late"]
+                                     > slopes["tgg_event_ms_vs_t"] + 0.4),
         "full_state_grounding_flat": bool(slopes["full_state_ms_vs_t"] < 0.5),
         "full_state_storage_linear_in_t": bool(0.8 <= slopes["full_state_bytes_vs_t"] <= 1.2),
         "full_state_storage_grows_with_tuples": bool(slopes["full_state_bytes_vs_tuples"] >= 0.8),
@@ -831,7 +842,7 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     config = {"n_utterances": N, "n_objects": len(sc.world), "seed": seed, "repeats": repeats,
               "frames": ends[-1], "fps": CAMERA_FPS, "joint_cap": joint_cap,
               "tuple_objects": list(tuple_objects), "tuple_utterances": tuple_utterances}
-    return ScalingResult(ts, ms, state_bytes, state_entries, retained, update_ms, refs,
+    return ScalingResult(ts, ms, wall_ms, state_bytes, state_entries, retained, update_ms, refs,
                          sc.truth, [u.text for u in sc.utterances], enumerated, joint_size,
                          joint_cap, joint_ms, tuples, slopes, checks, config, notes=notes)
 
@@ -846,6 +857,7 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     path = Path(path)
     if not path.parent.exists():
@@ -853,7 +865,7 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     labels = {"no_state": "no state keeping", "tgg": "TGG (facts only)",
               "full_state": "full state keeping"}
     colours = {"no_state": "tab:red", "tgg": "tab:blue", "full_state": "tab:green"}
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5.2))
     t = result.t
     ax = axes[0]
     for s in STRATEGIES:
@@ -863,23 +875,25 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
             label="full state: eager update per stretch")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.set_xticks(t)
+    ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("utterances t")
-    ax.set_ylabel("grounding time per step [ms]")
+    ax.set_ylabel("CPU time per step [ms]")
     ax.set_title("Grounding time (log-log)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     ax = axes[1]
     for s in ("tgg", "full_state"):
         ax.plot(t, result.state_bytes[s], "o-", color=colours[s], label=f"{labels[s]} state")
-    ax.plot(t, result.retained_bytes["no_state"], "s:", color=colours["no_state"],
-            label="no state: raw L, Z retained")
-    ax.plot(t, result.retained_bytes["tgg"], "s:", color=colours["tgg"], alpha=0.6,
-            label="TGG: raw Z retained")
+    ax.plot(t, result.retained_bytes["no_state"], "s:", color="tab:gray",
+            label="raw observations kept (no state: L, Z; TGG: Z)")
     ax.set_yscale("log")
+    ax.set_xticks(t)
     ax.set_xlabel("utterances t")
     ax.set_ylabel("bytes (JSON)")
     ax.set_title("Stored state (no state keeping stores none)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     ax = axes[2]
     tu = result.tuples
@@ -890,10 +904,13 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
         ax.annotate(f"o={o}", (x, y), textcoords="offset points", xytext=(4, -10), fontsize=8)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("object tuples per stretch")
+    ax.set_xticks(tu["tuples"])
+    ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+    ax.set_xlabel("object tuples per stretch (o + o(o-1) + 3o + o)")
     ax.set_ylabel(f"bytes after {result.config['tuple_utterances']} utterances")
     ax.set_title("Storage vs object tuples")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     fig.suptitle(f"Table 2 measured: {result.config['n_objects']} objects, "
                  f"{result.config['frames']} frames at {result.config['fps']:g} Hz")
