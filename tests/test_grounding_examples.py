@@ -19,18 +19,30 @@ SPECS = sorted((ROOT / "corpus" / "examples").glob("*.json")) + \
     sorted((ROOT / "corpus" / "examples").glob("*.yaml"))
 
 
-def _build(spec: Path, out: Path) -> list[Path]:
-    try:
-        from tgg_cli.corpus import build_corpus
-    except ImportError:
-        pytest.skip("tgg_cli.corpus.build_corpus is not importable yet")
-    build_corpus(out, spec=spec)
-    return sorted(out.rglob("*.mcap"))
+_BUILT: dict[Path, list[Path]] = {}
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    """Build each example spec once for the module: spec -> (corpus dir, recordings)."""
+
+    def build(spec: Path) -> tuple[Path, list[Path]]:
+        try:
+            from tgg_cli.corpus import build_corpus
+        except ImportError:
+            pytest.skip("tgg_cli.corpus.build_corpus is not importable yet")
+        out = tmp_path_factory.getbasetemp() / "examples" / spec.stem
+        if spec not in _BUILT:
+            build_corpus(out, spec=spec, progress=False)
+            _BUILT[spec] = sorted((out / "episodes").glob("*.mcap"))
+        return out, _BUILT[spec]
+
+    return build
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("spec", SPECS, ids=[s.stem for s in SPECS])
-def test_worked_example(spec, tmp_path):
+def test_worked_example(spec, built):
     try:
         from tgg_cli.language import parse  # noqa: F401
     except ImportError:
@@ -38,7 +50,7 @@ def test_worked_example(spec, tmp_path):
     from tgg_cli.grounding import ground_recording
     from tgg_cli.recording import Recording
 
-    recs = _build(spec, tmp_path / spec.stem)
+    _, recs = built(spec)
     assert recs, f"{spec} built no recording"
     for rec_path in recs:
         try:
@@ -110,7 +122,7 @@ def _label_detections(rec, labels):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("spec", SPECS, ids=[s.stem for s in SPECS])
-def test_worked_example_with_perfect_perception(spec, tmp_path):
+def test_worked_example_with_perfect_perception(spec, built, tmp_path):
     from tgg_cli.grounding import ground_recording
     from tgg_cli.recording import Recording, copy_with_detections
 
@@ -118,8 +130,7 @@ def test_worked_example_with_perfect_perception(spec, tmp_path):
         from tgg_cli.corpus.build import load_labels
     except ImportError:
         pytest.skip("tgg_cli.corpus is not importable yet")
-    out = tmp_path / spec.stem
-    recs = _build(spec, out)
+    out, recs = built(spec)
     assert recs
     for rec_path in recs:
         rec = Recording(rec_path)
