@@ -404,7 +404,7 @@ class TemporalGrounder:
                 for p in facts:
                     b = self.state.belief(p.name, list(m))
                     m = {o: r * ((1.0 - b[o]) if p.negated else b[o]) for o, r in m.items()}
-                    if ev is None and p.name in self.fact_evidence_:
+                    if p.name in self.fact_evidence_:    # a stated fact decided it
                         ev = self.fact_evidence_[p.name]
                 out_m[v] = m
                 zm = sum(m.values())
@@ -492,8 +492,12 @@ class TemporalGrounder:
                 g[o] = max(g.get(o, 0.0), p)
         for (name, negated), r in grouped.items():
             self.state.update(name, r, negated=negated)
-            self.fact_evidence_[name] = {"t0": round(t, 3), "t1": round(t, 3),
-                                         "source": "statement", "utterance": step.utterance}
+            span = ev if ev is not None and ev.get("source") == "event" else None
+            self.fact_evidence_[name] = {
+                "t0": span["t0"] if span else round(step.t, 3),
+                "t1": span["t1"] if span else round(step.t, 3),
+                "source": "fact", "fact": name, "stated_at": round(step.t, 3),
+                "utterance": step.utterance}
             step.facts.append({"fact": name, "negated": negated,
                                "referent": {o: round(p, 4) for o, p in r.items() if p > 1e-4}})
         subs = [v for v in subjects if v in members]
