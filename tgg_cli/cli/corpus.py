@@ -27,6 +27,9 @@ def build(
     workers: int = typer.Option(1, "--workers", "-j", min=1, help="Parallel render processes."),
     max_frames: int | None = typer.Option(None, "--max-frames", min=1,
                                           help="Cut every recording at N frames (quick tests)."),
+    fresh: bool = typer.Option(False, "--fresh",
+                               help="Render everything again (default: keep unchanged "
+                                    "recordings of an earlier build in the folder)."),
     dry_run: bool = typer.Option(False, "--dry-run",
                                  help="Print what would be rendered; render nothing."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
@@ -48,7 +51,8 @@ def build(
             typer.echo(f"{len(doc['clips'])} seed clips, {len(doc['episodes'])} episodes")
         return
     index = corpus.build_corpus(out, seed=seed, episodes=episodes, clips=clips, spec=spec,
-                                workers=workers, progress=not json_out, max_frames=max_frames)
+                                workers=workers, progress=not json_out, max_frames=max_frames,
+                                reuse=not fresh)
     doc = corpus.load_index(out)
     fig = doc["figures"]
     if json_out:

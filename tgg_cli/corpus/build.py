@@ -113,11 +113,13 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
                  spec: str | Path | None = None, workers: int = 1, progress: bool = True,
                  clips: int | None = None, max_frames: int | None = None,
                  width: int | None = None, height: int | None = None,
-                 jpeg_quality: int = 85) -> Path:
+                 jpeg_quality: int = 85, reuse: bool = True) -> Path:
     """Render the corpus into ``out_dir``; returns the path of its ``index.json``.
 
     ``max_frames`` cuts every recording short (tests); ``workers`` renders in
-    parallel processes.  A progress bar goes to stderr when ``progress``.
+    parallel processes.  A progress bar goes to stderr when ``progress``.  With
+    ``reuse``, a recording already in ``out_dir`` whose spec and render settings
+    are unchanged (per its old index.json) is kept instead of rendered again.
     """
     from tgg_cli import scene
 
@@ -133,6 +135,10 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     jobs = [("clip", c) for c in cl] + [("episode", e) for e in eps]
     t_start = time.perf_counter()
     results: dict[str, dict[str, Any]] = {}
+    if reuse and max_frames is None:
+        results = _reusable(out, jobs, width, height, jpeg_quality)
+        jobs = [(k, s) for k, s in jobs if s.id not in results]
+    n_reused = len(results)
     bar = _progress(progress, len(jobs))
     args = [(k, s.to_json(), str(out), width, height, jpeg_quality, max_frames) for k, s in jobs]
     try:
@@ -156,14 +162,14 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     minutes = (time.perf_counter() - t_start) / 60.0
     index = {
         "version": INDEX_VERSION, "seed": seed, "spec": str(spec) if spec else None,
-        "width": width, "height": height, "fps": scene.CAMERA_FPS,
+        "width": width, "height": height, "fps": scene.CAMERA_FPS, "jpeg_quality": jpeg_quality,
         "clips": [_clip_index(c, results[c.id]) for c in cl],
         "episodes": [_episode_index(e, results[e.id]) for e in eps],
     }
     n_frames = sum(r["n_frames"] for r in results.values())
     disk = sum((out / r[k]).stat().st_size for r in results.values()
                for k in ("recording", "labels"))
-    index["figures"] = {"recordings": len(results), "frames": n_frames,
+    index["figures"] = {"recordings": len(results), "reused": n_reused, "frames": n_frames,
                         "build_minutes": round(minutes, 3), "disk_mb": round(disk / 2**20, 2),
                         "workers": workers,
                         "ill_posed": [e["id"] for e in index["episodes"] if not e["well_posed"]],
@@ -172,9 +178,43 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     return _write_json(out / "index.json", index)
 
 
+def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height: int,
+              jpeg_quality: int) -> dict[str, dict[str, Any]]:
+    """Records of an earlier build in ``out`` that this build would render identically."""
+    try:
+        old = load_index(out)
+    except InputError:
+        return {}
+    if (old.get("width"), old.get("height"), old.get("jpeg_quality", 85)) != \
+            (width, height, jpeg_quality):
+        return {}
+    entries = {e["id"]: e for e in old.get("clips", []) + old.get("episodes", [])}
+    keep: dict[str, dict[str, Any]] = {}
+    for kind, s in jobs:
+        e = entries.get(s.id)
+        if e is None or not all((out / e.get(k, "")).is_file() for k in ("recording", "labels")):
+            continue
+        if kind == "clip":
+            same = (e.get("spec") == s.to_json() if "spec" in e else
+                    {k: e.get(k) for k in ("seed", "caption", "action", "object", "layout")}
+                    == {k: v for k, v in _clip_summary(s).items()
+                        if k in ("seed", "caption", "action", "object", "layout")})
+        else:
+            same = e.get("spec") == s.to_json()
+        if not same:
+            continue
+        r = {k: e[k] for k in ("id", "recording", "labels", "n_frames", "duration", "events",
+                               "objects") if k in e}
+        if kind != "clip":
+            r.update(annotation=e["annotation"], well_posed=e["well_posed"])
+            if "agrees_with_spec" in e:
+                r["agrees_with_spec"] = e["agrees_with_spec"]
+        keep[s.id] = r
+    return keep
+
+
 def _clip_index(c: EpisodeSpec, r: dict[str, Any]) -> dict[str, Any]:
     d = _clip_summary(c)
-    d.pop("spec")
     d.update(recording=r["recording"], labels=r["labels"], n_frames=r["n_frames"],
              duration=r["duration"], events=r["events"], objects=r["objects"])
     return d
