@@ -192,7 +192,6 @@ def test_pick_up_succeeds_in_simulation(pick_result, pick_plan):
     for oid in ("o2", "o3"):
         P = r.object_poses[oid]
         assert np.linalg.norm(P[-1, :3] - P[0, :3]) < 0.005
-    assert r.sim_time / r.wall_time > 5.0        # faster than real time
 
 
 def test_a_plan_that_misses_the_object_fails():

@@ -22,6 +22,7 @@ lines.  Timing: each move follows a cosine velocity profile whose peak is at mos
 
 from __future__ import annotations
 
+import itertools
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -73,20 +74,20 @@ class Plan:
     times : array, shape (n_samples,)
         Sample times [s] from the start of the plan.
     q : array, shape (n_samples, len(joint_names))
-        Joint values: the arm's seven joints [rad], then its finger joint [m]
-        (0 closed, 0.0208 open).
+        Joint values, per moving arm (left first): its seven joints [rad], then its
+        finger joint [m] (0 closed, 0.0208 open).
     waypoints : list of dict
-        ``{"name", "t", "position", "axis"}`` for every end-effector waypoint.
+        ``{"name", "t", "position", "axis", "arm"}`` for every end-effector waypoint.
     events : list of dict
-        ``{"t", "gripper": "close" | "open", "target"}``, when the gripper closes
-        on or releases a target.
+        ``{"t", "gripper": "close" | "open", "target", "arm"}``, when a gripper
+        closes on or releases a target.
     """
 
     action: str
     targets: list[WorldObject]
     objects: list[WorldObject]
     destination: tuple[float, float, float] | None = None
-    arm: str = "left"
+    arm: str = "left"               # the arm that moves: "left", "right" or "both"
     joint_names: list[str] = field(default_factory=list)
     times: np.ndarray = field(default_factory=lambda: np.zeros(0))
     q: np.ndarray = field(default_factory=lambda: np.zeros((0, 8)))
@@ -161,11 +162,14 @@ class Plan:
             times = np.asarray(d["times"], float)
             names = [str(n) for n in d["joint_names"]]
             arm = str(d.get("arm", "left"))
-            if arm not in R.ARMS or q.ndim != 2 or q.shape != (len(times), len(names)) \
-                    or len(times) < 2 or np.any(np.diff(times) <= 0) or not np.all(np.isfinite(q)):
+            if arm not in (*R.ARMS, "both") or q.ndim != 2 \
+                    or q.shape != (len(times), len(names)) or len(times) < 2 \
+                    or np.any(np.diff(times) <= 0) or not np.all(np.isfinite(q)):
                 raise ValueError("trajectory arrays do not match")
-            if names[:7] != R.arm_joint_names(arm):
-                raise ValueError(f"joint_names must start with the {arm} arm's joints")
+            want = [n for a in (R.ARMS if arm == "both" else (arm,))
+                    for n in (*R.arm_joint_names(a), R.finger_joint(a))]
+            if names != want:
+                raise ValueError(f"joint_names must be {want}")
         except (KeyError, TypeError, ValueError) as e:
             raise InputError(f"bad plan trajectory: {e}") from None
         return cls(action=action, targets=targets, objects=objects,
@@ -196,15 +200,17 @@ def _bottom(o: WorldObject) -> np.ndarray:
 class _Planner:
     """Solves the waypoint chain of one arm, keeping joint knots per move."""
 
-    def __init__(self, model: R.BaxterModel, arm: str, cfg: PlannerConfig):
+    def __init__(self, model: R.BaxterModel, arm: str, cfg: PlannerConfig,
+                 q_start: np.ndarray | None = None):
         self.model, self.arm, self.cfg = model, arm, cfg
-        self.q = R.rest_posture(arm)
+        self.q = R.rest_posture(arm) if q_start is None else np.asarray(q_start, float).copy()
         self.p = model.gripper_pose(arm, self.q)[:3, 3]
         self.moves: list[tuple[str, list[np.ndarray], float]] = []   # (kind, knots, finger)
         self.waypoints: list[dict[str, Any]] = []
         self.ik_err = 0.0
         self.ik_ms: list[float] = []
         self.finger = GRIPPER_OPEN
+        self.n_lines = 0               # Cartesian lines solved so far
         self.events: list[tuple[int, str, str]] = []   # (move index, close|open, target id)
 
     def line(self, name: str, target: np.ndarray, axis: np.ndarray,
@@ -214,7 +220,8 @@ class _Planner:
         cfg = self.cfg
         target = np.asarray(target, float)
         n = max(1, int(np.ceil(np.linalg.norm(target - self.p) / cfg.segment_step)))
-        first = not self.moves
+        first = self.n_lines == 0
+        self.n_lines += 1
         knots = [self.q.copy()]
         t0 = time.perf_counter()
         for k in range(1, n + 1):
@@ -231,6 +238,16 @@ class _Planner:
         self.q, self.p = knots[-1], target
         self.waypoints.append({"name": name, "position": [round(float(v), 4) for v in target],
                                "axis": [round(float(v), 4) for v in axis]})
+
+    def joint_move(self, q_target: np.ndarray) -> None:
+        """Move in joint space to ``q_target`` (shape (7,)), e.g. back to the rest posture."""
+        self.moves.append(("line", [self.q.copy(), np.asarray(q_target, float).copy()],
+                           self.finger))
+        self.q = np.asarray(q_target, float).copy()
+        self.p = self.model.gripper_pose(self.arm, self.q)[:3, 3]
+        self.waypoints.append({"name": "rest", "position": [round(float(v), 4) for v in self.p],
+                               "axis": [round(float(v), 4) for v in
+                                        self.model.gripper_pose(self.arm, self.q)[:3, 2]]})
 
     def gripper(self, action: str, target: str) -> None:
         self.finger = GRIPPER_CLOSED if action == "close" else GRIPPER_OPEN
@@ -398,49 +415,98 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
             what = "target" if any(np.allclose(g, t.position) for t in targets) else "destination"
             raise PlanningError(f"{what} {d:.1f} m from the shoulder, beyond reach")
 
-    side = "left" if float(np.mean([t.position[1] for t in targets])) >= 0 else "right"
-    arms = [side, "right" if side == "left" else "left"]
-    if action == "pack-up":
-        arms = ["left", "right"]          # the bin is on the robot's left
-    worst = None
-    for arm in arms:
+    # one task per target (pick and place, or pick, or point), each with the arm on
+    # the target's side if it reaches, else the other; the other arm rests meanwhile
+    q_now = {a: R.rest_posture(a) for a in R.ARMS}
+    free_slots = _bin_slots(len(targets)) if action == "pack-up" else []
+    segments: list[_Planner] = []
+    # pack-up: the right-most target first, so the one hardest to carry to the bin
+    # (on the left) gets the bin's nearest free place
+    order = sorted(targets, key=lambda o: o.position[1]) if action == "pack-up" else targets
+    for tgt in order:
+        side = "left" if tgt.position[1] >= 0 else "right"
+        arms = [side, "right" if side == "left" else "left"]
+        if action == "pack-up" and segments:
+            arms.sort(key=lambda a: a != segments[-1].arm)   # keep the arm already moving
+        if action == "pack-up":       # the free place in the bin nearest to the target first
+            bases = sorted(free_slots, key=lambda b: float(np.hypot(*(b - tgt.position)[:2])))
+        else:
+            bases = [None if destination is None else np.asarray(destination, float)]
+        starts = [(arm, from_rest) for arm in arms for from_rest in (False, True)
+                  if not (from_rest and np.allclose(q_now[arm], R.rest_posture(arm)))]
         options = cfg.point_elevations_deg if action == "point" else cfg.tilts_deg
-        for opt in options:
-            pl = _Planner(model, arm, cfg)
+        seg, worst, base = None, None, bases[0]
+        for base, (arm, from_rest), opt in itertools.product(bases, starts, options):
+            pl = _Planner(model, arm, cfg, q_now[arm])
             try:
+                if from_rest:          # back to the rest posture first, in joint space
+                    pl.joint_move(R.rest_posture(arm))
                 if action == "point":
-                    pl.point(targets[0], opt)
+                    pl.point(tgt, opt)
                 elif action == "pick-up":
-                    pl.pick(targets[0], opt)
+                    pl.pick(tgt, opt)
                     pl.hold()
                 else:
-                    bases = _bin_slots(len(targets)) if action == "pack-up" else \
-                        [np.asarray(destination, float)] * len(targets)
-                    for t, base in zip(targets, bases, strict=True):
-                        offset, R_grasp = pl.pick(t, opt)
-                        pl.put(t, offset, R_grasp, base)
+                    offset, R_grasp = pl.pick(tgt, opt)
+                    pl.put(tgt, offset, R_grasp, base)
             except _Unreachable as e:
                 if worst is None or not np.isfinite(worst[1]) or e.err < worst[1]:
                     worst = (e.waypoint, e.err)
                 continue
-            times, q, events, wp_times = pl.trajectory()
-            for w, t in zip(pl.waypoints, wp_times, strict=True):
-                w["t"] = t
-            return Plan(action=action, targets=list(targets), objects=objects,
-                        destination=None if destination is None else
-                        tuple(float(v) for v in destination),  # type: ignore[arg-type]
-                        arm=arm, joint_names=[*R.arm_joint_names(arm), R.finger_joint(arm)],
-                        times=times, q=q, waypoints=pl.waypoints, events=events,
-                        ik_error_m=pl.ik_err, ik_ms=pl.ik_ms)
+            seg = pl
+            break
+        if seg is None:
+            raise _beyond_reach(action, tgt, base, worst, dist)
+        if segments and segments[-1].arm != seg.arm and \
+                not np.allclose(q_now[segments[-1].arm], R.rest_posture(segments[-1].arm)):
+            # the IK of one arm assumes the other at rest: put it back there first
+            segments[-1].joint_move(R.rest_posture(segments[-1].arm))
+            q_now[segments[-1].arm] = segments[-1].q
+        q_now[seg.arm] = seg.q
+        segments.append(seg)
+        if action == "pack-up":
+            free_slots = [b for b in free_slots if b is not base]
+    return _join(action, targets, objects, destination, segments)
+
+
+def _beyond_reach(action, tgt, base, worst, shoulders) -> PlanningError:
     waypoint = worst[0] if worst else "target"
-    g = np.asarray(targets[0].position, float)
-    if waypoint.startswith(("carry", "lower", "retreat")):
-        g = np.asarray(scene.BIN_CENTRE if action == "pack-up" else destination, float)
+    g = np.asarray(tgt.position, float)
+    what = "target"
+    if waypoint.startswith(("carry", "lower", "retreat")) and base is not None:
+        g = np.asarray(base, float)
         what = "bin" if action == "pack-up" else "destination"
-    else:
-        what = "target"
-    d = min(float(np.linalg.norm(g - dist[a])) for a in R.ARMS)
-    raise PlanningError(f"{what} {d:.1f} m from the shoulder, beyond reach ({waypoint})")
+    d = min(float(np.linalg.norm(g - shoulders[a])) for a in R.ARMS)
+    return PlanningError(f"{what} {d:.1f} m from the shoulder, beyond reach ({waypoint})")
+
+
+def _join(action, targets, objects, destination, segments: list[_Planner]) -> Plan:
+    """One timeline from the per-target segments; an arm that does not move holds."""
+    arms = [a for a in R.ARMS if any(s.arm == a for s in segments)]
+    names = [n for a in arms for n in (*R.arm_joint_names(a), R.finger_joint(a))]
+    col = {a: [names.index(n) for n in (*R.arm_joint_names(a), R.finger_joint(a))] for a in arms}
+    current = np.concatenate([np.r_[R.rest_posture(a), GRIPPER_OPEN] for a in arms])
+    times, rows, events, waypoints = [np.zeros(1)], [current[None, :]], [], []
+    t0, ik_err, ik_ms = 0.0, 0.0, []
+    for seg in segments:
+        ts, q, evs, wp_times = seg.trajectory()
+        block = np.repeat(current[None, :], len(ts), axis=0)
+        block[:, col[seg.arm]] = q
+        times.append(t0 + ts[1:])
+        rows.append(block[1:])
+        events += [{**e, "t": round(t0 + e["t"], 4), "arm": seg.arm} for e in evs]
+        waypoints += [{**w, "t": round(t0 + t, 4), "arm": seg.arm}
+                      for w, t in zip(seg.waypoints, wp_times, strict=True)]
+        current = block[-1]
+        t0 += float(ts[-1])
+        ik_err = max(ik_err, seg.ik_err)
+        ik_ms += seg.ik_ms
+    return Plan(action=action, targets=list(targets), objects=objects,
+                destination=None if destination is None else
+                tuple(float(v) for v in destination),  # type: ignore[arg-type]
+                arm=arms[0] if len(arms) == 1 else "both", joint_names=names,
+                times=np.concatenate(times), q=np.vstack(rows), waypoints=waypoints,
+                events=events, ik_error_m=ik_err, ik_ms=ik_ms)
 
 
 def example_objects() -> list[WorldObject]:

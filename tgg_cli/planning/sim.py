@@ -255,7 +255,9 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     cfg = config or SimConfig()
     model = build_model(plan.objects, cfg)
     data = mujoco.MjData(model)
-    arm = plan.arm
+    arms = [a for a in R.ARMS if R.finger_joint(a) in plan.joint_names]
+    if not arms:
+        raise InputError("plan moves no arm (no finger joint in joint_names)")
     jid = {model.joint(i).name: i for i in range(model.njnt)}
     aid = {model.actuator(i).name: i for i in range(model.nu)}
     rest = {a: R.rest_posture(a) for a in R.ARMS}
@@ -265,19 +267,20 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
             data.ctrl[aid[n]] = v
     cols = [jid[n] for n in plan.joint_names]
     act_cols = [aid[n] for n in plan.joint_names]
-    finger = R.finger_joint(arm)
-    mimic = finger.replace("_l_finger", "_r_finger")
+    mimic = [(plan.joint_names.index(R.finger_joint(a)),
+              aid[R.finger_joint(a).replace("_l_finger", "_r_finger")]) for a in arms]
+    arm_cols = [c for c, n in zip(cols, plan.joint_names, strict=True) if "finger" not in n]
     for c, v in zip(cols, plan.q[0], strict=True):
         data.qpos[model.jnt_qposadr[c]] = v
     mujoco.mj_forward(model, data)
 
-    grip_body = model.body(R.gripper_frame(arm)).id
+    grip_body = {a: model.body(R.gripper_frame(a)).id for a in arms}
     obj_body = {o.id: model.body(f"obj_{o.id}").id for o in plan.objects}
     obj_geom = {o.id: model.geom(f"obj_{o.id}").id for o in plan.objects}
     table_geom = model.geom("table_0").id
     robot_bodies = set(range(1, min(obj_body.values(), default=model.nbody)))
-    lo = model.jnt_range[cols[:7], 0]
-    hi = model.jnt_range[cols[:7], 1]
+    lo = model.jnt_range[arm_cols, 0]
+    hi = model.jnt_range[arm_cols, 1]
 
     renderer, writer, tmp_video = None, None, None
     if video is not None:
@@ -286,7 +289,7 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     next_frame = 0.0
 
     events = sorted(plan.events, key=lambda e: e["t"])
-    held: str | None = None
+    held: dict[str, str | None] = dict.fromkeys(arms)     # arm -> object it holds
     grasp_ok: dict[str, bool] = {}
     max_pen, max_limit = 0.0, 0.0
     n_steps_plan = int(np.ceil(plan.duration / cfg.timestep))
@@ -309,26 +312,29 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
         target = plan.q[k] * (1 - w) + plan.q[k + 1] * w
         # PD with velocity feed-forward: kp (q_ref - q) + kv (qd_ref - qd)
         data.ctrl[act_cols] = target + ff[k] * (0.0 <= t <= plan.duration)
-        data.ctrl[aid[mimic]] = -target[-1]
+        for col, act in mimic:
+            data.ctrl[act] = -target[col]
         while ev_i < len(events) and t >= events[ev_i]["t"]:
             ev = events[ev_i]
             ev_i += 1
             oid = ev.get("target", "")
-            if oid not in obj_body:
+            arm = ev.get("arm", arms[0])
+            if oid not in obj_body or arm not in arms:
                 continue
-            if ev["gripper"] == "close" and held is None:
-                ok = _inside(data.xpos[grip_body], plan, oid, data, obj_body, cfg.grasp_slack)
+            gb = grip_body[arm]
+            if ev["gripper"] == "close" and held[arm] is None:
+                ok = _inside(data.xpos[gb], plan, oid, data, obj_body, cfg.grasp_slack)
                 grasp_ok[oid] = ok
                 if ok:
-                    _weld(model, data, f"grasp_{arm}_{oid}", grip_body, obj_body[oid], True)
+                    _weld(model, data, f"grasp_{arm}_{oid}", gb, obj_body[oid], True)
                     model.geom_contype[obj_geom[oid]] = _HELD
                     model.geom_conaffinity[obj_geom[oid]] = _STATIC | _OBJECT
-                    held = oid
-            elif ev["gripper"] == "open" and held == oid:
-                _weld(model, data, f"grasp_{arm}_{oid}", grip_body, obj_body[oid], False)
+                    held[arm] = oid
+            elif ev["gripper"] == "open" and held[arm] == oid:
+                _weld(model, data, f"grasp_{arm}_{oid}", gb, obj_body[oid], False)
                 model.geom_contype[obj_geom[oid]] = _OBJECT
                 model.geom_conaffinity[obj_geom[oid]] = _ARM | _STATIC | _OBJECT | _HELD
-                held = None
+                held[arm] = None
         mujoco.mj_step(model, data)
         if step % sample_every == 0:
             for ci in range(data.ncon):
@@ -338,7 +344,7 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
                     other_g = g2 if g1 == table_geom else g1
                     if model.geom_bodyid[other_g] in robot_bodies:
                         max_pen = max(max_pen, -float(con.dist))
-            qa = data.qpos[model.jnt_qposadr[cols[:7]]]
+            qa = data.qpos[model.jnt_qposadr[arm_cols]]
             max_limit = max(max_limit, float(np.max(np.r_[lo - qa, qa - hi])))
             if t >= 0:
                 out_t.append(t)
@@ -355,8 +361,9 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
         os.replace(tmp_video, video)
 
     checks: dict[str, bool | float] = {}
-    tip = data.xpos[grip_body].copy()
-    axis = data.xmat[grip_body].reshape(3, 3)[:, 2].copy()
+    tip = data.xpos[grip_body[arms[0]]].copy()
+    axis = data.xmat[grip_body[arms[0]]].reshape(3, 3)[:, 2].copy()
+    holding = set(held.values())
     for tgt in plan.targets:
         oid = tgt.id
         pos = data.xpos[obj_body[oid]].copy()
@@ -364,19 +371,19 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
         if plan.action == "pick-up":
             checks[f"{oid}_height_m"] = base_z - scene.TABLE_TOP_Z
             checks[f"{oid}_lifted"] = base_z - scene.TABLE_TOP_Z >= cfg.lift_min
-            checks[f"{oid}_held"] = held == oid
+            checks[f"{oid}_held"] = oid in holding
         elif plan.action == "place":
             base = np.array([pos[0], pos[1], base_z])
             err = float(np.linalg.norm(base - np.asarray(plan.destination, float)))
             speed = float(np.linalg.norm(data.cvel[obj_body[oid]][3:]))
             checks[f"{oid}_place_error_m"] = err
-            checks[f"{oid}_placed"] = err <= cfg.place_tolerance and held != oid \
+            checks[f"{oid}_placed"] = err <= cfg.place_tolerance and oid not in holding \
                 and speed < cfg.rest_speed
         elif plan.action == "pack-up":
             bx, by, bz = scene.BIN_CENTRE
             inner = np.array(scene.BIN_SIZE[:2]) / 2 - scene.BIN_WALL
             inside = bool(np.all(np.abs(pos[:2] - (bx, by)) <= inner) and base_z < bz + scene.BIN_SIZE[2]
-                          and held != oid)
+                          and oid not in holding)
             checks[f"{oid}_in_bin"] = inside
         elif plan.action == "point":
             d = _axis_distance(tip, axis, pos)
