@@ -9,13 +9,15 @@ MuJoCo.  Placements the planner reports as out of reach are counted separately;
 ``success_rate`` is over the reachable ones.  ``--json`` prints one JSON document
 with ``success_rate`` (per action), ``reach_rate``, ``ik_ms`` (mean and max IK time
 per waypoint), ``plan_and_sim_s`` (one pick up, wall clock, median) and
-``realtime_factor`` (simulated / wall seconds of the physics).
+``realtime_factor`` (simulated / wall seconds of the physics); wall-clock figures
+are also given as CPU time, which a loaded machine disturbs less.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 
@@ -63,8 +65,10 @@ def run(n: int, seed: int, log=print) -> dict:
     out: dict = {"n_per_action": n, "seed": seed, "success_rate": {}, "reach_rate": {},
                  "failures": {}}
     ik_ms: list[float] = []
+    ik_cpu: list[float] = []
     pick_wall: list[float] = []
-    sim_s = wall_s = 0.0
+    pick_cpu: list[float] = []
+    sim_s = wall_s = cpu_s = 0.0
     for action in ("pick-up", "place", "pack-up", "point"):
         ok = reached = 0
         fails: dict[str, int] = {}
@@ -73,19 +77,22 @@ def run(n: int, seed: int, log=print) -> dict:
             n_t = int(rng.integers(1, 3)) if action == "pack-up" else 1
             targets = objs[:n_t]
             dest = free_spot(rng, objs) if action == "place" else None
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             try:
                 plan = make_plan(action, targets, objs, dest)
             except PlanningError:
                 continue
             reached += 1
             res = simulate(plan)
-            wall = time.perf_counter() - t0
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
             ik_ms += plan.ik_ms
+            ik_cpu += plan.ik_cpu_ms
             sim_s += res.sim_time
             wall_s += res.wall_time
+            cpu_s += res.cpu_time
             if action == "pick-up":
                 pick_wall.append(wall)
+                pick_cpu.append(cpu)
             if res.success:
                 ok += 1
             else:
@@ -97,9 +104,13 @@ def run(n: int, seed: int, log=print) -> dict:
         out["reach_rate"][action] = reached / n
         out["failures"][action] = fails
         log(f"{action:8s} success {ok}/{reached} reachable ({reached}/{n} placements)  {fails}")
-    out["ik_ms"] = {"mean": float(np.mean(ik_ms)), "max": float(np.max(ik_ms))}
-    out["plan_and_sim_s"] = float(np.median(pick_wall)) if pick_wall else None
-    out["realtime_factor"] = sim_s / wall_s if wall_s else None
+    out["ik_ms"] = {"mean": float(np.mean(ik_ms)), "p99": float(np.percentile(ik_ms, 99)),
+                    "max": float(np.max(ik_ms)), "cpu_mean": float(np.mean(ik_cpu)),
+                    "cpu_p99": float(np.percentile(ik_cpu, 99))}
+    out["plan_and_sim_s"] = {"median": float(np.median(pick_wall)), "max": float(np.max(pick_wall)),
+                             "cpu_median": float(np.median(pick_cpu))} if pick_wall else None
+    out["realtime_factor"] = {"wall": sim_s / wall_s, "cpu": sim_s / cpu_s} if wall_s else None
+    out["load_average"] = os.getloadavg()[0]
     return out
 
 
@@ -119,9 +130,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"\n{'action':10s}{'success':>10s}{'reach':>8s}")
         for a, v in res["success_rate"].items():
             print(f"{a:10s}{v:10.1%}{res['reach_rate'][a]:8.0%}")
-        print(f"IK per waypoint: mean {res['ik_ms']['mean']:.2f} ms, max {res['ik_ms']['max']:.2f} ms")
-        print(f"plan + sim of one pick up: {res['plan_and_sim_s']:.2f} s wall (median)")
-        print(f"simulation: {res['realtime_factor']:.0f}x real time")
+        ik, ps, rt = res["ik_ms"], res["plan_and_sim_s"], res["realtime_factor"]
+        print(f"IK per waypoint: mean {ik['mean']:.2f} ms, p99 {ik['p99']:.2f} ms, max "
+              f"{ik['max']:.2f} ms wall; mean {ik['cpu_mean']:.2f} ms CPU")
+        print(f"plan + sim of one pick up: median {ps['median']:.2f} s, max {ps['max']:.2f} s "
+              f"wall; median {ps['cpu_median']:.2f} s CPU")
+        print(f"simulation: {rt['wall']:.0f}x real time (wall), {rt['cpu']:.0f}x (CPU)")
+        print(f"(1-minute load average {res['load_average']:.1f})")
     return 0
 
 

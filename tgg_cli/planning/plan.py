@@ -94,7 +94,8 @@ class Plan:
     waypoints: list[dict[str, Any]] = field(default_factory=list)
     events: list[dict[str, Any]] = field(default_factory=list)
     ik_error_m: float = 0.0
-    ik_ms: list[float] = field(default_factory=list)   # IK time per waypoint [ms] (not serialised)
+    ik_ms: list[float] = field(default_factory=list)      # IK wall time per waypoint [ms] (not serialised)
+    ik_cpu_ms: list[float] = field(default_factory=list)  # IK CPU time per waypoint [ms] (not serialised)
 
     @property
     def duration(self) -> float:
@@ -209,6 +210,7 @@ class _Planner:
         self.waypoints: list[dict[str, Any]] = []
         self.ik_err = 0.0
         self.ik_ms: list[float] = []
+        self.ik_cpu_ms: list[float] = []
         self.finger = GRIPPER_OPEN
         self.n_lines = 0               # Cartesian lines solved so far
         self.events: list[tuple[int, str, str]] = []   # (move index, close|open, target id)
@@ -223,7 +225,7 @@ class _Planner:
         first = self.n_lines == 0
         self.n_lines += 1
         knots = [self.q.copy()]
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for k in range(1, n + 1):
             p = self.p + (target - self.p) * k / n
             steps, iters = (10, 15) if (first and k == 1) else (3, 8)
@@ -234,6 +236,7 @@ class _Planner:
             self.ik_err = max(self.ik_err, err)
             knots.append(q)
         self.ik_ms.append((time.perf_counter() - t0) * 1e3 / n)
+        self.ik_cpu_ms.append((time.process_time() - c0) * 1e3 / n)
         self.moves.append(("line", knots, self.finger))
         self.q, self.p = knots[-1], target
         self.waypoints.append({"name": name, "position": [round(float(v), 4) for v in target],
@@ -487,7 +490,7 @@ def _join(action, targets, objects, destination, segments: list[_Planner]) -> Pl
     col = {a: [names.index(n) for n in (*R.arm_joint_names(a), R.finger_joint(a))] for a in arms}
     current = np.concatenate([np.r_[R.rest_posture(a), GRIPPER_OPEN] for a in arms])
     times, rows, events, waypoints = [np.zeros(1)], [current[None, :]], [], []
-    t0, ik_err, ik_ms = 0.0, 0.0, []
+    t0, ik_err, ik_ms, ik_cpu_ms = 0.0, 0.0, [], []
     for seg in segments:
         ts, q, evs, wp_times = seg.trajectory()
         block = np.repeat(current[None, :], len(ts), axis=0)
@@ -501,12 +504,13 @@ def _join(action, targets, objects, destination, segments: list[_Planner]) -> Pl
         t0 += float(ts[-1])
         ik_err = max(ik_err, seg.ik_err)
         ik_ms += seg.ik_ms
+        ik_cpu_ms += seg.ik_cpu_ms
     return Plan(action=action, targets=list(targets), objects=objects,
                 destination=None if destination is None else
                 tuple(float(v) for v in destination),  # type: ignore[arg-type]
                 arm=arms[0] if len(arms) == 1 else "both", joint_names=names,
                 times=np.concatenate(times), q=np.vstack(rows), waypoints=waypoints,
-                events=events, ik_error_m=ik_err, ik_ms=ik_ms)
+                events=events, ik_error_m=ik_err, ik_ms=ik_ms, ik_cpu_ms=ik_cpu_ms)
 
 
 def example_objects() -> list[WorldObject]:

@@ -93,6 +93,7 @@ class SimResult:
     object_poses: dict[str, np.ndarray] = field(default_factory=dict)  # id -> (n_samples, 7) pos+quat
     sim_time: float = 0.0     # simulated seconds
     wall_time: float = 0.0    # wall-clock seconds of the physics loop
+    cpu_time: float = 0.0     # CPU seconds of the physics loop
 
     def to_json(self) -> dict:
         return {"success": bool(self.success),
@@ -302,7 +303,7 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     qd_ref = np.diff(plan.q, axis=0) / np.diff(t_plan)[:, None]          # (n - 1, n_joints)
     kv_over_kp = np.array([_kv(n, cfg) / _gain(n, cfg) for n in plan.joint_names])
     ff = np.vstack([qd_ref, qd_ref[-1:] * 0]) * kv_over_kp
-    wall0 = time.perf_counter()
+    wall0, cpu0 = time.perf_counter(), time.process_time()
     ev_i = 0
     for step in range(n_settle + n_steps_plan + n_end):
         t = (step - n_settle) * cfg.timestep
@@ -354,7 +355,7 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
         if renderer is not None and t >= next_frame:
             next_frame += frame_dt
             _write_frame(renderer, writer, data)
-    wall = time.perf_counter() - wall0
+    wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
     if writer is not None:
         writer.release()
         renderer.close()
@@ -404,7 +405,8 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     return SimResult(success=success, checks=checks, ik_error_m=float(plan.ik_error_m),
                      times=np.asarray(out_t), q=np.asarray(out_q), message=message,
                      object_poses={k: np.asarray(v) for k, v in poses.items()},
-                     sim_time=(n_settle + n_steps_plan + n_end) * cfg.timestep, wall_time=wall)
+                     sim_time=(n_settle + n_steps_plan + n_end) * cfg.timestep, wall_time=wall,
+                     cpu_time=cpu)
 
 
 def _inside(tip: np.ndarray, plan: Plan, oid: str, data, obj_body: dict, slack: float) -> bool:
