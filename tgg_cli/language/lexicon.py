@@ -74,7 +74,6 @@ _add("DET", "your", "Yours")
 # "this"/"that" are determiners before a nominal and pronouns (or "that" a relative
 # pronoun) elsewhere; "these"/"those" alone are plural pronouns: see tokenise()
 _add("THAT", "that")
-_add("THIS", "this")
 _add("MINE", "mine ours", "Mine")
 _add("MINE", "yours", "Yours")
 _add("ADJ", "other another", "Other")
@@ -118,16 +117,16 @@ _noun("Object", "object/objects thing/things item/items")
 _noun("Human", "person/people human/humans man/men woman/women guy/guys user/users "
                "operator/operators")
 _noun("Robot", "robot/robots baxter")
-_add("ONE", "one")
-_add("ONE", "ones", None, "pl")
+# "one" is a noun for any object ("the red one"); "that one" is a pronoun
+_add("NOUN", "one", "Object")
+_add("NOUN", "ones", "Object", "pl")
 
 # --- pronouns ----------------------------------------------------------------------
-_add("IPRON", "i we", "Human")
-_add("ME", "me us myself ourselves", "Human")
-_add("YOU", "you yourself", "Robot")
-_add("HE", "he she him her someone somebody", "Human")
-_add("IT", "it", "Anaphor")
-_add("THEM", "them they", "Anaphor", "pl")
+# persons: the human (I, me, he, she...) or the robot (you)
+_add("PERS", "i we me us myself ourselves he she him her someone somebody", "Human")
+_add("PERS", "you yourself", "Robot")
+_add("PRON", "it", "Anaphor")
+_add("PRON", "them they", "Anaphor", "pl")
 _add("WHICH", "which who whom")
 
 # --- verbs -------------------------------------------------------------------------
@@ -236,16 +235,20 @@ OPENINGS: tuple[tuple[str, ...], ...] = tuple(tuple(s.split()) for s in (
 ))
 
 # categories that can start a nominal after "this"/"that"/"these"/"those"
-_NOMINAL = frozenset({"ADJ", "NOUN", "ONE", "UNK", "MIDDLE"})
-_DEMONSTRATIVES = {"this": "THIS", "that": "THAT", "these": "THEM", "those": "THEM"}
+_NOMINAL = frozenset({"ADJ", "NOUN", "UNK", "MIDDLE"})
+_DEMONSTRATIVES = {"this": "PRON", "that": "THAT", "these": "PRON", "those": "PRON"}
+# before a nominal these are adjectives ("the left cup", "the middle one")
+_POSITIONS = frozenset({"LEFT", "RIGHT", "MIDDLE"})
 
 
 def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
     """Categorise normalised words: a list of ``(category, word, entry)``.
 
-    Two readings depend on the next word: a demonstrative before a nominal is a
+    Some readings depend on the next word: a demonstrative before a nominal is a
     determiner ("that cup"), otherwise a pronoun ("pick that up", "those are mine")
-    or, for "that", a relative pronoun; "going to" is one future auxiliary.
+    or, for "that", a relative pronoun; "left"/"right"/"middle" before a nominal are
+    adjectives ("the left cup"); "going to" is one future auxiliary.  Multi-word
+    prepositions and positions ("next to", "on the right") become one token.
     """
     out: list[tuple[str, str, Entry]] = []
     n = len(words)
@@ -275,7 +278,10 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
                 e = Entry("DET", None, "pl" if w in ("these", "those") else None)
             else:
                 cat = _DEMONSTRATIVES[w]
-                e = Entry(cat, "Anaphor", "pl" if cat == "THEM" else None)
+                e = Entry(cat, "Anaphor", "pl" if w in ("these", "those") else None)
+        elif cat in _POSITIONS and nxt is not None and lookup(nxt).category in _NOMINAL:
+            cat = "ADJ"
+            e = Entry("ADJ", e.name)
         out.append((cat, w, e))
         i += 1
     return out

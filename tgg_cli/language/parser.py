@@ -199,15 +199,15 @@ def _parse_words(words: list[str], text: str, cache: bool) -> ParsedUtterance:
 # ---- error messages ----------------------------------------------------------------------
 _EXPECTED_HINTS = {
     "NOUN": "a noun (cup, box, fruit...)", "ADJ": "an adjective (red, small, oldest...)",
-    "DET": "a determiner (the, my...)", "UNK": "a noun", "ONE": "'one'",
+    "DET": "a determiner (the, my...)", "UNK": "a noun",
     "PREP": "a preposition (on, next to...)", "REGION": "a position (on the right...)",
     "V_PICK": "'pick'", "V_LIFT": "a verb (lift, grab, take...)", "V_PUT": "'put'",
     "V_PLACE": "a verb (place, set...)", "V_SLIDE": "'slide'", "V_MOVE": "'move'",
     "V_APPROACH": "'approach'", "V_POINT": "'point'", "V_SHOW": "'show'",
     "V_PACK": "'pack'", "AUX": "an auxiliary (will, did...)", "BE": "'is'/'are'",
     "NOT": "'not'", "AND": "'and'", "THEN": "'then'", "SEP": "the end of a sentence",
-    "IPRON": "'I'", "ME": "'me'", "YOU": "'you'", "HE": "'he'/'she'", "IT": "'it'",
-    "THEM": "'them'", "THAT": "'that'", "THIS": "'this'", "WHICH": "'which'",
+    "PERS": "a person (I, me, you, he...)", "PRON": "a pronoun (it, them...)",
+    "THAT": "'that'", "WHICH": "'which'",
     "MINE": "'mine'", "MIDDLE": "'middle'", "LEFT": "'left'", "RIGHT": "'right'",
     "UP": "'up'", "DOWN": "'down'", "AWAY": "'away'", "BACK": "'back'", "OUT": "'out'",
     "FROM": "'from'", "TOWARD": "'toward'", "AT": "'at'", "TO": "'to'", "OF": "'of'",

@@ -114,6 +114,9 @@ class Semantics:
         toks = list(tree.scan_values(lambda v: isinstance(v, Token)))
         return sorted(toks, key=lambda t: t.start_pos)
 
+    def _is_one(self, tok: Token) -> bool:
+        return tok.type == "NOUN" and self._word(tok) in ("one", "ones")
+
     def _text(self, tree: Tree | Token) -> str:
         return " ".join(self._word(t) for t in self._tokens(tree))
 
@@ -303,7 +306,11 @@ class Semantics:
             v = self._new_var()
             cls = self._entry(c).name or "Human"
             return NounPhrase(v, [Predicate(cls, (v,))], Phrase("NP", (self._word(c),), var=v))
-        return self.np_full(c)
+        # simple_np: "the person", "the robot", "a man"
+        v = self._new_var()
+        noun = c.children[-1]
+        return NounPhrase(v, [Predicate(self._entry(noun).name or "Object", (v,))],
+                          Phrase("NP", self._own_words(c.children), var=v))
 
     # ---- declaratives with the copula ------------------------------------------------------
     def copular(self, tree: Tree) -> Clause:
@@ -336,7 +343,13 @@ class Semantics:
         nps_t, vgroup_t, *_, owner = tree.children
         subjects = self.nps(nps_t)
         negated = any(t.type == "NOT" for t in vgroup_t.children)
-        name = "Yours" if owner.type == "YOU" else "Mine"
+        owner_word = self._word(owner)
+        if self._entry(owner).name == "Robot":
+            name = "Yours"
+        elif owner_word in ("me", "us", "myself", "ourselves"):
+            name = "Mine"
+        else:
+            raise ParseError(f'say "belongs to me" or "to you", not "to {owner_word}"')
         return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
                       asserts=[Assertion(name, (s.var,), negated) for s in subjects],
                       tree=_aggregate(subjects))
@@ -366,7 +379,7 @@ class Semantics:
             if tok.type == "UNK":
                 name = fact_name(singular(self._word(tok)) if isinstance(c, Tree)
                                  and c.data == "chead" else self._word(tok))
-            elif tok.type == "ONE":
+            elif self._is_one(tok):
                 class_head = True
                 continue
             else:
@@ -434,14 +447,14 @@ class Semantics:
         mod_names = [self._entry(t).name for t, _ in mods]
 
         # pronoun-like: "that one", "this one", "the other one", "the other"
-        if head is not None and head.type == "ONE" and not mods and \
+        if head is not None and self._is_one(head) and not mods and \
                 any(w in ("this", "that") for w in det_words):
             return self._anaphor(v, "Anaphor", own_words, postmods)
-        if mod_names == ["Other"] and (head is None or head.type == "ONE"):
+        if mod_names == ["Other"] and (head is None or self._is_one(head)):
             return self._anaphor(v, "Other", own_words, postmods)
 
         own: list[Predicate] = []
-        head_class = head is not None and head.type in ("NOUN", "ONE")
+        head_class = head is not None and head.type == "NOUN"
         for name in det_names:
             if head_class:                          # "my box" -> Mine(x) ∧ Box(x)
                 own.append(Predicate(name, (v,)))
@@ -458,8 +471,6 @@ class Semantics:
             plural = plural or e.form == "pl"
             if head.type == "UNK":                  # "my snack" -> Snack(x)
                 own.append(Predicate(fact_name(singular(self._word(head))), (v,)))
-            elif head.type == "ONE":
-                own.append(Predicate("Object", (v,)))
             else:
                 own.append(Predicate(e.name or "Object", (v,)))
         if not own:                                  # only dropped words: still a thing
