@@ -23,8 +23,13 @@ lint: setup
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check . || true
 
+# The paper's example (c): "The box and the can are my snack." "Pack up my snack."
 demo: setup
-	$(BIN)/python -m tgg_cli.demo
+	$(BIN)/tgg corpus build --spec corpus/examples/c_box_and_can_snack.yaml -o demo_out/corpus
+	$(BIN)/tgg ground demo_out/corpus/episodes/example-c.mcap --plans demo_out/plans \
+		--simulate --rrd demo.rrd
+	@echo
+	@echo "Wrote demo.rrd. Open it in Rerun with:  $(BIN)/rerun demo.rrd"
 
 bench: setup
 	@for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

@@ -21,25 +21,79 @@ def ground(
     beam: int = typer.Option(8, "--beam", min=1, help="DCG beam width."),
     graph: bool = typer.Option(False, "--graph", help="With --json: include each command's "
                                "DCG grounding graph."),
+    simulate: bool = typer.Option(False, "--simulate", help="Simulate each grounded command's "
+                                  "Baxter plan in MuJoCo (implies a plans folder)."),
+    rrd: Path = typer.Option(None, "--rrd", help="Write a Rerun recording of the run here "
+                             "(open it with `rerun OUT.rrd`).", dir_okay=False),
 ) -> None:
     """Ground every utterance in what was seen and said before it, in time order."""
     from tgg_cli.grounding import ground_recording
     from tgg_cli.knowledge import FactState
 
     k = FactState.load(state) if state is not None and state.exists() else FactState()
+    k0 = k.copy()
+    tmp_plans = None
+    if plans is None and (simulate or rrd is not None):
+        import tempfile
+
+        tmp_plans = tempfile.TemporaryDirectory(prefix="tgg-plans-")
+        plans = Path(tmp_plans.name)
     report = ground_recording(recording, state=k, beam=beam, plans_dir=plans)
     if state is not None:
         k.save(state)
         err_console.print(f"saved fact state to {state}")
+    sims = simulate_steps(report) if simulate else {}
+    if rrd is not None:
+        from tgg_cli.viz.episode import write_grounding_rrd
+
+        write_grounding_rrd(recording, report, rrd, sims=sims, initial_state=k0)
+        err_console.print(f"wrote {rrd} — open it with `rerun {rrd}`")
     if json_out:
-        print_json(report.to_json(graph=graph))
+        doc = report.to_json(graph=graph)
+        for i, r in sims.items():
+            doc["steps"][i]["simulation"] = {"success": r.success, "checks": r.checks,
+                                             "ik_error_m": r.ik_error_m, "message": r.message}
+        if tmp_plans is not None:
+            for s in doc["steps"]:
+                s.pop("plan", None)
+        print_json(doc)
         return
+    print_grounding_table(report, recording.name, sims)
+
+
+def simulate_steps(report) -> dict:
+    """Simulate the plan of every grounded command; step index -> SimResult."""
+    import json as _json
+
+    from tgg_cli.planning import Plan
+    from tgg_cli.planning import simulate as run_sim
+
+    out = {}
+    for i, s in enumerate(report.steps):
+        if s.plan and Path(s.plan).exists():
+            plan = Plan.from_json(_json.loads(Path(s.plan).read_text()))
+            res = run_sim(plan)
+            out[i] = res
+            style = "green" if res.success else "red"
+            err_console.print(f"simulated {s.action} {', '.join(s.targets)}: "
+                              f"[{style}]{res.message}[/]")
+        elif s.plan_error:
+            err_console.print(f"[red]no plan[/] for {s.utterance!r}: {s.plan_error}")
+    return out
+
+
+def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
+    """The readable form of a grounding report: an utterance a row, then the facts."""
     from rich.table import Table
 
-    table = Table(title=f"grounding {recording.name}", show_lines=False)
-    for col in ("t [s]", "utterance", "status", "grounding", "conf.", "evidence"):
+    table = Table(title=f"grounding {name}", show_lines=False)
+    sims = sims or {}
+    cols = ["t [s]", "utterance", "status", "grounding", "conf.", "evidence"]
+    if sims:
+        cols.append("simulation")
+    for col in cols:
         table.add_column(col, overflow="fold")
-    for s in report.steps:
+    for i, s in enumerate(report.steps):
         if s.mood == "imperative":
             what = f"{s.action} {', '.join(s.targets)}".strip()
             if s.destination:
@@ -59,7 +113,12 @@ def ground(
         ev = f"{s.evidence['t0']:.1f}-{s.evidence['t1']:.1f} {s.evidence['source']}" \
             if s.evidence else ""
         style = {"ok": "green", "ambiguous": "yellow"}.get(s.status, "red")
-        table.add_row(f"{s.t:.1f}", s.utterance, f"[{style}]{s.status}[/]", what, conf, ev)
+        row = [f"{s.t:.1f}", s.utterance, f"[{style}]{s.status}[/]", what, conf, ev]
+        if sims:
+            r = sims.get(i)
+            row.append("" if r is None else ("[green]success[/]" if r.success else
+                                            f"[red]failed[/] {r.message}"))
+        table.add_row(*row)
     out_console.print(table)
     if report.facts:
         facts = Table(title="facts (belief)")
