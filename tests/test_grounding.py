@@ -299,3 +299,28 @@ def test_cli_end_to_end_with_state_and_plans(tmp_path):
     assert "Snack" in json.loads((tmp_path / "K.json").read_text())["facts"]
     r = CliRunner().invoke(app, ["ground", str(path)])
     assert r.exit_code == 0 and "Point at my snack" in r.stdout
+
+
+def test_objects_at_follows_a_moved_object():
+    from tgg_cli.grounding import objects_at
+    from tgg_cli.recording.types import Detection, FrameDetections, WorldObject
+
+    def det(c, cls="cup"):
+        p = {k: 0.0 for k in ("fruit", "cup", "box", "can", "hand")}
+        p[cls] = 1.0
+        return Detection((0, 0, 1, 1), p, {"red": 1.0}, {"small": 1.0}, c, (0.05,) * 3, 0.9)
+
+    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, -0.1), (0.06,) * 3),
+             WorldObject("o2", "box", "red", "large", (0.8, 0.2, -0.1), (0.1,) * 3)]
+    frames = []
+    for k in range(20):
+        y = 0.0 - 0.01 * k                      # o1 slides 19 cm to the right
+        dets = [det((0.7, y, -0.1)), det((0.8, 0.2, -0.1), "box")]
+        if 8 <= k < 12:                          # occluded by the hand for four frames
+            dets = [dets[1], det((0.7, y, 0.0), "hand")]
+        frames.append(FrameDetections(k / 15, dets))
+    now = objects_at(world, frames, t=10.0)
+    assert abs(now["o1"].position[1] - (-0.19)) < 1e-6
+    assert now["o2"].position == (0.8, 0.2, -0.1)
+    early = objects_at(world, frames, t=0.2)
+    assert abs(early["o1"].position[1] - (-0.03)) < 1e-6

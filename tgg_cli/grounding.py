@@ -661,8 +661,9 @@ class TemporalGrounder:
         from tgg_cli.planning import make_plan
 
         assert self.plans_dir is not None
+        now = objects_at(self.world, self.frames, step.t)
         try:
-            plan = make_plan(action, [self.objects[o] for o in targets], self.world,
+            plan = make_plan(action, [now[o] for o in targets], list(now.values()),
                              self._destination_point(dest, targets) if action == "place" else None)
         except (PlanningError, InputError) as e:
             step.plan_error = str(e)
@@ -681,6 +682,48 @@ class TemporalGrounder:
                 os.unlink(tmp)
             raise
         step.plan = str(path)
+
+
+def objects_at(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
+               gate: float = 0.08, gate_growth: float = 0.03) -> dict[str, WorldObject]:
+    """The world's objects with their poses at time ``t``, followed through the detections.
+
+    Each object starts at its known initial pose and is associated, frame by frame,
+    with the nearest unclaimed non-hand detection whose class is compatible (greedy
+    assignment on a distance scaled by the class probability).  The gate widens by
+    ``gate_growth`` for every frame the object went unseen (occluded by the hand,
+    carried), so an object put down elsewhere is picked up again.  The plan needs
+    where the objects are now, not where they started.
+    """
+    import dataclasses
+
+    import numpy as np
+
+    ids = [o.id for o in world]
+    pos = np.array([o.position for o in world], dtype=float).reshape(-1, 3)
+    missed = np.zeros(len(world))
+    for f in frames:
+        if f.t > t:
+            break
+        dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5]
+        if not dets or not len(world):
+            missed += 1
+            continue
+        c = np.array([d.centre for d in dets], dtype=float)
+        pc = np.array([[max(d.cls.get(o.cls, 0.0), 0.05) for d in dets] for o in world])
+        dist = np.linalg.norm(pos[:, None, :] - c[None, :, :], axis=2)
+        cost = dist / np.sqrt(pc)
+        limit = (gate + gate_growth * missed)[:, None]
+        seen = np.zeros(len(world), bool)
+        used = np.zeros(len(dets), bool)
+        for flat in np.argsort(cost, axis=None):
+            i, j = divmod(int(flat), len(dets))
+            if seen[i] or used[j] or dist[i, j] > limit[i, 0]:
+                continue
+            pos[i], seen[i], used[j] = c[j], True, True
+        missed = np.where(seen, 0, missed + 1)
+    return {oid: dataclasses.replace(o, position=tuple(float(v) for v in pos[k]))
+            for k, (oid, o) in enumerate(zip(ids, world, strict=True))}
 
 
 def _phrases(tree: Phrase) -> list[Phrase]:
