@@ -638,6 +638,13 @@ class ScalingResult:
     plot: str | None = None
     notes: list[str] = field(default_factory=list)
 
+    def uncapped_ms(self) -> list[float]:
+        """No state: the time each step would take with the whole joint enumerated,
+        extrapolated from the measured cost per assignment (= ``ms`` where uncapped)."""
+        return [m - j + j * size / max(1, n) for m, j, size, n in
+                zip(self.ms["no_state"], self.joint_ms, self.joint_size, self.joint_enumerated,
+                    strict=True)]
+
     def to_json(self) -> dict[str, Any]:
         def strat(s: str) -> dict[str, Any]:
             d: dict[str, Any] = {"ms": [round(x, 3) for x in self.ms[s]],
@@ -654,6 +661,7 @@ class ScalingResult:
                 d["joint_size"] = self.joint_size
                 d["joint_cap"] = self.joint_cap
                 d["joint_ms"] = [round(x, 3) for x in self.joint_ms]
+                d["uncapped_ms_estimate"] = [round(x, 1) for x in self.uncapped_ms()]
             return d
 
         return {"t": self.t, **{s: strat(s) for s in STRATEGIES},
@@ -871,17 +879,26 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     for s in STRATEGIES:
         ax.plot(t, result.ms[s], "o-", color=colours[s],
                 label=f"{labels[s]} (slope {result.slopes[s + '_ms_vs_t']:.2f})")
+    capped = [k for k in range(len(t)) if result.joint_enumerated[k] < result.joint_size[k]]
+    if capped:
+        k0 = max(0, capped[0] - 1)
+        ax.plot(t[k0:], result.uncapped_ms()[k0:], "o--", color=colours["no_state"], alpha=0.45,
+                mfc="none", label="no state, whole joint (extrapolated)")
     ax.plot(t, result.update_ms, "x--", color=colours["full_state"], alpha=0.6,
             label="full state: eager update per stretch")
+    tt = np.asarray(t, float)
+    for s, power, style in (("tgg", 1, ":"), ("no_state", 2, "-.")):
+        ax.plot(tt, result.ms[s][-1] * (tt / tt[-1]) ** power, style, color="0.55", lw=1,
+                label=f"guide ∝ t{'²' if power == 2 else ''}")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xticks(t)
+    ax.set_xticks([x for x in t if x in (1, 2, 3, 4, 6, 8, 12, 16, 24, 32)])
     ax.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
     ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("utterances t")
     ax.set_ylabel("CPU time per step [ms]")
     ax.set_title("Grounding time (log-log)")
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
+    ax.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     ax = axes[1]
     for s in ("tgg", "full_state"):
