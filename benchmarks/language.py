@@ -54,7 +54,7 @@ PAPER = [
 COMMANDS = ["pick up", "lift", "grab", "point at", "point to", "pack up", "put away",
             "can you pick up", "please point at", "could you lift"]
 MODS = ["", "red ", "green ", "yellow ", "small ", "large ", "oldest ", "leftmost ",
-        "big red ", "my "]
+        "big red ", "fresh "]
 HEADS = ["object", "cup", "mug", "box", "carton", "can", "fruit", "block", "one"]
 AGENTS = ["I", "the person", "the human", "he", "she", "you"]
 VERBS = ["put down", "picked up", "slid", "moved toward you", "moved away from the robot",

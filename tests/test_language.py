@@ -159,6 +159,15 @@ TABLE = [
     ('the fruit, the box and the can are my snack', [D('Fruit(x) ∧ Box(y) ∧ Can(z)', ['Snack(x)', 'Snack(y)', 'Snack(z)'])]),
     ('the red cup is mine, pick it up', [D('Red(x) ∧ Cup(x)', ['Mine(x)']), I('Anaphor(x)', 'PickUp', ['x'])]),
     ('hey robot, grab the cup', [I('Cup(x)', 'PickUp', ['x'])]),
+    ('point at the middle one', [I('Middle(x) ∧ Object(x)', 'Point', ['x'])]),
+    ('pick up all the cups', [I('Cup(x)', 'PickUp', ['x'], plural=['x'])]),
+    ('put it on the left box', [I('Anaphor(x) ∧ Leftmost(y) ∧ Box(y)', 'Place', ['x'], dest='y')]),
+    ('the cup in the middle is mine', [D('Cup(x) ∧ Middle(x)', ['Mine(x)'])]),
+    ('pick up the cup again', [I('Cup(x)', 'PickUp', ['x'])]),
+    ('the cup that is not mine is red', [D('Cup(x) ∧ ¬Mine(x)', ['Red(x)'])]),
+    ('pick up the cup the person is holding', [I('Human(x) ∧ PickUp(x,y) ∧ Cup(y)', 'PickUp', ['y'], tense='present')]),
+    ('move the box to the tray', [I('Box(x) ∧ Tray(y)', 'Place', ['x'], dest='y')]),
+    ('show me the box that you picked up', [I('Robot(x) ∧ PickUp(x,y) ∧ Box(y)', 'Point', ['y'], tense='past')]),
 ]
 
 
@@ -324,6 +333,8 @@ def test_parse_errors_name_the_place_and_what_was_expected():
         parse("pick up the box " * 40)
     with pytest.raises(ParseError):
         parse(None)  # type: ignore[arg-type]
+    with pytest.raises(ParseError, match="belongs to me"):
+        parse("the cup belongs to him")
 
 
 def test_error_message_is_one_line():

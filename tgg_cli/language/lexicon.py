@@ -225,7 +225,7 @@ def lookup(word: str) -> Entry:
 
 # filler words speech-to-text leaves; removed everywhere before parsing
 FILLERS = frozenset("um umm uh uhh er erm ah hmm mm okay ok alright please now well so "
-                    "just also too actually kindly oh hey".split())
+                    "just also too actually kindly oh hey again".split())
 # polite or indirect openings removed at the start of a clause ("can you ...?")
 OPENINGS: tuple[tuple[str, ...], ...] = tuple(tuple(s.split()) for s in (
     "i would like you to", "i want you to", "i need you to", "i would like to",
@@ -262,6 +262,9 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
             continue
         for span in range(min(_MAX_MULTI, n - i), 1, -1):
             e = MULTIWORD.get(tuple(words[i:i + span]))
+            if e is not None and e.category == "REGION" and i + span < n and \
+                    lookup(words[i + span]).category in _NOMINAL:
+                e = None                    # "at the middle one": not a position
             if e is not None:
                 out.append((e.category, " ".join(words[i:i + span]), e))
                 i += span
