@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import typer
@@ -24,7 +25,8 @@ def build(
     spec: Path | None = typer.Option(None, "--spec", exists=True, dir_okay=False,
                                      help="Render the episodes of this spec file instead "
                                           "(docs/corpus.md)."),
-    workers: int = typer.Option(1, "--workers", "-j", min=1, help="Parallel render processes."),
+    workers: int = typer.Option(min(2, os.cpu_count() or 1), "--workers", "-j", min=1,
+                                help="Parallel render processes."),
     max_frames: int | None = typer.Option(None, "--max-frames", min=1,
                                           help="Cut every recording at N frames (quick tests)."),
     fresh: bool = typer.Option(False, "--fresh",
