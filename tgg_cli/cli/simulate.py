@@ -26,7 +26,8 @@ def register(app: typer.Typer) -> None:
 
 @handle_errors
 def simulate_command(
-    source: Path | None = typer.Argument(None, help="PLAN.json, or a recording (.mcap) whose "
+    source: Path | None = typer.Argument(None, metavar="PLAN.json|REC.mcap",
+                                         help="PLAN.json, or a recording (.mcap) whose "
                                          "annotated commands are planned and simulated."),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
     video: Path | None = typer.Option(None, "--video", help="Write an .mp4 of the simulation "
