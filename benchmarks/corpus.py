@@ -90,6 +90,9 @@ def main() -> None:
     if args.corpus is not None:
         fig = load_index(args.corpus)["figures"]
         res.update(build_minutes=fig["build_minutes"], disk_mb=fig["disk_mb"],
+                   cpu_minutes=fig.get("cpu_minutes"),
+                   idle_2core_minutes=round(fig["cpu_minutes"] / 2.0, 2)
+                   if fig.get("cpu_minutes") else None,
                    frames=fig["frames"], recordings=fig["recordings"], source=str(args.corpus))
         if fig.get("reused"):
             res["note"] = f"{fig['reused']} recordings reused: build_minutes is not a full build"
@@ -99,6 +102,8 @@ def main() -> None:
             fig = build(Path(tmp) / "c", episodes=n_ep, workers=args.workers)
         scale = full_frames / max(fig["frames"], 1)
         res.update(build_minutes=round(fig["build_minutes"] * scale, 2),
+                   cpu_minutes=round(fig["cpu_minutes"] * scale, 2),
+                   idle_2core_minutes=round(fig["cpu_minutes"] * scale / 2.0, 2),
                    disk_mb=round(fig["disk_mb"] * scale, 1), frames=full_frames,
                    measured_frames=fig["frames"], measured_minutes=fig["build_minutes"],
                    workers=args.workers, extrapolated=bool(args.quick))
@@ -114,7 +119,8 @@ def main() -> None:
         if k in res:
             cmp = ">=" if k == "render_fps" else "<="
             print(f"{k:<16}{res[k]:>12}{cmp + ' ' + str(v):>12}  {'yes' if res['meets'][k] else 'NO'}")
-    for k in ("pipeline_fps", "frames", "measured_frames", "measured_minutes", "workers",
+    for k in ("cpu_minutes", "idle_2core_minutes", "pipeline_fps", "frames", "measured_frames",
+              "measured_minutes", "workers",
               "extrapolated", "cpu_load", "note"):
         if k in res:
             print(f"{k:<16}{res[k]!s:>12}")

@@ -139,6 +139,7 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
         results = _reusable(out, jobs, width, height, jpeg_quality)
         jobs = [(k, s) for k, s in jobs if s.id not in results]
     n_reused = len(results)
+    cpu0 = _cpu_seconds()
     bar = _progress(progress, len(jobs))
     args = [(k, s.to_json(), str(out), width, height, jpeg_quality, max_frames) for k, s in jobs]
     try:
@@ -160,6 +161,7 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     finally:
         bar.close()
     minutes = (time.perf_counter() - t_start) / 60.0
+    cpu_minutes = (_cpu_seconds() - cpu0) / 60.0
     index = {
         "version": INDEX_VERSION, "seed": seed, "spec": str(spec) if spec else None,
         "width": width, "height": height, "fps": scene.CAMERA_FPS, "jpeg_quality": jpeg_quality,
@@ -170,12 +172,21 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     disk = sum((out / r[k]).stat().st_size for r in results.values()
                for k in ("recording", "labels"))
     index["figures"] = {"recordings": len(results), "reused": n_reused, "frames": n_frames,
-                        "build_minutes": round(minutes, 3), "disk_mb": round(disk / 2**20, 2),
+                        "build_minutes": round(minutes, 3), "cpu_minutes": round(cpu_minutes, 3),
+                        "disk_mb": round(disk / 2**20, 2),
                         "workers": workers,
                         "ill_posed": [e["id"] for e in index["episodes"] if not e["well_posed"]],
                         "disagree_with_spec": [e["id"] for e in index["episodes"]
                                                if e.get("agrees_with_spec") is False]}
     return _write_json(out / "index.json", index)
+
+
+def _cpu_seconds() -> float:
+    """CPU time of this process and its finished children (user + system) [s]."""
+    import resource
+
+    a, b = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
 
 
 def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height: int,
