@@ -34,6 +34,8 @@ class DetectionLattice:
     score : array, shape (T, D) — P(object or hand)
     velocity : array, shape (T, D, 3) — [m/s], central difference between the
         most similar detections about ``velocity_lag`` s before and after
+    virtual : array, shape (T, D), bool — a coasting slot (see :func:`add_coasting`),
+        not a detection of the frame
     """
 
     t: np.ndarray
@@ -45,6 +47,11 @@ class DetectionLattice:
     size: np.ndarray
     score: np.ndarray
     velocity: np.ndarray
+    virtual: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.virtual is None:
+            self.virtual = np.zeros(self.valid.shape, bool)
 
     @property
     def n_frames(self) -> int:
@@ -67,7 +74,8 @@ class DetectionLattice:
     def slice(self, t0: int, t1: int) -> DetectionLattice:
         """Frames t0..t1-1 (views, no copy)."""
         return DetectionLattice(*(getattr(self, f)[t0:t1] for f in (
-            "t", "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity")))
+            "t", "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity",
+            "virtual")))
 
     def gather(self, cand: np.ndarray) -> DetectionLattice:
         """The sub-lattice of candidate detections ``cand``, shape (T, k) (-1 = none):
@@ -80,12 +88,14 @@ class DetectionLattice:
 
         valid = g(self.valid) & (cand >= 0)
         return DetectionLattice(self.t, valid, g(self.centre), g(self.extent), g(self.cls),
-                                g(self.colour), g(self.size), g(self.score), g(self.velocity))
+                                g(self.colour), g(self.size), g(self.score), g(self.velocity),
+                                g(self.virtual))
 
     @classmethod
     def from_frames(cls, frames: Sequence[FrameDetections] | DetectionLattice,
-                    velocity_lag: float = 0.25) -> DetectionLattice:
-        """Pad a sequence of frames (sorted by time) into a lattice."""
+                    velocity_lag: float = 0.25, coasting: int = 3) -> DetectionLattice:
+        """Pad a sequence of frames (sorted by time) into a lattice, with up to
+        ``coasting`` virtual slots per frame for missed detections."""
         if isinstance(frames, DetectionLattice):
             return frames
         T = len(frames)
@@ -124,7 +134,63 @@ class DetectionLattice:
         lat = cls(t, valid, centre, pad(flat_e, 0.0), pad(flat_cls, 0.0), pad(flat_col, 0.0),
                   pad(flat_size, 0.0), pad(flat_s, 0.0), np.zeros_like(centre))
         lat.velocity = estimate_velocity(lat, velocity_lag)
-        return lat
+        return add_coasting(lat, coasting) if coasting else lat
+
+
+def add_coasting(lat: DetectionLattice, n_virtual: int = 3, max_age: int = 8,
+                 gate: float = 0.06, decay: float = 0.7) -> DetectionLattice:
+    """Bridge missed detections with virtual "coasting" slots.
+
+    A detection (real or coasting, younger than ``max_age`` frames) that has no
+    detection within ``gate`` metres of its constant-velocity prediction in the
+    next frame continues there as a virtual detection with the same appearance
+    and ``decay`` times its score (at most ``n_virtual`` per frame, the
+    best-scoring first).  A tracker can then ride through a short occlusion with
+    its motion model intact, instead of through "unseen", which forgets where
+    the object was.  Returns a lattice with ``D + n_virtual`` slots.
+    """
+    T, D = lat.valid.shape
+    V = int(n_virtual)
+    W = D + V
+
+    def widen(a: np.ndarray, fill: float | bool) -> np.ndarray:
+        out = np.full((T, W) + a.shape[2:], fill, dtype=a.dtype)
+        out[:, :D] = a
+        return out
+
+    valid, centre, extent = widen(lat.valid, False), widen(lat.centre, 0.0), widen(lat.extent, 0.0)
+    cls_, colour, size = widen(lat.cls, 0.0), widen(lat.colour, 0.0), widen(lat.size, 0.0)
+    score, velocity = widen(lat.score, 0.0), widen(lat.velocity, 0.0)
+    virtual = np.zeros((T, W), bool)
+    age = np.zeros((T, W), np.int64)
+    dts = np.diff(lat.t, prepend=lat.t[0])
+    slots = D + np.arange(V)
+    for t in range(1, T):
+        alive = valid[t - 1] & (age[t - 1] < max_age)
+        if not alive.any():
+            continue
+        pred = centre[t - 1] + velocity[t - 1] * dts[t]
+        cur = lat.valid[t]
+        if cur.any():
+            d2 = ((pred[:, None, :] - lat.centre[t][None, :, :]) ** 2).sum(-1)
+            matched = np.where(cur[None, :], d2, np.inf).min(axis=1) < gate * gate
+        else:
+            matched = np.zeros(W, bool)
+        lost = np.flatnonzero(alive & ~matched)
+        if lost.size == 0:
+            continue
+        lost = lost[np.argsort(-score[t - 1, lost], kind="stable")][:V]
+        s = slots[: lost.size]
+        valid[t, s] = True
+        virtual[t, s] = True
+        centre[t, s] = pred[lost]
+        extent[t, s], cls_[t, s] = extent[t - 1, lost], cls_[t - 1, lost]
+        colour[t, s], size[t, s] = colour[t - 1, lost], size[t - 1, lost]
+        score[t, s] = score[t - 1, lost] * decay
+        velocity[t, s] = velocity[t - 1, lost]
+        age[t, s] = age[t - 1, lost] + 1
+    return DetectionLattice(lat.t, valid, centre, extent, cls_, colour, size, score, velocity,
+                            virtual)
 
 
 def estimate_velocity(lat: DetectionLattice, lag: float = 0.25, gate: float = 0.25,

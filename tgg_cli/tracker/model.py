@@ -117,8 +117,11 @@ class SentenceTracker:
     """Joint tracking and event recognition for one declarative form.
 
     Parameters (hyper-parameters; the learned ones are the event HMMs'):
-    motion_sigma : m, positional noise between consecutive frames
-    max_speed : m/s, speed that the motion model tolerates
+    motion_sigma : m, positional noise between consecutive frames (around the
+        position predicted from the previous detection's velocity)
+    max_speed, max_speed_hand : m/s, motion beyond the constant-velocity prediction
+        that the motion model tolerates, for an object and for the person's hand
+    reacquire : log-score of picking a detection up again after "unseen"
     p_miss : P(tracked -> unseen) per frame
     p_stay_unseen : P(unseen -> unseen) per frame
     unseen_base, unseen_per_attribute : log-score of "unseen" per frame, plus per
@@ -131,6 +134,7 @@ class SentenceTracker:
     relation_scale : m, softness of static relations
     temperature : of the normalised max-marginals
     velocity_lag : s, baseline of the per-detection velocity estimate
+    coasting : virtual slots per frame that bridge missed detections
     max_candidates : detections per frame a described variable (a class plus at
         least one property, or the person) may follow: its best-scoring ones
         (candidate pruning; 0 = all)
@@ -138,18 +142,21 @@ class SentenceTracker:
     """
 
     def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
-                 max_speed: float = 0.6, p_miss: float = 0.05, p_stay_unseen: float = 0.8,
+                 max_speed: float = 0.15, max_speed_hand: float = 0.6, reacquire: float = -6.0,
+                 p_miss: float = 0.05, p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
                  identity_sigma: float = 0.06, identity_unseen: float = -6.0,
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
                  relation_scale: float = 0.015, temperature: float = 1.0,
-                 velocity_lag: float = 0.25, max_candidates: int = 4,
+                 velocity_lag: float = 0.25, coasting: int = 3, max_candidates: int = 4,
                  max_candidates_generic: int = 8) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()
         self.motion_sigma = motion_sigma
         self.max_speed = max_speed
+        self.max_speed_hand = max_speed_hand
+        self.reacquire = reacquire
         self.p_miss = p_miss
         self.p_stay_unseen = p_stay_unseen
         self.unseen_base = unseen_base
@@ -161,13 +168,14 @@ class SentenceTracker:
         self.relation_scale = relation_scale
         self.temperature = temperature
         self.velocity_lag = velocity_lag
+        self.coasting = coasting
         self.max_candidates = max_candidates
         self.max_candidates_generic = max_candidates_generic
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
-    HYPER = ("motion_sigma", "max_speed", "p_miss", "p_stay_unseen", "unseen_base",
+    HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_miss", "p_stay_unseen", "unseen_base",
              "unseen_per_attribute", "identity_sigma", "identity_unseen", "attribute_mismatch",
-             "static_weight", "relation_scale", "temperature", "velocity_lag", "max_candidates",
+             "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
              "max_candidates_generic")
 
     # ------------------------------------------------------------------ io
@@ -188,7 +196,7 @@ class SentenceTracker:
         events = {n: EventHMM.from_json(n, d) for n, d in doc.get("events", {}).items()}
         hyper: dict[str, Any] = {k: float(v) for k, v in doc.get("hyper", {}).items()
                                  if k in cls.HYPER}
-        for k in ("max_candidates", "max_candidates_generic"):
+        for k in ("coasting", "max_candidates", "max_candidates_generic"):
             if k in hyper:
                 hyper[k] = int(hyper[k])
         return cls(events or None, **hyper)
@@ -218,7 +226,7 @@ class SentenceTracker:
         key = (id(frames), len(frames))
         if self._lattice_cache is not None and self._lattice_cache[:2] == key:
             return self._lattice_cache[2]
-        lat = DetectionLattice.from_frames(frames, self.velocity_lag)
+        lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting)
         self._lattice_cache = (*key, lat)
         return lat
 
@@ -315,7 +323,8 @@ class SentenceTracker:
                 ident = self._identity(lv, v, preds, world)
                 identity[v] = ident
                 init = ident.max(axis=1) if ident.shape[1] else np.zeros(S)
-            components.append(Component(S, self._transitions(lv), init, np.zeros(S)))
+            speed = self.max_speed_hand if v in humans else self.max_speed
+            components.append(Component(S, self._transitions(lv, speed), init, np.zeros(S)))
 
         # static relations between two tracked variables
         for p in preds:
@@ -363,6 +372,8 @@ class SentenceTracker:
             path = vit.path[:, k]
             kk = cand.shape[1]
             det = np.where(path < kk, cand[np.arange(len(path)), np.minimum(path, kk - 1)], -1)
+            det = np.where((det >= 0) & lat.virtual[np.arange(len(path)), np.maximum(det, 0)],
+                           -1, det)                                    # coasting = unseen
             tracks[v] = [None if d < 0 else int(d) for d in det[w0:]]
             if v in prob.humans:
                 distributions[v] = {"human": 1.0}
@@ -398,7 +409,7 @@ class SentenceTracker:
                              [float(x) for x in times], states)
 
     # ------------------------------------------------------------------ factors
-    def _transitions(self, lat: DetectionLattice):
+    def _transitions(self, lat: DetectionLattice, max_speed: float):
         """Tracker transitions, time-varying: callable (t0, t1) -> (t1-t0, S, S)."""
         D = lat.n_detections
         log_keep, log_miss = np.log1p(-self.p_miss), np.log(self.p_miss)
@@ -411,15 +422,18 @@ class SentenceTracker:
             idx = np.arange(t0, t1)
             prev = np.maximum(idx - 1, 0)
             dt = np.maximum(lat.t[idx] - lat.t[prev], 1e-3)
-            sig2 = (self.motion_sigma ** 2 + (self.max_speed * dt) ** 2)[:, None, None]
-            c_now, c_prev = lat.centre[idx], lat.centre[prev]
-            d2 = ((c_prev[:, :, None, :] - c_now[:, None, :, :]) ** 2).sum(-1)
+            sig2 = (self.motion_sigma ** 2 + (max_speed * dt) ** 2)[:, None, None]
+            c_now = lat.centre[idx]
+            # constant-velocity prediction from the previous detection
+            c_pred = lat.centre[prev] + lat.velocity[prev] * dt[:, None, None]
+            d2 = ((c_pred[:, :, None, :] - c_now[:, None, :, :]) ** 2).sum(-1)
             A = np.full((t1 - t0, D + 1, D + 1), -np.inf)
             ok = lat.valid[prev][:, :, None] & lat.valid[idx][:, None, :]
             A[:, :D, :D] = np.where(ok, log_keep - 0.5 * d2 / sig2, -np.inf)
             A[:, :D, D] = log_miss
             n_now = np.maximum(lat.valid[idx].sum(axis=1), 1)
-            A[:, D, :D] = np.where(lat.valid[idx], (log_back - np.log(n_now))[:, None], -np.inf)
+            A[:, D, :D] = np.where(lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None],
+                                   -np.inf)
             A[:, D, D] = log_stay
             cache.clear()
             cache[(t0, t1)] = A

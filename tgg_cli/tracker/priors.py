@@ -29,8 +29,8 @@ def _state(**informative: tuple[float, float]) -> list[tuple[float, float]]:
     return row
 
 
-REACH = _state(closing=(-0.25, 0.15))
-RELEASE = _state(closing=(0.25, 0.15))
+REACH = _state(closing=(-0.40, 0.30))
+RELEASE = _state(closing=(0.40, 0.30))
 LIFT = _state(height=(0.05, 0.05), vz=(0.20, 0.12), distance=(0.07, 0.04))
 HELD = _state(height=(0.14, 0.07), distance=(0.07, 0.04))
 LOWER = _state(height=(0.05, 0.05), vz=(-0.20, 0.12), distance=(0.07, 0.04))

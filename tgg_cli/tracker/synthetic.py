@@ -76,8 +76,10 @@ def random_world(rng: np.random.Generator, n_objects: int = 5) -> list[WorldObje
 
 
 def _segment(action: str, p0: np.ndarray, ext: tuple[float, float, float], hand0: np.ndarray,
-             t: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-    """Object and hand trajectories of one clip; t in [0, 1] (fraction of the clip)."""
+             t: np.ndarray, rng: np.random.Generator, others: list[np.ndarray] | None = None
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """Object and hand trajectories of one clip; t in [0, 1] (fraction of the clip).
+    A slide goes to the side (+-y) whose end point is farther from ``others``."""
     grasp = np.array([0.0, 0.0, ext[2] / 2 + 0.03])
     obj = np.repeat(p0[None], t.size, axis=0)
     rest = p0.copy()
@@ -103,7 +105,12 @@ def _segment(action: str, p0: np.ndarray, ext: tuple[float, float, float], hand0
         hand = np.where(t[:, None] < 0.6, obj + grasp, retreat(0.6, 1.0, rest + grasp))
     elif action in ("Slide", "MoveToward", "MoveAwayFrom"):
         if action == "Slide":
-            dy = 0.16 if p0[1] < 0 else -0.16
+            def clearance(dy: float) -> float:
+                end = p0[:2] + np.array([0.0, dy])
+                edge = WORKSPACE_Y[1] + 0.05 - abs(end[1])
+                return min([edge] + [float(np.linalg.norm(end - q[:2])) for q in others or []])
+
+            dy = max((0.16, -0.16), key=clearance)
             move, lift = np.array([0.0, dy, 0.0]), 0.0
         else:
             dx = -0.2 if action == "MoveToward" else 0.2
@@ -181,7 +188,8 @@ def generate_episode(actions: list[str], *, seed: int = 0, n_objects: int = 5,
                 world[j] = WorldObject(o.id, o.cls, o.colour, o.size,
                                        tuple(float(x) for x in pos[oid]), o.extent, None)  # type: ignore[arg-type]
         u = np.arange(n_per) / (n_per - 1)
-        obj, hand_seg = _segment(action, pos[oid], ext[oid], hand, u, rng)
+        others = [p for k, p in pos.items() if k != oid]
+        obj, hand_seg = _segment(action, pos[oid], ext[oid], hand, u, rng, others)
         t0 = i * clip_seconds
         script.append((action, oid, t0, t0 + clip_seconds))
         for k in range(n_per):
