@@ -168,6 +168,8 @@ TABLE = [
     ('pick up the cup the person is holding', [I('Human(x) ∧ PickUp(x,y) ∧ Cup(y)', 'PickUp', ['y'], tense='present')]),
     ('move the box to the tray', [I('Box(x) ∧ Tray(y)', 'Place', ['x'], dest='y')]),
     ('show me the box that you picked up', [I('Robot(x) ∧ PickUp(x,y) ∧ Box(y)', 'Point', ['y'], tense='past')]),
+    ('pick up a set of blocks', [I('Block(x)', 'PickUp', ['x'], plural=['x'])]),
+    ('the block and the can are mine', [D('Block(x) ∧ Can(y)', ['Mine(x)', 'Mine(y)'])]),
 ]
 
 
@@ -331,6 +333,8 @@ def test_parse_errors_name_the_place_and_what_was_expected():
         parse("um, uh...")
     with pytest.raises(ParseError, match="too long"):
         parse("pick up the box " * 40)
+    with pytest.raises(ParseError, match="too long"):
+        parse("x" * 100_000)
     with pytest.raises(ParseError):
         parse(None)  # type: ignore[arg-type]
     with pytest.raises(ParseError, match="belongs to me"):

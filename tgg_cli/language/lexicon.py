@@ -314,4 +314,8 @@ for _side, _rel in (("left", "LeftOf"), ("right", "RightOf")):
                                   for side in ("", " side", " hand side")))
 _multi("REGION", "Middle", "in the middle,at the middle,in the center,in the centre,"
                            "in the middle of the table,in the center of the table")
+# collections: "a set of blocks" (paper §3.1) is a plural noun phrase
+for _w in ("set", "pair", "couple", "bunch", "group", "pile", "stack"):
+    for _d in ("a", "the", "this", "that", "my"):
+        MULTIWORD[(_d, _w, "of")] = Entry("DET", "Mine" if _d == "my" else None, "pl")
 _MAX_MULTI = max(len(k) for k in MULTIWORD)

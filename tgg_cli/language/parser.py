@@ -163,6 +163,8 @@ def parse(text: str, *, cache: bool = True) -> ParsedUtterance:
     """
     if not isinstance(text, str):
         raise ParseError(f"an utterance must be text, not {type(text).__name__}")
+    if len(text) > 40 * MAX_WORDS:
+        raise ParseError(f"utterance too long to parse ({len(text)} characters)")
     words = normalise(text)
     if not [w for w in words if w not in ".,"]:
         raise ParseError(f"nothing to parse in {text.strip()[:60]!r}")
