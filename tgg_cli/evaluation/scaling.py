@@ -856,6 +856,10 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
 
 
 # ----------------------------------------------------------------------------- plot
+def _fmt_slope(v: float) -> str:
+    return f"{v:.2f}".replace("-0.00", "0.00")
+
+
 def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     """Write a PNG: time vs t, state size vs t, full-state storage vs tuples.
 
@@ -878,7 +882,7 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     ax = axes[0]
     for s in STRATEGIES:
         ax.plot(t, result.ms[s], "o-", color=colours[s],
-                label=f"{labels[s]} (slope {result.slopes[s + '_ms_vs_t']:.2f})")
+                label=f"{labels[s]} (slope {_fmt_slope(result.slopes[s + '_ms_vs_t'])})")
     capped = [k for k in range(len(t)) if result.joint_enumerated[k] < result.joint_size[k]]
     if capped:
         k0 = max(0, capped[0] - 1)
@@ -915,7 +919,7 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     ax = axes[2]
     tu = result.tuples
     ax.plot(tu["tuples"], tu["full_state_bytes"], "o-", color=colours["full_state"],
-            label=f"full state (slope {result.slopes['full_state_bytes_vs_tuples']:.2f})")
+            label=f"full state (slope {_fmt_slope(result.slopes['full_state_bytes_vs_tuples'])})")
     ax.plot(tu["tuples"], tu["tgg_bytes"], "o-", color=colours["tgg"], label="TGG state")
     for x, y, o in zip(tu["tuples"], tu["full_state_bytes"], tu["objects"], strict=True):
         ax.annotate(f"o={o}", (x, y), textcoords="offset points", xytext=(4, -10), fontsize=8)
