@@ -1,0 +1,298 @@
+"""The detector: window search, calibrated SVM scores, NMS, 3-D localisation.
+
+Model file (``tgg_cli/models/detector.json``, plain JSON, no pickle)::
+
+    {"format": "tgg-detector", "version": 1,
+     "modes": {"rgbd": Head-set, "rgb": Head-set},
+     "centre_model": {...}, "params": {...}, "training": {...}}
+
+where a head-set holds the feature names, the standardisation (mean, scale) and,
+per binary SVM (``object``, ``class:<c>``, ``colour:<c>``, ``size:<s>``), the
+weights ``coef``, ``intercept`` and Platt's ``A``, ``B``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tgg_cli.errors import InputError, ModelError
+from tgg_cli.perception.features import RGB_NAMES, RGBD_NAMES
+from tgg_cli.perception.geometry import check_pose
+from tgg_cli.perception.localise import CentreModel, locate_without_depth, visible_box
+from tgg_cli.perception.search import FrameSearch, WindowSearch
+from tgg_cli.perception.windows import non_max_suppression
+from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES, Detection
+from tgg_cli.scene import Intrinsics, camera_pose
+
+log = logging.getLogger("tgg.perception")
+
+MODEL_FORMAT, MODEL_VERSION = "tgg-detector", 1
+DEFAULT_MODEL = Path(__file__).resolve().parent.parent / "models" / "detector.json"
+FEATURE_NAMES = {"rgbd": RGBD_NAMES, "rgb": RGB_NAMES}
+HEAD_GROUPS = {"class": DETECTOR_CLASSES, "colour": COLOURS, "size": SIZES}
+
+
+@dataclass
+class HeadSet:
+    """The calibrated binary SVMs of one mode, as one weight matrix for fast scoring.
+
+    mean_, scale_ : arrays, shape (d,) — feature standardisation.
+    names_ : head names, e.g. ``"object"``, ``"class:cup"``.
+    W_ : array, shape (d, n_heads); b_, A_, B_ : arrays, shape (n_heads,).
+    """
+
+    feature_names: tuple[str, ...]
+    mean_: np.ndarray
+    scale_: np.ndarray
+    names_: list[str]
+    W_: np.ndarray
+    b_: np.ndarray
+    A_: np.ndarray
+    B_: np.ndarray
+
+    def probabilities(self, X: np.ndarray) -> np.ndarray:
+        """Platt probabilities of every head, shape (n, n_heads), for raw features X (n, d)."""
+        Z = (X - self.mean_) / self.scale_
+        F = Z @ self.W_ + self.b_
+        return np.exp(-np.logaddexp(0, F * self.A_ + self.B_))
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "feature_names": list(self.feature_names),
+            "mean": self.mean_.tolist(), "scale": self.scale_.tolist(),
+            "heads": {n: {"coef": self.W_[:, i].tolist(), "intercept": float(self.b_[i]),
+                          "A": float(self.A_[i]), "B": float(self.B_[i])}
+                      for i, n in enumerate(self.names_)},
+        }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any], mode: str) -> HeadSet:
+        names = tuple(d["feature_names"])
+        if names != FEATURE_NAMES[mode]:
+            raise ModelError(f"detector model's {mode} features do not match this code; "
+                             "retrain with `tgg train detector`")
+        heads = d["heads"]
+        needed = ["object"] + [f"{g}:{v}" for g, vals in HEAD_GROUPS.items() for v in vals]
+        missing = [h for h in needed if h not in heads]
+        if missing:
+            raise ModelError(f"detector model lacks heads {missing}")
+        W = np.array([heads[h]["coef"] for h in needed], np.float64).T
+        if W.shape[0] != len(names):
+            raise ModelError("detector model's weights do not match its feature list")
+        return cls(names, np.asarray(d["mean"], float), np.asarray(d["scale"], float), needed, W,
+                   np.array([heads[h]["intercept"] for h in needed], float),
+                   np.array([heads[h]["A"] for h in needed], float),
+                   np.array([heads[h]["B"] for h in needed], float))
+
+
+class Detector:
+    """Colour-histogram SVM detector over depth-filtered sub-windows (paper §4).
+
+    Parameters
+    ----------
+    heads : dict mode -> :class:`HeadSet` ("rgbd" and "rgb").
+    centre_model : per-class 3-D correction (:class:`CentreModel`).
+    min_score : keep detections with P(object) at least this.
+    nms_iou : non-maximum suppression overlap.
+    containment : also suppress a window of the same class that a better one covers
+        this much of (intersection over the smaller area).
+    search : the :class:`WindowSearch` (mask, proposals, features).
+    """
+
+    def __init__(self, heads: dict[str, HeadSet], centre_model: CentreModel | None = None,
+                 min_score: float = 0.5, nms_iou: float = 0.45, containment: float = 0.7,
+                 search: WindowSearch | None = None, info: dict[str, Any] | None = None):
+        if set(heads) != set(FEATURE_NAMES):
+            raise ModelError(f"detector needs heads for modes {sorted(FEATURE_NAMES)}")
+        self.heads = heads
+        self.centre_model = centre_model or CentreModel()
+        self.min_score = min_score
+        self.nms_iou = nms_iou
+        self.containment = containment
+        self.search = search or WindowSearch()
+        self.info = info or {}
+        self.last_note_: str | None = None
+
+    # ------------------------------------------------------------------ persistence
+    @classmethod
+    def load(cls, path: str | os.PathLike | None = None) -> Detector:
+        """Load a model file (default: the shipped ``tgg_cli/models/detector.json``)."""
+        p = Path(path) if path is not None else DEFAULT_MODEL
+        if not p.is_file():
+            raise ModelError(f"no detector model at {p}; run `tgg train detector` first")
+        try:
+            d = json.loads(p.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise ModelError(f"cannot read detector model {p}: {e}") from None
+        if not isinstance(d, dict) or d.get("format") != MODEL_FORMAT:
+            raise ModelError(f"{p} is not a tgg detector model")
+        if d.get("version") != MODEL_VERSION:
+            raise ModelError(f"{p} has model version {d.get('version')}, this code reads "
+                             f"{MODEL_VERSION}; retrain with `tgg train detector`")
+        try:
+            heads = {m: HeadSet.from_json(d["modes"][m], m) for m in FEATURE_NAMES}
+        except (KeyError, TypeError, ValueError) as e:
+            raise ModelError(f"detector model {p} is incomplete: {e}") from None
+        params = d.get("params", {})
+        search = WindowSearch(min_height=float(params.get("min_height", 0.012)))
+        return cls(heads, CentreModel.from_json(d.get("centre_model", {})),
+                   min_score=float(params.get("min_score", 0.5)),
+                   nms_iou=float(params.get("nms_iou", 0.45)),
+                   containment=float(params.get("containment", 0.7)), search=search,
+                   info=d.get("training", {}))
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": MODEL_FORMAT, "version": MODEL_VERSION,
+            "modes": {m: h.to_json() for m, h in self.heads.items()},
+            "centre_model": self.centre_model.to_json(),
+            "params": {"min_score": self.min_score, "nms_iou": self.nms_iou,
+                       "containment": self.containment,
+                       "min_height": self.search.min_height},
+            "training": self.info,
+        }
+
+    def save(self, path: str | os.PathLike) -> Path:
+        """Write the model atomically (temp file + rename); returns the path."""
+        p = Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=p.name, suffix=".tmp")
+        try:
+            with os.fdopen(fd, "w") as f:
+                json.dump(self.to_json(), f, indent=1)
+                f.write("\n")
+            os.replace(tmp, p)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+        return p
+
+    # ------------------------------------------------------------------ detection
+    def detect(self, color_rgb: np.ndarray, depth_mm: np.ndarray | None,
+               intrinsics: Intrinsics, world_from_camera: np.ndarray | None) -> list[Detection]:
+        """Detect objects and the hand in one frame.
+
+        color_rgb : array, shape (H, W, 3), uint8 RGB.
+        depth_mm : array, shape (H, W), uint16 millimetres (0 = no reading), or None.
+        intrinsics : the colour camera's pinhole intrinsics (rescaled if the image size
+            differs from theirs).
+        world_from_camera : 4x4 transform camera -> world; None means the default
+            scene camera (``scene.camera_pose()``).
+        Returns detections, best first; ``last_note_`` says why a frame fell back to
+        image-only windows (None otherwise).
+        """
+        if not isinstance(intrinsics, Intrinsics):
+            raise InputError("intrinsics must be a tgg_cli.scene.Intrinsics")
+        T = check_pose(world_from_camera)
+        fs = self.search.run(color_rgb, depth_mm, intrinsics, T)
+        self.last_note_ = fs.note
+        return self.detections_from_search(fs, camera_pose() if T is None else T)
+
+    def score(self, fs: FrameSearch) -> np.ndarray:
+        """Head probabilities for every candidate window, shape (n, n_heads)."""
+        if len(fs.boxes) == 0:
+            return np.zeros((0, len(self.heads[fs.mode].names_)))
+        return self.heads[fs.mode].probabilities(fs.X)
+
+    def detections_from_search(self, fs: FrameSearch, T: np.ndarray) -> list[Detection]:
+        """Score, suppress and localise the windows of one :class:`FrameSearch`."""
+        P = self.score(fs)
+        if len(P) == 0:
+            return []
+        heads = self.heads[fs.mode]
+        col = {n: i for i, n in enumerate(heads.names_)}
+        obj = P[:, col["object"]]
+        cls_idx = [col[f"class:{c}"] for c in DETECTOR_CLASSES]
+        label = np.argmax(P[:, cls_idx], axis=1)
+        keep = non_max_suppression(fs.boxes.astype(float), obj, self.nms_iou, self.min_score,
+                                   labels=label, containment=self.containment)
+        out: list[Detection] = []
+        for i in keep:
+            dist = {g: _normalise({v: P[i, col[f"{g}:{v}"]] for v in vals})
+                    for g, vals in HEAD_GROUPS.items()}
+            cls = max(dist["class"], key=dist["class"].get)
+            box = fs.boxes[i]
+            cbox = fs.crop_boxes(box[None])[0]
+            centre = extent = None
+            if fs.mode == "rgbd" and fs.plane is not None:
+                vb = visible_box(cbox, fs.fg, fs.z_m, fs.plane, fs.intrinsics, T)
+                if vb is not None:
+                    centre, extent = self.centre_model.apply(vb, cls)
+            if centre is None:
+                centre, extent = locate_without_depth(cbox, fs.intrinsics, T, fs.plane)
+            out.append(Detection(
+                box=tuple(float(v) for v in box), cls=dist["class"], colour=dist["colour"],
+                size=dist["size"], centre=tuple(float(v) for v in centre),
+                extent=tuple(float(v) for v in np.maximum(extent, 0.0)), score=float(obj[i])))
+        return out
+
+
+def _normalise(p: dict[str, float]) -> dict[str, float]:
+    """One-vs-rest probabilities -> a distribution (uniform when all are ~0)."""
+    total = sum(p.values())
+    if total <= 1e-12:
+        return {k: 1.0 / len(p) for k in p}
+    return {k: float(v / total) for k, v in p.items()}
+
+
+def detect_recording(rec, detector: Detector | None = None, *, progress: bool = False,
+                     use_cache: bool = True) -> list:
+    """Detections for every frame of a recording.
+
+    rec : a :class:`tgg_cli.recording.Recording` (or a path to one).
+    detector : default the shipped model (:meth:`Detector.load`).
+    progress : log progress every 100 frames (logger ``tgg.perception``, INFO).
+    use_cache : return the recording's ``/perception/detections`` cache when present.
+    Returns a list of :class:`FrameDetections` in frame order.  Frames that fall back to
+    image-only windows are reported once per reason with a logged warning.
+    """
+    from tgg_cli.recording import Recording
+    from tgg_cli.recording.types import FrameDetections
+
+    if not isinstance(rec, Recording):
+        rec = Recording(rec)
+    if use_cache:
+        cached = rec.detections()
+        if cached is not None:
+            return cached
+    det = detector or Detector.load()
+    K0 = rec.calibration()
+    T0 = rec.camera_pose()
+    dynamic_pose = rec.count("/tf") > 1 if hasattr(rec, "count") else False
+    dynamic_calib = rec.count("/camera/calibration") > 1 if hasattr(rec, "count") else False
+    warned: set[str] = set()
+    out: list[FrameDetections] = []
+    for n, frame in enumerate(rec.frames()):
+        if frame.color is None:
+            out.append(FrameDetections(frame.t, []))
+            continue
+        K = rec.calibration(frame.t) if dynamic_calib else K0
+        T = rec.camera_pose(frame.t) if dynamic_pose else T0
+        if K is None:
+            from tgg_cli.scene import default_intrinsics
+
+            h, w = frame.color.shape[:2]
+            K = default_intrinsics(w, h)
+            _warn_once(warned, "no calibration: assuming the default camera intrinsics")
+        if T is None:
+            _warn_once(warned, "no world->camera transform: assuming the default camera pose")
+        out.append(FrameDetections(frame.t, det.detect(frame.color, frame.depth_mm, K, T)))
+        if det.last_note_:
+            _warn_once(warned, det.last_note_)
+        if progress and (n + 1) % 100 == 0:
+            log.info("detected %d frames", n + 1)
+    return out
+
+
+def _warn_once(seen: set[str], msg: str) -> None:
+    if msg not in seen:
+        seen.add(msg)
+        log.warning(msg)

@@ -1,0 +1,162 @@
+"""Window features: colour histograms of the foreground plus a few shape and depth cues.
+
+The paper (§4) recognised objects with "a binary SVM with colour histogram
+features".  A colour histogram alone cannot tell a red apple from a red cup, so
+each window's vector also carries cues the depth image gives for free: metric
+width and height, height above the table, depth spread, and coarse 3x3 grids of
+foreground occupancy and height (the object's silhouette and profile).
+
+All per-window moments come from integral images, so the cost per window is a
+few table look-ups plus one ``bincount`` for the histogram.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from tgg_cli.perception.geometry import pixel_rays
+from tgg_cli.scene import Intrinsics
+
+# histogram layout: 12 hue bins x 2 saturation levels + 3 achromatic value bins
+N_HUE, SAT_SPLIT, ACHROMATIC_SAT = 12, 130, 50
+N_HIST = N_HUE * 2 + 3
+_GRID = 3
+
+HIST_NAMES = tuple(f"hist{i}" for i in range(N_HIST))
+RGBD_NAMES = HIST_NAMES + (
+    "fill", "spill", "log_aspect", "width_m", "height_m", "mean_h", "std_h", "top_h",
+    "std_z", "std_x", "log_width_m", "log_top_h",
+) + tuple(f"occ{i}" for i in range(_GRID * _GRID)) + tuple(f"prof{i}" for i in range(_GRID * _GRID))
+RGB_NAMES = HIST_NAMES + ("fill", "spill", "log_aspect", "rel_w", "rel_h") + tuple(
+    f"occ{i}" for i in range(_GRID * _GRID))
+
+
+_HUE_BIN = (np.arange(180) * N_HUE // 180).astype(np.uint8)   # hue (0..179) -> hue bin
+
+
+def hist_bins(hsv: np.ndarray, fg: np.ndarray) -> np.ndarray:
+    """Histogram bin of every pixel, 255 for background.
+
+    hsv : array, shape (H, W, 3), uint8; fg : array, shape (H, W), bool.
+    Returns bins : array, shape (H, W), uint8 in [0, N_HIST) or 255.
+    """
+    h = np.minimum(hsv[..., 0], 179)
+    s, v = hsv[..., 1], hsv[..., 2]
+    b = _HUE_BIN[h] * 2 + (s >= SAT_SPLIT)
+    achrom = (s < ACHROMATIC_SAT) | (v < 35)
+    b = np.where(achrom, N_HUE * 2 + np.minimum(v // 86, 2), b).astype(np.uint8)
+    b[~fg] = 255
+    return b
+
+
+@dataclass
+class FrameFeatures:
+    """Per-frame integral images from which every window's features are read.
+
+    Build with :meth:`build`; ``features(boxes)`` gives the matrix.
+    """
+
+    bins: np.ndarray          # (H, W) uint8 histogram bin, 255 = background
+    integ: np.ndarray         # (H+1, W+1, C) float64 integral of the moment channels
+    shape: tuple[int, int]
+    fx: float
+    fy: float
+    has_depth: bool
+    image_shape: tuple[int, int]   # the full image's (H, W) (the arrays may be a crop)
+
+    @classmethod
+    def build(cls, hsv: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
+              height: np.ndarray | None, intrinsics: Intrinsics,
+              image_shape: tuple[int, int] | None = None) -> FrameFeatures:
+        """hsv (H, W, 3) uint8; fg (H, W) bool; z_m, height (H, W) float32 [m] or None.
+
+        The arrays may be a crop: ``intrinsics`` are then the crop's (principal point
+        shifted) and ``image_shape`` the full image's (H, W), for relative sizes.
+        """
+        H, W = fg.shape
+        fgf = fg.astype(np.float32)
+        if z_m is not None and height is not None:
+            zz = np.where(fg, z_m, 0).astype(np.float32)
+            hh = np.where(fg, height, 0).astype(np.float32)
+            xx = zz * pixel_rays(intrinsics, (H, W))[..., 0]
+            chans = np.dstack([fgf, hh, hh * hh, zz, zz * zz, xx, xx * xx])
+        else:
+            chans = fgf[..., None]
+        integ = cv2.integral(chans, sdepth=cv2.CV_64F)
+        if integ.ndim == 2:
+            integ = integ[..., None]
+        return cls(hist_bins(hsv, fg), integ, (H, W), float(intrinsics.fx),
+                   float(intrinsics.fy), z_m is not None,
+                   image_shape if image_shape is not None else (H, W))
+
+    def _sums(self, x0, y0, x1, y1) -> np.ndarray:
+        S = self.integ
+        return S[y1, x1] - S[y0, x1] - S[y1, x0] + S[y0, x0]     # (n, C)
+
+    def features(self, boxes: np.ndarray) -> np.ndarray:
+        """Feature matrix for windows.
+
+        boxes : array, shape (n, 4), int, x0, y0, x1, y1 (exclusive).
+        Returns X : array, shape (n, len(RGBD_NAMES)) with depth, else (n, len(RGB_NAMES)).
+        """
+        boxes = np.asarray(boxes, np.int64).reshape(-1, 4)
+        n = len(boxes)
+        H, W = self.shape
+        x0, y0, x1, y1 = (boxes[:, i] for i in range(4))
+        w = np.maximum(x1 - x0, 1).astype(np.float64)
+        h = np.maximum(y1 - y0, 1).astype(np.float64)
+        S = self._sums(x0, y0, x1, y1)
+        cnt = S[:, 0]
+        safe = np.maximum(cnt, 1.0)
+        # histogram of the foreground pixels (one bincount per window)
+        hist = np.zeros((n, N_HIST))
+        for i in range(n):
+            crop = self.bins[y0[i]:y1[i], x0[i]:x1[i]]
+            hist[i] = np.bincount(crop.ravel(), minlength=256)[:N_HIST]
+        hist = np.sqrt(hist / safe[:, None])
+        fill = cnt / (w * h)
+        # foreground just outside the window: the window should hold the whole object
+        mx = np.ceil(w * 0.25).astype(np.int64)
+        my = np.ceil(h * 0.25).astype(np.int64)
+        ex0, ey0 = np.clip(x0 - mx, 0, W), np.clip(y0 - my, 0, H)
+        ex1, ey1 = np.clip(x1 + mx, 0, W), np.clip(y1 + my, 0, H)
+        spill = np.clip((self._sums(ex0, ey0, ex1, ey1)[:, 0] - cnt) / safe, 0, 3)
+        log_aspect = np.log(w / h)
+        # 3x3 grids
+        gx = [x0 + (w * k / _GRID).astype(np.int64) for k in range(_GRID)] + [x1]
+        gy = [y0 + (h * k / _GRID).astype(np.int64) for k in range(_GRID)] + [y1]
+        occ = np.zeros((n, _GRID * _GRID))
+        prof_sum = np.zeros((n, _GRID * _GRID))
+        for r in range(_GRID):
+            for c in range(_GRID):
+                cs = self._sums(gx[c], gy[r], np.maximum(gx[c + 1], gx[c] + 1),
+                                np.maximum(gy[r + 1], gy[r] + 1))
+                area = np.maximum((gx[c + 1] - gx[c]) * (gy[r + 1] - gy[r]), 1)
+                occ[:, r * _GRID + c] = cs[:, 0] / area
+                if self.has_depth:
+                    prof_sum[:, r * _GRID + c] = np.where(cs[:, 0] > 0,
+                                                          cs[:, 1] / np.maximum(cs[:, 0], 1), 0)
+        if not self.has_depth:
+            IH, IW = self.image_shape
+            return np.column_stack([hist, fill, spill, log_aspect, w / IW, h / IH, occ])
+        mean_h = S[:, 1] / safe
+        std_h = np.sqrt(np.maximum(S[:, 2] / safe - mean_h ** 2, 0))
+        mean_z = S[:, 3] / safe
+        std_z = np.sqrt(np.maximum(S[:, 4] / safe - mean_z ** 2, 0))
+        mean_x = S[:, 5] / safe
+        std_x = np.sqrt(np.maximum(S[:, 6] / safe - mean_x ** 2, 0))
+        width_m = w * mean_z / self.fx
+        height_m = h * mean_z / self.fy
+        top_h = mean_h + 1.7 * std_h
+        prof = np.clip(prof_sum / np.maximum(top_h, 0.005)[:, None], 0, 2)
+        empty = cnt < 1
+        for arr in (mean_h, std_h, top_h, std_z, std_x, width_m, height_m):
+            arr[empty] = 0
+        return np.column_stack([
+            hist, fill, spill, log_aspect, width_m, height_m, mean_h, std_h, top_h, std_z,
+            std_x, np.log(np.maximum(width_m, 0.005)), np.log(np.maximum(top_h, 0.005)),
+            occ, prof,
+        ])

@@ -1,0 +1,193 @@
+"""Back-projection of a detection window to a 3-D centre and extent in the world frame.
+
+The depth camera sees an object's near surface only.  The window's foreground
+pixels that belong to the object (the main depth cluster inside the window) are
+back-projected into the world; robust ranges of those points along the camera's
+horizontal viewing direction (*forward*), across it (*lateral*) and up give the
+visible box.  The hidden half is restored:
+
+* up — an object whose lowest visible point is near the table stands on it, so its
+  bounding box runs from the table to its top: ``centre z = (top + table) / 2``;
+* forward/lateral — a per-class linear correction learned from the training
+  frames, ``true - visible = k_class * lateral width`` for the centre and
+  ``true = s_class * visible`` for the extent (:class:`CentreModel`).
+
+Without depth the window's bottom-centre ray is intersected with the table plane
+(the default table height when nothing else is known), and the extent comes from
+the window's size at that distance.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tgg_cli.perception.geometry import back_project, transform
+from tgg_cli.perception.plane import TablePlane, scene_plane
+from tgg_cli.recording.types import DETECTOR_CLASSES
+from tgg_cli.scene import Intrinsics
+
+ON_TABLE_TOLERANCE = 0.035   # lowest visible point this close to the table: stands on it [m]
+
+
+@dataclass
+class VisibleBox:
+    """Robust extent of an object's visible points, in the view-aligned world frame."""
+
+    lo: np.ndarray          # (3,) forward, lateral, up minima [m]
+    hi: np.ndarray          # (3,) maxima [m]
+    forward: np.ndarray     # (3,) world unit vector (horizontal viewing direction)
+    lateral: np.ndarray     # (3,) world unit vector (up x forward: to the camera's left)
+    table_z: float          # table height under the object [m]
+    n_points: int
+
+
+@dataclass
+class CentreModel:
+    """Per-class correction from the visible box to the full bounding box.
+
+    centre_k_ : dict class -> (3,) centre offsets per metre of lateral width
+        (forward, lateral, up; up unused — the table rule sets it).
+    extent_s_ : dict class -> (3,) multiplicative extent factors (forward, lateral, up).
+    """
+
+    centre_k_: dict[str, list[float]] = field(
+        default_factory=lambda: {c: [0.0, 0.0, 0.0] for c in DETECTOR_CLASSES})
+    extent_s_: dict[str, list[float]] = field(
+        default_factory=lambda: {c: [1.0, 1.0, 1.0] for c in DETECTOR_CLASSES})
+
+    def to_json(self) -> dict:
+        return {"centre_k": self.centre_k_, "extent_s": self.extent_s_}
+
+    @classmethod
+    def from_json(cls, d: dict) -> CentreModel:
+        m = cls()
+        m.centre_k_.update({k: [float(x) for x in v] for k, v in d.get("centre_k", {}).items()})
+        m.extent_s_.update({k: [float(x) for x in v] for k, v in d.get("extent_s", {}).items()})
+        return m
+
+    def fit(self, boxes: list[VisibleBox], classes: list[str], centres: np.ndarray,
+            extents: np.ndarray, min_examples: int = 10) -> CentreModel:
+        """Least-squares fit per class.
+
+        centres, extents : arrays, shape (n, 3), world frame, ground truth.
+        """
+        by_cls: dict[str, list[int]] = {}
+        for i, c in enumerate(classes):
+            by_cls.setdefault(c, []).append(i)
+        for c, idx in by_cls.items():
+            if len(idx) < min_examples:
+                continue
+            res, wid, ext_v, ext_t = [], [], [], []
+            for i in idx:
+                vb = boxes[i]
+                basis = np.stack([vb.forward, vb.lateral, [0.0, 0.0, 1.0]])
+                mid = (vb.lo + vb.hi) / 2
+                true_c = basis @ centres[i]
+                res.append(true_c - mid)
+                wid.append(vb.hi[1] - vb.lo[1])
+                ext_v.append(vb.hi - vb.lo)
+                true_e = np.abs(basis[:2, :2]) @ extents[i][:2]   # rotate footprint extent
+                ext_t.append([true_e[0], true_e[1], extents[i][2]])
+            res, wid = np.asarray(res), np.maximum(np.asarray(wid), 1e-3)
+            ext_v, ext_t = np.maximum(np.asarray(ext_v), 1e-3), np.asarray(ext_t)
+            # k = argmin sum (res - k w)^2 per axis; s = argmin sum (t - s v)^2 per axis
+            k = (res * wid[:, None]).sum(0) / (wid ** 2).sum()
+            s = (ext_t * ext_v).sum(0) / (ext_v ** 2).sum(0)
+            self.centre_k_[c] = [float(k[0]), float(k[1]), 0.0]
+            self.extent_s_[c] = [float(s[0]), float(s[1]), float(s[2])]
+        return self
+
+    def apply(self, vb: VisibleBox, cls: str) -> tuple[np.ndarray, np.ndarray]:
+        """Centre and extent (world x, y, z) [m] for a visible box of class ``cls``."""
+        k = np.asarray(self.centre_k_.get(cls, [0.0, 0.0, 0.0]))
+        s = np.asarray(self.extent_s_.get(cls, [1.0, 1.0, 1.0]))
+        lo, hi = vb.lo.copy(), vb.hi.copy()
+        if lo[2] - vb.table_z < ON_TABLE_TOLERANCE:
+            lo[2] = vb.table_z
+        mid = (lo + hi) / 2
+        width = max(hi[1] - lo[1], 1e-3)
+        c_view = mid + np.array([k[0] * width, k[1] * width, 0.0])
+        e_view = (hi - lo) * np.array([s[0], s[1], 1.0 if lo[2] == vb.table_z else s[2]])
+        centre = c_view[0] * vb.forward + c_view[1] * vb.lateral + np.array([0, 0, c_view[2]])
+        # extent along world axes of the view-aligned box
+        fx, fy = abs(vb.forward[0]), abs(vb.forward[1])
+        ex = e_view[0] * fx + e_view[1] * fy
+        ey = e_view[0] * fy + e_view[1] * fx
+        return centre, np.array([ex, ey, e_view[2]])
+
+
+def view_axes(world_from_camera: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal forward (camera -> point) and lateral (left) unit vectors in the world."""
+    f = np.asarray(point, float) - world_from_camera[:3, 3]
+    f[2] = 0.0
+    n = np.linalg.norm(f)
+    f = f / n if n > 1e-6 else np.array([1.0, 0.0, 0.0])
+    lat = np.cross([0.0, 0.0, 1.0], f)
+    return f, lat
+
+
+def table_height(plane: TablePlane, world_from_camera: np.ndarray) -> float:
+    """World z of the table plane (its point nearest the camera)."""
+    p0 = -np.asarray(plane.normal) * plane.offset
+    return float(transform(world_from_camera, p0[None])[0, 2])
+
+
+def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePlane,
+                intrinsics: Intrinsics, world_from_camera: np.ndarray,
+                cluster: float = 0.05) -> VisibleBox | None:
+    """The visible box of the object in a window (None when it has no depth pixels).
+
+    box : (4,) x0, y0, x1, y1; fg, z_m : arrays, shape (H, W).
+    """
+    x0, y0, x1, y1 = (int(v) for v in box)
+    zc = z_m[y0:y1, x0:x1]
+    m = fg[y0:y1, x0:x1] & np.isfinite(zc)
+    if m.sum() < 4:
+        return None
+    vs, us = np.nonzero(m)
+    z = zc[vs, us]
+    # main depth cluster: around the median depth of the window's central half
+    h, w = y1 - y0, x1 - x0
+    central = (vs >= h // 4) & (vs < h - h // 4) & (us >= w // 4) & (us < w - w // 4)
+    z_ref = float(np.median(z[central] if central.sum() >= 4 else z))
+    width_m = w * z_ref / intrinsics.fx
+    keep = np.abs(z - z_ref) < max(cluster, 0.8 * width_m)
+    if keep.sum() < 4:
+        keep = np.ones_like(z, bool)
+    P = transform(world_from_camera, back_project(us[keep] + x0, vs[keep] + y0, z[keep],
+                                                  intrinsics))
+    fwd, lat = view_axes(world_from_camera, np.median(P, axis=0))
+    V = np.stack([P @ fwd, P @ lat, P[:, 2]], 1)
+    n = len(V)
+    k_lo, k_hi = int(0.02 * (n - 1)), int(round(0.98 * (n - 1)))
+    part = np.partition(V, (k_lo, k_hi), axis=0)
+    lo, hi = part[k_lo], part[k_hi]
+    return VisibleBox(lo, hi, fwd, lat, table_height(plane, world_from_camera), int(keep.sum()))
+
+
+def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
+                         world_from_camera: np.ndarray,
+                         plane: TablePlane | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Centre and extent of a window assumed to stand on the table (no depth).
+
+    The bottom-centre pixel's ray meets the table plane at the object's front foot.
+    """
+    plane = plane or scene_plane(world_from_camera)
+    x0, y0, x1, y1 = (float(v) for v in box)
+    n = np.asarray(plane.normal)
+    ray = np.array([((x0 + x1) / 2 - intrinsics.cx) / intrinsics.fx,
+                    (y1 - intrinsics.cy) / intrinsics.fy, 1.0])
+    denom = float(n @ ray)
+    # n.(t ray) + d = 0  ->  t = -d / (n.ray); only rays that go down onto the table
+    t = -plane.offset / denom if denom < -1e-6 else 2.0
+    t = float(np.clip(t, 0.2, 5.0))
+    foot = transform(world_from_camera, (t * ray)[None])[0]
+    width = (x1 - x0) * t / intrinsics.fx
+    tall = (y1 - y0) * t / intrinsics.fy
+    table_z = table_height(plane, world_from_camera)
+    fwd, lat = view_axes(world_from_camera, foot)
+    centre = foot + fwd * width / 2
+    centre[2] = table_z + tall / 2
+    return centre, np.array([width, width, tall])

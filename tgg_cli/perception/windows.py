@@ -1,0 +1,289 @@
+"""Candidate sub-windows: where to look, driven by what stands above the table.
+
+The paper (§4) localised objects "using a multi-scale sub-window search in image
+space with filtering using depth information".  A dense sliding window is far too
+slow for 200 frames/s, so the search is driven by the foreground mask (pixels
+standing above the table plane):
+
+1. *regions* — 8-connected components of the foreground mask;
+2. *segments* — components of the foreground once cut along colour edges (coarse
+   hue class changes) and depth discontinuities, so that touching objects of
+   different colours or at different depths fall apart;
+3. *level regions* — components of the foreground above a few heights, which
+   separate an object standing on another of the same colour;
+4. windows — the box of every region and every segment, the union of the
+   segments of one colour inside a region, and multi-scale sub-windows
+   (scales ``scales`` of the region, stride ``stride`` of the window) inside
+   regions too large to be one object.
+
+Boxes are ``(x0, y0, x1, y1)`` in pixels with exclusive ``x1, y1``.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+# coarse colour classes for cutting segments (OpenCV hue 0..179)
+_N_COLOUR_CLASSES = 6
+
+
+def colour_classes(hsv: np.ndarray) -> np.ndarray:
+    """Coarse colour class per pixel: 0 grey/dark, 1 red, 2 orange/skin, 3 yellow, 4 green, 5 blue+.
+
+    hsv : array, shape (H, W, 3), uint8 (OpenCV HSV, hue 0..179).
+    Returns classes : array, shape (H, W), uint8.
+    """
+    h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
+    lut = np.zeros(256, np.uint8)
+    lut[:8] = 1
+    lut[8:22] = 2
+    lut[22:38] = 3
+    lut[38:90] = 4
+    lut[90:165] = 5
+    lut[165:] = 1
+    cls = lut[h]
+    cls[(s < 45) | (v < 40)] = 0
+    return cls
+
+
+def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float) -> np.ndarray:
+    """Pixels on a colour-class boundary or a depth discontinuity (bool, shape (H, W))."""
+    edge = np.zeros(classes.shape, bool)
+    dx = classes[:, 1:] != classes[:, :-1]
+    dy = classes[1:, :] != classes[:-1, :]
+    if z_m is not None:
+        with np.errstate(invalid="ignore"):
+            dx |= np.abs(z_m[:, 1:] - z_m[:, :-1]) > depth_jump
+            dy |= np.abs(z_m[1:, :] - z_m[:-1, :]) > depth_jump
+    edge[:, 1:] |= dx
+    edge[1:, :] |= dy
+    return edge
+
+
+def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
+    """Boxes of 8-connected components, shape (n, 5): x0, y0, x1, y1, area."""
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.view(np.uint8), connectivity=8)
+    if n <= 1:
+        return np.zeros((0, 5), np.int64), lab
+    st = stats[1:].astype(np.int64)
+    out = np.stack([st[:, 0], st[:, 1], st[:, 0] + st[:, 2], st[:, 1] + st[:, 3], st[:, 4]], 1)
+    return out, lab
+
+
+class WindowProposer:
+    """Proposes candidate windows from a foreground mask.
+
+    Parameters
+    ----------
+    min_area_frac : smallest component kept, as a fraction of the image area.
+    max_regions : keep at most this many regions (largest first).
+    scales : without depth, sub-window sides as fractions of a large region's size.
+    stride : sub-window step as a fraction of the sub-window size.
+    large_region_frac : without depth, regions whose box exceeds this fraction of the
+        image's smaller side get sub-windows (sizes ``scales`` of the region).
+    max_object_m : with depth, regions larger than this [m] get sub-windows.
+    sub_window_m : with depth, the sub-windows' sides [m].
+    min_sub_fill : sub-windows need at least this foreground fraction.
+    depth_jump : depth discontinuity [m] that cuts segments.
+    levels : heights above the table [m] whose level sets give more regions (an
+        object standing on a box stands out above the box's top).
+    max_windows : hard cap on windows per frame.
+    """
+
+    def __init__(self, min_area_frac: float = 0.0003, max_regions: int = 24,
+                 scales: tuple[float, ...] = (0.35, 0.5, 0.7), stride: float = 0.5,
+                 large_region_frac: float = 0.3, max_object_m: float = 0.24,
+                 sub_window_m: tuple[float, ...] = (0.06, 0.09, 0.13, 0.19),
+                 min_sub_fill: float = 0.3, depth_jump: float = 0.025,
+                 levels: tuple[float, ...] = (0.045, 0.075, 0.11), max_windows: int = 160):
+        self.min_area_frac = min_area_frac
+        self.max_regions = max_regions
+        self.scales = scales
+        self.stride = stride
+        self.large_region_frac = large_region_frac
+        self.max_object_m = max_object_m
+        self.sub_window_m = sub_window_m
+        self.min_sub_fill = min_sub_fill
+        self.depth_jump = depth_jump
+        self.levels = levels
+        self.max_windows = max_windows
+
+    def propose(self, fg: np.ndarray, hsv: np.ndarray, z_m: np.ndarray | None = None,
+                image_shape: tuple[int, int] | None = None, focal: float | None = None,
+                height: np.ndarray | None = None) -> np.ndarray:
+        """Candidate windows.
+
+        fg : array, shape (H, W), bool — foreground (above the table).
+        hsv : array, shape (H, W, 3), uint8.
+        z_m : array, shape (H, W), float32 depth [m] or None.
+        image_shape : the full image's (H, W) when these arrays are a crop of it (area
+            thresholds are relative to the full image).
+        focal : focal length [px], with ``z_m`` to size sub-windows in metres.
+        height : array, shape (H, W), float32 height above the table [m] or None; its
+            level sets (``levels``) propose objects standing on others.
+        Returns boxes : array, shape (n, 4), int64, x0, y0, x1, y1 (exclusive), unique.
+        """
+        H, W = fg.shape
+        IH, IW = image_shape if image_shape is not None else (H, W)
+        min_area = max(6, int(self.min_area_frac * IH * IW))
+        regions, region_lab = _components(fg, min_area)
+        regions = regions[regions[:, 4] >= min_area]
+        if len(regions) == 0:
+            return np.zeros((0, 4), np.int64)
+        order = np.argsort(-regions[:, 4], kind="stable")[: self.max_regions]
+        regions = regions[order]
+        classes = colour_classes(hsv)
+        cut = fg & ~segment_edges(classes, z_m, self.depth_jump)
+        segs, seg_lab = _components(cut, max(4, min_area // 2))
+        boxes = [regions[:, :4]]
+        if len(segs):
+            keep = segs[:, 4] >= max(4, min_area // 2)
+            segs_k = segs[keep]
+            boxes.append(segs_k[:, :4])
+            # union of same-colour segments inside each region
+            idx = np.nonzero(keep)[0]
+            if len(idx):
+                # a representative pixel per segment -> its region and colour class
+                ys, xs = _representative_pixels(seg_lab, idx + 1, segs_k)
+                reg_of = region_lab[ys, xs]
+                col_of = classes[ys, xs]
+                groups: dict[tuple[int, int], list[int]] = {}
+                for j, key in enumerate(zip(reg_of.tolist(), col_of.tolist(), strict=True)):
+                    groups.setdefault(key, []).append(j)
+                for members in groups.values():
+                    if len(members) > 1:
+                        b = segs_k[members, :4]
+                        boxes.append(np.array([[b[:, 0].min(), b[:, 1].min(),
+                                                b[:, 2].max(), b[:, 3].max()]]))
+        if height is not None:
+            with np.errstate(invalid="ignore"):
+                for level in self.levels:
+                    above, _ = _components(fg & (height > level), max(4, min_area // 2))
+                    if len(above):
+                        b = above[:, :4].copy()
+                        boxes.append(b)
+                        ext = b.copy()          # the part below the level, hidden by the cut
+                        ext[:, 3] = np.minimum(H, b[:, 3] + (b[:, 3] - b[:, 1]) // 4 + 1)
+                        boxes.append(ext)
+        for reg in regions:
+            sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW)
+            if sides:
+                boxes.append(self._sub_windows(reg, sides, fg))
+        out = np.unique(np.concatenate(boxes).astype(np.int64), axis=0)
+        out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0, W)
+        out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0, H)
+        out = out[(out[:, 2] - out[:, 0] >= 2) & (out[:, 3] - out[:, 1] >= 2)]
+        if len(out) > self.max_windows:
+            area = (out[:, 2] - out[:, 0]) * (out[:, 3] - out[:, 1])
+            out = out[np.sort(np.argsort(-area, kind="stable")[: self.max_windows])]
+        return out
+
+
+    def _sub_window_sides(self, reg: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
+                          focal: float | None, IH: int, IW: int) -> list[int]:
+        """Square sub-window sides [px] for a region too large to be one object, else []."""
+        x0, y0, x1, y1, area = (int(v) for v in reg)
+        w, h = x1 - x0, y1 - y0
+        if z_m is not None and focal:
+            zc = z_m[y0:y1, x0:x1][fg[y0:y1, x0:x1]]
+            zc = zc[np.isfinite(zc)]
+            if len(zc) == 0:
+                return []
+            z = float(np.partition(zc, len(zc) // 2)[len(zc) // 2])
+            m_per_px = z / focal
+            if max(w, h) * m_per_px <= self.max_object_m:
+                return []
+            sides = [int(round(s / m_per_px)) for s in self.sub_window_m]
+        else:
+            if max(w, h) < self.large_region_frac * min(IH, IW):
+                return []
+            sides = [int(round(s * max(w, h))) for s in self.scales]
+        return sorted({s for s in sides if 4 <= s < max(w, h)})
+
+    def _sub_windows(self, reg: np.ndarray, sides: list[int], fg: np.ndarray) -> np.ndarray:
+        """Square windows of the given sides on a grid over the region, mostly foreground."""
+        x0, y0, x1, y1, _ = (int(v) for v in reg)
+        integ = cv2.integral(fg[y0:y1, x0:x1].view(np.uint8))
+        out = []
+        for side in sides:
+            bw, bh = min(side, x1 - x0), min(side, y1 - y0)
+            step = max(1, int(round(side * self.stride)))
+            xs = np.arange(0, max(0, x1 - x0 - bw) + 1, step)
+            ys = np.arange(0, max(0, y1 - y0 - bh) + 1, step)
+            gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
+            cnt = integ[gy + bh, gx + bw] - integ[gy, gx + bw] - integ[gy + bh, gx] + integ[gy, gx]
+            ok = cnt >= self.min_sub_fill * bw * bh
+            gx, gy = gx[ok] + x0, gy[ok] + y0
+            out.append(np.stack([gx, gy, gx + bw, gy + bh], 1))
+        return np.concatenate(out) if out else np.zeros((0, 4), np.int64)
+
+
+def _representative_pixels(lab: np.ndarray, ids: np.ndarray, boxes: np.ndarray):
+    """One pixel of each labelled component (first in its box, row-major)."""
+    ys = np.empty(len(ids), np.int64)
+    xs = np.empty(len(ids), np.int64)
+    for j, (i, b) in enumerate(zip(ids.tolist(), boxes, strict=True)):
+        crop = lab[b[1]:b[3], b[0]:b[2]]
+        k = int(np.argmax(crop.ravel() == i))
+        ys[j] = b[1] + k // crop.shape[1]
+        xs[j] = b[0] + k % crop.shape[1]
+    return ys, xs
+
+
+def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """IoU between boxes a (n, 4) and b (m, 4) -> (n, m)."""
+    a = np.asarray(a, np.float64).reshape(-1, 4)
+    b = np.asarray(b, np.float64).reshape(-1, 4)
+    ix0 = np.maximum(a[:, None, 0], b[None, :, 0])
+    iy0 = np.maximum(a[:, None, 1], b[None, :, 1])
+    ix1 = np.minimum(a[:, None, 2], b[None, :, 2])
+    iy1 = np.minimum(a[:, None, 3], b[None, :, 3])
+    inter = np.clip(ix1 - ix0, 0, None) * np.clip(iy1 - iy0, 0, None)
+    area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
+    area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
+    union = area_a[:, None] + area_b[None, :] - inter
+    return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
+
+
+def box_containment(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Intersection over the smaller box's area between boxes a (n, 4) and b (m, 4) -> (n, m)."""
+    a = np.asarray(a, np.float64).reshape(-1, 4)
+    b = np.asarray(b, np.float64).reshape(-1, 4)
+    ix = np.clip(np.minimum(a[:, None, 2], b[None, :, 2]) - np.maximum(a[:, None, 0], b[None, :, 0]),
+                 0, None)
+    iy = np.clip(np.minimum(a[:, None, 3], b[None, :, 3]) - np.maximum(a[:, None, 1], b[None, :, 1]),
+                 0, None)
+    area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
+    area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
+    small = np.minimum(area_a[:, None], area_b[None, :])
+    return np.where(small > 0, ix * iy / np.maximum(small, 1e-12), 0.0)
+
+
+def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: float = 0.45,
+                        min_score: float = 0.5, labels: np.ndarray | None = None,
+                        containment: float = 0.7) -> np.ndarray:
+    """Greedy NMS.  Returns the indices kept, best first.
+
+    boxes : array, shape (n, 4); scores : array, shape (n,).
+    labels : optional array, shape (n,): a box is also suppressed when a better box of
+        the same label covers ``containment`` of the smaller one (a part of an object,
+        or an object with its neighbour) — boxes of different labels may nest (an
+        apple standing on a box).
+    """
+    order = [int(i) for i in np.argsort(-scores, kind="stable") if scores[i] >= min_score]
+    if not order:
+        return np.zeros(0, np.int64)
+    sub = boxes[order]
+    suppress = box_iou(sub, sub) > iou_threshold
+    if labels is not None:
+        lab = np.asarray(labels)[order]
+        suppress |= (box_containment(sub, sub) > containment) & (lab[:, None] == lab[None, :])
+    keep: list[int] = []
+    alive = np.ones(len(order), bool)
+    for k in range(len(order)):
+        if not alive[k]:
+            continue
+        keep.append(order[k])
+        alive &= ~suppress[k]
+    return np.asarray(keep, np.int64)
