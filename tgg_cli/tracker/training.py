@@ -41,6 +41,8 @@ class Example:
     form: list[Predicate]
     world: list[WorldObject]
     name: str = ""
+    target: str | None = None      # evaluation only: the object the caption is about
+    action: str | None = None      # evaluation only: the clip's event
 
 
 class GaussianPrior:
