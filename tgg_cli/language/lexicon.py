@@ -239,6 +239,8 @@ _NOMINAL = frozenset({"ADJ", "NOUN", "UNK", "MIDDLE"})
 _DEMONSTRATIVES = {"this": "PRON", "that": "THAT", "these": "PRON", "those": "PRON"}
 # before a nominal these are adjectives ("the left cup", "the middle one")
 _POSITIONS = frozenset({"LEFT", "RIGHT", "MIDDLE"})
+_QUANTIFIERS = frozenset({"all", "both"})
+_DET_WORDS = frozenset({"the", "my", "our", "your", "these", "those"})
 
 
 def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
@@ -256,6 +258,14 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
     while i < n:
         w = words[i]
         nxt = words[i + 1] if i + 1 < n else None
+        if w in _QUANTIFIERS and nxt is not None:
+            span = 2 if nxt in _DET_WORDS else 3 if (
+                nxt == "of" and i + 2 < n and words[i + 2] in _DET_WORDS) else 0
+            if span:                            # "all the", "both of my": one DET
+                last = lookup(words[i + span - 1])
+                out.append(("DET", " ".join(words[i:i + span]), Entry("DET", last.name, "pl")))
+                i += span
+                continue
         if w == "going" and nxt == "to":
             out.append(("AUX", "going to", Entry("AUX", None, "future")))
             i += 2

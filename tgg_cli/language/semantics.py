@@ -425,17 +425,14 @@ class Semantics:
         postmods: list[Tree] = []
         for c in tree.children:
             if isinstance(c, Token):
-                continue
-            if c.data == "det":
-                for tok in c.children:
-                    if tok.type == "OF":
-                        continue
-                    e = self._entry(tok)
-                    det_words.append(self._word(tok))
+                if c.type == "DET":
+                    e = self._entry(c)
+                    det_words.append(self._word(c))
                     if e.name:
                         det_names.append(e.name)
                     plural = plural or e.form == "pl"
-            elif c.data in ("premod", "hmod"):
+                continue
+            if c.data in ("premod", "hmod"):
                 mods.append((c.children[0], c.data))
             elif c.data == "head":
                 head = c.children[0]
@@ -537,7 +534,9 @@ class Semantics:
                 words.extend(self._own_words(c.children))
             else:
                 event_t = c
-        assert vgroup_t is not None and event_t is not None
+        assert event_t is not None
+        if vgroup_t is None:                     # reduced: "the box placed on the table"
+            vgroup_t = Tree("vgroup", [])
         explicit_agent = agent is not None
         name, tense, negated, agent, after, phrases = self._event_parts(
             event_t, vgroup_t, agent, [head_var], list(event_t.children))
