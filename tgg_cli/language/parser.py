@@ -192,7 +192,12 @@ def _parse_words(words: list[str], text: str, cache: bool) -> ParsedUtterance:
             tree = grammar().parse([Token(c, c, start_pos=i)
                                     for i, c in enumerate(categories)])
     except UnexpectedInput as e:
-        raise ParseError(_describe(e, norm_words)) from None
+        unknown = [w for c, w, _ in toks if c == "UNK"]
+        msg = _describe(e, norm_words)
+        if unknown:
+            msg += "; unknown word" + ("s " if len(unknown) > 1 else " ") + \
+                ", ".join(f'"{w}"' for w in _unique(unknown))
+        raise ParseError(msg) from None
     except LarkError as e:                     # pragma: no cover - grammar bug guard
         raise ParseError(f"cannot parse {' '.join(norm_words)!r}: {e}") from None
     return Semantics(norm_words, [e for _, _, e in toks]).utterance(tree, text)
