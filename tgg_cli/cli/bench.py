@@ -11,6 +11,7 @@ from tgg_cli.cli._common import err_console, handle_errors, out_console, print_j
 
 bench_app = typer.Typer(help="Benchmarks: the paper's Table 2 scaling.", no_args_is_help=True)
 
+MAX_OBJECTS = 8        # the synthetic table holds 8 objects 14 cm apart (the corpus has 8)
 QUICK = {"n_utterances": 6, "repeats": 2, "tuple_objects": (3, 5, 8), "tuple_utterances": 2}
 
 
@@ -19,7 +20,7 @@ QUICK = {"n_utterances": 6, "repeats": 2, "tuple_objects": (3, 5, 8), "tuple_utt
 def scaling(
     utterances: int = typer.Option(12, "--utterances", "-n", min=1, max=40,
                                    help="History length N (utterances t = 1..N)."),
-    objects: int = typer.Option(5, "--objects", "-o", min=2, max=12,
+    objects: int = typer.Option(5, "--objects", "-o", min=2, max=MAX_OBJECTS,
                                 help="Objects on the table."),
     seed: int = typer.Option(0, "--seed", help="Scenario seed."),
     repeats: int = typer.Option(3, "--repeats", min=1, max=20,
@@ -47,8 +48,9 @@ def scaling(
         sweep = tuple(int(x) for x in tuple_objects.split(",") if x.strip())
     except ValueError:
         raise InputError(f"--tuple-objects takes numbers like 3,5,8; got {tuple_objects!r}") from None
-    if not sweep or min(sweep) < 2:
-        raise InputError(f"--tuple-objects needs object counts of at least 2; got {tuple_objects!r}")
+    if not sweep or min(sweep) < 2 or max(sweep) > MAX_OBJECTS:
+        raise InputError(f"--tuple-objects takes object counts from 2 to {MAX_OBJECTS} "
+                         f"(what the synthetic table holds); got {tuple_objects!r}")
     kw: dict = {"n_utterances": utterances, "repeats": repeats, "tuple_objects": sweep}
     if quick:
         kw.update(QUICK)

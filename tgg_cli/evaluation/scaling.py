@@ -127,12 +127,14 @@ def build_scenario(n_utterances: int = 10, *, n_objects: int = 5, seed: int = 0,
         raise InputError(f"need at least two objects, got {n_objects}")
     rng = np.random.default_rng(seed)
     world = random_world(rng, n_objects)
-    for _ in range(200):       # prefer a table where colour and class name every object
-        if len({(o.cls, o.colour) for o in world}) == len(world):
-            break
-        world = random_world(rng, n_objects)
     if len(world) < n_objects:
         raise InputError(f"cannot place {n_objects} objects on the table")
+    for _ in range(100 if n_objects <= 8 else 0):  # prefer colour + class naming each object
+        if len({(o.cls, o.colour) for o in world}) == len(world):
+            break
+        redraw = random_world(rng, n_objects)
+        if len(redraw) == n_objects:
+            world = redraw
     order = list(rng.permutation(n_objects))
     targets = [int(order[k % n_objects]) for k in range(n_utterances)]
     actions = [SCENARIO_ACTIONS[k % len(SCENARIO_ACTIONS)] for k in range(n_utterances)]
@@ -721,6 +723,7 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
         from tgg_cli.language import parse as parser
     say = log or (lambda _m: None)
     sc = build_scenario(n_utterances, n_objects=n_objects, seed=seed)
+    sweeps = [build_scenario(tuple_utterances, n_objects=o, seed=seed) for o in tuple_objects]
     for u in sc.utterances:                       # fail early, with the sentence, on a bad parse
         try:
             if not clause_queries(parser(u.text)):
@@ -790,9 +793,8 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     # storage against the number of object tuples (full state), a few table sizes
     tuples: dict[str, list[int]] = {"objects": [], "tuples": [], "full_state_bytes": [],
                                     "tgg_bytes": []}
-    for o in tuple_objects:
+    for o, sw in zip(tuple_objects, sweeps, strict=True):
         say(f"storage sweep: {o} objects")
-        sw = build_scenario(tuple_utterances, n_objects=o, seed=seed)
         e_sw = [sw.frames_until(u.t) for u in sw.utterances]
         fs = FullStateStrategy(tracker, sw.world, parser)
         tg = TGGStrategy(LazyPerception(tracker, sw.world), parser)
