@@ -401,8 +401,11 @@ class FullStateStrategy:
     log-probability of the detections associated with it), every relation of
     ``RELATIONS`` per ordered object pair and per (object, fixed symbol), and
     every event per (human, object) pair (the sentence tracker over the stretch,
-    tied to the objects' poses at its start).  The frames are then dropped.
-    Grounding (:meth:`step`) reads those tables (running aggregates) and K.
+    tied to the objects' tracked poses at its start: the log-likelihood ratio of
+    "the person <event> o" against "o is there, nothing happens to it").  The
+    frames are then dropped.  Grounding (:meth:`step`) reads those tables (running
+    maxima of the events, running means of the attributes, the latest relations)
+    and K.
 
     gate : m, farthest a detection may be from an object's last pose to be its
     appearance_weight : weight of class disagreement in the association cost
