@@ -264,15 +264,15 @@ def viterbi(log_startprob: np.ndarray, log_transmat: np.ndarray,
     if single:
         X = X[None]
     B, T, n = X.shape
-    A = np.asarray(log_transmat, float)
+    AT = np.ascontiguousarray(np.asarray(log_transmat, float).T)   # [to, from]
     delta = np.asarray(log_startprob, float)[None, :] + X[:, 0]
     bp = np.empty((max(T - 1, 0), B, n), dtype=np.int32 if n > 255 else np.uint8)
-    rows = np.arange(B)[:, None]
+    H = np.empty((B, n, n))
     for t in range(1, T):
-        H = delta[:, :, None] + A[None]                  # (B, from, to)
-        arg = H.argmax(axis=1)
-        bp[t - 1] = arg
-        delta = H[rows, arg, np.arange(n)[None, :]] + X[:, t]
+        np.add(delta[:, None, :], AT[None], out=H)        # (B, to, from): reduce the last axis
+        bp[t - 1] = H.argmax(axis=2)
+        delta = H.max(axis=2)
+        delta += X[:, t]
     last = delta.argmax(axis=1)
     logp = delta[np.arange(B), last]
     states = np.empty((B, T), dtype=np.int64)
