@@ -88,3 +88,18 @@ def test_seed_clips_cover_every_pairing_and_move_the_right_way(corpus):
     for e in eps:
         for a in e.actions:
             assert a.clip in by_id and by_id[a.clip].actions[0].action == a.action
+
+
+def test_committed_builtin_spec_is_the_generators_output(corpus, tmp_path):
+    """corpus/builtin-seed0.json is the built-in corpus as data; it must stay in sync."""
+    import json
+    from pathlib import Path
+
+    from tgg_cli.corpus.spec import load_spec
+
+    committed = Path(__file__).resolve().parents[1] / "corpus" / "builtin-seed0.json"
+    clips, eps = corpus
+    c2, e2 = load_spec(committed)
+    assert [c.to_json() for c in c2] == [c.to_json() for c in clips]
+    assert [e.to_json() for e in e2] == [e.to_json() for e in eps]
+    assert json.loads(committed.read_text())["episodes"][0]["id"] == "s001"

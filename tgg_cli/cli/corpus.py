@@ -32,6 +32,8 @@ def build(
     fresh: bool = typer.Option(False, "--fresh",
                                help="Render everything again (default: keep unchanged "
                                     "recordings of an earlier build in the folder)."),
+    write_spec: Path | None = typer.Option(None, "--write-spec",
+                                           help="Write the plan as a spec file; render nothing."),
     dry_run: bool = typer.Option(False, "--dry-run",
                                  help="Print what would be rendered; render nothing."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
@@ -39,6 +41,13 @@ def build(
     """Render the corpus: one MCAP per seed clip and per episode, labels, and index.json."""
     from tgg_cli import corpus
 
+    if write_spec is not None:
+        p = corpus.export_spec(write_spec, seed=seed, episodes=episodes, clips=clips, spec=spec)
+        if json_out:
+            print_json({"spec": str(p)})
+        else:
+            err_console.print(f"wrote {p}")
+        return
     if dry_run:
         doc = corpus.dry_run(seed=seed, episodes=episodes, clips=clips, spec=spec)
         if json_out:

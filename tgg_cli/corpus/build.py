@@ -70,6 +70,26 @@ def dry_run(**kw: Any) -> dict[str, Any]:
             "episodes": [_episode_summary(e) for e in eps]}
 
 
+def export_spec(path: str | Path, **kw: Any) -> Path:
+    """Write what a build would render as a spec file (JSON, one recording a line)."""
+    cl, eps = plan(**kw)
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    lines = ['{"clips": [']
+    lines += [json.dumps(c.to_json(), separators=(",", ":")) + ("," if i < len(cl) - 1 else "")
+              for i, c in enumerate(cl)]
+    lines += ['], "episodes": [']
+    lines += [json.dumps(e.to_json(), separators=(",", ":")) + ("," if i < len(eps) - 1 else "")
+              for i, e in enumerate(eps)]
+    lines += [']}']
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part", dir=p.parent)
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines) + "\n")
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, p)
+    return p
+
+
 def _clip_summary(c: EpisodeSpec) -> dict[str, Any]:
     a = c.actions[0]
     o = next(o for o in c.objects if o.id == a.object)
@@ -249,6 +269,7 @@ def _write_json(path: Path, doc: Any) -> Path:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             json.dump(doc, f, indent=1)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

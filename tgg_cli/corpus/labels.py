@@ -89,6 +89,7 @@ class Labels:
                 visible=np.stack([self.visible_fraction[i] for i in ids]).astype(np.float32),
                 boxes=boxes.astype(np.float32), seg_frames=self.seg_frames.astype(np.int32),
                 seg=self.seg.astype(np.uint8), meta=np.array(json.dumps(meta)))
+            os.chmod(tmp, 0o644)
             os.replace(tmp, p)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)
