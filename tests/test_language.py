@@ -170,6 +170,7 @@ TABLE = [
     ('show me the box that you picked up', [I('Robot(x) ∧ PickUp(x,y) ∧ Box(y)', 'Point', ['y'], tense='past')]),
     ('pick up a set of blocks', [I('Block(x)', 'PickUp', ['x'], plural=['x'])]),
     ('the block and the can are mine', [D('Block(x) ∧ Can(y)', ['Mine(x)', 'Mine(y)'])]),
+    ('pick up the box. the cup is mine. point at it and pack up my snack', [I('Box(x)', 'PickUp', ['x']), D('Cup(x)', ['Mine(x)']), I('Anaphor(x)', 'Point', ['x']), I('Snack(x)', 'PackUp', ['x'])]),
 ]
 
 

@@ -126,7 +126,9 @@ class Semantics:
     # ---- utterance and clauses ----------------------------------------------------------
     def utterance(self, tree: Tree, text: str) -> ParsedUtterance:
         clauses = []
-        for sentence in tree.find_data("sentence"):
+        for sentence in tree.children:              # start: SEP* sentence (SEP+ sentence)*
+            if not isinstance(sentence, Tree):
+                continue
             for child in sentence.children:
                 if isinstance(child, Tree):
                     clauses.append(self.clause(child))
