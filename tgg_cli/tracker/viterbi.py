@@ -102,11 +102,9 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     a time: with ``G`` laid out so that component k is its first axis,
     ``G'[r, s_k] = max_{s''_k} G[s''_k, r] + log A_k(s_k, s''_k)``, which moves
     component k to the last axis; after K steps the layout is back in order.
-    Cost per frame: ``sum_k N * n_k``, never ``N**2``.
-
-    Instead of K back-pointer tables the pass keeps ``G_t`` (N floats per frame):
-    the path is read forwards as ``s_t = argmax_{s''} sum_k log A_k(s_{t-1,k},
-    s''_k) + G_t(s'')``, one length-N vector per frame.
+    Cost per frame: ``sum_k N * n_k`` (``2 N`` for a left-to-right chain), never
+    ``N**2``.  Each step keeps its arg-max (one byte per joint state), so the
+    path is read forwards with K look-ups per frame.
     """
     K = len(components)
     sizes = tuple(int(c.n) for c in components)
@@ -114,13 +112,14 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     T = int(n_frames)
     if T < 1:
         raise ValueError("factorial_viterbi needs at least one frame")
+    if max(sizes) > 255:
+        raise ValueError("a component has more than 255 states")
     static = [None if callable(c.log_trans) else np.asarray(c.log_trans, float)
               for c in components]
-    static_T = [None if a is None else np.ascontiguousarray(a.T) for a in static]
     # left-to-right chains (stay or advance one state): max over two successors only
     band = [None if a is None or not _is_bidiagonal(a) else
             (np.diag(a).copy()[:, None], np.diag(a, 1).copy()[:, None]) for a in static]
-    G_store = np.empty((T, N))
+    bps = [np.zeros((max(T - 1, 0), N), dtype=np.uint8) for _ in range(K)]
 
     beta = _outer_sum([np.asarray(c.log_final, float) for c in components], sizes)
     L = _chunk_len(N * max(sizes))
@@ -128,22 +127,28 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     while t_hi > 1:                               # chunks from the end
         t_lo = max(1, t_hi - L)
         E = _joint_emission(factors, sizes, t_lo, t_hi)            # frames t_lo..t_hi-1
-        A_T = [static_T[k] if static_T[k] is not None else
-               np.swapaxes(np.asarray(components[k].log_trans(t_lo, t_hi), float), 1, 2)  # type: ignore[operator]
-               for k in range(K)]
+        A = [static[k] if static[k] is not None else
+             np.asarray(components[k].log_trans(t_lo, t_hi), float)  # type: ignore[operator]
+             for k in range(K)]
         for t in range(t_hi - 1, t_lo - 1, -1):                    # t = successor frame
-            G = np.add(E[t - t_lo], beta, out=G_store[t])
+            G = E[t - t_lo] + beta
             for k in range(K):
+                n = sizes[k]
+                Gk = G.reshape(n, -1)                               # (s''_k, rest)
                 bk = band[k]
                 if bk is not None:
-                    Gk = G.reshape(sizes[k], -1)
                     out = Gk + bk[0]
-                    np.maximum(out[:-1], Gk[1:] + bk[1], out=out[:-1])
+                    adv = Gk[1:] + bk[1]
+                    # back-pointer of a left-to-right chain: 1 = advance, 0 = stay
+                    bps[k][t - 1].reshape(-1, n)[:, :-1] = (adv > out[:-1]).T
+                    np.maximum(out[:-1], adv, out=out[:-1])
                     G = out.T                                       # (rest, s_k)
                     continue
-                AkT = A_T[k] if static_T[k] is not None else A_T[k][t - t_lo]
-                # (s''_k, rest, 1) + (s''_k, 1, s_k) -> max over s''_k -> (rest, s_k)
-                G = (G.reshape(sizes[k], -1)[:, :, None] + AkT[:, None, :]).max(axis=0)
+                Ak = A[k] if static[k] is not None else A[k][t - t_lo]
+                # (rest, 1, s''_k) + (1, s_k, s''_k) -> reduce s''_k -> (rest, s_k)
+                H = Gk.T[:, None, :] + Ak[None, :, :]
+                bps[k][t - 1] = H.argmax(axis=2).reshape(-1)
+                G = H.max(axis=2)
             beta = G.reshape(-1)
         t_hi = t_lo
 
@@ -155,7 +160,9 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
 
     path = np.zeros((T, K), dtype=np.int64)
     path[0] = np.unravel_index(best, sizes)
-    _decode(components, static, G_store, sizes, path, L)
+    if T > 1:
+        path[1:] = _decode(bps, sizes, tuple(int(v) for v in path[0]), T,
+                           [b is not None for b in band])
     return ViterbiResult(log_score, path, mm0)
 
 
@@ -178,34 +185,40 @@ def _outer_sum(vectors: Sequence[np.ndarray], sizes: tuple[int, ...]) -> np.ndar
     return out.reshape(-1)
 
 
-def _decode(components: Sequence[Component], static: list[np.ndarray | None],
-            G_store: np.ndarray, sizes: tuple[int, ...], path: np.ndarray, L: int) -> None:
-    """Fill ``path[1:]`` forwards from ``path[0]`` using the stored ``G_t``."""
+def _decode(bps: list[np.ndarray], sizes: tuple[int, ...], s0: tuple[int, ...],
+            T: int, banded: list[bool]) -> np.ndarray:
+    """Follow the back-pointers forwards from the frame-0 state ``s0``.
+
+    Back-pointer k at frame t is laid out as (successors of components k+1..K-1,
+    current components 0..k-1, current component k), flattened; it gives the
+    successor state of component k (for a left-to-right chain: the step, 0 or 1).
+    """
     K = len(sizes)
-    T = path.shape[0]
-    shapes = []
+    strides = []
     for k in range(K):
-        shape = [1] * K
-        shape[k] = sizes[k]
-        shapes.append(shape)
-    strides = [int(np.prod(sizes[k + 1:])) for k in range(K)]
-    cur = [int(v) for v in path[0]]
-    t_lo = 1
-    while t_lo < T:
-        t_hi = min(T, t_lo + L)
-        A = [static[k] if static[k] is not None else
-             np.asarray(components[k].log_trans(t_lo, t_hi), float)  # type: ignore[operator]
-             for k in range(K)]
-        for t in range(t_lo, t_hi):
-            row = G_store[t].reshape(sizes)
-            for k in range(K):
-                Ak = A[k] if static[k] is not None else A[k][t - t_lo]
-                row = row + Ak[cur[k]].reshape(shapes[k])
-            flat = int(np.argmax(row))
-            for k in range(K):
-                cur[k], flat = divmod(flat, strides[k])
-            path[t] = cur
-        t_lo = t_hi
+        layout = list(range(k + 1, K)) + list(range(0, k + 1))
+        st = [0] * K
+        acc = 1
+        for ax in reversed(layout):
+            st[ax] = acc
+            acc *= sizes[ax]
+        strides.append(st)
+    flat = [b.reshape(-1) for b in bps]
+    N = bps[0].shape[1]
+    out = np.zeros((T - 1, K), dtype=np.int64)
+    cur = list(s0)
+    for t in range(T - 1):
+        nxt = [0] * K
+        base = t * N
+        for k in range(K - 1, -1, -1):
+            st = strides[k]
+            idx = base
+            for ax in range(K):
+                idx += (nxt[ax] if ax > k else cur[ax]) * st[ax]
+            nxt[k] = int(flat[k][idx]) + (cur[k] if banded[k] else 0)
+        out[t] = nxt
+        cur = nxt
+    return out
 
 
 def naive_viterbi(components: Sequence[Component], factors: Sequence[Factor],
