@@ -373,3 +373,30 @@ def test_corpus_dcg_instructions_parse_with_their_action():
                 assert imperative[-1].action == actions[d["truth"]["action"]], d["text"]
             n += 1
     assert n > 0
+
+
+def test_built_in_corpus_sentences_parse():
+    """Every sentence and command of the built-in corpus parses."""
+    import json
+    from pathlib import Path
+
+    path = Path(__file__).parents[1] / "corpus" / "builtin-seed0.json"
+    if not path.exists():
+        pytest.skip("no built-in corpus in this checkout")
+    texts: set[str] = set()
+
+    def walk(o):
+        if isinstance(o, dict):
+            for k, v in o.items():
+                if k in ("text", "caption") and isinstance(v, str):
+                    texts.add(v)
+                else:
+                    walk(v)
+        elif isinstance(o, list):
+            for v in o:
+                walk(v)
+
+    walk(json.loads(path.read_text("utf-8")))
+    assert texts
+    for t in sorted(texts):
+        assert parse(t).clauses, t
