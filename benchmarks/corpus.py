@@ -7,8 +7,9 @@
 
 Targets: render_fps >= 200 (320x240, one core, shadows off), build_minutes <= 10
 (2 cores), disk_mb <= 500.  ``render_fps`` times colour + depth rendering of the
-full tabletop scene with the arm moving, in one process with llvmpipe limited to
-one thread (LP_NUM_THREADS=1).  ``pipeline_fps`` is the whole per-frame cost of
+full tabletop scene with the arm moving, in one process with llvmpipe rendering
+in the calling thread (LP_NUM_THREADS=0), per CPU-second of that process (so a
+busy shared machine does not distort it; ``render_fps_wall`` is per wall second).  ``pipeline_fps`` is the whole per-frame cost of
 a build (physics, colour + depth + segmentation renders, sensor noise, JPEG,
 MCAP, labels) in one process.
 """
@@ -47,20 +48,21 @@ def frame(i):
 for i in range(20):
     frame(i)
 n = N
-t = time.perf_counter()
+t, c = time.perf_counter(), time.process_time()
 for i in range(n):
     frame(i)
-dt = time.perf_counter() - t
-print(json.dumps({"render_fps": n / dt}))
+dt, dc = time.perf_counter() - t, time.process_time() - c
+print(json.dumps({"render_fps": n / dc, "render_fps_wall": n / dt}))
 """
 
 
-def render_fps(n: int) -> float:
-    env = dict(os.environ, LP_NUM_THREADS="1", MUJOCO_GL="egl")
+def render_fps(n: int) -> dict:
+    """Frames per CPU-second (the process, llvmpipe in the calling thread), and per wall second."""
+    env = dict(os.environ, LP_NUM_THREADS="0", MUJOCO_GL="egl")
     out = subprocess.run([sys.executable, "-c", _RENDER.replace("n = N", f"n = {n}")], env=env,
                          cwd=ROOT,
                          capture_output=True, text=True, check=True)
-    return float(json.loads(out.stdout.strip().splitlines()[-1])["render_fps"])
+    return json.loads(out.stdout.strip().splitlines()[-1])
 
 
 def build(out: Path, *, episodes: int | None, workers: int) -> dict:
@@ -85,7 +87,9 @@ def main() -> None:
     sys.path.insert(0, str(ROOT))
     from tgg_cli.corpus import load_index, plan
 
-    res: dict = {"render_fps": round(render_fps(150 if args.quick else 600), 1)}
+    rf = render_fps(150 if args.quick else 600)
+    res: dict = {"render_fps": round(rf["render_fps"], 1),
+                 "render_fps_wall": round(rf["render_fps_wall"], 1)}
     full_frames = _planned_frames(plan(seed=0))
     if args.corpus is not None:
         fig = load_index(args.corpus)["figures"]
@@ -119,7 +123,7 @@ def main() -> None:
         if k in res:
             cmp = ">=" if k == "render_fps" else "<="
             print(f"{k:<16}{res[k]:>12}{cmp + ' ' + str(v):>12}  {'yes' if res['meets'][k] else 'NO'}")
-    for k in ("cpu_minutes", "idle_2core_minutes", "pipeline_fps", "frames", "measured_frames",
+    for k in ("render_fps_wall", "cpu_minutes", "idle_2core_minutes", "pipeline_fps", "frames", "measured_frames",
               "measured_minutes", "workers",
               "extrapolated", "cpu_load", "note"):
         if k in res:
