@@ -77,6 +77,18 @@ def make_source(folder: Path, n_frames: int, n_files: int, width: int, height: i
             "depth_png_kb": round(sum(s[1] for s in sizes) / len(sizes) / 1e3, 1)}
 
 
+def peak_rss_mb() -> float:
+    """This process's peak resident set (VmHWM; ru_maxrss would include the parent's
+    peak, which Linux carries over fork and exec)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
 def _pin() -> None:
     import cv2
 
@@ -98,7 +110,7 @@ def phase_ingest(source: Path, out: Path, png: bool = False, workers: int = 1) -
     n = s["frames"]
     return {"frames": n, "cpu_s": cpu, "wall_s": wall, "fps": n / cpu, "fps_wall": n / wall,
             "mb_per_frame": out.stat().st_size / n / 1e6,
-            "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}
+            "peak_rss_mb": peak_rss_mb()}
 
 
 def phase_read(rec_path: Path) -> dict:
@@ -115,7 +127,7 @@ def phase_read(rec_path: Path) -> dict:
     cpu, wall = time.process_time() - c0, time.perf_counter() - w0
     return {"frames": n, "cpu_s": cpu, "wall_s": wall, "fps": n / cpu, "fps_wall": n / wall,
             "checksum": checksum,
-            "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}
+            "peak_rss_mb": peak_rss_mb()}
 
 
 def _child(phase: str, *paths: Path, png: bool = False, workers: int = 1) -> dict:
@@ -145,13 +157,13 @@ def main() -> None:
         print(json.dumps(phase_read(Path(args.paths[0]))))
         return
 
-    speed_n = 100 if args.quick else 300
-    memory_n = 1000 if args.quick else 10_000
+    speed_n = 60 if args.quick else 300
+    memory_n = 500 if args.quick else 10_000
     log = (lambda *a: print(*a, file=sys.stderr)) if args.json else print
     with tempfile.TemporaryDirectory(prefix="tgg-bench-") as tmp:
         tmp = Path(tmp)
         log(f"making a {speed_n}-frame 640x480 TUM-style folder ...")
-        png = make_source(tmp / "speed", speed_n, speed_n if args.quick else 100, 640, 480)
+        png = make_source(tmp / "speed", speed_n, 30 if args.quick else 100, 640, 480)
         make_source(tmp / "memory", memory_n, 30, 640, 480, seed=1)
         runs = {}
         for name, n in (("speed", speed_n), ("memory", memory_n)):
