@@ -36,6 +36,11 @@ EXTENTS = {"fruit": [(0.06, 0.06, 0.06), (0.08, 0.08, 0.08)],
 COLOURS = ("red", "green", "yellow")
 
 
+def _clear_of_bin(x: float, y: float, half: float) -> bool:
+    bx, by, _ = scene.BIN_CENTRE
+    return abs(x - bx) > scene.BIN_SIZE[0] / 2 + half or abs(y - by) > scene.BIN_SIZE[1] / 2 + half
+
+
 def random_scene(rng: np.random.Generator, n_objects: int) -> list[WorldObject]:
     objs: list[WorldObject] = []
     while len(objs) < n_objects:
@@ -44,7 +49,8 @@ def random_scene(rng: np.random.Generator, n_objects: int) -> list[WorldObject]:
         ext = EXTENTS[cls][si]
         x = rng.uniform(*scene.WORKSPACE_X)
         y = rng.uniform(*scene.WORKSPACE_Y)
-        if any(np.hypot(x - o.position[0], y - o.position[1]) < 0.14 for o in objs):
+        if any(np.hypot(x - o.position[0], y - o.position[1]) < 0.14 for o in objs) \
+                or not _clear_of_bin(x, y, max(ext[:2]) / 2 + 0.01):
             continue
         objs.append(WorldObject(f"o{len(objs) + 1}", cls, str(rng.choice(COLOURS)),
                                 ("small", "large")[si], (x, y, scene.TABLE_TOP_Z + ext[2] / 2), ext))
@@ -55,7 +61,8 @@ def free_spot(rng: np.random.Generator, objs: list[WorldObject]) -> tuple[float,
     while True:
         x = rng.uniform(*scene.WORKSPACE_X)
         y = rng.uniform(*scene.WORKSPACE_Y)
-        if all(np.hypot(x - o.position[0], y - o.position[1]) > 0.16 for o in objs):
+        if all(np.hypot(x - o.position[0], y - o.position[1]) > 0.16 for o in objs) \
+                and _clear_of_bin(x, y, 0.08):
             return (x, y, scene.TABLE_TOP_Z)
 
 

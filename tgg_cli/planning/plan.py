@@ -50,6 +50,7 @@ class PlannerConfig:
     pregrasp_offset: float = 0.10      # pre-grasp distance back along the approach axis [m]
     grasp_depth: float = 0.03          # grasp point below the object's top (at most half its height) [m]
     lift_height: float = 0.15          # lift and carry height of the object's base [m]
+    clearance: float = 0.03            # carried object's base above every other object's top [m]
     release_height: float = 0.005      # object base above the destination when the gripper opens [m]
     segment_step: float = 0.05         # straight segments are solved every this many metres
     position_tolerance: float = 0.005  # largest IK position error accepted [m]
@@ -261,7 +262,8 @@ class _Planner:
         self.moves.append(("hold", [self.q.copy(), self.q.copy()], self.finger))
 
     # --- actions --------------------------------------------------------------
-    def pick(self, obj: WorldObject, tilt: float) -> tuple[np.ndarray, np.ndarray]:
+    def pick(self, obj: WorldObject, tilt: float, carry_z: float | None = None
+             ) -> tuple[np.ndarray, np.ndarray]:
         """Grasp ``obj`` and lift it; returns (gripper-minus-object-base offset,
         gripper orientation at the grasp, 3x3)."""
         cfg = self.cfg
@@ -273,11 +275,14 @@ class _Planner:
         self.line(f"grasp {obj.id}", grasp, axis)
         self.gripper("close", obj.id)
         R_grasp = self.model.gripper_pose(self.arm, self.q)[:3, :3]
-        self.line(f"lift {obj.id}", grasp + np.array([0.0, 0.0, cfg.lift_height]), axis, R_grasp)
+        lift = cfg.lift_height
+        if carry_z is not None:       # high enough to carry the object over the others
+            lift = max(lift, carry_z - _bottom(obj)[2])
+        self.line(f"lift {obj.id}", grasp + np.array([0.0, 0.0, lift]), axis, R_grasp)
         return grasp - _bottom(obj), R_grasp
 
     def put(self, obj: WorldObject, offset: np.ndarray, R_grasp: np.ndarray,
-            base: np.ndarray) -> None:
+            base: np.ndarray, carry_z: float | None = None) -> None:
         """Carry the held ``obj`` so that its base comes to ``base``, release, retreat.
 
         The gripper keeps its grasp orientation up to a turn about the vertical (so
@@ -292,7 +297,7 @@ class _Planner:
                        [0.0, 0.0, 1.0]])
         R_put = Rz @ R_grasp
         axis = R_put[:, 2]
-        lift_z = max(base[2], scene.TABLE_TOP_Z) + cfg.lift_height
+        lift_z = max(max(base[2], scene.TABLE_TOP_Z) + cfg.lift_height, carry_z or -np.inf)
         above = np.array([base[0], base[1], max(lift_z, self.p[2] - offset[2])]) + offset
         self.line(f"carry {obj.id}", above, axis, R_put)
         release = base + offset + cfg.release_height * up
@@ -450,8 +455,11 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
                     pl.pick(tgt, opt)
                     pl.hold()
                 else:
-                    offset, R_grasp = pl.pick(tgt, opt)
-                    pl.put(tgt, offset, R_grasp, base)
+                    others = [o for o in objects if o.id != tgt.id]
+                    carry_z = max((o.position[2] + o.extent[2] / 2 for o in others),
+                                  default=-np.inf) + cfg.clearance
+                    offset, R_grasp = pl.pick(tgt, opt, carry_z)
+                    pl.put(tgt, offset, R_grasp, base, carry_z)
             except _Unreachable as e:
                 if worst is None or not np.isfinite(worst[1]) or e.err < worst[1]:
                     worst = (e.waypoint, e.err)
