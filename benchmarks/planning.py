@@ -123,12 +123,12 @@ def run(n: int, seed: int, log=print) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="25 placements per action")
+    ap.add_argument("--quick", action="store_true", help="20 placements per action")
     ap.add_argument("--json", action="store_true", help="print one JSON document")
     ap.add_argument("--n", type=int, default=None, help="placements per action (default 200)")
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args(argv)
-    n = args.n or (25 if args.quick else 200)
+    n = args.n or (20 if args.quick else 200)
     log = (lambda s: print(s, file=sys.stderr)) if args.json else print
     res = run(n, args.seed, log)
     if args.json:
