@@ -404,3 +404,14 @@ def test_max_frames_and_late_utterance_warning(tum, tmp_path):
     assert doc["frames"] == 3
     assert any("after the last frame" in w for w in doc["warnings"])
     assert Recording(out).utterances()[0].t == 9.0
+
+
+def test_ros2_bad_frame_is_named_and_skippable(tmp_path):
+    bag = _ros_bag(tmp_path / "bag.mcap", n=4, compressed=True, bad_frame=2)
+    r = run("ingest", bag, "-o", tmp_path / "r.mcap")
+    assert r.exit_code == 2
+    assert "bag.mcap frame 2" in error_line(r) and "cannot be decoded" in error_line(r)
+    assert not (tmp_path / "r.mcap").exists()
+    r = run("ingest", bag, "-o", tmp_path / "r.mcap", "--skip-bad")
+    assert r.exit_code == 0, r.output
+    assert [int(f.depth_mm[0, 0]) for f in Recording(tmp_path / "r.mcap").frames()] == [700, 701, 703]

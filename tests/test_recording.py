@@ -239,3 +239,14 @@ def test_quaternion_round_trip(seed):
     q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     R = q * np.sign(np.linalg.det(q))  # noqa: N806
     np.testing.assert_allclose(S.quaternion_to_rotation(*S.rotation_to_quaternion(R)), R, atol=1e-12)
+
+
+def test_writer_dropped_without_close_leaves_nothing(tmp_path):
+    import gc
+
+    w = RecordingWriter(tmp_path / "r.mcap")
+    w.write_frame(0.0, None, np.ones((4, 4), np.uint16))
+    assert len(list(tmp_path.iterdir())) == 1          # only the temporary file
+    del w
+    gc.collect()
+    assert list(tmp_path.iterdir()) == []
