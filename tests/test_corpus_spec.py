@@ -91,3 +91,15 @@ def test_worked_examples_dry_run_with_expected_answers():
         action, n = want[e["id"]]
         assert e["expected"]["action"] == action and len(e["expected"]["targets"]) == n
         assert {"id", "kind", "clips", "sentences", "command", "expected"} <= set(e)
+
+
+def test_builtin_dry_run_json_has_both_kinds():
+    r = CliRunner().invoke(app, ["corpus", "build", "--dry-run", "--json", "--episodes", "2"])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert len(doc["clips"]) == 2 and len(doc["episodes"]) == 2
+    assert {e["kind"] for e in doc["episodes"]} == {"short", "long"}
+    for e in doc["episodes"]:
+        assert e["expected"]["action"] in ("pick-up", "point", "pack-up")
+        assert all(c.startswith("c") for c in e["clips"])
+    assert doc["clips"][0]["caption"].startswith("the person ")
