@@ -68,7 +68,7 @@ def test_event_prior_mask_is_the_informative_features():
     m = prior_events()["PickUp"]
     p = EventPrior(m)
     assert not p.mask[0].any() and not p.mask[-1].any()
-    names = ("height", "vz", "vx", "vy", "speed", "distance", "closing")
+    names = ("height", "vz", "vx", "vy", "lateral", "distance", "closing")
     lift = {names[i] for i in np.flatnonzero(p.mask[2])}
     assert lift == {"height", "vz", "distance"}
 

@@ -96,16 +96,18 @@ def corpus_examples(corpus_dir: Path, *, seed: int = 0, split: str = "train",
 
     if source not in SOURCES:
         raise InputError(f"source must be one of {sorted(SOURCES)}, got {source!r}")
-    index = load_index(corpus_dir)
-    clips = index.get("clips", [])
-    if isinstance(clips, dict):
-        clips = list(clips.values())
+    if (Path(corpus_dir) / "index.json").exists():
+        clips = load_index(corpus_dir).get("clips", [])
+        if isinstance(clips, dict):
+            clips = list(clips.values())
+    else:
+        clips = _scan_clips(Path(corpus_dir))
     detector = None
     out, used = [], set()
     for i, clip in enumerate(sorted(clips, key=lambda c: c["id"])):
         if split != "all" and split_of(clip["id"]) != split:
             continue
-        if clip.get("action") not in ACTION_EVENT:
+        if clip.get("action") not in ACTION_EVENT or not clip.get("object"):
             continue
         rec = Recording(Path(corpus_dir) / clip["recording"])
         world = rec.world_model()
@@ -132,3 +134,38 @@ def corpus_examples(corpus_dir: Path, *, seed: int = 0, split: str = "train",
     if not out:
         raise InputError(f"{corpus_dir}: no captioned seed clips in the {split!r} split")
     return out, "+".join(sorted(used))
+
+
+def _scan_clips(root: Path) -> list[dict[str, Any]]:
+    """Clip entries of a corpus folder without index.json (a build in progress):
+    the caption is the clip's utterance, the action its parsed event, the object
+    the one the hand held longest (labels), else the one that moved most."""
+    from tgg_cli.corpus.build import load_labels
+    from tgg_cli.language import parse
+    from tgg_cli.recording import Recording
+
+    event_action = {v: k for k, v in ACTION_EVENT.items()}
+    out = []
+    for path in sorted((root / "clips").glob("*.mcap")):
+        cid = path.stem
+        if not (root / "labels" / f"{cid}.npz").exists():
+            continue
+        try:
+            utts = Recording(path).utterances()
+            caption = utts[0].text if utts else ""
+            labels = load_labels(root, cid)
+            clauses = parse(caption).clauses if caption else []
+        except TggError:
+            continue
+        events = [p.name for c in clauses for p in c.predicates if p.name in event_action]
+        if not events:
+            continue
+        held = [h for h in labels.held if h]
+        if held:
+            target = max(set(held), key=held.count)
+        else:
+            target = max(labels.object_ids, key=lambda o: float(np.ptp(labels.positions[o], axis=0)
+                                                              .max()))
+        out.append({"id": cid, "caption": caption, "action": event_action[events[0]],
+                    "object": target, "recording": f"clips/{path.name}"})
+    return out

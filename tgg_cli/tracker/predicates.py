@@ -9,7 +9,7 @@
   HMMs: a per-frame log-score of the argument tracks' detections.
 
 Features of a pair at one frame (``EVENT_FEATURES``): the patient's bottom height
-above the table, its velocity (z, x, y) and horizontal speed, the agent–patient
+above the table, its velocity (z, x, y) and lateral speed |vy|, the agent–patient
 centre distance and its rate of change (negative = closing in).  World frame: x forward from the robot,
 so "toward" the robot is ``vx < 0``.  A feature of an unseen track is missing
 and contributes 0 to the log-likelihood.
@@ -27,7 +27,7 @@ from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES
 from tgg_cli.scene import BIN_CENTRE, BIN_SIZE
 from tgg_cli.tracker.lattice import HAND, DetectionLattice
 
-EVENT_FEATURES = ("height", "vz", "vx", "vy", "speed", "distance", "closing")
+EVENT_FEATURES = ("height", "vz", "vx", "vy", "lateral", "distance", "closing")
 N_PATIENT = 5                                   # the first five read the patient alone
 ACTIONS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
 
@@ -172,7 +172,7 @@ def patient_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
     out[:, :D, 1] = v[..., 2]
     out[:, :D, 2] = v[..., 0]
     out[:, :D, 3] = v[..., 1]
-    out[:, :D, 4] = np.hypot(v[..., 0], v[..., 1])
+    out[:, :D, 4] = np.abs(v[..., 1])
     return out
 
 

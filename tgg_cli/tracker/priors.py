@@ -4,7 +4,7 @@ Each core state names the few features that characterise it; in every other
 feature it equals the background (before/after) state, so it scores them as
 the background does and training leaves them alone.  Each row gives the mean
 and standard deviation of EVENT_FEATURES in one state:
-height above the table [m], patient velocity z, x, y [m/s], horizontal speed
+height above the table [m], patient velocity z, x, y [m/s], lateral speed |vy|
 [m/s], hand–object distance [m], its rate of change [m/s] (negative = closing).
 World frame: x forward from the robot, so "toward" the robot is ``vx < 0``.
 """
@@ -16,7 +16,7 @@ import numpy as np
 from tgg_cli.tracker.predicates import EVENT_FEATURES, EventHMM
 
 # background: any frame, before or after the event (never trained)
-#            height       vz          vx          vy          speed       distance    closing
+#            height       vz          vx          vy          lateral     distance    closing
 BROAD = [(0.03, 0.10), (0.0, 0.20), (0.0, 0.20), (0.0, 0.20), (0.06, 0.20), (0.30, 0.30), (0.0, 0.30)]
 F = {n: i for i, n in enumerate(EVENT_FEATURES)}
 
@@ -34,9 +34,9 @@ RELEASE = _state(closing=(0.40, 0.30))
 LIFT = _state(height=(0.05, 0.05), vz=(0.20, 0.12), distance=(0.07, 0.04))
 HELD = _state(height=(0.14, 0.07), distance=(0.07, 0.04))
 LOWER = _state(height=(0.05, 0.05), vz=(-0.20, 0.12), distance=(0.07, 0.04))
-PUSH = _state(vx=(0.0, 0.06), speed=(0.20, 0.10), distance=(0.07, 0.04))
-TOWARD = _state(vx=(-0.20, 0.10), vy=(0.0, 0.06), speed=(0.20, 0.10), distance=(0.07, 0.04))
-AWAY = _state(vx=(0.20, 0.10), vy=(0.0, 0.06), speed=(0.20, 0.10), distance=(0.07, 0.04))
+PUSH = _state(lateral=(0.20, 0.10), distance=(0.07, 0.04))
+TOWARD = _state(vx=(-0.20, 0.10), distance=(0.07, 0.04))
+AWAY = _state(vx=(0.20, 0.10), distance=(0.07, 0.04))
 CLOSING = _state(distance=(0.25, 0.15), closing=(-0.25, 0.15))
 CLOSE = _state(distance=(0.06, 0.04))
 

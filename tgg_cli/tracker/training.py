@@ -90,10 +90,12 @@ class EventPrior:
     probability).  The background (before/after) state is fixed."""
 
     def __init__(self, model: EventHMM, kappa0: float = 10.0, alpha0: float = 20.0,
-                 stay_strength: float = 10.0) -> None:
+                 stay_strength: float = 10.0, mean_radius: float = 0.1,
+                 std_range: tuple[float, float] = (0.6, 1.4)) -> None:
         self.mask = (model.means_ != model.means_[:1]) | (model.stds_ != model.stds_[:1])
         self.mask[0] = self.mask[-1] = False
-        self.states = [GaussianPrior(model.means_[q], model.stds_[q] ** 2, kappa0, alpha0)
+        self.states = [GaussianPrior(model.means_[q], model.stds_[q] ** 2, kappa0, alpha0,
+                                     mean_radius, std_range)
                        for q in range(model.n_base)]
         p = np.clip(model.self_loop_, 0.05, 0.95)
         self.stay_a = 1.0 + stay_strength * p
@@ -105,7 +107,7 @@ class EventPrior:
         for q in range(1, model.n_base - 1):
             m = self.mask[q]
             g = self.states[q]
-            lp += GaussianPrior(g.mu0[m], g.var0[m], g.kappa0, g.alpha0).log_prob(
+            lp += GaussianPrior(g.mu0[m], g.var0[m], g.kappa0, g.alpha0, 0.0).log_prob(
                 model.means_[q, m], model.stds_[q, m] ** 2)
         p = np.clip(model.self_loop_[:-1], 1e-6, 1 - 1e-6)
         lp += ((self.stay_a[:-1] - 1) * np.log(p) + (self.stay_b[:-1] - 1) * np.log1p(-p)).sum()
