@@ -16,8 +16,10 @@ corpus_app = typer.Typer(help="The evaluation corpus: a simulated tabletop, rend
 @corpus_app.command("build")
 @handle_errors
 def build(
-    out: Path = typer.Option(Path("recordings/corpus"), "-o", "--out",
-                             help="Folder to write index.json, clips/, episodes/, labels/ into."),
+    out: Path | None = typer.Option(None, "-o", "--out",
+                                    help="Folder to write index.json, clips/, episodes/, labels/ "
+                                         "into [default: recordings/corpus, or recordings/SPEC "
+                                         "for --spec SPEC.yaml]."),
     seed: int = typer.Option(0, "--seed", help="Seed of the built-in corpus."),
     episodes: int | None = typer.Option(None, "--episodes", min=0,
                                         help="Only the first N episodes (and N seed clips)."),
@@ -61,6 +63,8 @@ def build(
                            f"{e['expected']['targets'] if e['expected'] else ''}")
             typer.echo(f"{len(doc['clips'])} seed clips, {len(doc['episodes'])} episodes")
         return
+    if out is None:
+        out = Path("recordings") / spec.stem if spec is not None else corpus.DEFAULT_DIR
     index = corpus.build_corpus(out, seed=seed, episodes=episodes, clips=clips, spec=spec,
                                 workers=workers, progress=not json_out, max_frames=max_frames,
                                 reuse=not fresh)
