@@ -247,11 +247,13 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     if max_frames is not None:
         n_total = min(n_total, max_frames)
 
-    utter = sorted(((spec.sentence_time(s), s.text) for s in spec.sentences), key=lambda u: u[0])
+    utter = sorted(((spec.sentence_time(s), s.text, "person") for s in spec.sentences),
+                   key=lambda u: u[0])
     if spec.command is not None:
-        utter.append((spec.command_time, spec.command.text))
+        utter.append((spec.command_time, spec.command.text, "person"))
     if spec.caption:
-        utter.append((n_total / fps - 1.0 / fps, spec.caption))
+        # a seed clip's true caption: speaker "caption", so it is not mistaken for speech
+        utter.append((n_total / fps - 1.0 / fps, spec.caption, "caption"))
 
     world0 = [WorldObject(o, sim.kinds[o].cls, sim.kinds[o].colour, sim.kinds[o].size,
                           tuple(round(float(v), 5) for v in sim.position(o)),
@@ -321,11 +323,11 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
             for o in ids:
                 support[o].append(sim.support(o))
             while ui < len(utter) and utter[ui][0] <= t + 1e-9:
-                w.write_utterance(utter[ui][0], utter[ui][1])
+                w.write_utterance(*utter[ui])
                 ui += 1
             w.write_frame(t, sensor.colour(colour), sensor.depth_mm(depth))
-        for tu, text in utter[ui:]:
-            w.write_utterance(tu, text)
+        for u in utter[ui:]:
+            w.write_utterance(*u)
 
         positions = {o: P[k] for k, o in enumerate(ids)}
         events = truth.detect_events(T, positions, held, clip_frames)
