@@ -17,11 +17,11 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from tgg_cli.perception.geometry import pixel_rays
 from tgg_cli.scene import Intrinsics
 
-# histogram layout: 12 hue bins x 2 saturation levels + 3 achromatic value bins
-N_HUE, SAT_SPLIT, ACHROMATIC_SAT = 12, 130, 50
+# histogram layout: 18 hue bins (10 OpenCV hue units each, the first centred on red)
+# x 2 saturation levels + 3 achromatic value bins
+N_HUE, SAT_SPLIT, ACHROMATIC_SAT = 18, 130, 50
 N_HIST = N_HUE * 2 + 3
 _GRID = 3
 
@@ -34,22 +34,39 @@ RGB_NAMES = HIST_NAMES + ("fill", "spill", "log_aspect", "rel_w", "rel_h") + tup
     f"occ{i}" for i in range(_GRID * _GRID))
 
 
-_HUE_BIN = (np.arange(180) * N_HUE // 180).astype(np.uint8)   # hue (0..179) -> hue bin
+_HUE_BIN = (((np.arange(180) + 5) % 180) * N_HUE // 180).astype(np.uint8)  # hue -> hue bin
+_LUT_H2 = np.zeros(256, np.uint8)
+_LUT_H2[:180] = _HUE_BIN * 2
+_LUT_S_HIGH = (np.arange(256) >= SAT_SPLIT).astype(np.uint8)
+_LUT_S_ACHROM = np.where(np.arange(256) < ACHROMATIC_SAT, 255, 0).astype(np.uint8)
+_LUT_V_DARK = np.where(np.arange(256) < 35, 255, 0).astype(np.uint8)
+_LUT_V_BIN = (N_HUE * 2 + np.minimum(np.arange(256) // 86, 2)).astype(np.uint8)
 
 
-def hist_bins(hsv: np.ndarray, fg: np.ndarray) -> np.ndarray:
+def pixel_bins(hsv: np.ndarray) -> np.ndarray:
+    """Histogram bin of every pixel (foreground or not).
+
+    hsv : array, shape (H, W, 3), uint8 (OpenCV HSV, hue 0..179).
+    Returns bins : array, shape (H, W), uint8 in [0, N_HIST): hue bin * 2 + (saturation
+    high), or, for grey/dark pixels, ``2 N_HUE`` + value bin (dark, mid, light).
+    """
+    h, s, v = cv2.split(np.ascontiguousarray(hsv))
+    chroma = cv2.add(cv2.LUT(h, _LUT_H2), cv2.LUT(s, _LUT_S_HIGH))
+    achrom = cv2.bitwise_or(cv2.LUT(s, _LUT_S_ACHROM), cv2.LUT(v, _LUT_V_DARK))
+    return cv2.bitwise_or(cv2.bitwise_and(chroma, cv2.bitwise_not(achrom)),
+                          cv2.bitwise_and(cv2.LUT(v, _LUT_V_BIN), achrom))
+
+
+def hist_bins(hsv: np.ndarray, fg: np.ndarray, bins: np.ndarray | None = None) -> np.ndarray:
     """Histogram bin of every pixel, 255 for background.
 
     hsv : array, shape (H, W, 3), uint8; fg : array, shape (H, W), bool.
+    bins : :func:`pixel_bins` of ``hsv`` when already computed.
     Returns bins : array, shape (H, W), uint8 in [0, N_HIST) or 255.
     """
-    h = np.minimum(hsv[..., 0], 179)
-    s, v = hsv[..., 1], hsv[..., 2]
-    b = _HUE_BIN[h] * 2 + (s >= SAT_SPLIT)
-    achrom = (s < ACHROMATIC_SAT) | (v < 35)
-    b = np.where(achrom, N_HUE * 2 + np.minimum(v // 86, 2), b).astype(np.uint8)
-    b[~fg] = 255
-    return b
+    b = pixel_bins(hsv) if bins is None else bins
+    background = cv2.bitwise_not(fg.view(np.uint8) * np.uint8(255))
+    return cv2.bitwise_or(b, background)
 
 
 @dataclass
@@ -70,25 +87,31 @@ class FrameFeatures:
     @classmethod
     def build(cls, hsv: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
               height: np.ndarray | None, intrinsics: Intrinsics,
-              image_shape: tuple[int, int] | None = None) -> FrameFeatures:
-        """hsv (H, W, 3) uint8; fg (H, W) bool; z_m, height (H, W) float32 [m] or None.
+              image_shape: tuple[int, int] | None = None,
+              bins: np.ndarray | None = None) -> FrameFeatures:
+        """hsv (H, W, 3) uint8; fg (H, W) bool; z_m, height (H, W) float32 [m] or None
+        (finite everywhere: 0 depth for no reading).
 
         The arrays may be a crop: ``intrinsics`` are then the crop's (principal point
         shifted) and ``image_shape`` the full image's (H, W), for relative sizes.
+        ``bins`` : :func:`pixel_bins` of ``hsv`` when already computed.
         """
         H, W = fg.shape
         fgf = fg.astype(np.float32)
         if z_m is not None and height is not None:
-            zz = np.where(fg, z_m, 0).astype(np.float32)
-            hh = np.where(fg, height, 0).astype(np.float32)
-            xx = zz * pixel_rays(intrinsics, (H, W))[..., 0]
-            chans = np.dstack([fgf, hh, hh * hh, zz, zz * zz, xx, xx * xx])
+            # z_m, height must be finite (0 for no reading); background pixels are zeroed
+            zz = z_m * fgf
+            hh = height * fgf
+            x_ray = ((np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx))
+                     / np.float32(intrinsics.fx))
+            xx = zz * x_ray[None, :]
+            chans = cv2.merge([fgf, hh, hh * hh, zz, zz * zz, xx, xx * xx])
         else:
             chans = fgf[..., None]
         integ = cv2.integral(chans, sdepth=cv2.CV_64F)
         if integ.ndim == 2:
             integ = integ[..., None]
-        return cls(hist_bins(hsv, fg), integ, (H, W), float(intrinsics.fx),
+        return cls(hist_bins(hsv, fg, bins), integ, (H, W), float(intrinsics.fx),
                    float(intrinsics.fy), z_m is not None,
                    image_shape if image_shape is not None else (H, W))
 

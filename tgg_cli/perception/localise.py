@@ -139,11 +139,11 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
                 cluster: float = 0.05) -> VisibleBox | None:
     """The visible box of the object in a window (None when it has no depth pixels).
 
-    box : (4,) x0, y0, x1, y1; fg, z_m : arrays, shape (H, W).
+    box : (4,) x0, y0, x1, y1; fg, z_m : arrays, shape (H, W) (z_m in metres, 0 = none).
     """
     x0, y0, x1, y1 = (int(v) for v in box)
     zc = z_m[y0:y1, x0:x1]
-    m = fg[y0:y1, x0:x1] & np.isfinite(zc)
+    m = fg[y0:y1, x0:x1] & (zc > 0)
     if m.sum() < 4:
         return None
     vs, us = np.nonzero(m)

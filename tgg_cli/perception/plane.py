@@ -209,20 +209,24 @@ class PlaneCache:
             return None
         if len(self.planes_) >= self.max_entries:
             self.planes_.clear()
-        self.planes_[key] = (plane, _not_below(plane, depth_mm, intrinsics))
+        self.planes_[key] = (plane, _on_plane(plane, depth_mm, intrinsics))
         return plane
 
     @staticmethod
     def _still_fits(entry: tuple[TablePlane, float], depth_mm: np.ndarray,
                     intrinsics: Intrinsics) -> bool:
-        """Does the share of pixels on or above the plane match the one at fit time?"""
+        """Is a good part of the table still where it was at fit time?
+
+        Objects and the person's arm may cover some of it, so the share of pixels on
+        the plane may drop to ``0.6`` of its value at fit time before the plane is refitted.
+        """
         plane, frac0 = entry
-        frac = _not_below(plane, depth_mm, intrinsics)
-        return bool(np.isnan(frac) or frac >= frac0 - 0.15)
+        frac = _on_plane(plane, depth_mm, intrinsics)
+        return bool(np.isnan(frac) or frac >= 0.6 * frac0)
 
 
-def _not_below(plane: TablePlane, depth_mm: np.ndarray, intrinsics: Intrinsics) -> float:
-    """Share of sampled valid pixels that are not more than 3 cm below the plane (NaN: none)."""
+def _on_plane(plane: TablePlane, depth_mm: np.ndarray, intrinsics: Intrinsics) -> float:
+    """Share of sampled valid pixels within 2 cm of the plane (NaN when there are none)."""
     sub = depth_mm[::16, ::16]
     z = depth_to_metres(sub)
     rays = pixel_rays(intrinsics, depth_mm.shape)[::16, ::16]
@@ -230,7 +234,7 @@ def _not_below(plane: TablePlane, depth_mm: np.ndarray, intrinsics: Intrinsics) 
     h = h[np.isfinite(h)]
     if len(h) < 10:
         return float("nan")
-    return float((h > -0.03).mean())
+    return float((np.abs(h) < 0.02).mean())
 
 
 def scene_plane(world_from_camera: np.ndarray) -> TablePlane:

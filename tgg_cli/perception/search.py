@@ -21,10 +21,10 @@ import cv2
 import numpy as np
 
 from tgg_cli.errors import InputError
-from tgg_cli.perception.features import FrameFeatures
-from tgg_cli.perception.geometry import depth_to_metres, pixel_rays, scaled_intrinsics
+from tgg_cli.perception.features import FrameFeatures, pixel_bins
+from tgg_cli.perception.geometry import pixel_rays, scaled_intrinsics
 from tgg_cli.perception.plane import PlaneCache, TablePlane, scene_plane
-from tgg_cli.perception.windows import WindowProposer
+from tgg_cli.perception.windows import WindowProposer, colour_classes
 from tgg_cli.scene import Intrinsics
 
 MODES = frozenset({"rgbd", "rgb"})
@@ -44,8 +44,9 @@ class FrameSearch:
     X: np.ndarray                    # (n, d) raw features
     origin: tuple[int, int]          # (x, y) of the crop in the image
     fg: np.ndarray                   # (h, w) bool foreground, crop
-    z_m: np.ndarray | None           # (h, w) float32 depth [m], NaN = none, crop
-    height: np.ndarray | None        # (h, w) float32 height above the table [m], crop
+    z_m: np.ndarray | None           # (h, w) float32 depth [m], 0 = no reading, crop
+    height: np.ndarray | None        # (h, w) float32 height above the table [m] (valid
+                                     # where fg), crop
     plane: TablePlane | None
     intrinsics: Intrinsics           # of the crop
     features: FrameFeatures | None = None  # integral images (crop), to featurise other windows
@@ -151,11 +152,15 @@ class WindowSearch:
         Kc = Intrinsics(K.fx, K.fy, K.cx - x0, K.cy - y0, x1 - x0, y1 - y0)
         z_m = height = None
         if used == "rgbd":
-            z_m = depth_to_metres(depth[y0:y1, x0:x1])
+            # 0 = no reading (no NaNs: they would poison the integral images); every
+            # foreground pixel has a reading, and only foreground pixels are used
+            z_m = depth[y0:y1, x0:x1].astype(np.float32) * np.float32(0.001)
             rays = pixel_rays(K, (H, W))[y0:y1, x0:x1]
             height = z_m * (rays @ np.asarray(plane.normal, np.float32)) + np.float32(plane.offset)
-        boxes = self.proposer.propose(fg, hsv, z_m, image_shape=(H, W), focal=K.fx, height=height)
-        feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W))
+        bins = pixel_bins(hsv)
+        boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,
+                                      height=height, classes=colour_classes(bins=bins))
+        feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
         X = feats.features(boxes)
         boxes = boxes + np.array([x0, y0, x0, y0], np.int64)
         return FrameSearch(used, boxes, X, (x0, y0), fg, z_m, height, plane, Kc, feats, note)

@@ -22,8 +22,9 @@ from tgg_cli.scene import (
     default_intrinsics,
 )
 
-RGB = {"red": (200, 30, 30), "green": (40, 170, 50), "yellow": (225, 200, 40),
-       "skin": (225, 170, 140), "table": (150, 120, 90), "floor": (90, 90, 95)}
+# colours close to the corpus's (tgg_cli.corpus.catalogue)
+RGB = {"red": (204, 20, 18), "green": (26, 148, 38), "yellow": (242, 204, 20),
+       "skin": (219, 163, 133), "table": (148, 143, 135), "floor": (64, 64, 69)}
 
 
 @dataclass

@@ -42,6 +42,8 @@ from tgg_cli.scene import Intrinsics
 
 log = logging.getLogger("tgg.perception")
 
+TRAIN_FRAME_STRIDE = 5   # every 5th corpus frame (neighbours are nearly identical)
+
 
 @dataclass
 class LabelledObject:
@@ -215,6 +217,7 @@ class DetectorTrainer:
         frames = list(frames) if not isinstance(frames, list) else frames
         calib = self.split_episodes(sorted({f.episode for f in frames}))
         fit, cal, geo = self.collect(frames, calib)
+        self.untrained_heads_: dict[str, list[str]] = {}
         heads = {m: self.fit_heads(fit[m], cal[m], m) for m in FEATURE_NAMES}
         cm = CentreModel()
         if geo["boxes"]:
@@ -223,7 +226,8 @@ class DetectorTrainer:
         info = {"seed": self.seed, "C": self.C, "frames": geo["n_frames"],
                 "episodes": len({f.episode for f in frames}),
                 "calibration_episodes": len(calib),
-                "windows": {m: len(fit[m].X) + len(cal[m].X) for m in FEATURE_NAMES}}
+                "windows": {m: len(fit[m].X) + len(cal[m].X) for m in FEATURE_NAMES},
+                "untrained_heads": self.untrained_heads_}
         return Detector(heads, cm, search=self.search, info=info)
 
     def split_episodes(self, episodes: list[str]) -> set[str]:
@@ -250,8 +254,20 @@ class DetectorTrainer:
         Z, Zc = (X - mean) / scale, (Xc - mean) / scale
         names, W, b, A, B = [], [], [], [], []
 
+        untrained: list[str] = []
+
         def head(name: str, rows: np.ndarray, y: np.ndarray, rows_c: np.ndarray,
                  y_c: np.ndarray) -> None:
+            names.append(name)
+            if not y.any() and name != "object":
+                # nothing of this value in the training frames (the corpus has no cans):
+                # a constant head at Platt's prior for an unseen class, 1 / (n + 2)
+                untrained.append(name)
+                W.append(np.zeros(Z.shape[1]))
+                b.append(0.0)
+                A.append(0.0)
+                B.append(float(np.log(len(y) + 1.0)))
+                return
             if y.all() or not y.any():
                 raise InputError(f"head {name} ({mode}) has no examples of one side")
             svm = LinearSVM(C=self.C).fit(Z[rows], y)
@@ -259,7 +275,6 @@ class DetectorTrainer:
             if y_c.all() or not y_c.any():        # calibration set lacks a side: use fit set
                 fc, y_c = svm.decision_function(Z[rows]), y
             platt = PlattScaler().fit(fc, y_c)
-            names.append(name)
             W.append(svm.coef_)
             b.append(svm.intercept_)
             A.append(platt.A_)
@@ -274,6 +289,7 @@ class DetectorTrainer:
             rows_c = yc_obj & np.array([v is not None for v in lab_c])
             for v in values:
                 head(f"{group}:{v}", rows, lab[rows] == v, rows_c, lab_c[rows_c] == v)
+        self.untrained_heads_[mode] = untrained
         return HeadSet(FEATURE_NAMES[mode], mean, scale, names, np.array(W).T, np.array(b),
                        np.array(A), np.array(B))
 
@@ -297,7 +313,8 @@ def train_detector(corpus_dir, out=None, seed: int = 0) -> Path:
     """
     from tgg_cli.perception.corpus_frames import corpus_label_frames
 
-    frames = list(corpus_label_frames(corpus_dir, split="train", seed=seed))
+    frames = list(corpus_label_frames(corpus_dir, split="train", seed=seed,
+                                      frame_stride=TRAIN_FRAME_STRIDE))
     det = DetectorTrainer(seed=seed).fit(frames)
     det.info["corpus"] = str(corpus_dir)
     return det.save(out if out is not None else DEFAULT_MODEL)

@@ -28,23 +28,29 @@ import numpy as np
 _N_COLOUR_CLASSES = 6
 
 
-def colour_classes(hsv: np.ndarray) -> np.ndarray:
+# histogram bin (features.pixel_bins) -> coarse colour class: hue bins are 10 OpenCV
+# hue units wide, the first centred on red: 0 red, 1 orange/skin (5..15), 2-3 yellow
+# (15..35), 4-8 green (35..85), 9-16 blue/purple, 17 red again; grey/dark bins -> 0
+_CLASS_OF_HUE = np.array([1, 2, 3, 3, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 1], np.uint8)
+_CLASS_LUT = np.zeros(256, np.uint8)
+_CLASS_LUT[:36] = np.repeat(_CLASS_OF_HUE, 2)
+
+
+def colour_classes(hsv: np.ndarray | None = None, bins: np.ndarray | None = None) -> np.ndarray:
     """Coarse colour class per pixel: 0 grey/dark, 1 red, 2 orange/skin, 3 yellow, 4 green, 5 blue+.
 
-    hsv : array, shape (H, W, 3), uint8 (OpenCV HSV, hue 0..179).
+    The class boundaries sit between the corpus colours (OpenCV hue: red ~0, skin ~11,
+    yellow ~25, green ~63, the sleeve ~113) so that noise does not cut one object apart.
+
+    hsv : array, shape (H, W, 3), uint8 (OpenCV HSV), or ``bins`` from
+    :func:`tgg_cli.perception.features.pixel_bins`.
     Returns classes : array, shape (H, W), uint8.
     """
-    h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
-    lut = np.zeros(256, np.uint8)
-    lut[:8] = 1
-    lut[8:22] = 2
-    lut[22:38] = 3
-    lut[38:90] = 4
-    lut[90:165] = 5
-    lut[165:] = 1
-    cls = lut[h]
-    cls[(s < 45) | (v < 40)] = 0
-    return cls
+    if bins is None:
+        from tgg_cli.perception.features import pixel_bins
+
+        bins = pixel_bins(hsv)
+    return cv2.LUT(bins, _CLASS_LUT)
 
 
 def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float) -> np.ndarray:
@@ -62,13 +68,35 @@ def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float
 
 
 def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
-    """Boxes of 8-connected components, shape (n, 5): x0, y0, x1, y1, area."""
-    n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.view(np.uint8), connectivity=8)
-    if n <= 1:
-        return np.zeros((0, 5), np.int64), lab
-    st = stats[1:].astype(np.int64)
-    out = np.stack([st[:, 0], st[:, 1], st[:, 0] + st[:, 2], st[:, 1] + st[:, 3], st[:, 4]], 1)
-    return out, lab
+    """Boxes of the 8-connected components of a mask, shape (n, 5): x0, y0, x1, y1, area.
+
+    Outer contours (``cv2.findContours``) give the boxes several times faster than
+    labelling every pixel; ``area`` is the pixel count estimated from the contour
+    (polygon area + half its perimeter + 1, exact for rectangles).
+    """
+    contours, _ = cv2.findContours(mask.view(np.uint8) if mask.dtype == bool else mask,
+                                   cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    out = np.zeros((len(contours), 5), np.int64)
+    k = 0
+    for c in contours:
+        area = cv2.contourArea(c) + 0.5 * cv2.arcLength(c, True) + 1.0
+        if area < min_area:
+            continue
+        x, y, w, h = cv2.boundingRect(c)
+        out[k] = (x, y, x + w, y + h, int(round(area)))
+        k += 1
+    return out[:k]
+
+
+def _owner(inner: np.ndarray, outer: np.ndarray) -> np.ndarray:
+    """For each inner box (n, >=4), the index of the smallest outer box (m, >=4) holding it."""
+    ins = ((outer[None, :, 0] <= inner[:, None, 0]) & (outer[None, :, 1] <= inner[:, None, 1])
+           & (outer[None, :, 2] >= inner[:, None, 2]) & (outer[None, :, 3] >= inner[:, None, 3]))
+    area = ((outer[:, 2] - outer[:, 0]) * (outer[:, 3] - outer[:, 1])).astype(float)
+    cost = np.where(ins, area[None, :], np.inf)
+    own = np.argmin(cost, axis=1)
+    own[~ins.any(axis=1)] = -1
+    return own
 
 
 class WindowProposer:
@@ -109,57 +137,54 @@ class WindowProposer:
         self.levels = levels
         self.max_windows = max_windows
 
-    def propose(self, fg: np.ndarray, hsv: np.ndarray, z_m: np.ndarray | None = None,
+    def propose(self, fg: np.ndarray, hsv: np.ndarray | None, z_m: np.ndarray | None = None,
                 image_shape: tuple[int, int] | None = None, focal: float | None = None,
-                height: np.ndarray | None = None) -> np.ndarray:
+                height: np.ndarray | None = None, classes: np.ndarray | None = None
+                ) -> np.ndarray:
         """Candidate windows.
 
         fg : array, shape (H, W), bool — foreground (above the table).
-        hsv : array, shape (H, W, 3), uint8.
-        z_m : array, shape (H, W), float32 depth [m] or None.
+        hsv : array, shape (H, W, 3), uint8 (or None with ``classes``).
+        z_m : array, shape (H, W), float32 depth [m] (0 = no reading) or None.
         image_shape : the full image's (H, W) when these arrays are a crop of it (area
             thresholds are relative to the full image).
         focal : focal length [px], with ``z_m`` to size sub-windows in metres.
         height : array, shape (H, W), float32 height above the table [m] or None; its
             level sets (``levels``) propose objects standing on others.
+        classes : :func:`colour_classes` when already computed.
         Returns boxes : array, shape (n, 4), int64, x0, y0, x1, y1 (exclusive), unique.
         """
         H, W = fg.shape
         IH, IW = image_shape if image_shape is not None else (H, W)
         min_area = max(6, int(self.min_area_frac * IH * IW))
-        regions, region_lab = _components(fg, min_area)
-        regions = regions[regions[:, 4] >= min_area]
+        regions = _components(fg, min_area)
         if len(regions) == 0:
             return np.zeros((0, 4), np.int64)
         order = np.argsort(-regions[:, 4], kind="stable")[: self.max_regions]
         regions = regions[order]
-        classes = colour_classes(hsv)
+        if classes is None:
+            classes = colour_classes(hsv)
         cut = fg & ~segment_edges(classes, z_m, self.depth_jump)
-        segs, seg_lab = _components(cut, max(4, min_area // 2))
+        segs = _components(cut, max(4, min_area // 2))
         boxes = [regions[:, :4]]
         if len(segs):
-            keep = segs[:, 4] >= max(4, min_area // 2)
-            segs_k = segs[keep]
-            boxes.append(segs_k[:, :4])
-            # union of same-colour segments inside each region
-            idx = np.nonzero(keep)[0]
-            if len(idx):
-                # a representative pixel per segment -> its region and colour class
-                ys, xs = _representative_pixels(seg_lab, idx + 1, segs_k)
-                reg_of = region_lab[ys, xs]
-                col_of = classes[ys, xs]
-                groups: dict[tuple[int, int], list[int]] = {}
-                for j, key in enumerate(zip(reg_of.tolist(), col_of.tolist(), strict=True)):
+            boxes.append(segs[:, :4])
+            # union of the same-colour segments of each region
+            reg_of = _owner(segs, regions)
+            col_of = _dominant_class(classes, cut, segs)
+            groups: dict[tuple[int, int], list[int]] = {}
+            for j, key in enumerate(zip(reg_of.tolist(), col_of.tolist(), strict=True)):
+                if key[0] >= 0:
                     groups.setdefault(key, []).append(j)
-                for members in groups.values():
-                    if len(members) > 1:
-                        b = segs_k[members, :4]
-                        boxes.append(np.array([[b[:, 0].min(), b[:, 1].min(),
-                                                b[:, 2].max(), b[:, 3].max()]]))
+            for members in groups.values():
+                if len(members) > 1:
+                    b = segs[members, :4]
+                    boxes.append(np.array([[b[:, 0].min(), b[:, 1].min(),
+                                            b[:, 2].max(), b[:, 3].max()]]))
         if height is not None:
             with np.errstate(invalid="ignore"):
                 for level in self.levels:
-                    above, _ = _components(fg & (height > level), max(4, min_area // 2))
+                    above = _components(fg & (height > level), max(4, min_area // 2))
                     if len(above):
                         b = above[:, :4].copy()
                         boxes.append(b)
@@ -187,7 +212,7 @@ class WindowProposer:
         w, h = x1 - x0, y1 - y0
         if z_m is not None and focal:
             zc = z_m[y0:y1, x0:x1][fg[y0:y1, x0:x1]]
-            zc = zc[np.isfinite(zc)]
+            zc = zc[zc > 0]
             if len(zc) == 0:
                 return []
             z = float(np.partition(zc, len(zc) // 2)[len(zc) // 2])
@@ -219,16 +244,14 @@ class WindowProposer:
         return np.concatenate(out) if out else np.zeros((0, 4), np.int64)
 
 
-def _representative_pixels(lab: np.ndarray, ids: np.ndarray, boxes: np.ndarray):
-    """One pixel of each labelled component (first in its box, row-major)."""
-    ys = np.empty(len(ids), np.int64)
-    xs = np.empty(len(ids), np.int64)
-    for j, (i, b) in enumerate(zip(ids.tolist(), boxes, strict=True)):
-        crop = lab[b[1]:b[3], b[0]:b[2]]
-        k = int(np.argmax(crop.ravel() == i))
-        ys[j] = b[1] + k // crop.shape[1]
-        xs[j] = b[0] + k % crop.shape[1]
-    return ys, xs
+def _dominant_class(classes: np.ndarray, mask: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+    """The most common colour class of the masked pixels in each box, shape (n,)."""
+    out = np.zeros(len(boxes), np.int64)
+    for j, (x0, y0, x1, y1) in enumerate(boxes[:, :4].tolist()):
+        c = classes[y0:y1, x0:x1][mask[y0:y1, x0:x1]]
+        if len(c):
+            out[j] = int(np.bincount(c, minlength=_N_COLOUR_CLASSES).argmax())
+    return out
 
 
 def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:

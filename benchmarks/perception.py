@@ -1,0 +1,121 @@
+"""Detector figures on corpus frames held out from training (issue 4).
+
+    .venv/bin/python benchmarks/perception.py [--corpus DIR] [--model FILE] [--quick] [--json]
+
+Accuracy on the corpus's *test* split (episodes whose id hashes to it; training
+never sees them): detection recall and precision for objects at least half
+visible (IoU >= 0.5), class / colour / size accuracy, median 3-D centre error, hand
+recall.  Speed on one core (OpenCV and BLAS limited to one thread), as frames per
+CPU-second of the detector (the figure that does not depend on what else the
+machine runs) and per wall-clock second: at 320x240 (the corpus frames) and at
+640x480 (the same frames upsampled, intrinsics scaled).
+"""
+
+from __future__ import annotations
+
+import os
+
+for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import cv2  # noqa: E402
+
+from tgg_cli.errors import TggError  # noqa: E402
+from tgg_cli.perception import Detector  # noqa: E402
+from tgg_cli.perception.corpus_frames import corpus_label_frames  # noqa: E402
+from tgg_cli.perception.evaluation import DetectionScore  # noqa: E402
+from tgg_cli.perception.geometry import scaled_intrinsics  # noqa: E402
+from tgg_cli.perception.training import LabelledFrame, LabelledObject  # noqa: E402
+
+TARGETS = {"recall": 0.97, "precision": 0.97, "class_accuracy": 0.97, "colour_accuracy": 0.98,
+           "size_accuracy": 0.95, "centre_error_cm": 1.5, "hand_recall": 0.95,
+           "fps_320x240": 200.0, "fps_640x480": 60.0}
+
+
+def upsample(fr: LabelledFrame, factor: int = 2) -> LabelledFrame:
+    """The same frame at ``factor`` times the resolution (boxes and intrinsics scaled)."""
+    h, w = fr.color.shape[:2]
+    color = cv2.resize(fr.color, (w * factor, h * factor), interpolation=cv2.INTER_LINEAR)
+    depth = cv2.resize(fr.depth_mm, (w * factor, h * factor), interpolation=cv2.INTER_NEAREST)
+    K = scaled_intrinsics(fr.intrinsics, w * factor, h * factor)
+    objs = [LabelledObject(tuple(v * factor for v in o.box), o.cls, o.colour, o.size, o.centre,
+                           o.extent, o.visible) for o in fr.objects]
+    return LabelledFrame(color, depth, K, fr.world_from_camera, objs, fr.episode, fr.t)
+
+
+def timed(det: Detector, frames: list[LabelledFrame], repeats: int = 1
+          ) -> tuple[float, float, DetectionScore]:
+    """(frames per CPU second, frames per wall second, scores) of ``det`` on ``frames``."""
+    score = DetectionScore()
+    for fr in frames[:3]:                                   # warm-up: caches, plane fit
+        det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
+    cpu = wall = 0.0
+    for r in range(repeats):
+        for fr in frames:
+            c0, w0 = time.process_time(), time.perf_counter()
+            dets = det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
+            cpu += time.process_time() - c0
+            wall += time.perf_counter() - w0
+            if r == 0:
+                score.add(fr, dets)
+    n = len(frames) * repeats
+    return n / max(cpu, 1e-9), n / max(wall, 1e-9), score
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", type=Path, default=Path("recordings/corpus"))
+    ap.add_argument("--model", type=Path, default=None, help="default: the shipped model")
+    ap.add_argument("--quick", action="store_true", help="fewer frames (under a minute)")
+    ap.add_argument("--json", action="store_true", help="print one JSON document")
+    args = ap.parse_args(argv)
+    cv2.setNumThreads(1)
+    try:
+        det = Detector.load(args.model)
+        stride, max_recs = (9, 25) if args.quick else (3, None)
+        frames = list(corpus_label_frames(args.corpus, split="test", seed=0,
+                                          frame_stride=stride, max_recordings=max_recs))
+    except TggError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    fps320, wall320, score = timed(det, frames)
+    big = [upsample(f) for f in frames[: (30 if args.quick else 120)]]
+    det640 = Detector.load(args.model)
+    fps640, wall640, score640 = timed(det640, big)
+    fig = score.figures()
+    doc = {
+        "recall": fig["recall"], "precision": fig["precision"],
+        "class_accuracy": fig["class_accuracy"], "colour_accuracy": fig["colour_accuracy"],
+        "size_accuracy": fig["size_accuracy"], "centre_error_cm": fig["centre_error_cm"],
+        "hand_recall": fig["hand_recall"],
+        "fps_320x240": fps320, "fps_640x480": fps640,
+        "wall_fps_320x240": wall320, "wall_fps_640x480": wall640,
+        "recall_640x480": score640.figures()["recall"],
+        "n_frames": len(frames), "n_objects": fig["n_objects"],
+        "n_hand_frames": fig["n_hand_frames"], "misses_by_class": score.per_class_misses,
+        "quick": args.quick, "model": str(args.model or "shipped"), "corpus": str(args.corpus),
+    }
+    if args.json:
+        print(json.dumps(doc, indent=2))
+        return 0
+    print(f"perception on {len(frames)} held-out corpus frames ({fig['n_objects']} objects "
+          f"at least half visible, {fig['n_hand_frames']} frames with the hand)")
+    print(f"{'figure':<18}{'measured':>12}{'target':>10}  ok")
+    for k, target in TARGETS.items():
+        v = doc[k]
+        ok = v <= target if k == "centre_error_cm" else v >= target
+        print(f"{k:<18}{v:>12.3f}{target:>10.3f}  {'yes' if ok else 'NO'}")
+    print(f"(wall-clock fps: {wall320:.0f} at 320x240, {wall640:.0f} at 640x480; "
+          f"recall at 640x480 {doc['recall_640x480']:.3f}; misses by class "
+          f"{score.per_class_misses})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
