@@ -17,6 +17,16 @@ from tgg_cli.corpus import build_corpus, check_corpus, load_index, load_labels  
 from tgg_cli.recording import Recording  # noqa: E402
 
 SPEC = """
+clips:
+  - id: c1
+    seed: 12
+    caption: "the person slid the red fruit"
+    layout: table
+    objects:
+      - {id: o1, kind: red-apple, at: [0.80, 0.20]}
+      - {id: o2, kind: green-cup, at: [0.70, -0.20]}
+    actions:
+      - {action: slide, object: o1}
 episodes:
   - id: tiny
     seed: 11
@@ -70,6 +80,18 @@ def test_index_recording_and_annotation(built):
     f = frames[30]
     assert f.color.shape == (240, 320, 3) and f.color.dtype == np.uint8
     assert f.depth_mm.dtype == np.uint16 and (f.depth_mm == 0).mean() < 0.2
+
+
+def test_seed_clip_has_its_caption_and_action(built):
+    out, _, _ = built
+    (c,) = load_index(out)["clips"]
+    assert c["action"] == "slide" and c["object"] == "o1" and c["caption"].endswith("red fruit")
+    assert {"clip": 0, "action": "slide", "object": "o1"} in c["events"]
+    (u,) = Recording(out / c["recording"]).utterances()
+    assert u.speaker == "caption" and u.text == "the person slid the red fruit"
+    lab = load_labels(out, "c1")
+    d = lab.positions["o1"][-1] - lab.positions["o1"][0]
+    assert abs(d[1]) > 0.08 and abs(d[1]) > 2 * abs(d[0])      # a slide is lateral
 
 
 def test_labels_shapes_and_content(built):
@@ -137,7 +159,7 @@ def test_check_confirms_and_detects_a_wrong_annotation(built, tmp_path):
 
 def test_same_seed_same_recording_and_reuse(built, tmp_path):
     out, _, spec = built
-    again = build_corpus(tmp_path / "again", spec=spec, progress=False)
+    again = build_corpus(tmp_path / "again", spec=spec, progress=False, clips=0)
     a, b = load_labels(out, "tiny"), load_labels(again.parent, "tiny")
     np.testing.assert_allclose(a.positions["o3"], b.positions["o3"], atol=1e-9)
     np.testing.assert_array_equal(a.seg, b.seg)
@@ -152,4 +174,4 @@ def test_cli_build_json(tmp_path, built):
                                  "--max-frames", "8", "--json"])
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
-    assert doc["recordings"] == 1 and doc["frames"] == 8
+    assert doc["recordings"] == 2 and doc["frames"] == 16
