@@ -155,8 +155,13 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     jobs = [("clip", c) for c in cl] + [("episode", e) for e in eps]
     t_start = time.perf_counter()
     results: dict[str, dict[str, Any]] = {}
+    first_build = None
     if reuse and max_frames is None:
         results = _reusable(out, jobs, width, height, jpeg_quality)
+        if results:   # keep the figures of the build that rendered most of it
+            old = load_index(out).get("figures", {})
+            first_build = old.get("first_build") or {k: old.get(k) for k in (
+                "recordings", "frames", "build_minutes", "cpu_minutes", "disk_mb", "workers")}
         jobs = [(k, s) for k, s in jobs if s.id not in results]
     n_reused = len(results)
     cpu0 = _cpu_seconds()
@@ -198,6 +203,8 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
                         "ill_posed": [e["id"] for e in index["episodes"] if not e["well_posed"]],
                         "disagree_with_spec": [e["id"] for e in index["episodes"]
                                                if e.get("agrees_with_spec") is False]}
+    if first_build is not None:
+        index["figures"]["first_build"] = first_build
     return _write_json(out / "index.json", index)
 
 
