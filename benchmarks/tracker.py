@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import gc
 import json
+import os
 import sys
 import time
 import tracemalloc
@@ -182,42 +183,45 @@ def timing(st: SentenceTracker, quick: bool) -> dict:
     frames, world = constant_frames(150, 10, seed=1)
     target = world[2]
     form = caption_form("PickUp", target)
-    runs_all, runs_lat = [], []
+    runs_all, runs_lat, cpu_lat = [], [], []
     lat = st.lattice(frames)
     for _ in range(8 if quick else 30):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         st.ground(lat, form, world)
         runs_lat.append(time.perf_counter() - t0)
+        cpu_lat.append(time.process_time() - c0)
     for _ in range(3 if quick else 10):
         fresh = list(frames)                     # a new list: no lattice cache
         t0 = time.perf_counter()
         st.ground(fresh, form, world)
         runs_all.append(time.perf_counter() - t0)
     out = {"ms_10s": 1e3 * float(np.median(runs_lat)),
+           "ms_10s_cpu": 1e3 * float(np.median(cpu_lat)),
            "ms_10s_with_lattice_build": 1e3 * float(np.median(runs_all))}
 
     base_frames, _ = constant_frames(1350, 10, seed=2)   # 90 s of scene
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     base = DetectionLattice.from_frames(base_frames, st.velocity_lag, st.coasting)
-    build_per_frame = (time.perf_counter() - t0) / len(base_frames)
+    build_per_frame = (time.process_time() - t0) / len(base_frames)
     lengths = [1350, 5400, 13500] if quick else [5400, 18000, 54000]
     rows = []
     for n in lengths:
         big = _tile(base, n)
         gc.collect()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         st.ground(big, form, world)
-        sec = time.perf_counter() - t0
+        sec, cpu = time.perf_counter() - t0, time.process_time() - c0
         tracemalloc.start()
         st.ground(big, form, world)
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        rows.append({"frames": n, "s": sec, "us_per_frame": 1e6 * sec / n,
+        rows.append({"frames": n, "s": sec, "cpu_s": cpu, "us_per_frame": 1e6 * sec / n,
                      "peak_mib": peak / 2 ** 20, "kib_per_frame": peak / 1024 / n})
         log(f"  {n} frames: {sec:.2f} s, peak {peak / 2**20:.0f} MiB")
     s_1h = rows[-1]["s"] * 54000 / rows[-1]["frames"]
-    out.update({"s_1h": s_1h, "s_1h_extrapolated": rows[-1]["frames"] != 54000,
-                "scaling": rows, "lattice_build_s_1h": build_per_frame * 54000})
+    out.update({"s_1h": s_1h, "s_1h_cpu": rows[-1]["cpu_s"] * 54000 / rows[-1]["frames"],
+                "s_1h_extrapolated": rows[-1]["frames"] != 54000,
+                "scaling": rows, "lattice_build_cpu_s_1h": build_per_frame * 54000})
     return out
 
 
@@ -249,6 +253,8 @@ def main() -> None:
         log("timing ...")
         doc.update(timing(st, args.quick))
     doc["quick"] = args.quick
+    doc["load_average"] = os.getloadavg()[0]
+    doc["cpus"] = os.cpu_count()
     if args.json:
         print(json.dumps(doc, indent=2))
         return
@@ -264,9 +270,12 @@ def main() -> None:
             v = doc[k]
             print(f"{k:<22}{v:>12.3f}  {meaning}")
     if "scaling" in doc:
-        print("\nframes      s   us/frame  peak MiB")
+        print("\nframes      s  cpu s   us/frame  peak MiB")
         for r in doc["scaling"]:
-            print(f"{r['frames']:>6} {r['s']:>6.2f} {r['us_per_frame']:>10.1f} {r['peak_mib']:>9.1f}")
+            print(f"{r['frames']:>6} {r['s']:>6.2f} {r['cpu_s']:>6.2f} {r['us_per_frame']:>10.1f}"
+                  f" {r['peak_mib']:>9.1f}")
+        print(f"(wall times with load average {doc['load_average']:.1f} on {doc['cpus']} CPUs;"
+              f" ms_10s_cpu {doc['ms_10s_cpu']:.1f}, s_1h_cpu {doc['s_1h_cpu']:.2f})")
 
 
 if __name__ == "__main__":

@@ -165,7 +165,18 @@ def add_coasting(lat: DetectionLattice, n_virtual: int = 3, max_age: int = 8,
     age = np.zeros((T, W), np.int64)
     dts = np.diff(lat.t, prepend=lat.t[0])
     slots = D + np.arange(V)
+    # real detections without a real continuation, all frames at once (chunked)
+    lost_real = np.zeros((T, D), bool)
+    for a in range(1, T, 4096):
+        b = min(T, a + 4096)
+        pred = lat.centre[a - 1:b - 1] + lat.velocity[a - 1:b - 1] * dts[a:b, None, None]
+        d2 = ((pred[:, :, None, :] - lat.centre[a:b, None, :, :]) ** 2).sum(-1)
+        d2 = np.where(lat.valid[a:b, None, :], d2, np.inf)
+        lost_real[a - 1:b - 1] = lat.valid[a - 1:b - 1] & (d2.min(axis=2) >= gate * gate)
+    need = lost_real.any(axis=1)
     for t in range(1, T):
+        if not (need[t - 1] or virtual[t - 1].any()):
+            continue
         alive = valid[t - 1] & (age[t - 1] < max_age)
         if not alive.any():
             continue

@@ -24,7 +24,7 @@ import numpy as np
 
 from tgg_cli.errors import ModelError
 from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES
-from tgg_cli.scene import BIN_CENTRE, BIN_SIZE
+from tgg_cli.scene import BIN_CENTRE, BIN_SIZE, TABLE_TOP_Z
 from tgg_cli.tracker.lattice import HAND, DetectionLattice
 
 EVENT_FEATURES = ("height", "vz", "vx", "vy", "lateral", "distance", "closing")
@@ -167,7 +167,7 @@ def patient_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
     """Per-detection patient features, shape (t1-t0, D+1, 5); the unseen row is NaN."""
     Tc, D = t1 - t0, lat.n_detections
     out = np.full((Tc, D + 1, N_PATIENT), np.nan)
-    out[:, :D, 0] = lat.bottom_height[t0:t1]
+    out[:, :D, 0] = (lat.centre[t0:t1, :, 2] - 0.5 * lat.extent[t0:t1, :, 2]) - TABLE_TOP_Z
     v = lat.velocity[t0:t1]
     out[:, :D, 1] = v[..., 2]
     out[:, :D, 2] = v[..., 0]
