@@ -93,6 +93,8 @@ def main() -> None:
     full_frames = _planned_frames(plan(seed=0))
     if args.corpus is not None:
         fig = load_index(args.corpus)["figures"]
+        if fig.get("reused") and fig.get("first_build"):   # report the build that rendered it
+            fig = {**fig["first_build"], "reused": 0}
         res.update(build_minutes=fig["build_minutes"], disk_mb=fig["disk_mb"],
                    cpu_minutes=fig.get("cpu_minutes"),
                    idle_2core_minutes=round(fig["cpu_minutes"] / 2.0, 2)
