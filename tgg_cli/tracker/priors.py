@@ -32,7 +32,7 @@ def _state(**informative: tuple[float, float]) -> list[tuple[float, float]]:
 REACH = _state(closing=(-0.40, 0.30))
 RELEASE = _state(closing=(0.40, 0.30))
 LIFT = _state(height=(0.05, 0.05), vz=(0.20, 0.12), distance=(0.07, 0.04))
-HELD = _state(height=(0.14, 0.07), distance=(0.07, 0.04))
+HELD = _state(height=(0.16, 0.06))
 LOWER = _state(height=(0.05, 0.05), vz=(-0.20, 0.12), distance=(0.07, 0.04))
 PUSH = _state(lateral=(0.20, 0.10), distance=(0.07, 0.04))
 TOWARD = _state(vx=(-0.20, 0.10), distance=(0.07, 0.04))
