@@ -304,3 +304,19 @@ def test_shipped_model_loads_and_runs():
     dets = det.detect(color, depth, K, T)
     assert isinstance(dets, list)
     assert FrameFeatures is not None
+
+
+def test_a_real_photo_without_depth_does_not_crash():
+    """skimage's coffee photo (a real cup on a saucer), colour only."""
+    from pathlib import Path
+
+    import cv2
+
+    img = cv2.imread(str(Path(__file__).parent / "data" / "coffee_320x213.jpg"))
+    assert img is not None
+    rgb = cv2.cvtColor(img, cv2.COLOR_BGR2RGB)
+    det = Detector.load()
+    dets = det.detect(rgb, None, default_intrinsics(rgb.shape[1], rgb.shape[0]), None)
+    assert det.last_note_ and "no depth" in det.last_note_
+    for d in dets:
+        assert 0 <= d.box[0] < d.box[2] <= rgb.shape[1] and np.isfinite(d.centre).all()
