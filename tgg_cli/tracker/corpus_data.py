@@ -96,6 +96,8 @@ def corpus_examples(corpus_dir: Path, *, seed: int = 0, split: str = "train",
 
     if source not in SOURCES:
         raise InputError(f"source must be one of {sorted(SOURCES)}, got {source!r}")
+    if not Path(corpus_dir).is_dir():
+        raise InputError(f"{corpus_dir}: no such corpus folder (build one with `tgg corpus build`)")
     if (Path(corpus_dir) / "index.json").exists():
         clips = load_index(corpus_dir).get("clips", [])
         if isinstance(clips, dict):
