@@ -174,3 +174,14 @@ def test_bad_window_is_an_input_error(tracker):
     with pytest.raises(InputError):
         tracker.ground(clip.frames, caption_form("Slide", _target(clip)), clip.world,
                        window=(2.0, 1.0))
+
+
+def test_short_windows_still_answer(tracker):
+    clip = generate_clip("PickUp", seed=3)
+    form = caption_form("PickUp", _target(clip))
+    t_end = clip.frames[-1].t
+    now = tracker.ground(clip.frames, form, clip.world, window=(t_end, t_end))
+    assert np.isfinite(now.log_score)
+    assert sum(now.distributions["y"].values()) == pytest.approx(1.0)
+    tiny = tracker.ground(clip.frames[:2], form, clip.world)       # too short for an event
+    assert tiny.event_span is None and np.isfinite(tiny.log_score)

@@ -346,13 +346,18 @@ class SentenceTracker:
             if agent is not None and (agent not in comp or agent == patient):
                 agent = None
             model = self.events[p.name]
+            if T < model.n_states:
+                continue                     # too few frames to see the event at all
+            # the event's core and after states need n_states - 1 frames: a window
+            # shorter than that ("now") lets the event start before it
+            ev_w0 = max(0, min(w0, T - (model.n_states - 1)))
             k = len(components)
             components.append(Component(model.n_states, model.log_transmat, model.log_init,
                                         model.log_final))
             events.append(EventSlot(p, model, agent, patient, k))
             factors.append(self._event_factor(
                 None if agent is None else var_lat[agent], var_lat[patient], model,
-                None if agent is None else comp[agent], comp[patient], k, w0))
+                None if agent is None else comp[agent], comp[patient], k, ev_w0))
         if not components:
             # nothing to track (e.g. only "the table"): a trivial one-state chain
             components.append(Component(1, np.zeros((1, 1)), np.zeros(1), np.zeros(1)))
@@ -389,9 +394,11 @@ class SentenceTracker:
             sc = base[:, None] + ident                                # (S, n_objects)
             s = sc.max(axis=0)
             scores[v] = {o: float(x) for o, x in zip(prob.object_ids, s, strict=True)}
-            z = (s - s.max()) / self.temperature
-            p = np.exp(z)
-            p /= p.sum()
+            if not np.isfinite(s.max()):                              # nothing fits: no answer
+                p = np.full(len(s), 1.0 / len(s))
+            else:
+                p = np.exp((s - s.max()) / self.temperature)
+                p /= p.sum()
             distributions[v] = {o: float(x) for o, x in zip(prob.object_ids, p, strict=True)}
         for v, sym in prob.fixed.items():
             distributions[v] = {sym: 1.0}
