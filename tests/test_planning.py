@@ -304,3 +304,19 @@ def test_video_is_written_atomically(tmp_path):
     assert ok and frame.shape == (72, 96, 3)
     assert n >= int(r.sim_time * 15 * 0.8)
     assert [p.name for p in tmp_path.iterdir()] == ["sim.mp4"]      # no temp file left
+
+
+def test_pack_up_from_the_far_right_relays_between_the_arms():
+    """The right arm cannot carry this can to the bin (on the left) and the left arm
+    cannot reach it: the right arm puts it down mid-table, the left packs it."""
+    can = WorldObject("c1", "can", "green", "large", (0.80, -0.32, scene.TABLE_TOP_Z + 0.06),
+                      (0.07, 0.07, 0.12))
+    plan = make_plan("pack-up", [can], [can])
+    assert plan.arm == "both" and len(plan.joint_names) == 16
+    assert [(e["arm"], e["gripper"]) for e in plan.events] == [
+        ("right", "close"), ("right", "open"), ("left", "close"), ("left", "open")]
+    d = Plan.from_json(json.loads(json.dumps(plan.to_json())))
+    assert d.arm == "both" and d.q.shape == plan.q.shape
+    r = simulate(plan)
+    assert r.success, r.message
+    assert r.checks["c1_in_bin"]

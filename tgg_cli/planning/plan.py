@@ -440,44 +440,98 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
             bases = sorted(free_slots, key=lambda b: float(np.hypot(*(b - tgt.position)[:2])))
         else:
             bases = [None if destination is None else np.asarray(destination, float)]
-        starts = [(arm, from_rest) for arm in arms for from_rest in (False, True)
-                  if not (from_rest and np.allclose(q_now[arm], R.rest_posture(arm)))]
-        options = cfg.point_elevations_deg if action == "point" else cfg.tilts_deg
+        others = [o for o in objects if o.id != tgt.id]
+        carry_z = max((o.position[2] + o.extent[2] / 2 for o in others),
+                      default=-np.inf) + cfg.clearance
         seg, worst, base = None, None, bases[0]
-        for base, (arm, from_rest), opt in itertools.product(bases, starts, options):
-            pl = _Planner(model, arm, cfg, q_now[arm])
-            try:
-                if from_rest:          # back to the rest posture first, in joint space
-                    pl.joint_move(R.rest_posture(arm))
-                if action == "point":
-                    pl.point(tgt, opt)
-                elif action == "pick-up":
-                    pl.pick(tgt, opt)
-                    pl.hold()
-                else:
-                    others = [o for o in objects if o.id != tgt.id]
-                    carry_z = max((o.position[2] + o.extent[2] / 2 for o in others),
-                                  default=-np.inf) + cfg.clearance
-                    offset, R_grasp = pl.pick(tgt, opt, carry_z)
-                    pl.put(tgt, offset, R_grasp, base, carry_z)
-            except _Unreachable as e:
-                if worst is None or not np.isfinite(worst[1]) or e.err < worst[1]:
-                    worst = (e.waypoint, e.err)
-                continue
-            seg = pl
-            break
-        if seg is None:
+        for base in bases:
+            seg, worst = _task(model, cfg, action, tgt, base, arms, q_now, carry_z, worst)
+            if seg is not None:
+                break
+        new_segs = [seg] if seg is not None else []
+        if seg is None and action == "pack-up":
+            # relay: one arm puts the target down in the middle of the table, the other
+            # carries it from there to the bin
+            new_segs, relay_worst = _relay(model, cfg, tgt, bases, others, q_now, carry_z)
+            if new_segs:
+                base = new_segs[-1].base_
+            worst = worst or relay_worst
+        if not new_segs:
             raise _beyond_reach(action, tgt, base, worst, dist)
-        if segments and segments[-1].arm != seg.arm and \
-                not np.allclose(q_now[segments[-1].arm], R.rest_posture(segments[-1].arm)):
-            # the IK of one arm assumes the other at rest: put it back there first
-            segments[-1].joint_move(R.rest_posture(segments[-1].arm))
-            q_now[segments[-1].arm] = segments[-1].q
-        q_now[seg.arm] = seg.q
-        segments.append(seg)
+        for seg in new_segs:
+            if segments and segments[-1].arm != seg.arm and \
+                    not np.allclose(q_now[segments[-1].arm], R.rest_posture(segments[-1].arm)):
+                # the IK of one arm assumes the other at rest: put it back there first
+                segments[-1].joint_move(R.rest_posture(segments[-1].arm))
+                q_now[segments[-1].arm] = segments[-1].q
+            q_now[seg.arm] = seg.q
+            segments.append(seg)
         if action == "pack-up":
             free_slots = [b for b in free_slots if b is not base]
     return _join(action, targets, objects, destination, segments)
+
+
+def _task(model, cfg: PlannerConfig, action: str, tgt: WorldObject, base, arms: list[str],
+          q_now: dict[str, np.ndarray], carry_z: float, worst=None):
+    """Plan one target's task with the first arm, start and tilt that reach.
+
+    Returns (planner or None, worst failure (waypoint, error) so far)."""
+    starts = [(arm, from_rest) for arm in arms for from_rest in (False, True)
+              if not (from_rest and np.allclose(q_now[arm], R.rest_posture(arm)))]
+    options = cfg.point_elevations_deg if action == "point" else cfg.tilts_deg
+    for (arm, from_rest), opt in itertools.product(starts, options):
+        pl = _Planner(model, arm, cfg, q_now[arm])
+        try:
+            if from_rest:          # back to the rest posture first, in joint space
+                pl.joint_move(R.rest_posture(arm))
+            if action == "point":
+                pl.point(tgt, opt)
+            elif action == "pick-up":
+                pl.pick(tgt, opt)
+                pl.hold()
+            else:
+                offset, R_grasp = pl.pick(tgt, opt, carry_z)
+                pl.put(tgt, offset, R_grasp, base, carry_z)
+        except _Unreachable as e:
+            if worst is None or not np.isfinite(worst[1]) or e.err < worst[1]:
+                worst = (e.waypoint, e.err)
+            continue
+        pl.base_ = base
+        return pl, worst
+    return None, worst
+
+
+# where a relay may put an object down: the middle of the table, nearest first
+_RELAY_SPOTS = [(0.68, 0.05), (0.68, 0.15), (0.76, 0.05), (0.62, 0.0), (0.76, 0.15),
+                (0.68, -0.05), (0.62, 0.20), (0.80, 0.25)]
+
+
+def _relay(model, cfg, tgt: WorldObject, bases, others: list[WorldObject],
+           q_now: dict[str, np.ndarray], carry_z: float):
+    """Pack up ``tgt`` in two hand-offs: the arm that reaches it puts it down at a
+    free spot in the middle of the table, the other arm carries it to the bin."""
+    worst = None
+    clear = max(tgt.extent[:2]) / 2 + 0.05
+    for x, y in _RELAY_SPOTS:
+        if any(np.hypot(x - o.position[0], y - o.position[1]) < clear + max(o.extent[:2]) / 2
+               for o in others):
+            continue
+        spot = np.array([x, y, scene.TABLE_TOP_Z])
+        for first in R.ARMS:
+            second = "left" if first == "right" else "right"
+            a, worst = _task(model, cfg, "place", tgt, spot, [first], q_now, carry_z, worst)
+            if a is None:
+                continue
+            moved = WorldObject(tgt.id, tgt.cls, tgt.colour, tgt.size,
+                                (x, y, scene.TABLE_TOP_Z + tgt.extent[2] / 2), tgt.extent,
+                                "table")
+            q_after = {**q_now, first: R.rest_posture(first)}
+            for base in bases:
+                b, worst = _task(model, cfg, "pack-up", moved, base, [second], q_after,
+                                 carry_z, worst)
+                if b is not None:
+                    return [a, b], worst
+    return [], worst
 
 
 def _beyond_reach(action, tgt, base, worst, shoulders) -> PlanningError:
