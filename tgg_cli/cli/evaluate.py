@@ -79,7 +79,13 @@ def corpus(
         eps = report.episodes
         pick = next((e for e in eps if not e["correct"]), eps[0] if eps else None)
         if pick is not None:
-            ground_recording(pick["path"], rrd=rrd)
+            import tempfile
+
+            from tgg_cli.viz.episode import write_grounding_rrd
+
+            with tempfile.TemporaryDirectory(prefix="tgg-plans-") as plans:
+                rep = ground_recording(pick["path"], plans_dir=plans)
+                write_grounding_rrd(pick["path"], rep, rrd)
             err_console.print(f"wrote {rrd} ({pick['episode']}); open it with `rerun {rrd}`")
     if json_out:
         print_json(doc)
