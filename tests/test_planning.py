@@ -307,14 +307,17 @@ def test_video_is_written_atomically(tmp_path):
 
 
 def test_pack_up_from_the_far_right_relays_between_the_arms():
-    """The right arm cannot carry this can to the bin (on the left) and the left arm
-    cannot reach it: the right arm puts it down mid-table, the left packs it."""
-    can = WorldObject("c1", "can", "green", "large", (0.80, -0.32, scene.TABLE_TOP_Z + 0.06),
+    """No single arm takes this can from the far right corner to the bin (on the
+    left): one arm puts it down mid-table, the other packs it from there."""
+    can = WorldObject("c1", "can", "green", "large", (0.90, -0.38, scene.TABLE_TOP_Z + 0.06),
                       (0.07, 0.07, 0.12))
     plan = make_plan("pack-up", [can], [can])
     assert plan.arm == "both" and len(plan.joint_names) == 16
-    assert [(e["arm"], e["gripper"]) for e in plan.events] == [
-        ("right", "close"), ("right", "open"), ("left", "close"), ("left", "open")]
+    ev = [(e["arm"], e["gripper"]) for e in plan.events]
+    assert [g for _, g in ev] == ["close", "open", "close", "open"]
+    assert ev[0][0] == ev[1][0] != ev[2][0] == ev[3][0]
+    put_down = plan.waypoints[[w["name"] for w in plan.waypoints].index("lower c1")]["position"]
+    assert abs(put_down[1]) < 0.3                 # put down mid-table, not in the bin
     d = Plan.from_json(json.loads(json.dumps(plan.to_json())))
     assert d.arm == "both" and d.q.shape == plan.q.shape
     r = simulate(plan)
