@@ -122,6 +122,8 @@ class SentenceTracker:
     max_speed, max_speed_hand : m/s, motion beyond the constant-velocity prediction
         that the motion model tolerates, for an object and for the person's hand
     reacquire : log-score of picking a detection up again after "unseen"
+    p_wide, wide_sigma : weight and extra spread [m] of the wide component of the
+        motion model (heavy tails for fast starts and stops)
     p_miss : P(tracked -> unseen) per frame
     p_stay_unseen : P(unseen -> unseen) per frame
     unseen_base, unseen_per_attribute : log-score of "unseen" per frame, plus per
@@ -143,6 +145,7 @@ class SentenceTracker:
 
     def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
                  max_speed: float = 0.15, max_speed_hand: float = 0.6, reacquire: float = -6.0,
+                 p_wide: float = 0.1, wide_sigma: float = 0.05,
                  p_miss: float = 0.05, p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
                  identity_sigma: float = 0.06, identity_unseen: float = -6.0,
@@ -157,6 +160,8 @@ class SentenceTracker:
         self.max_speed = max_speed
         self.max_speed_hand = max_speed_hand
         self.reacquire = reacquire
+        self.p_wide = p_wide
+        self.wide_sigma = wide_sigma
         self.p_miss = p_miss
         self.p_stay_unseen = p_stay_unseen
         self.unseen_base = unseen_base
@@ -173,7 +178,8 @@ class SentenceTracker:
         self.max_candidates_generic = max_candidates_generic
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
-    HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_miss", "p_stay_unseen", "unseen_base",
+    HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
+             "p_miss", "p_stay_unseen", "unseen_base",
              "unseen_per_attribute", "identity_sigma", "identity_unseen", "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
              "max_candidates_generic")
@@ -436,7 +442,12 @@ class SentenceTracker:
             d2 = ((c_pred[:, :, None, :] - c_now[:, None, :, :]) ** 2).sum(-1)
             A = np.full((t1 - t0, D + 1, D + 1), -np.inf)
             ok = lat.valid[prev][:, :, None] & lat.valid[idx][:, None, :]
-            A[:, :D, :D] = np.where(ok, log_keep - 0.5 * d2 / sig2, -np.inf)
+            # heavy-tailed motion: a narrow Gaussian around the prediction mixed with
+            # a wide one (fast starts and stops), normalised so a perfect match scores 0
+            narrow = np.log1p(-self.p_wide) - 0.5 * d2 / sig2
+            wide = (np.log(self.p_wide) + 1.5 * np.log(sig2 / (sig2 + self.wide_sigma ** 2))
+                    - 0.5 * d2 / (sig2 + self.wide_sigma ** 2))
+            A[:, :D, :D] = np.where(ok, log_keep + np.logaddexp(narrow, wide), -np.inf)
             A[:, :D, D] = log_miss
             n_now = np.maximum(lat.valid[idx].sum(axis=1), 1)
             A[:, D, :D] = np.where(lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None],
