@@ -41,6 +41,7 @@ from tgg_cli.tracker.predicates import (
     FIXED_SYMBOLS,
     SIZE_OF,
     EventHMM,
+    agent_features,
     attribute_log_prob,
     fixed_box,
     pair_features,
@@ -555,7 +556,8 @@ class SentenceTracker:
         def fn(t0: int, t1: int) -> np.ndarray:
             pf = patient_features(lat_b, t0, t1)
             pair = pair_features(lat_a, lat_b, t0, t1) if lat_a is not None else None
-            ll = model.log_emission(pf, pair)                           # (Tc, Sa|1, Sb, Q)
+            own = agent_features(lat_a, t0, t1) if lat_a is not None else None
+            ll = model.log_emission(pf, pair, own)                         # (Tc, Sa|1, Sb, Q)
             if w0 > t0:
                 ll[: min(w0, t1) - t0, ..., 1:] = -np.inf                # event inside the window
             if ka is None:

@@ -10,9 +10,12 @@
 
 Features of a pair at one frame (``EVENT_FEATURES``): the patient's bottom height
 above the table, its velocity (z, x, y) and lateral speed |vy|, the agent–patient
-centre distance and its rate of change (negative = closing in).  World frame: x forward from the robot,
-so "toward" the robot is ``vx < 0``.  A feature of an unseen track is missing
-and contributes 0 to the log-likelihood.
+centre distance and its rate of change (negative = closing in), and the agent's
+own centre height above the table, velocity (z, x) and lateral speed.  The
+agent's (the hand's) features matter because a held object is mostly hidden by
+the hand that holds it: while it is carried, the hand's motion is the object's.
+World frame: x forward from the robot, so "toward" the robot is ``vx < 0``.  A
+feature of an unseen track is missing and contributes 0 to the log-likelihood.
 """
 
 from __future__ import annotations
@@ -27,8 +30,11 @@ from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES
 from tgg_cli.scene import BIN_CENTRE, BIN_SIZE, TABLE_TOP_Z
 from tgg_cli.tracker.lattice import HAND, DetectionLattice
 
-EVENT_FEATURES = ("height", "vz", "vx", "vy", "lateral", "distance", "closing")
+EVENT_FEATURES = ("height", "vz", "vx", "vy", "lateral", "distance", "closing",
+                  "hand_height", "hand_vz", "hand_vx", "hand_lateral")
 N_PATIENT = 5                                   # the first five read the patient alone
+N_PAIR = 2                                      # the next two read agent and patient
+N_AGENT = 4                                     # the last four read the agent alone
 ACTIONS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
 
 CLASS_OF = {"Fruit": "fruit", "Cup": "cup", "Box": "box", "Block": "box", "Can": "can",
@@ -118,23 +124,32 @@ class EventHMM:
         v[-1] = 0.0
         return v
 
-    def log_emission(self, patient: np.ndarray, pair: np.ndarray | None) -> np.ndarray:
+    def log_emission(self, patient: np.ndarray, pair: np.ndarray | None,
+                     agent: np.ndarray | None = None) -> np.ndarray:
         """Per-(expanded-)state log-likelihood ratio against the background state.
 
         patient : array, shape (..., Sb, 5) — NaN where unseen
         pair : array, shape (..., Sa, Sb, 2) or None (no agent)
+        agent : array, shape (..., Sa, 4) or None — the agent's own features
         Returns shape (..., Sa, Sb, n_states) (``Sa`` = 1 without an agent).
         """
         mu, sd = self.means_, self.stds_
+        # features where a state equals the background cancel in the ratio: skip them
+        used = np.flatnonzero(((mu != mu[:1]) | (sd != sd[:1])).any(axis=0))
         out = np.zeros(patient.shape[:-1] + (self.n_base,))
-        for f in range(N_PATIENT):
+        for f in used[used < N_PATIENT]:
             out += _gauss(patient[..., f, None], mu[:, f], sd[:, f])
         out = out[..., None, :, :]
         if pair is not None:
             extra = np.zeros(pair.shape[:-1] + (self.n_base,))
-            for j, f in enumerate(range(N_PATIENT, len(EVENT_FEATURES))):
-                extra += _gauss(pair[..., j, None], mu[:, f], sd[:, f])
+            for f in used[(used >= N_PATIENT) & (used < N_PATIENT + N_PAIR)]:
+                extra += _gauss(pair[..., f - N_PATIENT, None], mu[:, f], sd[:, f])
             out = out + extra
+        if agent is not None:
+            own = np.zeros(agent.shape[:-1] + (self.n_base,))
+            for f in used[used >= N_PATIENT + N_PAIR]:
+                own += _gauss(agent[..., f - N_PATIENT - N_PAIR, None], mu[:, f], sd[:, f])
+            out = out + own[..., :, None, :]
         out = out - out[..., :1]
         return out[..., self.base_of]
 
@@ -193,10 +208,23 @@ def pair_features(lat_a: DetectionLattice, lat_b: DetectionLattice, t0: int, t1:
     return out
 
 
+def agent_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
+    """Per-detection agent features, shape (t1-t0, D+1, 4): centre height above the
+    table, velocity z and x, lateral speed |vy|; the unseen row is NaN."""
+    D = lat.n_detections
+    out = np.full((t1 - t0, D + 1, N_AGENT), np.nan)
+    v = lat.velocity[t0:t1]
+    out[:, :D, 0] = lat.centre[t0:t1, :, 2] - TABLE_TOP_Z
+    out[:, :D, 1] = v[..., 2]
+    out[:, :D, 2] = v[..., 0]
+    out[:, :D, 3] = np.abs(v[..., 1])
+    return out
+
+
 def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
                    agent: np.ndarray | None, patient: np.ndarray) -> np.ndarray:
     """EVENT_FEATURES along given tracks (slot index per frame in each variable's
-    lattice, the slot count = unseen), shape (T, 7), NaN where unseen."""
+    lattice, the slot count = unseen), shape (T, 11), NaN where unseen."""
     T = lat_b.n_frames
     ts = np.arange(T)
     pf = patient_features(lat_b, 0, T)[ts, patient]             # (T, 5)
@@ -212,6 +240,7 @@ def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
         closing = np.einsum("tk,tk->t", diff, dv) / np.maximum(dist, 1e-3)
         out[:, N_PATIENT] = np.where(seen, dist, np.nan)
         out[:, N_PATIENT + 1] = np.where(seen, closing, np.nan)
+        out[:, N_PATIENT + N_PAIR:] = agent_features(lat_a, 0, T)[ts, agent]
     return out
 
 

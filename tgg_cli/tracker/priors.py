@@ -3,10 +3,20 @@
 Each core state names the few features that characterise it; in every other
 feature it equals the background (before/after) state, so it scores them as
 the background does and training leaves them alone.  Each row gives the mean
-and standard deviation of EVENT_FEATURES in one state:
-height above the table [m], patient velocity z, x, y [m/s], lateral speed |vy|
-[m/s], hand–object distance [m], its rate of change [m/s] (negative = closing).
-World frame: x forward from the robot, so "toward" the robot is ``vx < 0``.
+and standard deviation of EVENT_FEATURES in one state: patient bottom height
+above the table [m], patient velocity z, x, y [m/s], its lateral speed |vy|
+[m/s], hand–object distance [m], its rate of change [m/s] (negative = closing),
+the hand's centre height above the table [m], its velocity z, x and lateral
+speed [m/s].  World frame: x forward from the robot, so "toward" the robot is
+``vx < 0``.
+
+The numbers follow how a person does the five actions (the corpus's scripted
+hand, tgg_cli/corpus/agent.py, is one such person): the hand comes down onto
+the object (reach), and while it holds the object — which it mostly hides from
+the camera — the hand's own motion says what happens: up 12-22 cm and stays
+there (pick up); starts high and comes down (put down); moves sideways, flat,
+low over the table (slide); carries it a few cm above its support along -x /
++x (move toward / away from the robot); then it opens and rises (release).
 """
 
 from __future__ import annotations
@@ -16,9 +26,11 @@ import numpy as np
 from tgg_cli.tracker.predicates import EVENT_FEATURES, EventHMM
 
 # background: any frame, before or after the event (never trained)
-#            height       vz          vx          vy          lateral     distance    closing
-BROAD = [(0.03, 0.10), (0.0, 0.20), (0.0, 0.20), (0.0, 0.20), (0.06, 0.20), (0.30, 0.30), (0.0, 0.30)]
+BROAD = [(0.03, 0.10), (0.0, 0.20), (0.0, 0.20), (0.0, 0.20), (0.06, 0.20),   # patient
+         (0.30, 0.30), (0.0, 0.30),                                            # pair
+         (0.18, 0.10), (0.0, 0.25), (0.0, 0.30), (0.06, 0.12)]                 # hand
 F = {n: i for i, n in enumerate(EVENT_FEATURES)}
+CONTACT = (0.07, 0.04)                                # hand-object centre distance when held
 
 
 def _state(**informative: tuple[float, float]) -> list[tuple[float, float]]:
@@ -29,14 +41,19 @@ def _state(**informative: tuple[float, float]) -> list[tuple[float, float]]:
     return row
 
 
-REACH = _state(closing=(-0.40, 0.30))
-RELEASE = _state(closing=(0.40, 0.30))
-LIFT = _state(height=(0.05, 0.05), vz=(0.20, 0.12), distance=(0.07, 0.04))
-HELD = _state(height=(0.16, 0.06))
-LOWER = _state(height=(0.05, 0.05), vz=(-0.20, 0.12), distance=(0.07, 0.04))
-PUSH = _state(lateral=(0.20, 0.10), distance=(0.07, 0.04))
-TOWARD = _state(vx=(-0.20, 0.10), distance=(0.07, 0.04))
-AWAY = _state(vx=(0.20, 0.10), distance=(0.07, 0.04))
+REACH = _state(closing=(-0.40, 0.30), hand_vz=(-0.20, 0.15))
+RELEASE = _state(closing=(0.40, 0.30), hand_vz=(0.20, 0.12))
+LIFT = _state(height=(0.05, 0.05), vz=(0.20, 0.12), distance=CONTACT, hand_vz=(0.22, 0.12),
+              hand_lateral=(0.01, 0.04))
+HELD = _state(height=(0.16, 0.06), hand_height=(0.27, 0.07), hand_vz=(0.0, 0.06),
+              hand_vx=(0.0, 0.06))
+LOWER = _state(height=(0.08, 0.06), vz=(-0.18, 0.10), distance=CONTACT, hand_vz=(-0.17, 0.10))
+PUSH = _state(lateral=(0.20, 0.10), distance=CONTACT, hand_height=(0.09, 0.04),
+              hand_vz=(0.0, 0.05), hand_lateral=(0.18, 0.08))
+TOWARD = _state(vx=(-0.20, 0.10), distance=CONTACT, hand_height=(0.125, 0.04),
+                hand_vz=(0.0, 0.08), hand_vx=(-0.18, 0.10), hand_lateral=(0.01, 0.04))
+AWAY = _state(vx=(0.20, 0.10), distance=CONTACT, hand_height=(0.125, 0.04),
+              hand_vz=(0.0, 0.08), hand_vx=(0.18, 0.10), hand_lateral=(0.01, 0.04))
 CLOSING = _state(distance=(0.25, 0.15), closing=(-0.25, 0.15))
 CLOSE = _state(distance=(0.06, 0.04))
 
