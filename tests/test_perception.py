@@ -320,3 +320,16 @@ def test_a_real_photo_without_depth_does_not_crash():
     assert det.last_note_ and "no depth" in det.last_note_
     for d in dets:
         assert 0 <= d.box[0] < d.box[2] <= rgb.shape[1] and np.isfinite(d.centre).all()
+
+
+def test_large_images_are_searched_at_the_working_resolution(trained):
+    det, _ = trained
+    K2 = default_intrinsics(640, 480)
+    fr = labelled_frame([(o, "x", None, None) for o in _scene_objects()], K2, T, seed=SEED)
+    fs = det.search.run(fr.color, fr.depth_mm, K2, T)
+    assert fs.scale == 2 and fs.fg.shape[1] <= 320
+    gt = np.array([o.box for o in fr.objects])
+    assert box_iou(fs.boxes, gt).max(0).min() > 0.7          # boxes in full-size pixels
+    dets = det.detect(fr.color, fr.depth_mm, K2, T)
+    assert len(dets) >= 2
+    assert min(np.linalg.norm(np.subtract(d.centre, fr.objects[0].centre)) for d in dets) < 0.03

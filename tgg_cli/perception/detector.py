@@ -7,7 +7,7 @@ Model file (``tgg_cli/models/detector.json``, plain JSON, no pickle)::
      "centre_model": {...}, "params": {...}, "training": {...}}
 
 where a head-set holds the feature names, the standardisation (mean, scale) and,
-per binary SVM (``object``, ``class:<c>``, ``colour:<c>``, ``size:<s>``), the
+per binary SVM (``object:<c>``, ``class:<c>``, ``colour:<c>``, ``size:<s>``), the
 weights ``coef``, ``intercept`` and Platt's ``A``, ``B``.
 """
 
@@ -34,10 +34,14 @@ from tgg_cli.scene import Intrinsics, camera_pose
 
 log = logging.getLogger("tgg.perception")
 
-MODEL_FORMAT, MODEL_VERSION = "tgg-detector", 1
+MODEL_FORMAT, MODEL_VERSION = "tgg-detector", 2
 DEFAULT_MODEL = Path(__file__).resolve().parent.parent / "models" / "detector.json"
 FEATURE_NAMES = {"rgbd": RGBD_NAMES, "rgb": RGB_NAMES}
-HEAD_GROUPS = {"class": DETECTOR_CLASSES, "colour": COLOURS, "size": SIZES}
+# "object:<c>": windows of class c vs background (P(object) is their max: one linear
+# boundary for hands and objects alike is too crude); the others over positive windows
+HEAD_GROUPS = {"object": DETECTOR_CLASSES, "class": DETECTOR_CLASSES, "colour": COLOURS,
+               "size": SIZES}
+PROPERTY_GROUPS = ("class", "colour", "size")
 
 
 @dataclass
@@ -80,7 +84,7 @@ class HeadSet:
             raise ModelError(f"detector model's {mode} features do not match this code; "
                              "retrain with `tgg train detector`")
         heads = d["heads"]
-        needed = ["object"] + [f"{g}:{v}" for g, vals in HEAD_GROUPS.items() for v in vals]
+        needed = [f"{g}:{v}" for g, vals in HEAD_GROUPS.items() for v in vals]
         missing = [h for h in needed if h not in heads]
         if missing:
             raise ModelError(f"detector model lacks heads {missing}")
@@ -166,6 +170,7 @@ class Detector:
         p.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=p.name, suffix=".tmp")
         try:
+            os.chmod(tmp, 0o644)
             with os.fdopen(fd, "w") as f:
                 json.dump(self.to_json(), f, indent=1)
                 f.write("\n")
@@ -209,15 +214,15 @@ class Detector:
             return []
         heads = self.heads[fs.mode]
         col = {n: i for i, n in enumerate(heads.names_)}
-        obj = P[:, col["object"]]
+        obj = P[:, [col[f"object:{c}"] for c in DETECTOR_CLASSES]].max(axis=1)
         cls_idx = [col[f"class:{c}"] for c in DETECTOR_CLASSES]
         label = np.argmax(P[:, cls_idx], axis=1)
         keep = non_max_suppression(fs.boxes.astype(float), obj, self.nms_iou, self.min_score,
                                    labels=label, containment=self.containment)
         out: list[Detection] = []
         for i in keep:
-            dist = {g: _normalise({v: P[i, col[f"{g}:{v}"]] for v in vals})
-                    for g, vals in HEAD_GROUPS.items()}
+            dist = {g: _normalise({v: P[i, col[f"{g}:{v}"]] for v in HEAD_GROUPS[g]})
+                    for g in PROPERTY_GROUPS}
             cls = max(dist["class"], key=dist["class"].get)
             box = fs.boxes[i]
             cbox = fs.crop_boxes(box[None])[0]
@@ -266,8 +271,10 @@ def detect_recording(rec, detector: Detector | None = None, *, progress: bool = 
     det = detector or Detector.load()
     K0 = rec.calibration()
     T0 = rec.camera_pose()
-    dynamic_pose = rec.count("/tf") > 1 if hasattr(rec, "count") else False
-    dynamic_calib = rec.count("/camera/calibration") > 1 if hasattr(rec, "count") else False
+    from tgg_cli.recording import CALIBRATION_TOPIC, TF_TOPIC
+
+    dynamic_pose = rec.count(TF_TOPIC) > 1            # follow a moving camera
+    dynamic_calib = rec.count(CALIBRATION_TOPIC) > 1
     warned: set[str] = set()
     out: list[FrameDetections] = []
     for n, frame in enumerate(rec.frames()):

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from tgg_cli.perception.geometry import back_project, transform
+from tgg_cli.perception.geometry import transform
 from tgg_cli.perception.plane import TablePlane, scene_plane
 from tgg_cli.recording.types import DETECTOR_CLASSES
 from tgg_cli.scene import Intrinsics
@@ -144,27 +144,32 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
     x0, y0, x1, y1 = (int(v) for v in box)
     zc = z_m[y0:y1, x0:x1]
     m = fg[y0:y1, x0:x1] & (zc > 0)
-    if m.sum() < 4:
-        return None
     vs, us = np.nonzero(m)
+    if len(vs) < 4:
+        return None
     z = zc[vs, us]
     # main depth cluster: around the median depth of the window's central half
     h, w = y1 - y0, x1 - x0
     central = (vs >= h // 4) & (vs < h - h // 4) & (us >= w // 4) & (us < w - w // 4)
-    z_ref = float(np.median(z[central] if central.sum() >= 4 else z))
+    zr = z[central] if np.count_nonzero(central) >= 4 else z
+    z_ref = float(np.partition(zr, len(zr) // 2)[len(zr) // 2])
     width_m = w * z_ref / intrinsics.fx
     keep = np.abs(z - z_ref) < max(cluster, 0.8 * width_m)
-    if keep.sum() < 4:
+    if np.count_nonzero(keep) < 4:
         keep = np.ones_like(z, bool)
-    P = transform(world_from_camera, back_project(us[keep] + x0, vs[keep] + y0, z[keep],
-                                                  intrinsics))
-    fwd, lat = view_axes(world_from_camera, np.median(P, axis=0))
-    V = np.stack([P @ fwd, P @ lat, P[:, 2]], 1)
+    zk = z[keep].astype(np.float64)
+    cam = np.empty((len(zk), 3))
+    cam[:, 0] = (us[keep] + (x0 - intrinsics.cx)) * (zk / intrinsics.fx)
+    cam[:, 1] = (vs[keep] + (y0 - intrinsics.cy)) * (zk / intrinsics.fy)
+    cam[:, 2] = zk
+    P = cam @ world_from_camera[:3, :3].T + world_from_camera[:3, 3]
+    fwd, lat = view_axes(world_from_camera, P.mean(axis=0))
+    V = P @ np.stack([fwd, lat, [0.0, 0.0, 1.0]], 1)
     n = len(V)
     k_lo, k_hi = int(0.02 * (n - 1)), int(round(0.98 * (n - 1)))
     part = np.partition(V, (k_lo, k_hi), axis=0)
-    lo, hi = part[k_lo], part[k_hi]
-    return VisibleBox(lo, hi, fwd, lat, table_height(plane, world_from_camera), int(keep.sum()))
+    return VisibleBox(part[k_lo], part[k_hi], fwd, lat, table_height(plane, world_from_camera),
+                      n)
 
 
 def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,

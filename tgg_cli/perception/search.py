@@ -51,11 +51,15 @@ class FrameSearch:
     intrinsics: Intrinsics           # of the crop
     features: FrameFeatures | None = None  # integral images (crop), to featurise other windows
     note: str | None = None          # why the frame fell back (for a warning), else None
+    scale: int = 1                   # image pixels per search pixel (large images shrink)
 
     def crop_boxes(self, boxes: np.ndarray) -> np.ndarray:
-        """Image boxes (n, 4) -> crop coordinates."""
+        """Image boxes (n, 4) -> crop coordinates (at the search resolution)."""
         ox, oy = self.origin
-        return np.asarray(boxes, np.int64) - np.array([ox, oy, ox, oy])
+        b = np.asarray(boxes, np.int64)
+        if self.scale > 1:
+            b = b // self.scale
+        return b - np.array([ox, oy, ox, oy])
 
 
 def check_images(color_rgb: np.ndarray, depth_mm: np.ndarray | None) -> tuple[np.ndarray,
@@ -97,16 +101,19 @@ class WindowSearch:
         the table [m].
     min_valid_depth : below this fraction of pixels with a depth reading the frame
         is searched in ``"rgb"`` mode.
+    max_width : wider images are searched shrunk by an integer factor to at most this
+        width (0: never); boxes come back in the image's pixels.
     proposer : the :class:`WindowProposer`.
     planes : the :class:`PlaneCache` (one fit per fixed camera).
     """
 
     def __init__(self, min_height: float = 0.012, max_height: float = 0.6,
-                 min_valid_depth: float = 0.05, proposer: WindowProposer | None = None,
-                 planes: PlaneCache | None = None):
+                 min_valid_depth: float = 0.05, max_width: int = 320,
+                 proposer: WindowProposer | None = None, planes: PlaneCache | None = None):
         self.min_height = min_height
         self.max_height = max_height
         self.min_valid_depth = min_valid_depth
+        self.max_width = max_width
         self.proposer = proposer or WindowProposer()
         self.planes = planes or PlaneCache()
 
@@ -116,8 +123,20 @@ class WindowSearch:
         if mode is not None and mode not in MODES:
             raise InputError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
         color, depth = check_images(color_rgb, depth_mm)
-        H, W = color.shape[:2]
-        K = scaled_intrinsics(intrinsics, W, H)
+        H0, W0 = color.shape[:2]
+        K0 = scaled_intrinsics(intrinsics, W0, H0)
+        # the search runs at most max_width pixels wide: features are metric or relative,
+        # so the model applies at any resolution; boxes are scaled back at the end
+        scale = max(1, -(-W0 // self.max_width)) if self.max_width else 1
+        if scale > 1 and min(H0, W0) >= 2 * scale:
+            W, H = W0 // scale, H0 // scale
+            color = cv2.resize(color, (W, H), interpolation=cv2.INTER_AREA)
+            if depth is not None:
+                depth = np.ascontiguousarray(depth[: H * scale: scale, : W * scale: scale])
+            K = Intrinsics(K0.fx / scale, K0.fy / scale, (K0.cx + 0.5) / scale - 0.5,
+                           (K0.cy + 0.5) / scale - 0.5, W, H)
+        else:
+            scale, H, W, K = 1, H0, W0, K0
         note = None
         plane = None
         if mode != "rgb":
@@ -162,8 +181,11 @@ class WindowSearch:
                                       height=height, classes=colour_classes(bins=bins))
         feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
         X = feats.features(boxes)
-        boxes = boxes + np.array([x0, y0, x0, y0], np.int64)
-        return FrameSearch(used, boxes, X, (x0, y0), fg, z_m, height, plane, Kc, feats, note)
+        boxes = (boxes + np.array([x0, y0, x0, y0], np.int64)) * scale
+        boxes[:, [0, 2]] = np.minimum(boxes[:, [0, 2]], W0)
+        boxes[:, [1, 3]] = np.minimum(boxes[:, [1, 3]], H0)
+        return FrameSearch(used, boxes, X, (x0, y0), fg, z_m, height, plane, Kc, feats, note,
+                           scale)
 
 
 def _open(mask: np.ndarray) -> np.ndarray:

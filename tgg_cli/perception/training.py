@@ -11,9 +11,9 @@ labelled against the ground-truth boxes:
 * the rest (partial windows) are left out.
 
 Episodes are split deterministically into a *fit* set (SVM weights) and a
-*calibration* set (Platt scaling on held-out windows).  Heads: ``object``
-(object-or-hand vs background), one-vs-rest ``class:*`` over DETECTOR_CLASSES,
-``colour:*`` and ``size:*`` (objects only), trained on positive windows.
+*calibration* set (Platt scaling on held-out windows).  Heads: ``object:<c>``
+(windows of class c vs background, one per DETECTOR_CLASSES entry), and, trained on
+positive windows, one-vs-rest ``class:*``, ``colour:*`` and ``size:*`` (objects only).
 The per-class 3-D correction (:class:`CentreModel`) is fitted on the fit set.
 """
 
@@ -31,6 +31,7 @@ from tgg_cli.perception.detector import (
     DEFAULT_MODEL,
     FEATURE_NAMES,
     HEAD_GROUPS,
+    PROPERTY_GROUPS,
     Detector,
     HeadSet,
 )
@@ -259,7 +260,7 @@ class DetectorTrainer:
         def head(name: str, rows: np.ndarray, y: np.ndarray, rows_c: np.ndarray,
                  y_c: np.ndarray) -> None:
             names.append(name)
-            if not y.any() and name != "object":
+            if not y.any():
                 # nothing of this value in the training frames (the corpus has no cans):
                 # a constant head at Platt's prior for an unseen class, 1 / (n + 2)
                 untrained.append(name)
@@ -280,9 +281,13 @@ class DetectorTrainer:
             A.append(platt.A_)
             B.append(platt.B_)
 
-        all_rows, all_rows_c = np.ones(len(Z), bool), np.ones(len(Zc), bool)
-        head("object", all_rows, y_obj, all_rows_c, yc_obj)
-        for group, values in HEAD_GROUPS.items():
+        # objectness per class: windows of class c vs background (other classes left out)
+        for c in HEAD_GROUPS["object"]:
+            rows = ~y_obj | (cls == c)
+            rows_c = ~yc_obj | (ccls == c)
+            head(f"object:{c}", rows, cls[rows] == c, rows_c, ccls[rows_c] == c)
+        for group in PROPERTY_GROUPS:
+            values = HEAD_GROUPS[group]
             lab, lab_c = {"class": (cls, ccls), "colour": (colour, ccol),
                           "size": (size, csize)}[group]
             rows = y_obj & np.array([v is not None for v in lab])

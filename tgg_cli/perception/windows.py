@@ -123,7 +123,7 @@ class WindowProposer:
                  scales: tuple[float, ...] = (0.35, 0.5, 0.7), stride: float = 0.5,
                  large_region_frac: float = 0.3, max_object_m: float = 0.24,
                  sub_window_m: tuple[float, ...] = (0.06, 0.09, 0.13, 0.19),
-                 min_sub_fill: float = 0.3, depth_jump: float = 0.025,
+                 min_sub_fill: float = 0.45, depth_jump: float = 0.025,
                  levels: tuple[float, ...] = (0.045, 0.075, 0.11), max_windows: int = 160):
         self.min_area_frac = min_area_frac
         self.max_regions = max_regions
