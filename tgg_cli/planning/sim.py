@@ -5,7 +5,9 @@ URDF's visual meshes (DAE, which MuJoCo cannot read) and its two mesh collision
 geometries (torso, pedestal) are dropped, the arms keep the URDF's collision
 primitives (cylinders, boxes), and the torso and pedestal are drawn as plain
 shapes.  The compiled robot is cached as MJCF under ``~/.cache/tgg/planning`` (or
-``$TGG_CACHE``), keyed by a hash of its text.
+``$TGG_CACHE``), keyed by a hash of its text.  For a video only, the DAE visual
+meshes are converted (``tgg_cli.viz.collada``, simplified on a 8 mm grid) and
+added as geoms that show but never collide, and the primitives are hidden.
 
 Collision bits (contype / conaffinity): robot geoms never collide with each other;
 arm links collide with the table, the bin and the objects; the fingers collide with
@@ -138,8 +140,36 @@ def _quat_from_matrix(M: np.ndarray) -> np.ndarray:
     return q
 
 
-def build_model(objects: list[WorldObject], cfg: SimConfig | None = None):
-    """The MuJoCo model of Baxter, the table, the bin and ``objects`` (mujoco.MjModel)."""
+def _visual_meshes(spec, cell: float = 0.008) -> None:
+    """Add Baxter's visual meshes (converted from DAE) as geoms that only show, and
+    hide the collision primitives (geom group 3)."""
+    import mujoco
+
+    from tgg_cli.viz.collada import read_collada, simplify
+
+    for g in spec.geoms:
+        g.group = 3
+    for i, (link, path, M) in enumerate(R.robot_visual_meshes()):
+        try:
+            mesh = simplify(read_collada(path), cell)
+        except TggError:
+            continue
+        if len(mesh.triangles) == 0:
+            continue
+        name = f"visual_{i}_{link}"
+        spec.add_mesh(name=name, uservert=mesh.vertices.astype(float).ravel().tolist(),
+                      userface=mesh.triangles.astype(int).ravel().tolist())
+        rgba = [c / 255 for c in mesh.colour] if mesh.colour else [0.75, 0.1, 0.1, 1.0]
+        spec.body(link).add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name,
+                                 pos=M[:3, 3].tolist(), quat=_quat_from_matrix(M[:3, :3]).tolist(),
+                                 contype=0, conaffinity=0, group=1, rgba=rgba, mass=0.0)
+
+
+def build_model(objects: list[WorldObject], cfg: SimConfig | None = None,
+                visual_meshes: bool = False):
+    """The MuJoCo model of Baxter, the table, the bin and ``objects`` (mujoco.MjModel).
+
+    ``visual_meshes`` adds Baxter's DAE meshes for rendering (about 2 s more)."""
     import mujoco
 
     cfg = cfg or SimConfig()
@@ -172,6 +202,8 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None):
     head = spec.body("head")
     head.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.01, 0.11, 0.08], pos=[0.12, 0, 0.0],
                   rgba=[0.1, 0.1, 0.1, 1], contype=0, conaffinity=0)
+    if visual_meshes:
+        _visual_meshes(spec)
     limits = R.urdf_joint_limits()
     for j in spec.joints:
         if j.name in limits:
@@ -254,7 +286,7 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     import mujoco
 
     cfg = config or SimConfig()
-    model = build_model(plan.objects, cfg)
+    model = build_model(plan.objects, cfg, visual_meshes=video is not None)
     data = mujoco.MjData(model)
     arms = [a for a in R.ARMS if R.finger_joint(a) in plan.joint_names]
     if not arms:
@@ -474,8 +506,8 @@ def _open_video(model, path: Path, size: tuple[int, int]):
         os.unlink(tmp)
         raise TggError(f"cannot write video {path}")
     cam = mujoco.MjvCamera()
-    cam.lookat[:] = (0.55, 0.1, -0.05)
-    cam.distance, cam.azimuth, cam.elevation = 2.3, 215.0, -28.0
+    cam.lookat[:] = (0.55, 0.05, -0.05)   # from the front-right, across the table
+    cam.distance, cam.azimuth, cam.elevation = 2.4, 150.0, -30.0
     renderer._tgg_camera = cam
     return renderer, writer, tmp
 
