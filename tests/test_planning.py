@@ -323,3 +323,18 @@ def test_pack_up_from_the_far_right_relays_between_the_arms():
     r = simulate(plan)
     assert r.success, r.message
     assert r.checks["c1_in_bin"]
+
+
+def test_robot_table_contact_is_detected(monkeypatch):
+    """Raise the table under a finished plan: the gripper now digs into it."""
+    plan = example_plan("pick-up")        # grasp point 9 cm above the table
+    target = plan.targets[0]
+    monkeypatch.setattr(scene, "TABLE_TOP_Z", scene.TABLE_TOP_Z + 0.12)
+    plan.objects = [WorldObject(o.id, o.cls, o.colour, o.size,
+                                (o.position[0], o.position[1], o.position[2] + 0.12), o.extent)
+                    for o in plan.objects]
+    plan.targets = [o for o in plan.objects if o.id == target.id]
+    r = simulate(plan)
+    assert r.checks["no_table_collision"] is False
+    assert r.checks["table_penetration_m"] > 0.002
+    assert not r.success
