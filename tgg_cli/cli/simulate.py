@@ -34,6 +34,9 @@ def simulate_command(
                                       "(offscreen, MUJOCO_GL=egl)."),
     example: Action | None = typer.Option(None, "--example", help="Print a valid PLAN.json "
                                           "for ACTION in a small example scene, and exit."),
+    rrd: Path | None = typer.Option(None, "--rrd", help="Write a Rerun recording of the "
+                                    "simulation (open it with `rerun OUT.rrd`).",
+                                    dir_okay=False),
 ) -> None:
     """Plan and simulate a Baxter action: exit 0 when it succeeded, 1 when it ran and
     failed (or the target is out of reach), 2 for bad input."""
@@ -54,6 +57,7 @@ def simulate_command(
                 as_json)
         raise typer.Exit(1) from None
     results = []
+    simulated = []
     for i, (label, plan) in enumerate(runs):
         if isinstance(plan, PlanningError):
             results.append({"command": label, "success": False, "checks": {},
@@ -67,10 +71,16 @@ def simulate_command(
         err_console.print(f"simulating {plan.action} {', '.join(t.id for t in plan.targets)} "
                           f"({plan.arm} arm, {plan.duration:.1f} s)", highlight=False)
         res = simulate(plan, video=vid)
+        simulated.append((plan, res))
         doc = res.to_json()
         if label is not None:
             doc["command"] = label
         results.append(doc)
+    if rrd is not None and simulated:
+        from tgg_cli.viz.episode import write_simulation_rrd
+
+        write_simulation_rrd(simulated, rrd)
+        err_console.print(f"wrote {rrd} — open it with `rerun {rrd}`")
     _report(results, as_json, recording=source.suffix.lower() == ".mcap")
     if not all(r["success"] for r in results):
         raise typer.Exit(1)

@@ -69,3 +69,39 @@ def _log_plan(log: Any, step: Any, sim: Any, t0: float) -> bool:
     times, q = (sim.times, sim.q) if sim is not None else (plan.times, plan.q)
     log.log_plan(t0, times, q, plan.joint_names, link_poses, robot_visual_meshes())
     return True
+
+
+def write_simulation_rrd(runs: list[tuple[Any, Any]], out: str | Path, *, hz: float = 10.0) -> Path:
+    """Write ``out`` (.rrd) for simulated plans: the scene, the objects as they move
+    in the simulator, and Baxter animated along the simulated joint trajectory.
+
+    runs : [(Plan, SimResult)], played one after another on the ``time`` timeline
+    """
+    import dataclasses
+
+    import numpy as np
+
+    from tgg_cli.planning import link_poses, robot_visual_meshes
+    from tgg_cli.viz import RerunLog
+
+    log = RerunLog(app_id="tgg", recording_id="simulation")
+    log.log_scene()
+    meshes = robot_visual_meshes()
+    t0 = 0.0
+    for plan, res in runs:
+        objs = {o.id: o for o in plan.objects}
+        for o in plan.targets:
+            objs.setdefault(o.id, o)
+        log.log_world(list(objs.values()), t=t0)
+        log.log_target(t0, [o.id for o in plan.targets], list(objs.values()), action=plan.action)
+        times = np.asarray(res.times, float)
+        log.log_plan(t0, times, res.q, plan.joint_names, link_poses, meshes)
+        if times.size:
+            step = max(1, int(round((times[-1] / max(times.size - 1, 1)) ** -1 / hz)))
+            for k in range(0, times.size, step):
+                moved = [dataclasses.replace(objs[i], position=tuple(float(v) for v in p[k, :3]))
+                         for i, p in res.object_poses.items() if i in objs and k < len(p)]
+                if moved:
+                    log.log_world(moved, t=t0 + float(times[k]))
+            t0 += float(times[-1]) + 1.0
+    return log.save(out)
