@@ -47,11 +47,16 @@ PLURALS = {"fruit": "fruits", "cup": "cups", "box": "boxes", "can": "cans"}
 SIZE_WORDS = {"small": ["small"], "large": ["big", "large"]}
 EXTENTS = {"fruit": (0.07, 0.07, 0.07), "cup": (0.08, 0.08, 0.10),
            "box": (0.16, 0.06, 0.22), "can": (0.07, 0.07, 0.12)}
-EVENT_PHRASES = {"PutDown": ["that I put down", "I put down"],
-                 "PickUp": ["that I picked up", "I picked up"],
-                 "Slide": ["that I slid"]}
-VERBS = {"pick-up": ["pick up", "lift", "grab"], "point": ["point at", "point to"],
-         "pack-up": ["pack up"], "place": ["put", "place"]}
+EVENT_PHRASES = {"PutDown": ["that I put down", "I put down", "the person placed",
+                             "that the human put down"],
+                 "PickUp": ["that I picked up", "I picked up", "the person lifted",
+                            "that was picked up"],
+                 "Slide": ["that I slid", "the human pushed", "that the person slid"],
+                 "MoveToward": ["I moved toward you", "that the person moved toward the robot"],
+                 "MoveAwayFrom": ["that I moved away from you", "the human moved away from you"]}
+VERBS = {"pick-up": ["pick up", "lift", "grab", "take"],
+         "point": ["point at", "point to", "show me"],
+         "pack-up": ["pack up", "put away"], "place": ["put", "place"]}
 FACT_NOUNS = {"Snack": "snack", "Favourite": "favourite"}
 SINGLETONS = {"table", "bin", "human", "robot"}
 _STATIC = frozenset({"Fruit", "Cup", "Box", "Can", "Object", "Red", "Green", "Yellow",
@@ -210,8 +215,10 @@ def generate_instructions(n: int, seed: int = 0) -> list[dict[str, Any]]:
             else:
                 dest_np, destination = "the table", "region:table"
             text = f"{verb} {np_} on {dest_np}"
-        elif verb.endswith(" up") and rng.random() < 0.3 and np_ in ("it", "them"):
-            text = f"{verb.split()[0]} {np_} up"
+        elif (verb.endswith(" up") or verb == "put away") and rng.random() < 0.3 \
+                and np_ in ("it", "them"):
+            head, particle = verb.split()
+            text = f"{head} {np_} {particle}"
         else:
             text = f"{verb} {np_}"
         out.append({
