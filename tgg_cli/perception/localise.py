@@ -120,12 +120,13 @@ class CentreModel:
 
 def view_axes(world_from_camera: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Horizontal forward (camera -> point) and lateral (left) unit vectors in the world."""
-    f = np.asarray(point, float) - world_from_camera[:3, 3]
-    f[2] = 0.0
-    n = np.linalg.norm(f)
-    f = f / n if n > 1e-6 else np.array([1.0, 0.0, 0.0])
-    lat = np.cross([0.0, 0.0, 1.0], f)
-    return f, lat
+    fx = float(point[0]) - float(world_from_camera[0, 3])
+    fy = float(point[1]) - float(world_from_camera[1, 3])
+    n = (fx * fx + fy * fy) ** 0.5
+    if n < 1e-6:
+        fx, fy, n = 1.0, 0.0, 1.0
+    fx, fy = fx / n, fy / n
+    return np.array([fx, fy, 0.0]), np.array([-fy, fx, 0.0])     # lateral = up x forward
 
 
 def table_height(plane: TablePlane, world_from_camera: np.ndarray) -> float:

@@ -28,19 +28,35 @@ import numpy as np
 _N_COLOUR_CLASSES = 6
 
 
-# histogram bin (features.pixel_bins) -> coarse colour class: hue bins are 10 OpenCV
-# hue units wide, the first centred on red: 0 red, 1 orange/skin (5..15), 2-3 yellow
-# (15..35), 4-8 green (35..85), 9-16 blue/purple, 17 red again; grey/dark bins -> 0
-_CLASS_OF_HUE = np.array([1, 2, 3, 3, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 1], np.uint8)
+# histogram bin (features.pixel_bins: hue bin * 2 + saturation-high, then 3 grey bins)
+# -> coarse colour class.  Hue bins are 10 OpenCV hue units wide, the first centred on
+# red.  Skin renders pale (saturation ~60 of 255) with a hue anywhere in 10..25 and
+# bright highlights, so pale warm hues and bright greys form one class (2), while
+# saturated yellow (the objects) is class 3.
 _CLASS_LUT = np.zeros(256, np.uint8)
-_CLASS_LUT[:36] = np.repeat(_CLASS_OF_HUE, 2)
+for _hue in range(18):
+    for _high in (0, 1):
+        if _hue in (0, 17):
+            _c = 1                                   # red
+        elif _hue == 1:
+            _c = 2                                   # orange / skin
+        elif _hue in (2, 3):
+            _c = 3 if _high else 2                   # yellow, or pale warm (skin)
+        elif _hue <= 8:
+            _c = 4                                   # green
+        else:
+            _c = 5                                   # blue / purple (the sleeve)
+        _CLASS_LUT[_hue * 2 + _high] = _c
+_CLASS_LUT[38] = 2                                   # bright grey: skin highlights
 
 
 def colour_classes(hsv: np.ndarray | None = None, bins: np.ndarray | None = None) -> np.ndarray:
-    """Coarse colour class per pixel: 0 grey/dark, 1 red, 2 orange/skin, 3 yellow, 4 green, 5 blue+.
+    """Coarse colour class per pixel: 0 grey/dark, 1 red, 2 skin/pale warm, 3 yellow, 4 green,
+    5 blue+.
 
-    The class boundaries sit between the corpus colours (OpenCV hue: red ~0, skin ~11,
-    yellow ~25, green ~63, the sleeve ~113) so that noise does not cut one object apart.
+    The class boundaries sit between the corpus colours (OpenCV hue: red ~0, skin
+    10..25 but pale, saturated yellow ~25, green ~63, the sleeve ~113) so that noise
+    and shading do not cut one object apart (used to cut segments, not as features).
 
     hsv : array, shape (H, W, 3), uint8 (OpenCV HSV), or ``bins`` from
     :func:`tgg_cli.perception.features.pixel_bins`.
@@ -54,7 +70,10 @@ def colour_classes(hsv: np.ndarray | None = None, bins: np.ndarray | None = None
 
 
 def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float) -> np.ndarray:
-    """Pixels on a colour-class boundary or a depth discontinuity (bool, shape (H, W))."""
+    """Pixels on either side of a colour-class boundary or a depth discontinuity.
+
+    Returns edge : array, shape (H, W), bool.
+    """
     edge = np.zeros(classes.shape, bool)
     dx = classes[:, 1:] != classes[:, :-1]
     dy = classes[1:, :] != classes[:-1, :]
@@ -62,8 +81,12 @@ def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float
         with np.errstate(invalid="ignore"):
             dx |= np.abs(z_m[:, 1:] - z_m[:, :-1]) > depth_jump
             dy |= np.abs(z_m[1:, :] - z_m[:-1, :]) > depth_jump
+    # both sides of every edge: with one side only, 8-connected components leak across
+    # the cut diagonally (the hand stayed joined to the sleeve)
     edge[:, 1:] |= dx
+    edge[:, :-1] |= dx
     edge[1:, :] |= dy
+    edge[:-1, :] |= dy
     return edge
 
 
