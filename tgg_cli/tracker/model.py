@@ -131,6 +131,8 @@ class SentenceTracker:
         attribute predicate (what a perfect detection would have scored)
     identity_sigma : m, spread of a frame-0 detection around its object's initial pose
     identity_unseen : log-score of tying an object to a track unseen at frame 0
+    identity_unseen_held : the same for an object the world model has resting on
+        nothing (``on`` None: in the person's hand, which mostly hides it)
     attribute_mismatch : log-score when the world model's known class/colour/size
         of an object contradicts the variable's predicate
     static_weight : total weight of one static relation over the window
@@ -150,6 +152,7 @@ class SentenceTracker:
                  p_miss: float = 0.05, p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
                  identity_sigma: float = 0.06, identity_unseen: float = -6.0,
+                 identity_unseen_held: float = -0.5,
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
                  relation_scale: float = 0.015, temperature: float = 1.0,
                  velocity_lag: float = 0.25, coasting: int = 3, max_candidates: int = 4,
@@ -169,6 +172,7 @@ class SentenceTracker:
         self.unseen_per_attribute = unseen_per_attribute
         self.identity_sigma = identity_sigma
         self.identity_unseen = identity_unseen
+        self.identity_unseen_held = identity_unseen_held
         self.attribute_mismatch = attribute_mismatch
         self.static_weight = static_weight
         self.relation_scale = relation_scale
@@ -181,7 +185,8 @@ class SentenceTracker:
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
              "p_miss", "p_stay_unseen", "unseen_base",
-             "unseen_per_attribute", "identity_sigma", "identity_unseen", "attribute_mismatch",
+             "unseen_per_attribute", "identity_sigma", "identity_unseen", "identity_unseen_held",
+             "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
              "max_candidates_generic")
 
@@ -516,7 +521,8 @@ class SentenceTracker:
         out = np.empty((D + 1, len(world)))
         out[:D] = -0.5 * d2 / self.identity_sigma ** 2
         out[:D][~lat.valid[0]] = -np.inf
-        out[D] = self.identity_unseen
+        out[D] = [self.identity_unseen_held if o.on is None else self.identity_unseen
+                  for o in world]
         # what the world model already knows about each object's class, colour, size
         prior = np.zeros(len(world))
         for p in preds:
@@ -557,7 +563,13 @@ class SentenceTracker:
             pf = patient_features(lat_b, t0, t1)
             pair = pair_features(lat_a, lat_b, t0, t1) if lat_a is not None else None
             own = agent_features(lat_a, t0, t1) if lat_a is not None else None
-            ll = model.log_emission(pf, pair, own)                         # (Tc, Sa|1, Sb, Q)
+            hid = np.ones((t1 - t0, lat_b.n_states), bool)
+            hid[:, :-1] = lat_b.virtual[t0:t1] | ~lat_b.valid[t0:t1]
+            hid_a = None
+            if lat_a is not None:
+                hid_a = np.ones((t1 - t0, lat_a.n_states), bool)
+                hid_a[:, :-1] = lat_a.virtual[t0:t1] | ~lat_a.valid[t0:t1]
+            ll = model.log_emission(pf, pair, own, hid, hid_a)                         # (Tc, Sa|1, Sb, Q)
             if w0 > t0:
                 ll[: min(w0, t1) - t0, ..., 1:] = -np.inf                # event inside the window
             if ka is None:

@@ -57,6 +57,14 @@ class EventHMM:
     state_names : list of str, length n_base (first "before", last "after")
     means_, stds_ : arrays, shape (n_base, n_features) over EVENT_FEATURES
     self_loop_ : array, shape (n_base,) — P(stay); the last state always stays
+    hidden_ : array, shape (n_base,) or None — P(the patient is unseen | state): a
+        held object is mostly hidden by the hand holding it, so "unseen" is
+        evidence for the states where it is held (None: the background's 0.1
+        everywhere)
+    agent_hidden_ : array, shape (n_base,) or None — P(the agent is unseen | state):
+        the person is in view while acting, not necessarily before or after, so
+        an event cannot happen, unobserved, where the hand is out of view
+        (None: 0.3 everywhere)
     min_duration : frames each core (not before/after) state lasts at least; the
         chain is expanded into ``min_duration`` sub-states per core state (the
         first ones advance surely), so ``n_states`` counts the expanded chain
@@ -73,14 +81,24 @@ class EventHMM:
     self_loop_: np.ndarray
     min_duration: int = 3
     min_std: float = 0.005
+    hidden_: np.ndarray | None = None
+    agent_hidden_: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         self.means_ = np.asarray(self.means_, float)
+        if self.hidden_ is None:
+            self.hidden_ = np.full(self.means_.shape[0], 0.1)
+        self.hidden_ = np.clip(np.asarray(self.hidden_, float), 1e-3, 1 - 1e-3)
+        if self.agent_hidden_ is None:
+            self.agent_hidden_ = np.full(self.means_.shape[0], 0.3)
+        self.agent_hidden_ = np.clip(np.asarray(self.agent_hidden_, float), 1e-3, 1 - 1e-3)
         self.stds_ = np.maximum(np.asarray(self.stds_, float), self.min_std)
         self.self_loop_ = np.asarray(self.self_loop_, float)
         Q, F = self.means_.shape
         if (Q < 3 or F != len(EVENT_FEATURES) or self.stds_.shape != (Q, F)
-                or self.self_loop_.shape != (Q,) or self.min_duration < 1):
+                or self.self_loop_.shape != (Q,) or self.hidden_.shape != (Q,)
+                or self.agent_hidden_.shape != (Q,)
+                or self.min_duration < 1):
             raise ModelError(f"event model {self.name}: parameter shapes do not match")
         m = int(self.min_duration)
         base = [0] + [q for q in range(1, Q - 1) for _ in range(m)] + [Q - 1]
@@ -125,18 +143,26 @@ class EventHMM:
         return v
 
     def log_emission(self, patient: np.ndarray, pair: np.ndarray | None,
-                     agent: np.ndarray | None = None) -> np.ndarray:
+                     agent: np.ndarray | None = None, hidden: np.ndarray | None = None,
+                     agent_hidden: np.ndarray | None = None) -> np.ndarray:
         """Per-(expanded-)state log-likelihood ratio against the background state.
 
         patient : array, shape (..., Sb, 5) — NaN where unseen
         pair : array, shape (..., Sa, Sb, 2) or None (no agent)
         agent : array, shape (..., Sa, 4) or None — the agent's own features
+        hidden : bool array, shape (..., Sb) or None — the patient slot is not a
+            detection of the frame (unseen, coasting); None: the NaN rows of ``patient``
+        agent_hidden : bool array, shape (..., Sa) or None — the same for the agent
+            (None: the NaN rows of ``agent``; no agent: not scored)
         Returns shape (..., Sa, Sb, n_states) (``Sa`` = 1 without an agent).
         """
         mu, sd = self.means_, self.stds_
         # features where a state equals the background cancel in the ratio: skip them
         used = np.flatnonzero(((mu != mu[:1]) | (sd != sd[:1])).any(axis=0))
-        out = np.zeros(patient.shape[:-1] + (self.n_base,))
+        if hidden is None:
+            hidden = np.isnan(patient[..., 0])
+        h = self.hidden_
+        out = np.where(hidden[..., None], np.log(h), np.log1p(-h))
         for f in used[used < N_PATIENT]:
             out += _gauss(patient[..., f, None], mu[:, f], sd[:, f])
         out = out[..., None, :, :]
@@ -146,7 +172,10 @@ class EventHMM:
                 extra += _gauss(pair[..., f - N_PATIENT, None], mu[:, f], sd[:, f])
             out = out + extra
         if agent is not None:
-            own = np.zeros(agent.shape[:-1] + (self.n_base,))
+            if agent_hidden is None:
+                agent_hidden = np.isnan(agent[..., 0])
+            g = self.agent_hidden_
+            own = np.where(agent_hidden[..., None], np.log(g), np.log1p(-g))
             for f in used[used >= N_PATIENT + N_PAIR]:
                 own += _gauss(agent[..., f - N_PATIENT - N_PAIR, None], mu[:, f], sd[:, f])
             out = out + own[..., :, None, :]
@@ -156,13 +185,18 @@ class EventHMM:
     def to_json(self) -> dict[str, Any]:
         return {"states": self.state_names, "min_duration": int(self.min_duration),
                 "means": self.means_.round(6).tolist(), "stds": self.stds_.round(6).tolist(),
-                "self_loop": self.self_loop_.round(6).tolist()}
+                "self_loop": self.self_loop_.round(6).tolist(),
+                "hidden": self.hidden_.round(6).tolist(),
+                "agent_hidden": self.agent_hidden_.round(6).tolist()}
 
     @classmethod
     def from_json(cls, name: str, d: dict[str, Any]) -> EventHMM:
         try:
             return cls(name, list(d["states"]), np.array(d["means"]), np.array(d["stds"]),
-                       np.array(d["self_loop"]), int(d.get("min_duration", 3)))
+                       np.array(d["self_loop"]), int(d.get("min_duration", 3)),
+                       hidden_=None if d.get("hidden") is None else np.array(d["hidden"]),
+                       agent_hidden_=(None if d.get("agent_hidden") is None
+                                      else np.array(d["agent_hidden"])))
         except (KeyError, TypeError, ValueError) as e:
             raise ModelError(f"event model {name}: {e}") from None
 

@@ -72,6 +72,16 @@ EVENT_STATES: dict[str, list[tuple[str, list[tuple[float, float]]]]] = {
 }
 
 
+# P(patient unseen | state): a held object is often hidden by the hand
+P_HIDDEN_BACKGROUND = 0.1
+P_HIDDEN: dict[str, float] = dict.fromkeys(("lift", "held", "lower", "push", "move"), 0.85)
+# P(agent unseen | state): the hand is out of view much of the time, not while acting
+P_AGENT_HIDDEN_BACKGROUND = 0.3
+P_AGENT_HIDDEN_CORE = 0.05
+# ... except a hand holding an object high, which the detector often misses
+P_AGENT_HIDDEN: dict[str, float] = {}
+
+
 def prior_events() -> dict[str, EventHMM]:
     """The hand-initialised event models, one per event predicate."""
     out = {}
@@ -79,5 +89,10 @@ def prior_events() -> dict[str, EventHMM]:
         ms = np.array([[m for m, _ in rows] for _, rows in states])
         ss = np.array([[s for _, s in rows] for _, rows in states])
         loop = np.array([0.97] + [0.9] * (len(states) - 2) + [1.0])
-        out[name] = EventHMM(name, [n for n, _ in states], ms, ss, loop)
+        hidden = np.array([P_HIDDEN.get(n, P_HIDDEN_BACKGROUND) if 0 < k < len(states) - 1
+                           else P_HIDDEN_BACKGROUND for k, (n, _) in enumerate(states)])
+        agent_hidden = np.array([P_AGENT_HIDDEN.get(n, P_AGENT_HIDDEN_CORE) if 0 < k < len(states) - 1
+                                 else P_AGENT_HIDDEN_BACKGROUND for k, (n, _) in enumerate(states)])
+        out[name] = EventHMM(name, [n for n, _ in states], ms, ss, loop, hidden_=hidden,
+                             agent_hidden_=agent_hidden)
     return out

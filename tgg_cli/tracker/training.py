@@ -86,12 +86,15 @@ class EventPrior:
     """Conjugate prior of one event HMM, centred on the hand-initialised model:
     a :class:`GaussianPrior` over the informative features of each core state
     (those where the hand prior differs from the background) and a Beta prior
-    per self-loop (``stay_strength`` pseudo-transitions, mode at the hand-set
-    probability).  The background (before/after) state is fixed."""
+    per core self-loop (``stay_strength`` pseudo-transitions, mode at the
+    hand-set probability).  The background (before/after) state is fixed, and so
+    are the visibility probabilities (``hidden_``, ``agent_hidden_``): they
+    describe the detector and occlusion, and fitted to the true captions alone
+    they drift toward whatever lets an event happen unobserved."""
 
     def __init__(self, model: EventHMM, kappa0: float = 10.0, alpha0: float = 20.0,
                  stay_strength: float = 10.0, mean_radius: float = 0.1,
-                 std_range: tuple[float, float] = (0.6, 1.4)) -> None:
+                 std_range: tuple[float, float] = (1.0, 1.0)) -> None:
         self.mask = (model.means_ != model.means_[:1]) | (model.stds_ != model.stds_[:1])
         self.mask[0] = self.mask[-1] = False
         self.states = [GaussianPrior(model.means_[q], model.stds_[q] ** 2, kappa0, alpha0,
@@ -109,13 +112,13 @@ class EventPrior:
             g = self.states[q]
             lp += GaussianPrior(g.mu0[m], g.var0[m], g.kappa0, g.alpha0, 0.0).log_prob(
                 model.means_[q, m], model.stds_[q, m] ** 2)
-        p = np.clip(model.self_loop_[:-1], 1e-6, 1 - 1e-6)
-        lp += ((self.stay_a[:-1] - 1) * np.log(p) + (self.stay_b[:-1] - 1) * np.log1p(-p)).sum()
+        p = np.clip(model.self_loop_[1:-1], 1e-6, 1 - 1e-6)          # core states
+        lp += ((self.stay_a[1:-1] - 1) * np.log(p) + (self.stay_b[1:-1] - 1) * np.log1p(-p)).sum()
         return float(lp)
 
     def m_step(self, model: EventHMM, X: list[np.ndarray], q: list[np.ndarray]) -> EventHMM:
-        """MAP core-state Gaussians (informative features) and self-loops given
-        aligned features X (frames, F) and expanded state paths q (frames,)."""
+        """MAP core-state Gaussians (informative features) and core self-loops
+        given aligned features X (frames, F) and expanded state paths q (frames,)."""
         Xa = np.concatenate(X)
         qb = model.base_of[np.concatenate(q)]
         means, stds = model.means_.copy(), model.stds_.copy()
@@ -124,14 +127,15 @@ class EventPrior:
             mu, var = self.states[s].map(Xa[qb == s])
             means[s, m], stds[s, m] = mu[m], np.sqrt(var[m])
         loop = model.self_loop_.copy()
-        for s in range(model.n_base - 1):
+        for s in range(1, model.n_base - 1):      # "before" is the background: fixed
             j = model.loop_state[s]
             stay = sum(int(((qq[:-1] == j) & (qq[1:] == j)).sum()) for qq in q)
             leave = sum(int(((qq[:-1] == j) & (qq[1:] != j)).sum()) for qq in q)
             a, b = self.stay_a[s], self.stay_b[s]
             loop[s] = (stay + a - 1) / (stay + leave + a + b - 2)
         return EventHMM(model.name, list(model.state_names), means, stds, loop,
-                        model.min_duration, model.min_std)
+                        model.min_duration, model.min_std, model.hidden_,
+                        model.agent_hidden_)
 
 
 def fit_events(tracker: SentenceTracker, examples: Sequence[Example], n_iter: int = 8,
