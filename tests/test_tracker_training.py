@@ -11,6 +11,7 @@ from tgg_cli.errors import InputError
 from tgg_cli.recording.types import WorldObject
 from tgg_cli.tracker import SentenceTracker
 from tgg_cli.tracker.corpus_data import caption_predicates, detections_from_labels, split_of
+from tgg_cli.tracker.predicates import EVENT_FEATURES
 from tgg_cli.tracker.priors import prior_events
 from tgg_cli.tracker.training import EventPrior, GaussianPrior, fit_events, synthetic_examples
 
@@ -68,9 +69,8 @@ def test_event_prior_mask_is_the_informative_features():
     m = prior_events()["PickUp"]
     p = EventPrior(m)
     assert not p.mask[0].any() and not p.mask[-1].any()
-    names = ("height", "vz", "vx", "vy", "lateral", "distance", "closing")
-    lift = {names[i] for i in np.flatnonzero(p.mask[2])}
-    assert lift == {"height", "vz", "distance"}
+    lift = {EVENT_FEATURES[i] for i in np.flatnonzero(p.mask[2])}
+    assert lift == {"height", "vz", "distance", "hand_vz", "hand_lateral"}
 
 
 def test_no_examples_is_an_input_error():
