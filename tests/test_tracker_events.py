@@ -108,3 +108,22 @@ def test_em_keeps_background_and_spreads():
                 for n in st.events)
     assert moved
     assert EventPrior(prior["PickUp"]).mask[0].sum() == 0
+
+
+def test_dropping_a_detection_that_goes_on_costs_more_than_losing_one():
+    # detection 0 stays put every frame; detection 1 is there in frame 0 only
+    from tgg_cli.recording.types import Detection, FrameDetections
+
+    def det(x, y):
+        return Detection((0, 0, 1, 1), {"cup": 1.0}, {"red": 1.0}, {"small": 1.0},
+                         (x, y, -0.1), (0.06, 0.06, 0.08), 0.99)
+
+    frames = [FrameDetections(0.0, [det(0.7, 0.0), det(0.9, 0.3)]),
+              FrameDetections(1 / 15, [det(0.7, 0.0)])]
+    st = SentenceTracker(coasting=0)
+    lat = st.lattice(frames)
+    A = st._transitions(lat, st.max_speed)(1, 2)[0]          # (D+1, D+1), D = 2 slots
+    D = lat.n_detections
+    assert A[0, D] == pytest.approx(np.log(st.p_leave))
+    assert A[1, D] == pytest.approx(np.log(st.p_miss))
+    assert A[0, D] < A[1, D]

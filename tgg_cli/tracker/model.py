@@ -125,7 +125,12 @@ class SentenceTracker:
     reacquire : log-score of picking a detection up again after "unseen"
     p_wide, wide_sigma : weight and extra spread [m] of the wide component of the
         motion model (heavy tails for fast starts and stops)
-    p_miss : P(tracked -> unseen) per frame
+    p_miss : P(tracked -> unseen) per frame, where the followed detection ends
+    p_leave : P(tracked -> unseen) where the followed detection goes on (another
+        detection within ``continue_gate`` of its prediction in the next frame):
+        an object does not vanish while its detection stays, so a track cannot
+        drop a visible object and re-emerge on another one cheaply
+    continue_gate : m, how near the prediction a continuation must be
     p_stay_unseen : P(unseen -> unseen) per frame
     unseen_base, unseen_per_attribute : log-score of "unseen" per frame, plus per
         attribute predicate (what a perfect detection would have scored)
@@ -149,7 +154,8 @@ class SentenceTracker:
     def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
                  max_speed: float = 0.15, max_speed_hand: float = 0.6, reacquire: float = -6.0,
                  p_wide: float = 0.1, wide_sigma: float = 0.05,
-                 p_miss: float = 0.05, p_stay_unseen: float = 0.8,
+                 p_miss: float = 0.05, p_leave: float = 0.002, continue_gate: float = 0.06,
+                 p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
                  identity_sigma: float = 0.06, identity_unseen: float = -6.0,
                  identity_unseen_held: float = -0.5,
@@ -167,6 +173,8 @@ class SentenceTracker:
         self.p_wide = p_wide
         self.wide_sigma = wide_sigma
         self.p_miss = p_miss
+        self.p_leave = p_leave
+        self.continue_gate = continue_gate
         self.p_stay_unseen = p_stay_unseen
         self.unseen_base = unseen_base
         self.unseen_per_attribute = unseen_per_attribute
@@ -184,7 +192,7 @@ class SentenceTracker:
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
-             "p_miss", "p_stay_unseen", "unseen_base",
+             "p_miss", "p_leave", "continue_gate", "p_stay_unseen", "unseen_base",
              "unseen_per_attribute", "identity_sigma", "identity_unseen", "identity_unseen_held",
              "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
@@ -432,6 +440,7 @@ class SentenceTracker:
         """Tracker transitions, time-varying: callable (t0, t1) -> (t1-t0, S, S)."""
         D = lat.n_detections
         log_keep, log_miss = np.log1p(-self.p_miss), np.log(self.p_miss)
+        log_leave = np.log(self.p_leave)
         log_stay, log_back = np.log(self.p_stay_unseen), np.log1p(-self.p_stay_unseen)
         cache: dict[tuple[int, int], np.ndarray] = {}
 
@@ -454,7 +463,8 @@ class SentenceTracker:
             wide = (np.log(self.p_wide) + 1.5 * np.log(sig2 / (sig2 + self.wide_sigma ** 2))
                     - 0.5 * d2 / (sig2 + self.wide_sigma ** 2))
             A[:, :D, :D] = np.where(ok, log_keep + np.logaddexp(narrow, wide), -np.inf)
-            A[:, :D, D] = log_miss
+            goes_on = np.where(ok, d2, np.inf).min(axis=2) < self.continue_gate ** 2
+            A[:, :D, D] = np.where(goes_on, log_leave, log_miss)
             n_now = np.maximum(lat.valid[idx].sum(axis=1), 1)
             A[:, D, :D] = np.where(lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None],
                                    -np.inf)
