@@ -177,9 +177,10 @@ class WindowSearch:
             rays = pixel_rays(K, (H, W))[y0:y1, x0:x1]
             height = z_m * (rays @ np.asarray(plane.normal, np.float32)) + np.float32(plane.offset)
         bins = pixel_bins(hsv)
-        boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,
-                                      height=height, classes=colour_classes(bins=bins))
         feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
+        boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,
+                                      height=height, classes=colour_classes(bins=bins),
+                                      fg_integral=feats.integ[..., 0])
         X = feats.features(boxes)
         boxes = (boxes + np.array([x0, y0, x0, y0], np.int64)) * scale
         boxes[:, [0, 2]] = np.minimum(boxes[:, [0, 2]], W0)

@@ -162,8 +162,8 @@ class WindowProposer:
 
     def propose(self, fg: np.ndarray, hsv: np.ndarray | None, z_m: np.ndarray | None = None,
                 image_shape: tuple[int, int] | None = None, focal: float | None = None,
-                height: np.ndarray | None = None, classes: np.ndarray | None = None
-                ) -> np.ndarray:
+                height: np.ndarray | None = None, classes: np.ndarray | None = None,
+                fg_integral: np.ndarray | None = None) -> np.ndarray:
         """Candidate windows.
 
         fg : array, shape (H, W), bool — foreground (above the table).
@@ -175,6 +175,7 @@ class WindowProposer:
         height : array, shape (H, W), float32 height above the table [m] or None; its
             level sets (``levels``) propose objects standing on others.
         classes : :func:`colour_classes` when already computed.
+        fg_integral : ``cv2.integral`` of ``fg``, shape (H+1, W+1), when already computed.
         Returns boxes : array, shape (n, 4), int64, x0, y0, x1, y1 (exclusive), unique.
         """
         H, W = fg.shape
@@ -217,7 +218,9 @@ class WindowProposer:
         for reg in regions:
             sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW)
             if sides:
-                boxes.append(self._sub_windows(reg, sides, fg))
+                if fg_integral is None:
+                    fg_integral = cv2.integral(fg.view(np.uint8))
+                boxes.append(self._sub_windows(reg, sides, fg_integral))
         out = np.unique(np.concatenate(boxes).astype(np.int64), axis=0)
         out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0, W)
         out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0, H)
@@ -249,10 +252,13 @@ class WindowProposer:
             sides = [int(round(s * max(w, h))) for s in self.scales]
         return sorted({s for s in sides if 4 <= s < max(w, h)})
 
-    def _sub_windows(self, reg: np.ndarray, sides: list[int], fg: np.ndarray) -> np.ndarray:
-        """Square windows of the given sides on a grid over the region, mostly foreground."""
+    def _sub_windows(self, reg: np.ndarray, sides: list[int], integ: np.ndarray) -> np.ndarray:
+        """Square windows of the given sides on a grid over the region, mostly foreground.
+
+        integ : integral image of the foreground, shape (H+1, W+1).
+        """
         x0, y0, x1, y1, _ = (int(v) for v in reg)
-        integ = cv2.integral(fg[y0:y1, x0:x1].view(np.uint8))
+        integ = integ[y0:y1 + 1, x0:x1 + 1]
         out = []
         for side in sides:
             bw, bh = min(side, x1 - x0), min(side, y1 - y0)
