@@ -324,3 +324,16 @@ def test_objects_at_follows_a_moved_object():
     assert now["o2"].position == (0.8, 0.2, -0.1)
     early = objects_at(world, frames, t=0.2)
     assert abs(early["o1"].position[1] - (-0.03)) < 1e-6
+
+
+def test_narration_becomes_the_antecedent_of_it():
+    from tgg_cli.grounding import TemporalGrounder
+    from tgg_cli.language.forms import Clause, Predicate
+
+    g = TemporalGrounder([], [])
+    clause = Clause("declarative", [Predicate("Human", ("x",)),
+                                    Predicate("PickUp", ("x", "y"), "past"),
+                                    Predicate("Fruit", ("y",))])
+    assert g._subject_vars(clause) == ["y"]
+    static = Clause("declarative", [Predicate("Red", ("x",)), Predicate("Cup", ("x",))])
+    assert g._subject_vars(static) == ["x"]

@@ -459,7 +459,19 @@ class TemporalGrounder:
             for v in a.args[:1]:
                 if v not in vs:
                     vs.append(v)
-        return vs
+        return vs or self._narrated_vars(clause)
+
+    def _narrated_vars(self, clause: Clause) -> list[str]:
+        """A narration asserts no fact ("I picked up the fruit."): what it is about is the
+        patient of its events, else its first object variable; it becomes the antecedent
+        of a following "it"."""
+        people = {p.args[0] for p in clause.predicates
+                  if p.name in _NON_OBJECT and len(p.args) == 1}
+        vs = [p.args[1] for p in clause.predicates
+              if p.name in EVENTS and len(p.args) > 1 and p.args[1] not in people]
+        if not vs:
+            vs = [v for v in clause.variables() if v not in people][:1]
+        return list(dict.fromkeys(vs))
 
     def _declarative(self, clause: Clause, t: float, step: GroundingStep,
                      after: float | None = None, pending: _Pending | None = None) -> None:
