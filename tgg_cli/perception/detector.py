@@ -26,7 +26,12 @@ import numpy as np
 from tgg_cli.errors import InputError, ModelError
 from tgg_cli.perception.features import RGB_NAMES, RGBD_NAMES
 from tgg_cli.perception.geometry import check_pose
-from tgg_cli.perception.localise import CentreModel, locate_without_depth, visible_box
+from tgg_cli.perception.localise import (
+    CentreModel,
+    locate_without_depth,
+    table_height,
+    visible_box,
+)
 from tgg_cli.perception.search import FrameSearch, WindowSearch
 from tgg_cli.perception.windows import non_max_suppression
 from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES, Detection
@@ -220,6 +225,7 @@ class Detector:
         keep = non_max_suppression(fs.boxes.astype(float), obj, self.nms_iou, self.min_score,
                                    labels=label, containment=self.containment)
         out: list[Detection] = []
+        table_z = None
         for i in keep:
             dist = {g: _normalise({v: P[i, col[f"{g}:{v}"]] for v in HEAD_GROUPS[g]})
                     for g in PROPERTY_GROUPS}
@@ -228,7 +234,10 @@ class Detector:
             cbox = fs.crop_boxes(box[None])[0]
             centre = extent = None
             if fs.mode == "rgbd" and fs.plane is not None:
-                vb = visible_box(cbox, fs.fg, fs.z_m, fs.plane, fs.intrinsics, T)
+                if table_z is None:
+                    table_z = table_height(fs.plane, T)
+                vb = visible_box(cbox, fs.fg, fs.z_m, fs.plane, fs.intrinsics, T,
+                                 table_z=table_z)
                 if vb is not None:
                     centre, extent = self.centre_model.apply(vb, cls)
             if centre is None:

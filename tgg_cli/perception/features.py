@@ -135,10 +135,16 @@ class FrameFeatures:
         cnt = S[:, 0]
         safe = np.maximum(cnt, 1.0)
         # histogram of the foreground pixels (one bincount per window)
-        hist = np.zeros((n, N_HIST))
-        for i in range(n):
-            crop = self.bins[y0[i]:y1[i], x0[i]:x1[i]]
-            hist[i] = np.bincount(crop.ravel(), minlength=256)[:N_HIST]
+        # one bincount over all windows: window i's bins are offset by 256 i
+        parts = [self.bins[a:b, c:d].ravel() for a, b, c, d in
+                 zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)]
+        if n:
+            sizes = np.array([len(p) for p in parts])
+            flat = np.concatenate(parts).astype(np.int64)
+            flat += np.repeat(np.arange(n, dtype=np.int64) * 256, sizes)
+            hist = np.bincount(flat, minlength=256 * n).reshape(n, 256)[:, :N_HIST]
+        else:
+            hist = np.zeros((0, N_HIST))
         hist = np.sqrt(hist / safe[:, None])
         fill = cnt / (w * h)
         # foreground just outside the window: the window should hold the whole object

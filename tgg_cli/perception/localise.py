@@ -137,10 +137,11 @@ def table_height(plane: TablePlane, world_from_camera: np.ndarray) -> float:
 
 def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePlane,
                 intrinsics: Intrinsics, world_from_camera: np.ndarray,
-                cluster: float = 0.05) -> VisibleBox | None:
+                cluster: float = 0.05, table_z: float | None = None) -> VisibleBox | None:
     """The visible box of the object in a window (None when it has no depth pixels).
 
     box : (4,) x0, y0, x1, y1; fg, z_m : arrays, shape (H, W) (z_m in metres, 0 = none).
+    table_z : the table's world height, when already known (one per frame).
     """
     x0, y0, x1, y1 = (int(v) for v in box)
     zc = z_m[y0:y1, x0:x1]
@@ -169,8 +170,9 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
     n = len(V)
     k_lo, k_hi = int(0.02 * (n - 1)), int(round(0.98 * (n - 1)))
     part = np.partition(V, (k_lo, k_hi), axis=0)
-    return VisibleBox(part[k_lo], part[k_hi], fwd, lat, table_height(plane, world_from_camera),
-                      n)
+    if table_z is None:
+        table_z = table_height(plane, world_from_camera)
+    return VisibleBox(part[k_lo], part[k_hi], fwd, lat, table_z, n)
 
 
 def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
