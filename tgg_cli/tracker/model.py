@@ -135,7 +135,8 @@ class SentenceTracker:
     unseen_base, unseen_per_attribute : log-score of "unseen" per frame, plus per
         attribute predicate (what a perfect detection would have scored)
     identity_sigma : m, spread of a frame-0 detection around its object's initial pose
-    identity_unseen : log-score of tying an object to a track unseen at frame 0
+    identity_unseen : log-score of tying an object to a track unseen at frame 0 (about
+        log P(the detector misses a visible object in one frame))
     identity_unseen_held : the same for an object the world model has resting on
         nothing (``on`` None: in the person's hand, which mostly hides it)
     attribute_mismatch : log-score when the world model's known class/colour/size
@@ -157,7 +158,7 @@ class SentenceTracker:
                  p_miss: float = 0.05, p_leave: float = 0.002, continue_gate: float = 0.06,
                  p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
-                 identity_sigma: float = 0.06, identity_unseen: float = -6.0,
+                 identity_sigma: float = 0.06, identity_unseen: float = -3.0,
                  identity_unseen_held: float = -0.5,
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
                  relation_scale: float = 0.015, temperature: float = 1.0,
