@@ -306,7 +306,7 @@ def test_objects_at_follows_a_moved_object():
     from tgg_cli.recording.types import Detection, FrameDetections, WorldObject
 
     def det(c, cls="cup"):
-        p = {k: 0.0 for k in ("fruit", "cup", "box", "can", "hand")}
+        p = dict.fromkeys(("fruit", "cup", "box", "can", "hand"), 0.0)
         p[cls] = 1.0
         return Detection((0, 0, 1, 1), p, {"red": 1.0}, {"small": 1.0}, c, (0.05,) * 3, 0.9)
 
