@@ -6,7 +6,7 @@ STAMP   := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 export PYTHONHASHSEED := 0
 
-.PHONY: setup test demo lint bench corpus clean
+.PHONY: setup test demo lint bench corpus clean docs
 
 setup: $(STAMP)
 
@@ -39,3 +39,13 @@ corpus: setup
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache
+
+# docs/cli.md from the commands' own --help
+CLI_PAGES := "" ingest info detect parse ground simulate "corpus build" "corpus check" \
+	"eval corpus" "train detector" "train tracker" "train dcg" "bench scaling"
+docs: setup
+	@(echo "# Command-line reference"; echo; \
+	  echo "Generated from \`tgg ... --help\` (\`make docs\`). Every command prints a one-line error and exits 2 on bad input; \`--json\` prints one JSON document on stdout."; \
+	  for c in $(CLI_PAGES); do echo; echo "## tgg $$c"; echo; echo '```'; \
+	  COLUMNS=100 TERM=dumb $(BIN)/tgg $$c --help 2>&1 | sed 's/[[:space:]]*$$//'; echo '```'; done) > docs/cli.md.tmp \
+	  && mv docs/cli.md.tmp docs/cli.md && echo "wrote docs/cli.md"
