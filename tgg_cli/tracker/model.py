@@ -582,7 +582,9 @@ class SentenceTracker:
                 hid_a[:, :-1] = lat_a.virtual[t0:t1] | ~lat_a.valid[t0:t1]
             ll = model.log_emission(pf, pair, own, hid, hid_a)                         # (Tc, Sa|1, Sb, Q)
             if w0 > t0:
-                ll[: min(w0, t1) - t0, ..., 1:] = -np.inf                # event inside the window
+                # the event happens inside the window: it may be under way when the
+                # window opens (its first core state: reaching, holding), no further
+                ll[: min(w0, t1) - t0, ..., model.base_of >= 2] = -np.inf
             if ka is None:
                 return ll[:, 0]
             return ll if ka < kb else np.swapaxes(ll, 1, 2)
