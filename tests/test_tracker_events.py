@@ -127,3 +127,22 @@ def test_dropping_a_detection_that_goes_on_costs_more_than_losing_one():
     assert A[0, D] == pytest.approx(np.log(st.p_leave))
     assert A[1, D] == pytest.approx(np.log(st.p_miss))
     assert A[0, D] < A[1, D]
+
+
+def test_event_under_way_when_the_window_opens():
+    # put-down clips start with the object already held: "the box I will put
+    # down", said a moment later, still refers to it
+    from tgg_cli.tracker.synthetic import caption_form, generate_clip
+
+    st = SentenceTracker.load()
+    hits = 0
+    for seed in range(1, 5):
+        clip = generate_clip("PutDown", seed=seed)
+        tgt = next(o for o in clip.world if o.id == clip.script[0][1])
+        res = st.ground(clip.frames, caption_form("PutDown", tgt), clip.world, window=(0.4, 2.2))
+        d = res.distributions["y"]
+        hits += max(d, key=d.get) == tgt.id
+        assert res.event_span is not None and 0.4 - 1e-6 <= res.event_span[0] <= 2.2 + 1e-6
+        held = res.event_states["PutDown(x,y)"]
+        assert held[0] in (0, 1)                    # before, or the first core state (held)
+    assert hits >= 3
