@@ -9,6 +9,14 @@ recall.  Speed on one core (OpenCV and BLAS limited to one thread), as frames pe
 CPU-second of the detector (the figure that does not depend on what else the
 machine runs) and per wall-clock second: at 320x240 (the corpus frames) and at
 640x480 (the same frames upsampled, intrinsics scaled).
+
+Cans: the built-in corpus has none, so the can figures come from the test split of
+the detector's can scenes (``--cans``, default recordings/detector-cans, built from
+corpus/detector/cans.yaml): ``can_class_accuracy`` (held-out cans found and called
+"can"), ``can_recall``, the cans' confusion, the cups' class accuracy in the same
+scenes (the can/cup distinction), the usual figures over those scenes, and
+``false_cans_on_corpus`` (detections called "can" on the corpus's test frames,
+which hold no can).
 """
 
 from __future__ import annotations
@@ -33,6 +41,7 @@ from tgg_cli.perception.evaluation import DetectionScore  # noqa: E402
 from tgg_cli.perception.geometry import scaled_intrinsics  # noqa: E402
 from tgg_cli.perception.training import LabelledFrame, LabelledObject  # noqa: E402
 
+CAN_TARGETS = {"can_class_accuracy": 0.97, "can_recall": 0.97}
 TARGETS = {"recall": 0.97, "precision": 0.97, "class_accuracy": 0.97, "colour_accuracy": 0.98,
            "size_accuracy": 0.95, "centre_error_cm": 1.5, "hand_recall": 0.95,
            "fps_320x240": 200.0, "fps_640x480": 60.0}
@@ -68,9 +77,36 @@ def timed(det: Detector, frames: list[LabelledFrame], repeats: int = 1
     return n / max(cpu, 1e-9), n / max(wall, 1e-9), score
 
 
+def score_frames(det: Detector, frames: list[LabelledFrame]) -> DetectionScore:
+    """Scores of ``det`` on ``frames`` (no timing)."""
+    score = DetectionScore()
+    for fr in frames:
+        score.add(fr, det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera))
+    return score
+
+
+def can_figures(det: Detector, cans_dir: Path, quick: bool) -> dict:
+    """Figures on the held-out can scenes (see the module doc)."""
+    frames = list(corpus_label_frames(cans_dir, split="test", seed=0,
+                                      frame_stride=6 if quick else 3))
+    score = score_frames(det, frames)
+    fig = score.figures()
+    can, cup = score.class_figures("can"), score.class_figures("cup")
+    return {"can_class_accuracy": can["class_accuracy"], "can_recall": can["recall"],
+            "can_n_objects": can["n_objects"], "can_confusion": can["confusion"],
+            "cup_class_accuracy_can_scenes": cup["class_accuracy"],
+            "can_scenes": {k: fig[k] for k in ("recall", "precision", "class_accuracy",
+                                               "colour_accuracy", "size_accuracy",
+                                               "centre_error_cm", "hand_recall", "n_objects")}
+            | {"n_frames": len(frames)}}
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=Path("recordings/corpus"))
+    ap.add_argument("--cans", type=Path, default=Path("recordings/detector-cans"),
+                    help="the detector's can scenes (tgg corpus build --spec "
+                         "corpus/detector/cans.yaml -o DIR); '' to skip")
     ap.add_argument("--model", type=Path, default=None, help="default: the shipped model")
     ap.add_argument("--quick", action="store_true", help="fewer frames (under a minute)")
     ap.add_argument("--json", action="store_true", help="print one JSON document")
@@ -85,6 +121,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     fps320, wall320, score = timed(det, frames)
+    cans = {}
+    if str(args.cans) not in ("", "."):
+        try:
+            cans = can_figures(det, args.cans, args.quick)
+        except TggError as e:
+            print(f"warning: no can figures: {e}", file=sys.stderr)
     big = [upsample(f) for f in frames[: (30 if args.quick else 120)]]
     det640 = Detector.load(args.model)
     fps640, wall640, score640 = timed(det640, big)
@@ -99,6 +141,8 @@ def main(argv: list[str] | None = None) -> int:
         "recall_640x480": score640.figures()["recall"],
         "n_frames": len(frames), "n_objects": fig["n_objects"],
         "n_hand_frames": fig["n_hand_frames"], "misses_by_class": score.per_class_misses,
+        "false_cans_on_corpus": score.n_called.get("can", 0),
+        **cans,
         "quick": args.quick, "model": str(args.model or "shipped"), "corpus": str(args.corpus),
     }
     if args.json:
@@ -111,6 +155,19 @@ def main(argv: list[str] | None = None) -> int:
         v = doc[k]
         ok = v <= target if k == "centre_error_cm" else v >= target
         print(f"{k:<18}{v:>12.3f}{target:>10.3f}  {'yes' if ok else 'NO'}")
+    for k, target in CAN_TARGETS.items() if cans else ():
+        v = doc[k]
+        print(f"{k:<18}{v:>12.3f}{target:>10.3f}  {'yes' if v >= target else 'NO'}")
+    if cans:
+        cs = doc["can_scenes"]
+        print(f"can scenes ({cs['n_frames']} held-out frames, {doc['can_n_objects']} cans): "
+              f"cans called {doc['can_confusion']}; cup class accuracy "
+              f"{doc['cup_class_accuracy_can_scenes']:.3f}; recall {cs['recall']:.3f}, "
+              f"precision {cs['precision']:.3f}, class {cs['class_accuracy']:.3f}, colour "
+              f"{cs['colour_accuracy']:.3f}, size {cs['size_accuracy']:.3f}, centre "
+              f"{cs['centre_error_cm']:.2f} cm, hand {cs['hand_recall']:.3f}")
+    print(f"detections called 'can' on the corpus's test frames (no cans there): "
+          f"{doc['false_cans_on_corpus']}")
     print(f"(wall-clock fps: {wall320:.0f} at 320x240, {wall640:.0f} at 640x480; "
           f"recall at 640x480 {doc['recall_640x480']:.3f}; misses by class "
           f"{score.per_class_misses})")

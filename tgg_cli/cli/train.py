@@ -17,14 +17,30 @@ DEFAULT_CORPUS = Path("recordings/corpus")
 @train_app.command("detector")
 @handle_errors
 def detector(
-    corpus_dir: Path = typer.Argument(DEFAULT_CORPUS, help="A built corpus (tgg corpus build)."),
+    corpus_dirs: list[Path] | None = typer.Argument(
+        None, help="Built corpora (tgg corpus build); default: recordings/corpus and "
+                   "recordings/detector-cans, the can scenes, built from "
+                   "corpus/detector/cans.yaml if missing."),
     out: Path = typer.Option(None, "-o", "--out", help="Model file (default: the shipped one)."),
     seed: int = typer.Option(0, help="Random seed."),
 ) -> None:
-    """Train the colour-histogram SVM detector from the corpus's label frames."""
-    from tgg_cli.perception.training import train_detector
+    """Train the colour-histogram SVM detector from the label frames of one or more corpora."""
+    from tgg_cli.perception.training import (
+        CANS_SPEC,
+        DEFAULT_CORPUS_DIRS,
+        ensure_can_scenes,
+        train_detector,
+    )
 
-    path = train_detector(corpus_dir, out=out, seed=seed)
+    if not corpus_dirs:
+        cans = DEFAULT_CORPUS_DIRS[1]
+        if not (cans / "index.json").is_file():
+            err_console.print(f"{cans} is missing: building the detector's can scenes from "
+                              f"{CANS_SPEC} first (under a minute)")
+            ensure_can_scenes(cans)
+        corpus_dirs = list(DEFAULT_CORPUS_DIRS)
+    err_console.print("training the detector on " + ", ".join(map(str, corpus_dirs)))
+    path = train_detector(corpus_dirs, out=out, seed=seed)
     err_console.print(f"wrote {path}")
 
 

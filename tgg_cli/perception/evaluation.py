@@ -11,7 +11,9 @@ hit nor a false positive for the object figures.
   also over matched hands);
 * centre error — median distance [cm] between detected and true 3-D centres;
 * hand recall — frames with a labelled hand where a detection of class ``hand``
-  matches its box.
+  matches its box;
+* per class (:meth:`DetectionScore.class_figures`) — recall and class accuracy of
+  the objects of one class, and the confusion ``{true: {predicted: n}}``.
 """
 
 from __future__ import annotations
@@ -42,12 +44,18 @@ class DetectionScore:
     n_hand_found: int = 0
     centre_errors: list[float] = field(default_factory=list)
     per_class_misses: dict[str, int] = field(default_factory=dict)
+    per_class_objects: dict[str, int] = field(default_factory=dict)
+    confusion: dict[str, dict[str, int]] = field(default_factory=dict)
+    n_called: dict[str, int] = field(default_factory=dict)     # detections by argmax class
 
     def add(self, frame: LabelledFrame, dets: list[Detection]) -> None:
         gts = frame.objects
         n_d, n_g = len(dets), len(gts)
         counted = [o.cls != "hand" and o.visible >= self.min_visible for o in gts]
         self.n_objects += sum(counted)
+        for j, o in enumerate(gts):
+            if counted[j]:
+                self.per_class_objects[o.cls] = self.per_class_objects.get(o.cls, 0) + 1
         match_d = np.full(n_d, -1)
         match_g = np.full(n_g, -1)
         if n_d and n_g:
@@ -59,6 +67,8 @@ class DetectionScore:
                 if match_d[i] < 0 and match_g[j] < 0:
                     match_d[i], match_g[j] = j, i
         for i, d in enumerate(dets):
+            top = max(d.cls, key=d.cls.get)
+            self.n_called[top] = self.n_called.get(top, 0) + 1
             j = match_d[i]
             if j < 0:
                 self.n_false += 1
@@ -68,6 +78,8 @@ class DetectionScore:
             if o.cls == "hand" or counted[j]:
                 self.n_cls += 1
                 self.n_cls_ok += cls == o.cls
+                row = self.confusion.setdefault(o.cls, {})
+                row[cls] = row.get(cls, 0) + 1
             if not counted[j]:
                 continue
             self.n_hits += 1
@@ -83,6 +95,16 @@ class DetectionScore:
             j = hands[0]
             i = match_g[j]
             self.n_hand_found += bool(i >= 0 and max(dets[i].cls, key=dets[i].cls.get) == "hand")
+
+    def class_figures(self, cls: str) -> dict[str, float]:
+        """Recall and class accuracy of the objects of class ``cls`` (nan when none)."""
+        n = self.per_class_objects.get(cls, 0)
+        row = self.confusion.get(cls, {})
+        matched = sum(row.values())
+        return {"n_objects": n,
+                "recall": (n - self.per_class_misses.get(cls, 0)) / n if n else float("nan"),
+                "class_accuracy": row.get(cls, 0) / matched if matched else float("nan"),
+                "confusion": dict(sorted(row.items()))}
 
     def figures(self) -> dict[str, float]:
         hits = max(self.n_hits, 1)

@@ -70,6 +70,7 @@ class LabelledFrame:
     objects: list[LabelledObject]
     episode: str = ""                 # split unit (frames of one episode stay together)
     t: float = 0.0
+    source: str = ""                  # the corpus folder it came from (calibration split per source)
 
 
 @dataclass
@@ -216,7 +217,10 @@ class DetectorTrainer:
     def fit(self, frames: Iterable[LabelledFrame] | list[LabelledFrame]) -> Detector:
         """Train on the frames (their episodes are split into fit / calibration)."""
         frames = list(frames) if not isinstance(frames, list) else frames
-        calib = self.split_episodes(sorted({f.episode for f in frames}))
+        calib: set[str] = set()
+        for src in sorted({f.source for f in frames}):       # per corpus folder, so a small
+            calib |= self.split_episodes(sorted({f.episode for f in frames  # folder (the cans)
+                                                 if f.source == src}))    # is held out too
         fit, cal, geo = self.collect(frames, calib)
         self.untrained_heads_: dict[str, list[str]] = {}
         heads = {m: self.fit_heads(fit[m], cal[m], m) for m in FEATURE_NAMES}
@@ -309,18 +313,69 @@ def _covered(windows: np.ndarray, gt: np.ndarray) -> np.ndarray:
     return ix * iy / area[None, :]
 
 
-def train_detector(corpus_dir, out=None, seed: int = 0) -> Path:
-    """Train the detector on a built corpus's label frames and write the model.
+DEFAULT_CORPUS_DIRS = (Path("recordings/corpus"), Path("recordings/detector-cans"))
+CANS_SPEC = Path("corpus/detector/cans.yaml")   # builds recordings/detector-cans
+SMALL_FOLDER = 100        # a folder with fewer training recordings than this is supplementary:
+SMALL_FOLDER_STRIDE = 2   # every 2nd frame of it is read, so its few objects weigh more
 
-    corpus_dir : a folder written by ``tgg corpus build``.
-    out : model path (default: the shipped ``tgg_cli/models/detector.json``).
-    Returns the path written.  The benchmark's held-out episodes are never used.
+
+def ensure_can_scenes(out_dir: str | Path = DEFAULT_CORPUS_DIRS[1],
+                      spec: str | Path = CANS_SPEC, workers: int = 1) -> Path:
+    """Build the detector's can scenes (``corpus/detector/cans.yaml``) if ``out_dir`` lacks them.
+
+    Returns ``out_dir``.  The built-in corpus has no cans; these 24 short clips
+    teach the ``can`` class.  Rendering takes well under a minute.
     """
-    from tgg_cli.perception.corpus_frames import corpus_label_frames
+    from tgg_cli.corpus.build import build_corpus
 
-    frames = list(corpus_label_frames(corpus_dir, split="train", seed=seed,
-                                      frame_stride=TRAIN_FRAME_STRIDE))
+    out = Path(out_dir)
+    if (out / "index.json").is_file():
+        return out
+    if not Path(spec).is_file():
+        raise InputError(f"{out}: missing, and its spec {spec} is not here to build it from "
+                         "(run from the repository root)")
+    log.warning("%s is missing: building it from %s (the detector's can scenes)", out, spec)
+    build_corpus(out, spec=spec, workers=workers, progress=False)
+    return out
+
+
+def train_detector(corpus_dirs=None, out=None, seed: int = 0) -> Path:
+    """Train the detector on the label frames of one or more built corpora; write the model.
+
+    corpus_dirs : a folder written by ``tgg corpus build``, or a list of them
+        (default: ``recordings/corpus`` and ``recordings/detector-cans``, the latter
+        built from ``corpus/detector/cans.yaml`` first if it is missing).  Each
+        folder's recordings are split into train / test by the same CRC32 rule
+        (:func:`corpus_frames.split_of`); only train recordings are read.  A small
+        folder (< ``SMALL_FOLDER`` training recordings) is read every
+        ``SMALL_FOLDER_STRIDE``-th frame instead of every ``TRAIN_FRAME_STRIDE``-th.
+    out : model path (default: the shipped ``tgg_cli/models/detector.json``).
+    Returns the path written.  The benchmark's held-out recordings are never used.
+    """
+    from tgg_cli.perception.corpus_frames import corpus_label_frames, corpus_recordings
+
+    if corpus_dirs is None:
+        dirs = [DEFAULT_CORPUS_DIRS[0], ensure_can_scenes()]
+    elif isinstance(corpus_dirs, str | Path):
+        dirs = [Path(corpus_dirs)]
+    else:
+        dirs = [Path(d) for d in corpus_dirs]
+    if not dirs:
+        raise InputError("no corpus folder to train the detector on")
+    if len({d.resolve() for d in dirs}) != len(dirs):
+        raise InputError("a corpus folder is given twice")
+    frames: list[LabelledFrame] = []
+    strides = {}
+    for d in dirs:
+        n_train = len(corpus_recordings(d, split="train"))
+        stride = TRAIN_FRAME_STRIDE if n_train >= SMALL_FOLDER else SMALL_FOLDER_STRIDE
+        strides[str(d)] = stride
+        for fr in corpus_label_frames(d, split="train", seed=seed, frame_stride=stride):
+            fr.source = str(d)
+            fr.episode = f"{d.name}/{fr.episode}"    # ids may repeat across folders
+            frames.append(fr)
+        log.info("%s: %d training recordings, every %d-th frame", d, n_train, stride)
     det = DetectorTrainer(seed=seed).fit(frames)
-    det.info["corpus"] = str(corpus_dir)
+    det.info["corpus"] = [str(d) for d in dirs]
+    det.info["frame_stride"] = strides
     return det.save(out if out is not None else DEFAULT_MODEL)
-

@@ -1,0 +1,158 @@
+"""Training the detector from several corpus folders (the can scenes beside the corpus).
+
+Two tiny MuJoCo-rendered folders (a few frames each): one with cans, one without.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from tgg_cli.cli import app
+from tgg_cli.errors import InputError
+from tgg_cli.perception import Detector
+from tgg_cli.perception.corpus_frames import split_of
+from tgg_cli.perception.training import CANS_SPEC, ensure_can_scenes, train_detector
+from tgg_cli.perception.windows import box_iou
+
+FRAMES = 6
+
+
+def _episode(eid: str, seed: int, objects: list[dict], refer: dict) -> dict:
+    return {"id": eid, "seed": seed, "objects": objects,
+            "actions": [{"action": "slide", "object": objects[-1]["id"]}],
+            "command": {"text": "Point at the box.", "action": "point", "refer": refer}}
+
+
+def _build(root, name: str, episodes: list[dict]):
+    from tgg_cli.corpus.build import build_corpus
+
+    spec = root / f"{name}.yaml"
+    spec.write_text(yaml.safe_dump({"episodes": episodes}))
+    out = root / name
+    build_corpus(out, spec=spec, max_frames=FRAMES, progress=False)
+    return out
+
+
+@pytest.fixture(scope="module")
+def folders(tmp_path_factory):
+    root = tmp_path_factory.mktemp("corpora")
+    cans = _build(root, "cans", [
+        _episode("cana", 1, [{"id": "o1", "kind": "red-can", "at": [0.72, 0.12]},
+                             {"id": "o2", "kind": "green-cup", "at": [0.70, -0.14]},
+                             {"id": "o3", "kind": "yellow-box", "at": [0.88, 0.05]}],
+                 {"class": "box"}),
+        _episode("canb", 2, [{"id": "o1", "kind": "yellow-can", "at": [0.84, -0.18]},
+                             {"id": "o2", "kind": "red-apple", "at": [0.68, 0.20]},
+                             {"id": "o3", "kind": "red-box", "at": [0.80, 0.16]}],
+                 {"class": "box"})])
+    plain = _build(root, "plain", [
+        _episode("cupa", 3, [{"id": "o1", "kind": "yellow-cup", "at": [0.72, 0.12]},
+                             {"id": "o2", "kind": "green-lime", "at": [0.70, -0.14]},
+                             {"id": "o3", "kind": "red-box", "at": [0.86, -0.02]}],
+                 {"class": "box"}),
+        _episode("cupb", 4, [{"id": "o1", "kind": "red-cup", "at": [0.84, -0.18]},
+                             {"id": "o2", "kind": "yellow-lemon", "at": [0.68, 0.20]},
+                             {"id": "o3", "kind": "green-box", "at": [0.80, 0.16]}],
+                 {"class": "box"})])
+    assert all(split_of(i) == "train" for i in ("cana", "canb", "cupa", "cupb"))
+    return cans, plain
+
+
+def _info(path):
+    return json.loads(path.read_text())["training"]
+
+
+def test_several_folders_teach_the_can_class(folders, tmp_path):
+    cans, plain = folders
+    both = train_detector([plain, cans], out=tmp_path / "both.json", seed=0)
+    info = _info(both)
+    assert info["corpus"] == [str(plain), str(cans)]
+    assert info["episodes"] == 4
+    # the calibration split is drawn per folder: one episode of each is held out
+    assert info["calibration_episodes"] == 2
+    # small folders are read every 2nd frame
+    assert set(info["frame_stride"].values()) == {2}
+    assert info["frames"] == 4 * FRAMES // 2
+    assert "class:can" not in info["untrained_heads"]["rgbd"]
+    assert "object:can" not in info["untrained_heads"]["rgbd"]
+    Detector.load(both)                                  # the model format is unchanged
+
+    only_plain = _info(train_detector(str(plain), out=tmp_path / "plain.json", seed=0))
+    assert only_plain["corpus"] == [str(plain)]
+    assert "class:can" in only_plain["untrained_heads"]["rgbd"]
+
+
+def test_training_on_several_folders_is_deterministic(folders, tmp_path):
+    cans, plain = folders
+    a = train_detector([plain, cans], out=tmp_path / "a.json", seed=3)
+    b = train_detector([plain, cans], out=tmp_path / "b.json", seed=3)
+    assert a.read_text() == b.read_text()
+
+
+def test_bad_folder_lists_are_refused(folders, tmp_path):
+    cans, plain = folders
+    with pytest.raises(InputError, match="twice"):
+        train_detector([cans, cans], out=tmp_path / "x.json")
+    with pytest.raises(InputError, match="no such corpus"):
+        train_detector([plain, tmp_path / "missing"], out=tmp_path / "x.json")
+    with pytest.raises(InputError):
+        train_detector([], out=tmp_path / "x.json")
+    assert not (tmp_path / "x.json").exists()
+    with pytest.raises(InputError, match="spec"):
+        ensure_can_scenes(tmp_path / "nowhere", spec=tmp_path / "none.yaml")
+
+
+def test_cli_takes_several_folders_and_rejects_bad_ones(folders, tmp_path):
+    cans, plain = folders
+    r = CliRunner().invoke(app, ["train", "detector", str(plain), str(cans),
+                                 "-o", str(tmp_path / "m.json")])
+    assert r.exit_code == 0, r.output
+    assert _info(tmp_path / "m.json")["corpus"] == [str(plain), str(cans)]
+    r = CliRunner().invoke(app, ["train", "detector", str(tmp_path / "missing"),
+                                 "-o", str(tmp_path / "n.json")])
+    assert r.exit_code == 2
+    assert "Traceback" not in r.output
+    assert not (tmp_path / "n.json").exists()
+
+
+def test_can_scene_spec_is_valid_and_has_every_can():
+    from tgg_cli.corpus.catalogue import CATALOGUE
+    from tgg_cli.corpus.spec import load_spec
+
+    _, eps = load_spec(CANS_SPEC)
+    assert 16 <= len(eps) <= 24
+    kinds = {o.kind for e in eps for o in e.objects}
+    assert {k for k, v in CATALOGUE.items() if v.cls == "can"} <= kinds
+    assert {"red-cup", "green-cup", "yellow-cup"} <= kinds
+    # the hand acts on a can in some episodes (occlusion), and both splits hold cans
+    can_ids = {(e.id, o.id) for e in eps for o in e.objects if CATALOGUE[o.kind].cls == "can"}
+    assert any((e.id, a.object) in can_ids for e in eps for a in e.actions)
+    assert {split_of(e.id) for e in eps} == {"train", "test"}
+
+
+def test_shipped_model_calls_a_rendered_can_a_can(folders):
+    """The shipped model was trained with the can scenes: a can is a can, a cup a cup."""
+    from tgg_cli.corpus.labels import Labels
+    from tgg_cli.recording import Recording
+
+    det = Detector.load()
+    assert "class:can" not in det.info["untrained_heads"]["rgbd"]
+    cans, _ = folders
+    lab = Labels.load(cans / "labels" / "cana.npz")
+    rec = Recording(cans / "episodes" / "cana.mcap")
+    fr = next(iter(rec.frames()))
+    dets = det.detect(fr.color, fr.depth_mm, rec.calibration(), rec.camera_pose())
+    meta = {v["object"]: v["class"] for v in lab.seg_ids.values() if v.get("object")}
+    called = {}
+    for oid, cls in meta.items():
+        gt = lab.boxes[oid][0]
+        iou = box_iou(np.array([d.box for d in dets], float), gt[None].astype(float))[:, 0]
+        best = dets[int(iou.argmax())]
+        assert iou.max() >= 0.5, oid
+        called[cls] = max(best.cls, key=best.cls.get)
+    assert called == {"can": "can", "cup": "cup", "box": "box"}
