@@ -54,6 +54,7 @@ from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 STATUSES = frozenset({"ok", "ambiguous", "no-referent", "not-understood"})
 _STATIC = (CLASSES | PROPERTIES) - {"Human", "Robot", "Table", "Bin"}
 _NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
+COMPATIBLE = 0.5   # see TemporalGrounder._referents: "fits the description" for a set member
 
 
 @dataclass
@@ -186,6 +187,10 @@ class TemporalGrounder:
         Seconds before an utterance over which static descriptions are tracked.
     horizon : float or None
         Seconds of past context for events (None: since the start).
+    odds_ratio : float
+        A singular class-headed reference with several candidate objects ("my
+        fruit") is ambiguous when the runner-up's belief odds are at least this
+        fraction of the best one's.
     """
 
     def __init__(self, world: list[WorldObject], detections: Sequence[FrameDetections], *,
@@ -194,7 +199,7 @@ class TemporalGrounder:
                  beam: int = 8, plans_dir: str | Path | None = None,
                  ambiguity_ratio: float = 0.5, membership: float = 0.8,
                  min_confidence: float = 0.6, static_window: float = 1.0,
-                 horizon: float | None = None) -> None:
+                 horizon: float | None = None, odds_ratio: float = 0.6) -> None:
         if beam < 1:
             raise InputError(f"beam width must be at least 1, got {beam}")
         if not 0.0 < ambiguity_ratio < 1.0:
@@ -211,6 +216,8 @@ class TemporalGrounder:
         self.min_confidence = min_confidence
         self.static_window = static_window
         self.horizon = horizon
+        self.odds_ratio = odds_ratio
+        self._compat: dict[str, dict[str, float]] = {}   # per-frame fit of the last description
         self._dcg = dcg
         self._tracker = tracker
         self._parser = parser
@@ -321,6 +328,10 @@ class TemporalGrounder:
             return self._static(preds), {"t0": t0, "t1": t1, "source": "world model"}
         dists = {v: {o: float(p) for o, p in d.items() if o in self.objects}
                  for v, d in res.distributions.items()}
+        self._compat = {}
+        if not has_event:
+            dists.update(self._static_distributions(res))
+            self._compat = self._static_distributions(res, per_frame=True)
         span = getattr(res, "event_span", None)
         ev = None
         if has_event and span is not None:
@@ -328,6 +339,36 @@ class TemporalGrounder:
         elif not has_event:
             ev = {"t0": round(t0, 3), "t1": round(t1, 3), "source": "scene"}
         return dists, ev
+
+    def _static_distributions(self, res: Any, *, per_frame: bool = False
+                              ) -> dict[str, dict[str, float]]:
+        """Referent distributions of a description without an event, from the
+        tracker's max-marginal log-scores tempered by the window's length.
+
+        The frames of a static scene are not independent observations: the same
+        object is seen again and again, so summing their log-likelihoods would make
+        a slight, steady difference between two objects that both fit ("the fruit
+        on the table") look certain.  Dividing the log-scores by √n (n frames counted
+        as √n independent looks) keeps such references ambiguous, so that later
+        statements can fuse with them (paper Fig. 4e), while a clear per-frame
+        difference (on the table vs on a box) still decides.  With ``per_frame`` the
+        scores are divided by n: how well each object fits the description in a
+        typical frame, which is what set membership ("my fruit") asks.
+        """
+        import math
+
+        n = max(1, len(getattr(res, "times", []) or []))
+        n = float(n) if per_frame else math.sqrt(n)
+        out: dict[str, dict[str, float]] = {}
+        for v, sc in (getattr(res, "scores", None) or {}).items():
+            sc = {o: x for o, x in sc.items() if o in self.objects and math.isfinite(x)}
+            if not sc:
+                continue
+            top = max(sc.values())
+            w = {o: math.exp((x - top) / n) for o, x in sc.items()}
+            z = sum(w.values())
+            out[v] = {o: p / z for o, p in w.items()}
+        return out
 
     def _static(self, preds: list[Predicate]) -> dict[str, dict[str, float]]:
         """Without frames: static descriptions against the world model's initial poses."""
@@ -359,6 +400,7 @@ class TemporalGrounder:
         singular description, the probability that o belongs to the set for a plural or
         fact description (perceptual compatibility relative to the best × the facts).
         """
+        self._compat = {}
         dists, ev = self._perceptual(clause, t, after)
         variables = list(clause.variables())
         if clause.tree is not None:
@@ -399,8 +441,12 @@ class TemporalGrounder:
             d = {o: p / z for o, p in d.items()} if z > 0 else {}
             facts = [p for p in preds if is_fact(p.name) and len(p.args) == 1]
             if facts or v in set_vars:
+                if v in self._compat and not ana:
+                    d = self._symbol_mask(dict(self._compat[v]), preds)
                 mx = max(d.values()) if d else 0.0
-                m = {o: p / mx for o, p in d.items()} if mx > 0 else {}
+                # perceptual compatibility with the description: an object that fits it
+                # at least COMPATIBLE times as well as the best one fits fully
+                m = {o: min(1.0, p / (COMPATIBLE * mx)) for o, p in d.items()} if mx > 0 else {}
                 for p in facts:
                     b = self.state.belief(p.name, list(m))
                     m = {o: r * ((1.0 - b[o]) if p.negated else b[o]) for o, r in m.items()}
@@ -595,6 +641,13 @@ class TemporalGrounder:
                 step.action = ACTION_NAMES.get(clause.action or "")
                 return
         g = self.dcg.ground(clause, self.world, members, beam=self.beam)
+        verdict = self._one_of(clause, conj, list(g.targets), members)
+        if verdict is not None and verdict[0] == "ambiguous":
+            step.status, step.message, step.question = verdict
+            step.action = g.action
+            return
+        if verdict is not None:
+            g.targets = verdict[1]
         step.action, step.targets, step.destination = g.action, list(g.targets), g.destination
         step.confidence, step.runner_up, step.graph = g.confidence, g.runner_up, g.graph
         if not g.targets:
@@ -615,6 +668,33 @@ class TemporalGrounder:
         self._antecedent_pending = None
         if self.plans_dir is not None and g.action is not None:
             self._plan(step, g.action, g.targets, g.destination)
+
+    def _one_of(self, clause: Clause, conj: Mapping[str, list[str]], targets: list[str],
+                members: Mapping[str, Mapping[str, float]]) -> tuple[Any, ...] | None:
+        """A singular noun phrase headed by a class ("my fruit", "the oldest object")
+        denotes one object even when a fact is part of its description; the set
+        semantics of fact NPs is for fact nouns ("my snack") and plurals.  When the DCG
+        returned several objects for such a phrase, keep the one whose belief is
+        clearly highest (odds at least 1/odds_ratio times the runner-up's), else ask."""
+        if len(clause.target) != 1 or len(targets) < 2:
+            return None
+        v = clause.target[0]
+        heads = [p for p in clause.predicates if p.args == (v,) and p.name in CLASSES]
+        if v in clause.plural or v in conj or not heads:
+            return None
+        m = members.get(v, {})
+        ranked = sorted(targets, key=lambda o: -m.get(o, 0.0))
+
+        def odds(p: float) -> float:
+            p = min(max(p, 1e-6), 1 - 1e-6)
+            return p / (1 - p)
+
+        best, second = ranked[0], ranked[1]
+        if odds(m.get(second, 0.0)) >= self.odds_ratio * odds(m.get(best, 0.0)):
+            a, b = self.objects.get(best), self.objects.get(second)
+            q = _question(a, b) if a and b else "Which object do you mean?"
+            return ("ambiguous", f"{best} and {second} both fit", q)
+        return ("ok", [best])
 
     def _check_reference(self, v: str, clause: Clause, dists: Mapping[str, Mapping[str, float]],
                          members: Mapping[str, Mapping[str, float]], set_vars: set[str]

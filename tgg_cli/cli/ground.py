@@ -92,7 +92,7 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
     if sims:
         cols.append("simulation")
     for col in cols:
-        table.add_column(col, overflow="fold")
+        table.add_column(col, overflow="fold", min_width=20 if col == "utterance" else None)
     for i, s in enumerate(report.steps):
         if s.mood == "imperative":
             what = f"{s.action} {', '.join(s.targets)}".strip()
