@@ -6,8 +6,9 @@ whose output is already wrong, using the corpus's ground truth:
 1. *parse* — the utterance was not understood, or the parser's action differs;
 2. *perception* — a target object was never detected near its initial pose;
 3. *fact state* / *tracker* — the declarative grounding of the target variable does
-   not put the true target first: blame K when the description used a fact
-   predicate ("my snack"), the sentence tracker otherwise;
+   not put the true target(s) first: blame K when the description used a fact
+   predicate ("my snack") whose statements were not about events, the sentence
+   tracker otherwise (it grounds event statements and event descriptions);
 4. *DCG* — everything upstream was right, the imperative grounding was not.
 """
 
@@ -47,21 +48,31 @@ def failure_stage(rec, world, steps: list[dict[str, Any]], step: dict[str, Any] 
     uses_fact = any(is_fact(p.name) for p in clause.predicates)
     uses_fact = uses_fact or any(s.get("mood") == "declarative" for s in steps)
     wrong = []
+    k = len(ann.targets)
     for var in clause.target:
         dist = referents.get(var) or {}
         if dist:
-            best = max(dist, key=dist.get)
-            if best not in ann.targets:
-                wrong.append((var, best))
+            ranked = sorted(dist, key=lambda o: -dist[o])
+            top = ranked[:k] if len(clause.target) == 1 else ranked[:1]
+            if not set(top) <= set(ann.targets):
+                wrong.append((var, ",".join(top)))
     if wrong:
         var, best = wrong[0]
         stage = "fact state" if uses_fact and _fact_only(clause, var) else "tracker"
+        if stage == "fact state" and _taught_by_events(steps):
+            stage = "tracker"   # K was fed by statements about events the tracker misread
         return stage, f"{var} grounded to {best}, expected {', '.join(ann.targets)}"
     if step.get("status") in ("ambiguous", "no-referent"):
         stage = "fact state" if uses_fact else "tracker"
         return stage, f"{step.get('status')}: {step.get('question') or ''}".strip()
     return "DCG", (f"got {step.get('action')} {step.get('targets')}, "
                    f"expected {ann.action} {sorted(ann.targets)}")
+
+
+def _taught_by_events(steps: list[dict[str, Any]]) -> bool:
+    """Whether a statement that updated K had its referent decided by an event."""
+    return any(s.get("mood") == "declarative" and s.get("facts")
+               and (s.get("evidence") or {}).get("source") == "event" for s in steps)
 
 
 def _fact_only(clause, var: str) -> bool:
