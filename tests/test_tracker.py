@@ -48,8 +48,12 @@ def test_tracks_follow_the_target(tracker):
     truth = clip.positions[clip.script[0][1]]
     errs = [np.linalg.norm(np.array(clip.frames[t].detections[d].centre) - truth[t])
             for t, d in enumerate(res.tracks["y"]) if d is not None]
-    assert len(errs) > 0.7 * len(clip.frames)
-    assert np.median(errs) < 0.03
+    held = [t for t, h in enumerate(res.in_hand["y"]) if h]
+    # on the target's detections, or inside the hand while the hand is at the target
+    assert len(errs) + len(held) > 0.7 * len(clip.frames)
+    assert len(errs) >= 5 and np.median(errs) < 0.03
+    assert all(np.linalg.norm(clip.hand[t] - truth[t]) < 0.15 for t in held)
+    assert all(res.event_states["PickUp(x,y)"][t] >= 2 for t in held)   # lifted, held
     # the hand track follows hand detections
     hand = [clip.frames[t].detections[d].cls["hand"] for t, d in enumerate(res.tracks["x"])
             if d is not None]

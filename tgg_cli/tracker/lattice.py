@@ -34,8 +34,10 @@ class DetectionLattice:
     score : array, shape (T, D) — P(object or hand)
     velocity : array, shape (T, D, 3) — [m/s], central difference between the
         most similar detections about ``velocity_lag`` s before and after
-    virtual : array, shape (T, D), bool — a coasting slot (see :func:`add_coasting`),
-        not a detection of the frame
+    virtual : array, shape (T, D), bool — a coasting or held slot, not a detection
+        of the frame
+    held : array, shape (T, D), bool — a "held" slot (see :func:`add_held`): an
+        object inside the person's hand, where the hand's detection is
     """
 
     t: np.ndarray
@@ -48,10 +50,13 @@ class DetectionLattice:
     score: np.ndarray
     velocity: np.ndarray
     virtual: np.ndarray | None = None
+    held: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if self.virtual is None:
             self.virtual = np.zeros(self.valid.shape, bool)
+        if self.held is None:
+            self.held = np.zeros(self.valid.shape, bool)
 
     @property
     def n_frames(self) -> int:
@@ -75,7 +80,7 @@ class DetectionLattice:
         """Frames t0..t1-1 (views, no copy)."""
         return DetectionLattice(*(getattr(self, f)[t0:t1] for f in (
             "t", "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity",
-            "virtual")))
+            "virtual", "held")))
 
     def gather(self, cand: np.ndarray) -> DetectionLattice:
         """The sub-lattice of candidate detections ``cand``, shape (T, k) (-1 = none):
@@ -89,13 +94,15 @@ class DetectionLattice:
         valid = g(self.valid) & (cand >= 0)
         return DetectionLattice(self.t, valid, g(self.centre), g(self.extent), g(self.cls),
                                 g(self.colour), g(self.size), g(self.score), g(self.velocity),
-                                g(self.virtual))
+                                g(self.virtual), g(self.held))
 
     @classmethod
     def from_frames(cls, frames: Sequence[FrameDetections] | DetectionLattice,
-                    velocity_lag: float = 0.25, coasting: int = 3) -> DetectionLattice:
+                    velocity_lag: float = 0.25, coasting: int = 3, held: int = 0
+                    ) -> DetectionLattice:
         """Pad a sequence of frames (sorted by time) into a lattice, with up to
-        ``coasting`` virtual slots per frame for missed detections."""
+        ``coasting`` virtual slots per frame for missed detections and ``held``
+        slots per frame for an object inside the hand (:func:`add_held`)."""
         if isinstance(frames, DetectionLattice):
             return frames
         T = len(frames)
@@ -134,7 +141,45 @@ class DetectionLattice:
         lat = cls(t, valid, centre, pad(flat_e, 0.0), pad(flat_cls, 0.0), pad(flat_col, 0.0),
                   pad(flat_size, 0.0), pad(flat_s, 0.0), np.zeros_like(centre))
         lat.velocity = estimate_velocity(lat, velocity_lag)
-        return add_coasting(lat, coasting) if coasting else lat
+        lat = add_coasting(lat, coasting) if coasting else lat
+        return add_held(lat, held) if held else lat
+
+
+def add_held(lat: DetectionLattice, n_held: int = 1) -> DetectionLattice:
+    """Add "held" slots: an object carried in the person's hand.
+
+    The detector sees a held object and the hand holding it as one "hand"
+    detection, so a carried object has no detection of its own.  For each of the
+    ``n_held`` best-scoring real hand detections of a frame, a virtual slot at the
+    hand's place, with its motion, stands for "the object inside this hand": a
+    tracker that moves onto it (where its object meets the hand) and off it again
+    (where the object reappears) follows the object through the carry with its
+    motion model intact, instead of through "unseen", which any object could claim.
+    Its class reads "hand" (so superlatives skip it); trackers score it with their
+    own held score (:class:`~tgg_cli.tracker.model.SentenceTracker`).  Returns a
+    lattice with ``D + n_held`` slots.
+    """
+    T, D = lat.valid.shape
+    H = int(n_held)
+    hand = lat.valid & ~lat.virtual & (lat.cls[..., HAND] > 0.5)
+    key = np.where(hand, lat.score, -np.inf)
+    src = np.argsort(-key, axis=1, kind="stable")[:, :H]                 # (T, H)
+    ok = np.take_along_axis(hand, src, axis=1)
+    rows = np.arange(T)[:, None]
+
+    def widen(a: np.ndarray, new: np.ndarray) -> np.ndarray:
+        return np.concatenate([a, new.astype(a.dtype)], axis=1)
+
+    one_hot = np.zeros((T, H, lat.cls.shape[2]))
+    one_hot[..., HAND] = 1.0
+    return DetectionLattice(
+        lat.t, widen(lat.valid, ok), widen(lat.centre, lat.centre[rows, src]),
+        widen(lat.extent, lat.extent[rows, src]), widen(lat.cls, one_hot),
+        widen(lat.colour, np.zeros((T, H, lat.colour.shape[2]))),
+        widen(lat.size, np.zeros((T, H, lat.size.shape[2]))),
+        widen(lat.score, np.where(ok, lat.score[rows, src], 0.0)),
+        widen(lat.velocity, lat.velocity[rows, src]),
+        widen(lat.virtual, ok), widen(lat.held, ok))
 
 
 def add_coasting(lat: DetectionLattice, n_virtual: int = 3, max_age: int = 8,

@@ -68,6 +68,8 @@ class TrackerResult:
     scores : variable -> object id -> log max-marginal (before normalisation)
     times : the window's frame times [s]
     event_states : "PickUp(x,y)" -> event HMM (base) state per frame of the window
+    in_hand : variable -> per frame of the window, whether the track is on a held
+        slot (the object inside the person's hand; ``tracks`` says None there)
     """
 
     distributions: dict[str, dict[str, float]]
@@ -77,6 +79,7 @@ class TrackerResult:
     scores: dict[str, dict[str, float]] = field(default_factory=dict)
     times: list[float] = field(default_factory=list)
     event_states: dict[str, list[int]] = field(default_factory=dict)
+    in_hand: dict[str, list[bool]] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
         return {"distributions": self.distributions, "tracks": self.tracks,
@@ -134,6 +137,10 @@ class SentenceTracker:
     p_stay_unseen : P(unseen -> unseen) per frame
     unseen_base, unseen_per_attribute : log-score of "unseen" per frame, plus per
         attribute predicate (what a perfect detection would have scored)
+    held_slots : "held" slots per frame (:func:`~tgg_cli.tracker.lattice.add_held`):
+        an object inside the person's hand, at the hand's detection (0 = none)
+    held_score : log-score per frame of an object variable on a held slot (its
+        class, colour and size are not seen while it is in the hand)
     identity_sigma : m, spread of a frame-0 detection around its object's initial pose
     identity_unseen : log-score of tying an object to a track unseen at frame 0 (about
         log P(the detector misses a visible object in one frame))
@@ -158,6 +165,7 @@ class SentenceTracker:
                  p_miss: float = 0.05, p_leave: float = 0.002, continue_gate: float = 0.06,
                  p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
+                 held_slots: int = 1, held_score: float = -0.5,
                  identity_sigma: float = 0.06, identity_unseen: float = -3.0,
                  identity_unseen_held: float = -0.5,
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
@@ -179,6 +187,8 @@ class SentenceTracker:
         self.p_stay_unseen = p_stay_unseen
         self.unseen_base = unseen_base
         self.unseen_per_attribute = unseen_per_attribute
+        self.held_slots = held_slots
+        self.held_score = held_score
         self.identity_sigma = identity_sigma
         self.identity_unseen = identity_unseen
         self.identity_unseen_held = identity_unseen_held
@@ -194,7 +204,7 @@ class SentenceTracker:
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
              "p_miss", "p_leave", "continue_gate", "p_stay_unseen", "unseen_base",
-             "unseen_per_attribute", "identity_sigma", "identity_unseen", "identity_unseen_held",
+             "unseen_per_attribute", "held_slots", "held_score", "identity_sigma", "identity_unseen", "identity_unseen_held",
              "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
              "max_candidates_generic")
@@ -217,7 +227,7 @@ class SentenceTracker:
         events = {n: EventHMM.from_json(n, d) for n, d in doc.get("events", {}).items()}
         hyper: dict[str, Any] = {k: float(v) for k, v in doc.get("hyper", {}).items()
                                  if k in cls.HYPER}
-        for k in ("coasting", "max_candidates", "max_candidates_generic"):
+        for k in ("coasting", "max_candidates", "max_candidates_generic", "held_slots"):
             if k in hyper:
                 hyper[k] = int(hyper[k])
         return cls(events or None, **hyper)
@@ -247,7 +257,8 @@ class SentenceTracker:
         key = (id(frames), len(frames))
         if self._lattice_cache is not None and self._lattice_cache[:2] == key:
             return self._lattice_cache[2]
-        lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting)
+        lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting,
+                                           held=self.held_slots)
         self._lattice_cache = (*key, lat)
         return lat
 
@@ -328,9 +339,12 @@ class SentenceTracker:
             # candidate pruning: the variable's best detections in each frame
             k = lat.n_detections
             limit = self.max_candidates if (n_attr > 1 or v in humans) else self.max_candidates_generic
-            if limit and limit < k:
-                k = int(limit)
-            order = np.argsort(-unary_full[:, :-1], axis=1, kind="stable")[:, :k]
+            n_held = int(lat.held.any(axis=0).sum()) if v not in humans else 0
+            if limit and limit + n_held < k:
+                k = int(limit) + n_held
+            # held slots always stay candidates (an object may be in the hand)
+            key = np.where(lat.held & np.isfinite(unary_full[:, :-1]), np.inf, unary_full[:, :-1])
+            order = np.argsort(-key, axis=1, kind="stable")[:, :k]
             top = np.take_along_axis(unary_full[:, :-1], order, axis=1)
             cand = np.where(np.isfinite(top), order, -1)
             lv = lat.gather(cand)
@@ -393,6 +407,7 @@ class SentenceTracker:
         distributions: dict[str, dict[str, float]] = {}
         scores: dict[str, dict[str, float]] = {}
         tracks: dict[str, list[int | None]] = {}
+        in_hand: dict[str, list[bool]] = {}
         for k, v in enumerate(prob.tracked):
             cand = prob.candidates[v]
             path = vit.path[:, k]
@@ -401,6 +416,9 @@ class SentenceTracker:
             det = np.where((det >= 0) & lat.virtual[np.arange(len(path)), np.maximum(det, 0)],
                            -1, det)                                    # coasting = unseen
             tracks[v] = [None if d < 0 else int(d) for d in det[w0:]]
+            slot = np.minimum(path, kk - 1)
+            held = (path < kk) & prob.var_lat[v].held[np.arange(len(path)), slot]
+            in_hand[v] = [bool(h) for h in held[w0:]]
             if v in prob.humans:
                 distributions[v] = {"human": 1.0}
                 continue
@@ -434,7 +452,7 @@ class SentenceTracker:
                 s0, s1 = float(times[core[0]]), float(times[core[-1]])
                 span = (s0, s1) if span is None else (min(span[0], s0), max(span[1], s1))
         return TrackerResult(distributions, tracks, span, vit.log_score, scores,
-                             [float(x) for x in times], states)
+                             [float(x) for x in times], states, in_hand)
 
     # ------------------------------------------------------------------ factors
     def _transitions(self, lat: DetectionLattice, max_speed: float):
@@ -466,6 +484,15 @@ class SentenceTracker:
             A[:, :D, :D] = np.where(ok, log_keep + np.logaddexp(narrow, wide), -np.inf)
             goes_on = np.where(ok, d2, np.inf).min(axis=2) < self.continue_gate ** 2
             A[:, :D, D] = np.where(goes_on, log_leave, log_miss)
+            held_now = lat.held[idx]
+            if held_now.any():
+                # into the hand (onto a held slot) the object's own detection ends:
+                # like going unseen, it costs p_leave where a real detection goes on
+                real = ok & ~lat.virtual[idx][:, None, :]
+                real_on = np.where(real, d2, np.inf).min(axis=2) < self.continue_gate ** 2
+                enter = (~lat.held[prev])[:, :, None] & held_now[:, None, :]
+                cost = np.where(real_on, log_leave, log_miss) - log_keep        # (Tc, D)
+                A[:, :D, :D] += np.where(enter, cost[:, :, None], 0.0)
             n_now = np.maximum(lat.valid[idx].sum(axis=1), 1)
             A[:, D, :D] = np.where(lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None],
                                    -np.inf)
@@ -502,6 +529,8 @@ class SentenceTracker:
         fixed_of = {p.args[0]: FIXED_SYMBOLS[p.name] for p in preds
                     if p.name in FIXED_SYMBOLS and p.args}
         box = {"centre": lat.centre, "extent": lat.extent}
+        # an object in the hand: its appearance is not seen (the person is not held)
+        held = np.full((T, D), -np.inf if v in humans else self.held_score)
         unseen = np.full(T, self.unseen_base + self.unseen_per_attribute * n_attr)
         for p in preds:
             if p.name not in RELATIONS or len(p.args) != 2 or v not in p.args:
@@ -515,9 +544,10 @@ class SentenceTracker:
             if p.negated:
                 ll = np.log(np.clip(-np.expm1(ll), 1e-9, 1.0))
             seen = seen + wt[:, None] * ll
+            held = held + wt[:, None] * ll
             unseen = unseen + wt * np.log(0.5)
         out = np.empty((T, D + 1))
-        out[:, :D] = np.where(lat.valid, seen, -np.inf)
+        out[:, :D] = np.where(lat.valid, np.where(lat.held, held, seen), -np.inf)
         out[:, D] = unseen
         return out, n_attr
 
