@@ -162,7 +162,7 @@ class SentenceTracker:
     def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
                  max_speed: float = 0.15, max_speed_hand: float = 0.6, reacquire: float = -6.0,
                  p_wide: float = 0.1, wide_sigma: float = 0.05,
-                 p_miss: float = 0.05, p_leave: float = 0.002, continue_gate: float = 0.06,
+                 p_miss: float = 0.05, p_leave: float = 1e-6, continue_gate: float = 0.06,
                  p_stay_unseen: float = 0.8,
                  unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
                  held_slots: int = 1, held_score: float = -0.5,
@@ -497,6 +497,9 @@ class SentenceTracker:
             A[:, D, :D] = np.where(lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None],
                                    -np.inf)
             A[:, D, D] = log_stay
+            # nor does an object appear in the hand from nowhere: it gets there from
+            # where it was seen (unseen -> held is not a transition)
+            A[:, D, :D] = np.where(lat.held[idx], -np.inf, A[:, D, :D])
             cache.clear()
             cache[(t0, t1)] = A
             return A
