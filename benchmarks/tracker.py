@@ -175,7 +175,8 @@ def _tile(lat: DetectionLattice, n: int) -> DetectionLattice:
     dt = lat.t[-1] - lat.t[0] + (lat.t[1] - lat.t[0])
     t = np.concatenate([lat.t + i * dt for i in range(reps)])[:n]
     fields = {f: np.concatenate([getattr(lat, f)] * reps)[:n] for f in (
-        "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity", "virtual")}
+        "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity", "virtual",
+        "held")}
     return DetectionLattice(t, **fields)
 
 
@@ -201,7 +202,8 @@ def timing(st: SentenceTracker, quick: bool) -> dict:
 
     base_frames, _ = constant_frames(1350, 10, seed=2)   # 90 s of scene
     t0 = time.process_time()
-    base = DetectionLattice.from_frames(base_frames, st.velocity_lag, st.coasting)
+    base = DetectionLattice.from_frames(base_frames, st.velocity_lag, st.coasting,
+                                        held=st.held_slots)
     build_per_frame = (time.process_time() - t0) / len(base_frames)
     lengths = [1350, 5400, 13500] if quick else [5400, 18000, 54000]
     rows = []
