@@ -156,3 +156,24 @@ def test_shipped_model_calls_a_rendered_can_a_can(folders):
         assert iou.max() >= 0.5, oid
         called[cls] = max(best.cls, key=best.cls.get)
     assert called == {"can": "can", "cup": "cup", "box": "box"}
+
+
+def test_svm_sample_weight_zero_drops_a_window_and_class_weights_balance():
+    from tgg_cli.perception.svm import LinearSVM
+    from tgg_cli.perception.training import _class_weights
+
+    rng = np.random.default_rng(7)
+    X = np.vstack([rng.normal(-1, 1, (40, 3)), rng.normal(1, 1, (40, 3)), [[5.0, 5.0, 5.0]]])
+    y = np.r_[np.zeros(40, bool), np.ones(40, bool), False]     # one wild negative
+    w = np.r_[np.ones(80), 0.0]
+    a = LinearSVM().fit(X, y, sample_weight=w)
+    b = LinearSVM().fit(X[:80], y[:80])
+    np.testing.assert_allclose(a.coef_, b.coef_, atol=1e-4)
+    c = LinearSVM().fit(X, y)
+    assert not np.allclose(c.coef_, b.coef_, atol=1e-3)
+    with pytest.raises(InputError):
+        LinearSVM().fit(X, y, sample_weight=-w)
+    cw = _class_weights(np.array(["cup"] * 30 + ["can"] * 3 + ["box"] * 7, object))
+    totals = {k: cw[np.array(["cup"] * 30 + ["can"] * 3 + ["box"] * 7) == k].sum()
+              for k in ("cup", "can", "box")}
+    np.testing.assert_allclose(list(totals.values()), [40 / 3] * 3)

@@ -34,8 +34,10 @@ class LinearSVM:
         self.balanced = balanced
         self.max_iter = max_iter
 
-    def fit(self, X: np.ndarray, y: np.ndarray) -> LinearSVM:
-        """X : array, shape (n, d) (already standardised); y : array, shape (n,), 0/1."""
+    def fit(self, X: np.ndarray, y: np.ndarray, sample_weight: np.ndarray | None = None
+            ) -> LinearSVM:
+        """X : array, shape (n, d) (already standardised); y : array, shape (n,), 0/1;
+        sample_weight : array, shape (n,), non-negative, or None (all 1)."""
         X = np.asarray(X, np.float64)
         y = np.asarray(y).astype(bool)
         if X.ndim != 2 or len(X) != len(y) or len(X) == 0:
@@ -43,10 +45,14 @@ class LinearSVM:
         if y.all() or not y.any():
             raise InputError("LinearSVM.fit needs both positive and negative examples")
         s = np.where(y, 1.0, -1.0)
-        c = np.ones(len(y))
+        c = np.ones(len(y)) if sample_weight is None else np.asarray(sample_weight, np.float64)
+        if c.shape != y.shape or (c < 0).any():
+            raise InputError("LinearSVM.fit: sample_weight must be (n,) and non-negative")
         if self.balanced:
-            n_pos = y.sum()
-            c = np.where(y, len(y) / (2.0 * n_pos), len(y) / (2.0 * (len(y) - n_pos)))
+            w_pos, w_neg = c[y].sum(), c[~y].sum()
+            if w_pos <= 0 or w_neg <= 0:
+                raise InputError("LinearSVM.fit needs positive weight on both sides")
+            c = c * np.where(y, c.sum() / (2.0 * w_pos), c.sum() / (2.0 * w_neg))
         Cc = self.C * c
         d = X.shape[1]
 

@@ -119,6 +119,10 @@ class DetectorTrainer:
         boxes is background unless its IoU with one of them reaches ``merge_iou``.
     calib_fraction : share of episodes held out for Platt scaling.
     max_negatives_per_frame : subsample background windows per frame.
+    class_weighted : in the property heads (class, colour, size), weigh every class of
+        object the same (window weight ``n / (n_classes n_c)``), so a class with few
+        examples (the cans) counts as much among a head's negatives as the others —
+        the ``class:cup`` head must learn that a can is not a cup.
     seed : random seed (episode split, negative subsampling).
     """
 
@@ -126,7 +130,7 @@ class DetectorTrainer:
                  min_best_iou: float = 0.5, min_visible: float = 0.3,
                  merge_cover: float = 0.6, merge_iou: float = 0.8,
                  calib_fraction: float = 0.25, max_negatives_per_frame: int = 40, seed: int = 0,
-                 search: WindowSearch | None = None):
+                 search: WindowSearch | None = None, class_weighted: bool = True):
         self.C = C
         self.pos_iou = pos_iou
         self.neg_iou = neg_iou
@@ -138,6 +142,7 @@ class DetectorTrainer:
         self.max_negatives_per_frame = max_negatives_per_frame
         self.seed = seed
         self.search = search or WindowSearch()
+        self.class_weighted = class_weighted
 
     # ----------------------------------------------------------------- windows
     def label_windows(self, boxes: np.ndarray, objects: list[LabelledObject],
@@ -228,7 +233,8 @@ class DetectorTrainer:
         if geo["boxes"]:
             cm.fit(geo["boxes"], geo["cls"], np.asarray(geo["centre"], float),
                    np.asarray(geo["extent"], float))
-        info = {"seed": self.seed, "C": self.C, "frames": geo["n_frames"],
+        info = {"seed": self.seed, "C": self.C, "class_weighted": self.class_weighted,
+                "frames": geo["n_frames"],
                 "episodes": len({f.episode for f in frames}),
                 "calibration_episodes": len(calib),
                 "windows": {m: len(fit[m].X) + len(cal[m].X) for m in FEATURE_NAMES},
@@ -262,7 +268,7 @@ class DetectorTrainer:
         untrained: list[str] = []
 
         def head(name: str, rows: np.ndarray, y: np.ndarray, rows_c: np.ndarray,
-                 y_c: np.ndarray) -> None:
+                 y_c: np.ndarray, weight: np.ndarray | None = None) -> None:
             names.append(name)
             if not y.any():
                 # nothing of this value in the training frames (the corpus has no cans):
@@ -275,7 +281,7 @@ class DetectorTrainer:
                 return
             if y.all() or not y.any():
                 raise InputError(f"head {name} ({mode}) has no examples of one side")
-            svm = LinearSVM(C=self.C).fit(Z[rows], y)
+            svm = LinearSVM(C=self.C).fit(Z[rows], y, sample_weight=weight)
             fc = svm.decision_function(Zc[rows_c])
             if y_c.all() or not y_c.any():        # calibration set lacks a side: use fit set
                 fc, y_c = svm.decision_function(Z[rows]), y
@@ -296,11 +302,18 @@ class DetectorTrainer:
                           "size": (size, csize)}[group]
             rows = y_obj & np.array([v is not None for v in lab])
             rows_c = yc_obj & np.array([v is not None for v in lab_c])
+            weight = _class_weights(cls[rows]) if self.class_weighted else None
             for v in values:
-                head(f"{group}:{v}", rows, lab[rows] == v, rows_c, lab_c[rows_c] == v)
+                head(f"{group}:{v}", rows, lab[rows] == v, rows_c, lab_c[rows_c] == v, weight)
         self.untrained_heads_[mode] = untrained
         return HeadSet(FEATURE_NAMES[mode], mean, scale, names, np.array(W).T, np.array(b),
                        np.array(A), np.array(B))
+
+
+def _class_weights(cls: np.ndarray) -> np.ndarray:
+    """Per-window weights, shape (n,), giving every class present the same total weight."""
+    names, inverse, counts = np.unique(cls.astype(str), return_inverse=True, return_counts=True)
+    return len(cls) / (len(names) * counts[inverse].astype(np.float64))
 
 
 def _covered(windows: np.ndarray, gt: np.ndarray) -> np.ndarray:
