@@ -66,3 +66,20 @@ def test_an_object_does_not_appear_in_the_hand_from_nowhere():
     res = st.ground(clip.frames, _form("PickUp"), clip.world)
     assert len(res.in_hand["y"]) == len(res.tracks["y"])
     assert all(res.tracks["y"][t] is None for t, h in enumerate(res.in_hand["y"]) if h)
+
+
+def test_a_past_event_is_over_before_the_window_ends():
+    # the window ends while the object is being put down (PutDown runs 3.0-6.0 s)
+    clip = generate_episode(["PickUp", "PutDown"], seed=2, targets=[1, 1], occluded_miss_rate=1.0)
+    st = SentenceTracker.load()
+    m = st.events["PutDown"].min_duration
+    after = st.events["PutDown"].n_base - 1
+    past = [Predicate("Human", ("x",)), Predicate("PutDown", ("x", "y"), "past"),
+            Predicate("Object", ("y",))]
+    untensed = [Predicate("Human", ("x",)), Predicate("PutDown", ("x", "y")),
+                Predicate("Object", ("y",))]
+    q = st.ground(clip.frames, past, clip.world, window=(0.0, 4.5)).event_states["PutDown(x,y)"]
+    assert q[-m:] == [after] * m                         # "put down": over by now
+    q = st.ground(clip.frames, untensed, clip.world,
+                  window=(0.0, 4.5)).event_states["PutDown(x,y)"]
+    assert q[-m:] != [after] * m                         # not required without the past

@@ -386,13 +386,18 @@ class SentenceTracker:
             # the event's core and after states need n_states - 1 frames: a window
             # shorter than that ("now") lets the event start before it
             ev_w0 = max(0, min(w0, T - (model.n_states - 1)))
+            # a past event is over before it is spoken of: its "after" state holds
+            # for the window's last min_duration frames (where the window has room)
+            done = 0
+            if p.tense == "past" and T - ev_w0 >= model.n_states + model.min_duration:
+                done = int(model.min_duration)
             k = len(components)
             components.append(Component(model.n_states, model.log_transmat, model.log_init,
                                         model.log_final))
             events.append(EventSlot(p, model, agent, patient, k))
             factors.append(self._event_factor(
                 None if agent is None else var_lat[agent], var_lat[patient], model,
-                None if agent is None else comp[agent], comp[patient], k, ev_w0))
+                None if agent is None else comp[agent], comp[patient], k, ev_w0, T - done))
         if not components:
             # nothing to track (e.g. only "the table"): a trivial one-state chain
             components.append(Component(1, np.zeros((1, 1)), np.zeros(1), np.zeros(1)))
@@ -600,8 +605,10 @@ class SentenceTracker:
         return Factor((min(ka, kb), max(ka, kb)), fn)
 
     def _event_factor(self, lat_a: DetectionLattice | None, lat_b: DetectionLattice,
-                      model: EventHMM, ka: int | None, kb: int, kq: int, w0: int) -> Factor:
-        """Event HMM emission over (agent, patient, event state)."""
+                      model: EventHMM, ka: int | None, kb: int, kq: int, w0: int,
+                      w_done: int | None = None) -> Factor:
+        """Event HMM emission over (agent, patient, event state); from frame
+        ``w_done`` on only the "after" state is allowed."""
 
         def fn(t0: int, t1: int) -> np.ndarray:
             pf = patient_features(lat_b, t0, t1)
@@ -618,6 +625,8 @@ class SentenceTracker:
                 # the event happens inside the window: it may be under way when the
                 # window opens (its first core state: reaching, holding), no further
                 ll[: min(w0, t1) - t0, ..., model.base_of >= 2] = -np.inf
+            if w_done is not None and w_done < t1:
+                ll[max(w_done, t0) - t0:, ..., model.base_of < model.n_base - 1] = -np.inf
             if ka is None:
                 return ll[:, 0]
             return ll if ka < kb else np.swapaxes(ll, 1, 2)
