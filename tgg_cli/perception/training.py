@@ -130,7 +130,7 @@ class DetectorTrainer:
                  min_best_iou: float = 0.5, min_visible: float = 0.3,
                  merge_cover: float = 0.6, merge_iou: float = 0.8,
                  calib_fraction: float = 0.25, max_negatives_per_frame: int = 40, seed: int = 0,
-                 search: WindowSearch | None = None, class_weighted: bool = True):
+                 search: WindowSearch | None = None, class_weighted: bool = False):
         self.C = C
         self.pos_iou = pos_iou
         self.neg_iou = neg_iou
