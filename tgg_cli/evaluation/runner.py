@@ -101,11 +101,21 @@ def evaluate_episode(path: str, simulate: bool = True) -> dict[str, Any]:
         "construction": list(ann.construction), "utterance": ann.utterance,
         "expected": {"action": ann.action, "targets": sorted(ann.targets)},
     }
-    try:
-        report = ground_recording(path)
-    except TggError as e:
-        return {**base, "got": None, "status": "error", "correct": False, "stage": "parse",
-                "detail": str(e), "seconds": time.perf_counter() - t0, "sim_success": None}
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="tgg-eval-plans-") as plans:
+        try:
+            # plans are made by the filter, with the objects where they are at the command
+            report = ground_recording(path, plans_dir=plans if simulate else None)
+        except TggError as e:
+            return {**base, "got": None, "status": "error", "correct": False,
+                    "stage": "parse", "detail": str(e), "seconds": time.perf_counter() - t0,
+                    "sim_success": None}
+        return _score(base, rec, world, report, ann, simulate, t0)
+
+
+def _score(base: dict[str, Any], rec, world, report, ann, simulate: bool,
+           t0: float) -> dict[str, Any]:
     steps = report.to_json()["steps"]
     step = _command_step(steps, ann)
     got = None
@@ -139,6 +149,8 @@ def _norm(s: str) -> str:
 def _simulate(step: dict[str, Any], world) -> tuple[bool | None, str]:
     from tgg_cli.planning import Plan, make_plan, simulate
 
+    if step.get("plan_error"):
+        return False, str(step["plan_error"])
     try:
         plan_ref = step.get("plan")
         if isinstance(plan_ref, dict):
