@@ -26,7 +26,7 @@ lint: setup
 # The paper's example (c): "The box and the can are my snack." "Pack up my snack."
 demo: setup
 	$(BIN)/tgg corpus build --spec corpus/examples/c_box_and_can_snack.yaml -o demo_out/corpus
-	$(BIN)/tgg ground demo_out/corpus/episodes/example-c.mcap --plans demo_out/plans \
+	COLUMNS=$${COLUMNS:-120} $(BIN)/tgg ground demo_out/corpus/episodes/example-c.mcap --plans demo_out/plans \
 		--simulate --rrd demo.rrd
 	@echo
 	@echo "Wrote demo.rrd. Open it in Rerun with:  $(BIN)/rerun demo.rrd"
