@@ -24,14 +24,12 @@ Only K is carried between utterances; the detections stay as raw context.
 from __future__ import annotations
 
 import bisect
-import json
-import os
-import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import GroundingError, InputError, ParseError, PlanningError
 from tgg_cli.imperative.dcg import DCG, set_variables
 from tgg_cli.imperative.symbols import ACTION_NAMES
@@ -762,17 +760,7 @@ class TemporalGrounder:
             return
         self.plans_dir.mkdir(parents=True, exist_ok=True)
         path = self.plans_dir / f"PLAN_{len(self.steps_):03d}_{step.t:07.2f}.json"
-        fd, tmp = tempfile.mkstemp(prefix=".plan.", suffix=".tmp", dir=self.plans_dir)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                json.dump(plan.to_json(), f, indent=2)
-                f.write("\n")
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        write_json_atomic(path, plan.to_json(), indent=2)
         step.plan = str(path)
 
 

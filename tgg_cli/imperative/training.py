@@ -11,9 +11,6 @@ with scipy's L-BFGS-B.  The weights go to ``tgg_cli/models/dcg.json``.
 
 from __future__ import annotations
 
-import json
-import os
-import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -21,6 +18,7 @@ from typing import Any
 import numpy as np
 from scipy import optimize, sparse
 
+from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import InputError, ParseError
 from tgg_cli.imperative.data import (
     FactorExample,
@@ -160,15 +158,4 @@ def train_dcg(data_dir: str | Path, out: str | Path | None = None, l2: float = 1
         dcg.meta_["heldout_n"] = ev["n"]
     path = Path(out) if out is not None else DEFAULT_PATH
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(dcg.to_json(), f, indent=1, sort_keys=True)
-            f.write("\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return write_json_atomic(path, dcg.to_json(), indent=1, sort_keys=True)

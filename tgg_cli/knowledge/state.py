@@ -22,12 +22,11 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import InputError
 
 SCHEMA_VERSION = 1
@@ -132,18 +131,7 @@ class FactState:
         path = Path(path)
         if path.parent and not path.parent.exists():
             raise InputError(f"folder {path.parent} does not exist")
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                json.dump(self.to_json(), f, indent=2, sort_keys=True)
-                f.write("\n")
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        return path
+        return write_json_atomic(path, self.to_json(), indent=2, sort_keys=True)
 
     @classmethod
     def from_json(cls, doc: Any, *, source: str = "fact state") -> FactState:
