@@ -337,3 +337,21 @@ def test_narration_becomes_the_antecedent_of_it():
     assert g._subject_vars(clause) == ["y"]
     static = Clause("declarative", [Predicate("Red", ("x",)), Predicate("Cup", ("x",))])
     assert g._subject_vars(static) == ["x"]
+
+
+def test_objects_at_ignores_what_rides_with_the_hand():
+    from tgg_cli.grounding import objects_at
+    from tgg_cli.recording.types import Detection, FrameDetections, WorldObject
+
+    def det(c, cls):
+        p = dict.fromkeys(("fruit", "cup", "box", "can", "hand"), 0.0)
+        p[cls] = 1.0
+        return Detection((0, 0, 1, 1), p, {"red": 1.0}, {"small": 1.0}, c, (0.05,) * 3, 0.9)
+
+    world = [WorldObject("o1", "fruit", "red", "small", (0.7, 0.1, -0.11), (0.06,) * 3)]
+    frames = [FrameDetections(0.0, [det((0.7, 0.1, -0.11), "fruit")])]
+    # the hand carries a (merged) fruit-looking blob past o1's resting place
+    frames += [FrameDetections(0.1 * k, [det((0.7, 0.1 + 0.01 * k, 0.0), "fruit"),
+                                         det((0.7, 0.1 + 0.01 * k, 0.05), "hand")])
+               for k in range(1, 6)]
+    assert objects_at(world, frames, t=1.0)["o1"].position == (0.7, 0.1, -0.11)

@@ -765,7 +765,8 @@ class TemporalGrounder:
 
 
 def objects_at(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
-               gate: float = 0.08, gate_growth: float = 0.03) -> dict[str, WorldObject]:
+               gate: float = 0.08, gate_growth: float = 0.03,
+               hand_radius: float = 0.12) -> dict[str, WorldObject]:
     """The world's objects with their poses at time ``t``, followed through the detections.
 
     Each object starts at its known initial pose and is associated, frame by frame,
@@ -785,7 +786,11 @@ def objects_at(world: list[WorldObject], frames: Sequence[FrameDetections], t: f
     for f in frames:
         if f.t > t:
             break
-        dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5]
+        hands = [np.asarray(d.centre) for d in f.detections if d.cls.get("hand", 0.0) >= 0.5]
+        # a carried object merges with the hand into one detection: nothing within
+        # hand_radius of a hand is trusted as a resting object's pose
+        dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
+                and all(np.linalg.norm(np.asarray(d.centre) - h) > hand_radius for h in hands)]
         if not dets or not len(world):
             missed += 1
             continue
