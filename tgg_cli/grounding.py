@@ -127,6 +127,11 @@ class _Pending:
     antecedent: dict[str, float] | None = None
 
 
+def _odds(p: float) -> float:
+    p = min(max(p, 1e-6), 1 - 1e-6)
+    return p / (1 - p)
+
+
 def _question(a: WorldObject, b: WorldObject) -> str:
     """"Which cup: the red one or the green one?" for two competing objects."""
     if a.cls == b.cls:
@@ -667,6 +672,12 @@ class TemporalGrounder:
         if self.plans_dir is not None and g.action is not None:
             self._plan(step, g.action, g.targets, g.destination)
 
+    @staticmethod
+    def _singular_head(v: str, clause: Clause) -> bool:
+        """A singular NP headed by a class noun ("my fruit"), not a fact noun ("my snack")."""
+        return v not in clause.plural and any(
+            p.args == (v,) and p.name in CLASSES for p in clause.predicates)
+
     def _one_of(self, clause: Clause, conj: Mapping[str, list[str]], targets: list[str],
                 members: Mapping[str, Mapping[str, float]]) -> tuple[Any, ...] | None:
         """A singular noun phrase headed by a class ("my fruit", "the oldest object")
@@ -677,18 +688,12 @@ class TemporalGrounder:
         if len(clause.target) != 1 or len(targets) < 2:
             return None
         v = clause.target[0]
-        heads = [p for p in clause.predicates if p.args == (v,) and p.name in CLASSES]
-        if v in clause.plural or v in conj or not heads:
+        if v in conj or not self._singular_head(v, clause):
             return None
         m = members.get(v, {})
         ranked = sorted(targets, key=lambda o: -m.get(o, 0.0))
-
-        def odds(p: float) -> float:
-            p = min(max(p, 1e-6), 1 - 1e-6)
-            return p / (1 - p)
-
         best, second = ranked[0], ranked[1]
-        if odds(m.get(second, 0.0)) >= self.odds_ratio * odds(m.get(best, 0.0)):
+        if _odds(m.get(second, 0.0)) >= self.odds_ratio * _odds(m.get(best, 0.0)):
             a, b = self.objects.get(best), self.objects.get(second)
             q = _question(a, b) if a and b else "Which object do you mean?"
             return ("ambiguous", f"{best} and {second} both fit", q)
@@ -703,6 +708,16 @@ class TemporalGrounder:
         unknown = [f for f in facts if not self.state.known(f)]
         if unknown:
             return "no-referent", f"nothing is known to be {unknown[0]}", None
+        if v in set_vars and self._singular_head(v, clause):
+            # "my fruit": one object, the one whose belief is clearly highest
+            m = members.get(v, {})
+            top = sorted(m.items(), key=lambda kv: -kv[1])
+            if not top or top[0][1] <= 0.5:
+                return "no-referent", "no object is known to fit", None
+            if len(top) > 1 and _odds(top[1][1]) >= self.odds_ratio * _odds(top[0][1]):
+                q = _question(self.objects[top[0][0]], self.objects[top[1][0]])
+                return "ambiguous", f"{top[0][0]} and {top[1][0]} both fit", q
+            return None
         if v in set_vars:
             m = members.get(v, {})
             if not m or max(m.values()) < 0.05:
