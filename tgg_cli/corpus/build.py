@@ -272,16 +272,9 @@ def _episode_index(e: EpisodeSpec, r: dict[str, Any]) -> dict[str, Any]:
 
 
 def _write_json(path: Path, doc: Any) -> Path:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".part", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(doc, f, indent=1)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    from tgg_cli.atomic import write_json_atomic
+
+    return write_json_atomic(path, doc, indent=1)
 
 
 class _progress:
