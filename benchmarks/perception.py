@@ -10,6 +10,12 @@ CPU-second of the detector (the figure that does not depend on what else the
 machine runs) and per wall-clock second: at 320x240 (the corpus frames) and at
 640x480 (the same frames upsampled, intrinsics scaled).
 
+Stacked objects (``stacked``): the same figures for the counted objects that stand on
+another object (``upper``: a box, a fruit or a cup on a box) and for the objects
+they stand on (``support``), with ``both`` the share of such stacks where the two
+are found; ``stacked_upper_recall`` and ``stacked_support_recall`` repeat them at
+the top level.
+
 Cans: the built-in corpus has none, so the can figures come from the test split of
 the detector's can scenes (``--cans``, default recordings/detector-cans, built from
 corpus/detector/cans.yaml): ``can_class_accuracy`` (held-out cans found and called
@@ -54,7 +60,7 @@ def upsample(fr: LabelledFrame, factor: int = 2) -> LabelledFrame:
     depth = cv2.resize(fr.depth_mm, (w * factor, h * factor), interpolation=cv2.INTER_NEAREST)
     K = scaled_intrinsics(fr.intrinsics, w * factor, h * factor)
     objs = [LabelledObject(tuple(v * factor for v in o.box), o.cls, o.colour, o.size, o.centre,
-                           o.extent, o.visible) for o in fr.objects]
+                           o.extent, o.visible, o.oid, o.on) for o in fr.objects]
     return LabelledFrame(color, depth, K, fr.world_from_camera, objs, fr.episode, fr.t)
 
 
@@ -131,6 +137,7 @@ def main(argv: list[str] | None = None) -> int:
     det640 = Detector.load(args.model)
     fps640, wall640, score640 = timed(det640, big)
     fig = score.figures()
+    stacked = score.stack_figures()
     doc = {
         "recall": fig["recall"], "precision": fig["precision"],
         "class_accuracy": fig["class_accuracy"], "colour_accuracy": fig["colour_accuracy"],
@@ -142,6 +149,9 @@ def main(argv: list[str] | None = None) -> int:
         "n_frames": len(frames), "n_objects": fig["n_objects"],
         "n_hand_frames": fig["n_hand_frames"], "misses_by_class": score.per_class_misses,
         "false_cans_on_corpus": score.n_called.get("can", 0),
+        "stacked": stacked,
+        "stacked_upper_recall": stacked["upper"]["recall"],
+        "stacked_support_recall": stacked["support"]["recall"],
         **cans,
         "quick": args.quick, "model": str(args.model or "shipped"), "corpus": str(args.corpus),
     }
@@ -166,6 +176,14 @@ def main(argv: list[str] | None = None) -> int:
               f"precision {cs['precision']:.3f}, class {cs['class_accuracy']:.3f}, colour "
               f"{cs['colour_accuracy']:.3f}, size {cs['size_accuracy']:.3f}, centre "
               f"{cs['centre_error_cm']:.2f} cm, hand {cs['hand_recall']:.3f}")
+    up, sup = stacked["upper"], stacked["support"]
+    print(f"stacked objects ({up['n_objects']} on another object, "
+          f"{stacked['both']['n_stacks']} stacks): "
+          f"upper recall {up['recall']:.3f}, class {up['class_accuracy']:.3f}, colour "
+          f"{up['colour_accuracy']:.3f}, centre {up['centre_error_cm']:.2f} cm; support recall "
+          f"{sup['recall']:.3f}, class {sup['class_accuracy']:.3f}, colour "
+          f"{sup['colour_accuracy']:.3f}, centre {sup['centre_error_cm']:.2f} cm; both found "
+          f"{stacked['both']['recall']:.3f}")
     print(f"detections called 'can' on the corpus's test frames (no cans there): "
           f"{doc['false_cans_on_corpus']}")
     print(f"(wall-clock fps: {wall320:.0f} at 320x240, {wall640:.0f} at 640x480; "

@@ -88,10 +88,18 @@ def corpus_label_frames(corpus_dir, split: str = "train", seed: int = 0, frame_s
                     tuple(float(v) for v in b), str(m.get("class", "object")), m.get("colour"),
                     m.get("size"), tuple(float(v) for v in lab.positions[oid][f]),
                     tuple(float(v) for v in lab.extents[oid]),
-                    float(lab.visible_fraction[oid][f])))
+                    float(lab.visible_fraction[oid][f]), oid, _support(lab, oid, f)))
             hb = lab.boxes["hand"][f]
             if np.all(np.isfinite(hb)) and np.all(np.isfinite(lab.hand[f])):
                 objects.append(LabelledObject(tuple(float(v) for v in hb), "hand", None, None,
                                               tuple(float(v) for v in lab.hand[f]), HAND_EXTENT,
                                               1.0))
             yield LabelledFrame(fr.color, fr.depth_mm, Kf, T, objects, rec_id, fr.t)
+
+
+def _support(lab, oid: str, f: int) -> str | None:
+    """What object ``oid`` stands on at frame ``f`` (an object id, "table"), or None."""
+    s = lab.support.get(oid)
+    if not s or f >= len(s):
+        return None
+    return s[f]

@@ -33,6 +33,7 @@ from tgg_cli.perception.localise import (
     visible_box,
 )
 from tgg_cli.perception.search import FrameSearch, WindowSearch
+from tgg_cli.perception.stacking import StackTest
 from tgg_cli.perception.windows import non_max_suppression
 from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES, Detection
 from tgg_cli.scene import Intrinsics, camera_pose
@@ -114,11 +115,16 @@ class Detector:
     containment : also suppress a window of the same class that a better one covers
         this much of (intersection over the smaller area).
     search : the :class:`WindowSearch` (mask, proposals, features).
+    stack : the :class:`~tgg_cli.perception.stacking.StackTest` that keeps a window
+        nested in another of the same class when its object stands on the other's
+        (a box on a box) and splits their pixels by height for the 3-D box (default
+        one; ``False`` turns it off).
     """
 
     def __init__(self, heads: dict[str, HeadSet], centre_model: CentreModel | None = None,
                  min_score: float = 0.5, nms_iou: float = 0.45, containment: float = 0.7,
-                 search: WindowSearch | None = None, info: dict[str, Any] | None = None):
+                 search: WindowSearch | None = None, info: dict[str, Any] | None = None,
+                 stack: StackTest | bool | None = None):
         if set(heads) != set(FEATURE_NAMES):
             raise ModelError(f"detector needs heads for modes {sorted(FEATURE_NAMES)}")
         self.heads = heads
@@ -127,6 +133,7 @@ class Detector:
         self.nms_iou = nms_iou
         self.containment = containment
         self.search = search or WindowSearch()
+        self.stack = StackTest() if stack is None else (stack or None)
         self.info = info or {}
         self.last_note_: str | None = None
 
@@ -222,22 +229,31 @@ class Detector:
         obj = P[:, [col[f"object:{c}"] for c in DETECTOR_CLASSES]].max(axis=1)
         cls_idx = [col[f"class:{c}"] for c in DETECTOR_CLASSES]
         label = np.argmax(P[:, cls_idx], axis=1)
+        stacked = None
+        crop = fs.crop_boxes(fs.boxes) if len(fs.boxes) else fs.boxes
+        if fs.mode == "rgbd" and fs.height is not None and self.stack is not None:
+            stacked = self._stacked_test(fs, crop)
         keep = non_max_suppression(fs.boxes.astype(float), obj, self.nms_iou, self.min_score,
-                                   labels=label, containment=self.containment)
+                                   labels=label, containment=self.containment,
+                                   nested_ok=stacked)
+        layers = None
+        if stacked is not None and len(keep) > 1:
+            layers = self.stack.layers(crop[keep], fs.fg, fs.height)
         out: list[Detection] = []
         table_z = None
-        for i in keep:
+        for n_kept, i in enumerate(keep):
             dist = {g: _normalise({v: P[i, col[f"{g}:{v}"]] for v in HEAD_GROUPS[g]})
                     for g in PROPERTY_GROUPS}
             cls = max(dist["class"], key=dist["class"].get)
             box = fs.boxes[i]
-            cbox = fs.crop_boxes(box[None])[0]
+            cbox = crop[i]
             centre = extent = None
             if fs.mode == "rgbd" and fs.plane is not None:
                 if table_z is None:
                     table_z = table_height(fs.plane, T)
                 vb = visible_box(cbox, fs.fg, fs.z_m, fs.plane, fs.intrinsics, T,
-                                 table_z=table_z)
+                                 table_z=table_z, height=fs.height,
+                                 layer=None if layers is None else layers[n_kept])
                 if vb is not None:
                     centre, extent = self.centre_model.apply(vb, cls)
             if centre is None:
@@ -247,6 +263,32 @@ class Detector:
                 size=dist["size"], centre=tuple(float(v) for v in centre),
                 extent=tuple(float(v) for v in np.maximum(extent, 0.0)), score=float(obj[i])))
         return out
+
+
+    def _stacked_test(self, fs: FrameSearch, crop: np.ndarray):
+        """``f(outer, inner) -> bool``: does window ``inner`` stand on window ``outer``?
+
+        A cheap look at the integral images first (the inner window's mean height must
+        exceed that of the rest of the outer window), then :meth:`StackTest.plateau_under`.
+        """
+        S = fs.features.integ if fs.features is not None else None
+
+        def sums(b: np.ndarray) -> np.ndarray:
+            x0, y0, x1, y1 = (int(v) for v in b)
+            return S[y1, x1, :2] - S[y0, x1, :2] - S[y1, x0, :2] + S[y0, x0, :2]
+
+        def test(outer: int, inner: int) -> bool:
+            bo, bi = crop[outer], crop[inner]
+            if S is not None:
+                so, si = sums(bo), sums(bi)
+                n_ring = so[0] - si[0]
+                if si[0] < 1 or n_ring < 1:
+                    return False
+                if si[1] / si[0] < (so[1] - si[1]) / n_ring + self.stack.rise:
+                    return False
+            return self.stack.plateau_under(bo, bi, fs.fg, fs.height) is not None
+
+        return test
 
 
 def _normalise(p: dict[str, float]) -> dict[str, float]:

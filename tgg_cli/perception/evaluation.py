@@ -13,7 +13,11 @@ hit nor a false positive for the object figures.
 * hand recall — frames with a labelled hand where a detection of class ``hand``
   matches its box;
 * per class (:meth:`DetectionScore.class_figures`) — recall and class accuracy of
-  the objects of one class, and the confusion ``{true: {predicted: n}}``.
+  the objects of one class, and the confusion ``{true: {predicted: n}}``;
+* stacked objects (:meth:`DetectionScore.stack_figures`) — recall, class and colour
+  accuracy and median centre error of the counted objects that stand on another
+  object (``upper``) and of those another object stands on (``support``), and the
+  share of frames with a stack where both are found (``both``).
 """
 
 from __future__ import annotations
@@ -47,6 +51,13 @@ class DetectionScore:
     per_class_objects: dict[str, int] = field(default_factory=dict)
     confusion: dict[str, dict[str, int]] = field(default_factory=dict)
     n_called: dict[str, int] = field(default_factory=dict)     # detections by argmax class
+    # stacked objects: role ("upper", "support") -> [n, hits, class ok, colour ok]
+    stack_counts: dict[str, list[int]] = field(
+        default_factory=lambda: {"upper": [0, 0, 0, 0], "support": [0, 0, 0, 0]})
+    stack_errors: dict[str, list[float]] = field(
+        default_factory=lambda: {"upper": [], "support": []})
+    n_stacks: int = 0
+    n_stacks_both: int = 0
 
     def add(self, frame: LabelledFrame, dets: list[Detection]) -> None:
         gts = frame.objects
@@ -89,12 +100,55 @@ class DetectionScore:
         for j, o in enumerate(gts):
             if counted[j] and match_g[j] < 0:
                 self.per_class_misses[o.cls] = self.per_class_misses.get(o.cls, 0) + 1
+        self._add_stacks(gts, counted, match_g, dets)
         hands = [j for j, o in enumerate(gts) if o.cls == "hand"]
         if hands:
             self.n_hand_frames += 1
             j = hands[0]
             i = match_g[j]
             self.n_hand_found += bool(i >= 0 and max(dets[i].cls, key=dets[i].cls.get) == "hand")
+
+    def _add_stacks(self, gts, counted, match_g, dets) -> None:
+        by_id = {o.oid: j for j, o in enumerate(gts) if o.oid}
+        roles: dict[int, str] = {}
+        for j, o in enumerate(gts):
+            k = by_id.get(o.on) if o.on else None
+            if k is not None and counted[j]:
+                roles[j] = "upper"
+                if counted[k]:
+                    roles.setdefault(k, "support")
+                    self.n_stacks += 1
+                    self.n_stacks_both += bool(match_g[j] >= 0 and match_g[k] >= 0)
+        for j, role in roles.items():
+            c = self.stack_counts[role]
+            c[0] += 1
+            i = match_g[j]
+            if i < 0:
+                continue
+            d, o = dets[i], gts[j]
+            c[1] += 1
+            c[2] += max(d.cls, key=d.cls.get) == o.cls
+            c[3] += max(d.colour, key=d.colour.get) == o.colour
+            self.stack_errors[role].append(float(np.linalg.norm(np.subtract(d.centre,
+                                                                            o.centre))))
+
+    def stack_figures(self) -> dict[str, dict[str, float]]:
+        """Figures of stacked objects: per role ``upper`` / ``support``, recall, class and
+        colour accuracy (over the found ones), median centre error [cm] and the count;
+        ``both``: the share of stacks (upper on support, both counted) with both found."""
+        out: dict[str, dict[str, float]] = {}
+        for role, (n, hit, cls_ok, col_ok) in self.stack_counts.items():
+            err = self.stack_errors[role]
+            out[role] = {"n_objects": n,
+                         "recall": hit / n if n else float("nan"),
+                         "class_accuracy": cls_ok / hit if hit else float("nan"),
+                         "colour_accuracy": col_ok / hit if hit else float("nan"),
+                         "centre_error_cm": 100.0 * float(np.median(err)) if err
+                         else float("nan")}
+        out["both"] = {"n_stacks": self.n_stacks,
+                       "recall": self.n_stacks_both / self.n_stacks if self.n_stacks
+                       else float("nan")}
+        return out
 
     def class_figures(self, cls: str) -> dict[str, float]:
         """Recall and class accuracy of the objects of class ``cls`` (nan when none)."""

@@ -25,6 +25,7 @@ import numpy as np
 
 from tgg_cli.perception.geometry import transform
 from tgg_cli.perception.plane import TablePlane, scene_plane
+from tgg_cli.perception.stacking import FULL, Layer
 from tgg_cli.recording.types import DETECTOR_CLASSES
 from tgg_cli.scene import Intrinsics
 
@@ -39,7 +40,8 @@ class VisibleBox:
     hi: np.ndarray          # (3,) maxima [m]
     forward: np.ndarray     # (3,) world unit vector (horizontal viewing direction)
     lateral: np.ndarray     # (3,) world unit vector (up x forward: to the camera's left)
-    table_z: float          # table height under the object [m]
+    table_z: float          # world height of what the object stands on (the table, or
+                            # the top face of the object under it) [m]
     n_points: int
 
 
@@ -137,15 +139,29 @@ def table_height(plane: TablePlane, world_from_camera: np.ndarray) -> float:
 
 def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePlane,
                 intrinsics: Intrinsics, world_from_camera: np.ndarray,
-                cluster: float = 0.05, table_z: float | None = None) -> VisibleBox | None:
+                cluster: float = 0.05, table_z: float | None = None,
+                height: np.ndarray | None = None, layer: Layer | None = None
+                ) -> VisibleBox | None:
     """The visible box of the object in a window (None when it has no depth pixels).
 
     box : (4,) x0, y0, x1, y1; fg, z_m : arrays, shape (H, W) (z_m in metres, 0 = none).
     table_z : the table's world height, when already known (one per frame).
+    height, layer : the height above the table [m], shape (H, W), and the
+        :class:`~tgg_cli.perception.stacking.Layer` of heights that belong to this
+        object (the window also holds an object standing on it, or the one it stands
+        on); the object then stands on ``layer.base`` instead of the table.
     """
     x0, y0, x1, y1 = (int(v) for v in box)
     zc = z_m[y0:y1, x0:x1]
     m = fg[y0:y1, x0:x1] & (zc > 0)
+    if table_z is None:
+        table_z = table_height(plane, world_from_camera)
+    if layer is not None and height is not None and layer != FULL:
+        hc = height[y0:y1, x0:x1]
+        mm = m & (hc > layer.lo) & (hc <= layer.hi)
+        if np.count_nonzero(mm) >= 4:
+            m = mm
+            table_z = table_z + layer.base
     vs, us = np.nonzero(m)
     if len(vs) < 4:
         return None
@@ -170,8 +186,6 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
     n = len(V)
     k_lo, k_hi = int(0.02 * (n - 1)), int(round(0.98 * (n - 1)))
     part = np.partition(V, (k_lo, k_hi), axis=0)
-    if table_z is None:
-        table_z = table_height(plane, world_from_camera)
     return VisibleBox(part[k_lo], part[k_hi], fwd, lat, table_z, n)
 
 

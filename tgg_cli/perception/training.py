@@ -57,6 +57,9 @@ class LabelledObject:
     centre: tuple[float, float, float]       # bounding-box centre, world [m]
     extent: tuple[float, float, float]       # bounding-box size along world x, y, z [m]
     visible: float = 1.0                     # visible fraction in [0, 1]
+    oid: str = ""                            # object symbol ("" for the hand / unknown)
+    on: str | None = None                    # what it stands on: an object id, "table", or
+                                             # None (held, or unknown)
 
 
 @dataclass

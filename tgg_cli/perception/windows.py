@@ -21,6 +21,8 @@ Boxes are ``(x0, y0, x1, y1)`` in pixels with exclusive ``x1, y1``.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import cv2
 import numpy as np
 
@@ -138,7 +140,10 @@ class WindowProposer:
     min_sub_fill : sub-windows need at least this foreground fraction.
     depth_jump : depth discontinuity [m] that cuts segments.
     levels : heights above the table [m] whose level sets give more regions (an
-        object standing on a box stands out above the box's top).
+        object standing on a box stands out above the box's top), and, below a level,
+        the object it stands on (the region's pixels under the level, when the region
+        reaches beside the part above it by ``min_lower_margin`` of that part's width
+        and at least ``min_lower_margin_px``).
     max_windows : hard cap on windows per frame.
     """
 
@@ -147,7 +152,8 @@ class WindowProposer:
                  large_region_frac: float = 0.3, max_object_m: float = 0.24,
                  sub_window_m: tuple[float, ...] = (0.06, 0.09, 0.13, 0.19),
                  min_sub_fill: float = 0.45, depth_jump: float = 0.025,
-                 levels: tuple[float, ...] = (0.045, 0.075, 0.11), max_windows: int = 160):
+                 levels: tuple[float, ...] = (0.045, 0.075, 0.11), max_windows: int = 160,
+                 min_lower_margin: float = 0.25, min_lower_margin_px: int = 3):
         self.min_area_frac = min_area_frac
         self.max_regions = max_regions
         self.scales = scales
@@ -159,6 +165,8 @@ class WindowProposer:
         self.depth_jump = depth_jump
         self.levels = levels
         self.max_windows = max_windows
+        self.min_lower_margin = min_lower_margin
+        self.min_lower_margin_px = min_lower_margin_px
 
     def propose(self, fg: np.ndarray, hsv: np.ndarray | None, z_m: np.ndarray | None = None,
                 image_shape: tuple[int, int] | None = None, focal: float | None = None,
@@ -215,6 +223,7 @@ class WindowProposer:
                         ext = b.copy()          # the part below the level, hidden by the cut
                         ext[:, 3] = np.minimum(H, b[:, 3] + (b[:, 3] - b[:, 1]) // 4 + 1)
                         boxes.append(ext)
+                        boxes.append(self._lower_layers(above, regions, fg, height, level))
         for reg in regions:
             sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW)
             if sides:
@@ -230,6 +239,34 @@ class WindowProposer:
             out = out[np.sort(np.argsort(-area, kind="stable")[: self.max_windows])]
         return out
 
+
+    def _lower_layers(self, above: np.ndarray, regions: np.ndarray, fg: np.ndarray,
+                      height: np.ndarray, level: float) -> np.ndarray:
+        """Windows on what an object above ``level`` stands on: the rest of its region
+        below the level, where the region reaches out beside it (the support's top face
+        around a box, a cup or a fruit standing on it).
+
+        above : (n, >=4) boxes of the components above the level; regions : (m, >=4).
+        Returns boxes : array, shape (k, 4), int64.
+        """
+        own = _owner(above, regions)
+        out = []
+        for a, r in zip(above[:, :4].tolist(), own.tolist(), strict=True):
+            if r < 0:
+                continue
+            rx0, ry0, rx1, ry1 = (int(v) for v in regions[r, :4])
+            wa = a[2] - a[0]
+            if (a[0] - rx0) + (rx1 - a[2]) < max(self.min_lower_margin_px,
+                                                 self.min_lower_margin * wa):
+                continue
+            with np.errstate(invalid="ignore"):
+                low = fg[ry0:ry1, rx0:rx1] & (height[ry0:ry1, rx0:rx1] <= level)
+            rows = np.flatnonzero(low.any(axis=1))
+            if len(rows) == 0:
+                continue
+            cols = np.flatnonzero(low.any(axis=0))
+            out.append((rx0 + cols[0], ry0 + rows[0], rx0 + cols[-1] + 1, ry0 + rows[-1] + 1))
+        return np.array(out, np.int64).reshape(-1, 4)
 
     def _sub_window_sides(self, reg: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
                           focal: float | None, IH: int, IW: int) -> list[int]:
@@ -314,7 +351,8 @@ def box_containment(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: float = 0.45,
                         min_score: float = 0.5, labels: np.ndarray | None = None,
-                        containment: float = 0.7) -> np.ndarray:
+                        containment: float = 0.7,
+                        nested_ok: Callable[[int, int], bool] | None = None) -> np.ndarray:
     """Greedy NMS.  Returns the indices kept, best first.
 
     boxes : array, shape (n, 4); scores : array, shape (n,).
@@ -322,20 +360,36 @@ def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: fl
         the same label covers ``containment`` of the smaller one (a part of an object,
         or an object with its neighbour) — boxes of different labels may nest (an
         apple standing on a box).
+    nested_ok : optional ``f(outer, inner) -> bool`` over indices into ``boxes``: asked
+        before a box is suppressed by containment alone (IoU below the threshold);
+        True keeps both (e.g. a box standing on another box:
+        :class:`tgg_cli.perception.stacking.StackTest`).
     """
     order = [int(i) for i in np.argsort(-scores, kind="stable") if scores[i] >= min_score]
     if not order:
         return np.zeros(0, np.int64)
     sub = boxes[order]
     suppress = box_iou(sub, sub) > iou_threshold
+    nested = None
     if labels is not None:
         lab = np.asarray(labels)[order]
-        suppress |= (box_containment(sub, sub) > containment) & (lab[:, None] == lab[None, :])
+        nested = ((box_containment(sub, sub) > containment) & (lab[:, None] == lab[None, :])
+                  & ~suppress)
+        suppress |= nested
+    if nested_ok is None:
+        nested = None
+    area = (sub[:, 2] - sub[:, 0]) * (sub[:, 3] - sub[:, 1])
     keep: list[int] = []
     alive = np.ones(len(order), bool)
     for k in range(len(order)):
         if not alive[k]:
             continue
         keep.append(order[k])
-        alive &= ~suppress[k]
+        victims = alive & suppress[k]
+        if nested is not None:
+            for m in np.nonzero(victims & nested[k])[0].tolist():
+                outer, inner = (k, m) if area[k] >= area[m] else (m, k)
+                if nested_ok(order[outer], order[inner]):
+                    victims[m] = False
+        alive &= ~victims
     return np.asarray(keep, np.int64)
