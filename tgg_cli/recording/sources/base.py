@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 
 from tgg_cli.errors import InputError
+from tgg_cli.recording.png import decode_png
 from tgg_cli.recording.writer import EncodedColor
 from tgg_cli.scene import Intrinsics
 
@@ -104,10 +105,24 @@ def read_color_image(path: Path, keep_png: bool = False) -> np.ndarray | Encoded
         kept = png_passthrough(data, path)
         if kept is not None:
             return kept
+    fast = decode_png(data)   # RGB order; None: not a PNG the fast decoder takes
+    if fast is not None:
+        return _png_to_rgb8(fast)
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise BadFrameError(f"{path}: unreadable or corrupt image")
     return to_rgb8(img, path)
+
+
+def _png_to_rgb8(img: np.ndarray) -> np.ndarray:
+    """:func:`decode_png`'s grey / RGB / RGBA, 8 or 16 bit -> RGB uint8 (H, W, 3)."""
+    if img.dtype == np.uint16:
+        img = (img >> 8).astype(np.uint8)
+    if img.ndim == 2:
+        return cv2.cvtColor(img, cv2.COLOR_GRAY2RGB)
+    if img.shape[2] == 4:
+        return cv2.cvtColor(img, cv2.COLOR_RGBA2RGB)
+    return img
 
 
 def to_rgb8(img: np.ndarray, where) -> np.ndarray:
@@ -129,7 +144,9 @@ def read_depth_image(path: Path, units_per_metre: float = 1000.0) -> np.ndarray:
     units_per_metre : what one metre reads as in the file (TUM: 5000, millimetre PNGs: 1000)
     """
     data = _read_bytes(path)
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    img = decode_png(data)
+    if img is None or img.ndim != 2 or img.dtype != np.uint16:
+        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise BadFrameError(f"{path}: unreadable or corrupt image")
     if img.ndim != 2 or img.dtype != np.uint16:
@@ -142,8 +159,9 @@ def depth_units_to_mm(raw: np.ndarray, units_per_metre: float) -> np.ndarray:
     """Rescale integer depth readings to millimetres (rounded; 0 stays 0)."""
     if units_per_metre == 1000.0:
         return raw
-    if units_per_metre == 5000.0:   # TUM: exact integer rounding, mm = round(raw / 5)
-        return ((raw.astype(np.uint32) + 2) // 5).astype(np.uint16)
+    if units_per_metre == 5000.0:   # TUM: mm = round(raw / 5), exact (raw / 5 is never x.5,
+        # and OpenCV's float product is within 0.002 of it; checked for all 65536 values)
+        return cv2.addWeighted(raw, 0.2, raw, 0.0, 0.0)
     mm = np.rint(raw.astype(np.float64) * (1000.0 / units_per_metre))
     return np.clip(mm, 0, 65535).astype(np.uint16)
 
