@@ -136,6 +136,7 @@ class Detector:
         self.stack = StackTest() if stack is None else (stack or None)
         self.info = info or {}
         self.last_note_: str | None = None
+        self._head_index_: dict[tuple, dict[str, np.ndarray]] = {}
 
     # ------------------------------------------------------------------ persistence
     @classmethod
@@ -224,11 +225,9 @@ class Detector:
         P = self.score(fs)
         if len(P) == 0:
             return []
-        heads = self.heads[fs.mode]
-        col = {n: i for i, n in enumerate(heads.names_)}
-        obj = P[:, [col[f"object:{c}"] for c in DETECTOR_CLASSES]].max(axis=1)
-        cls_idx = [col[f"class:{c}"] for c in DETECTOR_CLASSES]
-        label = np.argmax(P[:, cls_idx], axis=1)
+        idx = self._head_index(fs.mode)
+        obj = P[:, idx["object"]].max(axis=1)
+        label = np.argmax(P[:, idx["class"]], axis=1)
         stacked = None
         crop = fs.crop_boxes(fs.boxes) if len(fs.boxes) else fs.boxes
         if fs.mode == "rgbd" and fs.height is not None and self.stack is not None:
@@ -236,16 +235,27 @@ class Detector:
         keep = non_max_suppression(fs.boxes.astype(float), obj, self.nms_iou, self.min_score,
                                    labels=label, containment=self.containment,
                                    nested_ok=stacked)
+        if len(keep) == 0:
+            return []
         layers = None
         if stacked is not None and len(keep) > 1:
             layers = self.stack.layers(crop[keep], fs.fg, fs.height)
+        # one-vs-rest probabilities -> distributions (uniform when all are ~0)
+        Pk = P[keep]
+        dists = {}
+        for g in PROPERTY_GROUPS:
+            G = Pk[:, idx[g]]
+            tot = G.sum(axis=1, keepdims=True)
+            ok = tot > 1e-12
+            dists[g] = np.where(ok, G / np.where(ok, tot, 1.0), 1.0 / G.shape[1])
+        cls_of = np.argmax(dists["class"], axis=1).tolist()
+        dists = {g: d.tolist() for g, d in dists.items()}
         out: list[Detection] = []
         table_z = None
-        for n_kept, i in enumerate(keep):
-            dist = {g: _normalise({v: P[i, col[f"{g}:{v}"]] for v in HEAD_GROUPS[g]})
+        for n_kept, i in enumerate(keep.tolist()):
+            dist = {g: dict(zip(HEAD_GROUPS[g], dists[g][n_kept], strict=True))
                     for g in PROPERTY_GROUPS}
-            cls = max(dist["class"], key=dist["class"].get)
-            box = fs.boxes[i]
+            cls = DETECTOR_CLASSES[cls_of[n_kept]]
             cbox = crop[i]
             centre = extent = None
             if fs.mode == "rgbd" and fs.plane is not None:
@@ -259,11 +269,20 @@ class Detector:
             if centre is None:
                 centre, extent = locate_without_depth(cbox, fs.intrinsics, T, fs.plane)
             out.append(Detection(
-                box=tuple(float(v) for v in box), cls=dist["class"], colour=dist["colour"],
-                size=dist["size"], centre=tuple(float(v) for v in centre),
-                extent=tuple(float(v) for v in np.maximum(extent, 0.0)), score=float(obj[i])))
+                box=tuple(map(float, fs.boxes[i].tolist())), cls=dist["class"],
+                colour=dist["colour"], size=dist["size"],
+                centre=tuple(np.asarray(centre, float).tolist()),
+                extent=tuple(np.maximum(extent, 0.0).tolist()), score=float(obj[i])))
         return out
 
+    def _head_index(self, mode: str) -> dict[str, np.ndarray]:
+        """Columns of the head probabilities per group ("object", "class", ...), cached."""
+        key = (mode, id(self.heads[mode]))
+        if key not in self._head_index_:
+            col = {n: i for i, n in enumerate(self.heads[mode].names_)}
+            self._head_index_[key] = {g: np.array([col[f"{g}:{v}"] for v in vals])
+                                      for g, vals in HEAD_GROUPS.items()}
+        return self._head_index_[key]
 
     def _stacked_test(self, fs: FrameSearch, crop: np.ndarray):
         """``f(outer, inner) -> bool``: does window ``inner`` stand on window ``outer``?
@@ -289,14 +308,6 @@ class Detector:
             return self.stack.plateau_under(bo, bi, fs.fg, fs.height) is not None
 
         return test
-
-
-def _normalise(p: dict[str, float]) -> dict[str, float]:
-    """One-vs-rest probabilities -> a distribution (uniform when all are ~0)."""
-    total = sum(p.values())
-    if total <= 1e-12:
-        return {k: 1.0 / len(p) for k in p}
-    return {k: float(v / total) for k, v in p.items()}
 
 
 def detect_recording(rec, detector: Detector | None = None, *, progress: bool = False,

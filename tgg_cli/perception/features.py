@@ -154,20 +154,25 @@ class FrameFeatures:
         ex1, ey1 = np.clip(x1 + mx, 0, W), np.clip(y1 + my, 0, H)
         spill = np.clip((self._sums(ex0, ey0, ex1, ey1)[:, 0] - cnt) / safe, 0, 3)
         log_aspect = np.log(w / h)
-        # 3x3 grids
-        gx = [x0 + (w * k / _GRID).astype(np.int64) for k in range(_GRID)] + [x1]
-        gy = [y0 + (h * k / _GRID).astype(np.int64) for k in range(_GRID)] + [y1]
-        occ = np.zeros((n, _GRID * _GRID))
+        # 3x3 grids: cell c of a row spans [gx_c, max(gx_{c+1}, gx_c + 1)); the 4 corner
+        # gathers give all 9 cells of every window at once, shape (n, 3, 3, channels)
+        k = np.arange(_GRID + 1)
+        gx = x0[:, None] + (w[:, None] * k[None, :] / _GRID).astype(np.int64)
+        gy = y0[:, None] + (h[:, None] * k[None, :] / _GRID).astype(np.int64)
+        gx[:, _GRID], gy[:, _GRID] = x1, y1
+        xs, ys = gx[:, :_GRID], gy[:, :_GRID]
+        xe, ye = np.maximum(gx[:, 1:], xs + 1), np.maximum(gy[:, 1:], ys + 1)
+        nc = 2 if self.has_depth else 1
+        Sg = self.integ[..., :nc]
+        ye_, ys_ = ye[:, :, None], ys[:, :, None]
+        xe_, xs_ = xe[:, None, :], xs[:, None, :]
+        cs = (Sg[ye_, xe_] - Sg[ys_, xe_] - Sg[ye_, xs_] + Sg[ys_, xs_]).reshape(n, -1, nc)
+        area = np.maximum(np.diff(gy, axis=1)[:, :, None] * np.diff(gx, axis=1)[:, None, :],
+                          1).reshape(n, -1)
+        occ = cs[..., 0] / area
         prof_sum = np.zeros((n, _GRID * _GRID))
-        for r in range(_GRID):
-            for c in range(_GRID):
-                cs = self._sums(gx[c], gy[r], np.maximum(gx[c + 1], gx[c] + 1),
-                                np.maximum(gy[r + 1], gy[r] + 1))
-                area = np.maximum((gx[c + 1] - gx[c]) * (gy[r + 1] - gy[r]), 1)
-                occ[:, r * _GRID + c] = cs[:, 0] / area
-                if self.has_depth:
-                    prof_sum[:, r * _GRID + c] = np.where(cs[:, 0] > 0,
-                                                          cs[:, 1] / np.maximum(cs[:, 0], 1), 0)
+        if self.has_depth:
+            prof_sum = np.where(cs[..., 0] > 0, cs[..., 1] / np.maximum(cs[..., 0], 1), 0)
         if not self.has_depth:
             IH, IW = self.image_shape
             return np.column_stack([hist, fill, spill, log_aspect, w / IW, h / IH, occ])

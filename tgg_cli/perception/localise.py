@@ -163,29 +163,40 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
             m = mm
             table_z = table_z + layer.base
     vs, us = np.nonzero(m)
-    if len(vs) < 4:
+    n = len(vs)
+    if n < 4:
         return None
     z = zc[vs, us]
     # main depth cluster: around the median depth of the window's central half
     h, w = y1 - y0, x1 - x0
-    central = (vs >= h // 4) & (vs < h - h // 4) & (us >= w // 4) & (us < w - w // 4)
-    zr = z[central] if np.count_nonzero(central) >= 4 else z
+    c0, c1, r0, r1 = w // 4, w - w // 4, h // 4, h - h // 4
+    zr = zc[r0:r1, c0:c1][m[r0:r1, c0:c1]]
+    if len(zr) < 4:
+        zr = z
     z_ref = float(np.partition(zr, len(zr) // 2)[len(zr) // 2])
     width_m = w * z_ref / intrinsics.fx
     keep = np.abs(z - z_ref) < max(cluster, 0.8 * width_m)
-    if np.count_nonzero(keep) < 4:
-        keep = np.ones_like(z, bool)
-    zk = z[keep].astype(np.float64)
-    cam = np.empty((len(zk), 3))
-    cam[:, 0] = (us[keep] + (x0 - intrinsics.cx)) * (zk / intrinsics.fx)
-    cam[:, 1] = (vs[keep] + (y0 - intrinsics.cy)) * (zk / intrinsics.fy)
+    n_keep = int(np.count_nonzero(keep))
+    if n_keep >= 4 and n_keep < n:
+        z, us, vs, n = z[keep], us[keep], vs[keep], n_keep
+    zk = z.astype(np.float64)
+    cam = np.empty((n, 3))
+    np.multiply(us + (x0 - intrinsics.cx), zk, out=cam[:, 0])
+    cam[:, 0] /= intrinsics.fx
+    np.multiply(vs + (y0 - intrinsics.cy), zk, out=cam[:, 1])
+    cam[:, 1] /= intrinsics.fy
     cam[:, 2] = zk
-    P = cam @ world_from_camera[:3, :3].T + world_from_camera[:3, 3]
-    fwd, lat = view_axes(world_from_camera, P.mean(axis=0))
-    V = P @ np.stack([fwd, lat, [0.0, 0.0, 1.0]], 1)
-    n = len(V)
+    # world points P = R cam + t, in the view axes B = (forward, lateral, up):
+    # V = P B = cam (R^T B) + t B, with forward taken at the points' mean
+    R, t = world_from_camera[:3, :3], world_from_camera[:3, 3]
+    fwd, lat = view_axes(world_from_camera, R @ (cam.sum(axis=0) / n) + t)
+    B = np.array([fwd, lat, (0.0, 0.0, 1.0)]).T
+    V = cam @ (R.T @ B)
     k_lo, k_hi = int(0.02 * (n - 1)), int(round(0.98 * (n - 1)))
     part = np.partition(V, (k_lo, k_hi), axis=0)
+    off = t @ B
+    part[k_lo] += off
+    part[k_hi] += off
     return VisibleBox(part[k_lo], part[k_hi], fwd, lat, table_z, n)
 
 

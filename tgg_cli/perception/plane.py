@@ -36,6 +36,11 @@ class TablePlane:
         n_dot_ray = _n_dot_ray(rays, n)
         return z_m * n_dot_ray + np.float32(self.offset)
 
+    def ray_dot_normal(self, intrinsics: Intrinsics, shape: tuple[int, int]) -> np.ndarray:
+        """``n . ray`` of every pixel, shape (H, W), float32, read-only; cached, so that a
+        crop's heights are ``z * ray_dot_normal[crop] + d``."""
+        return _n_dot_ray(pixel_rays(intrinsics, shape), np.asarray(self.normal, np.float32))
+
     def depth_band_mm(self, intrinsics: Intrinsics, shape: tuple[int, int], min_height: float,
                       max_height: float) -> tuple[np.ndarray, np.ndarray]:
         """Per-pixel depth band [mm] in which a reading stands min..max_height above the plane.

@@ -22,7 +22,7 @@ import numpy as np
 
 from tgg_cli.errors import InputError
 from tgg_cli.perception.features import FrameFeatures, pixel_bins
-from tgg_cli.perception.geometry import pixel_rays, scaled_intrinsics
+from tgg_cli.perception.geometry import scaled_intrinsics
 from tgg_cli.perception.plane import PlaneCache, TablePlane, scene_plane
 from tgg_cli.perception.windows import WindowProposer, colour_classes
 from tgg_cli.scene import Intrinsics
@@ -174,8 +174,8 @@ class WindowSearch:
             # 0 = no reading (no NaNs: they would poison the integral images); every
             # foreground pixel has a reading, and only foreground pixels are used
             z_m = depth[y0:y1, x0:x1].astype(np.float32) * np.float32(0.001)
-            rays = pixel_rays(K, (H, W))[y0:y1, x0:x1]
-            height = z_m * (rays @ np.asarray(plane.normal, np.float32)) + np.float32(plane.offset)
+            ndr = plane.ray_dot_normal(K, (H, W))[y0:y1, x0:x1]
+            height = z_m * ndr + np.float32(plane.offset)
         bins = pixel_bins(hsv)
         feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
         boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,

@@ -101,16 +101,18 @@ def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
     """
     contours, _ = cv2.findContours(mask.view(np.uint8) if mask.dtype == bool else mask,
                                    cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
-    out = np.zeros((len(contours), 5), np.int64)
-    k = 0
+    out = []
     for c in contours:
+        x, y, w, h = cv2.boundingRect(c)
+        # the estimate is below 3 w h (polygon area <= w h, half the perimeter < 1.5 w h):
+        # specks are dropped without measuring them
+        if 3 * w * h < min_area:
+            continue
         area = cv2.contourArea(c) + 0.5 * cv2.arcLength(c, True) + 1.0
         if area < min_area:
             continue
-        x, y, w, h = cv2.boundingRect(c)
-        out[k] = (x, y, x + w, y + h, int(round(area)))
-        k += 1
-    return out[:k]
+        out.append((x, y, x + w, y + h, int(round(area))))
+    return np.array(out, np.int64).reshape(-1, 5)
 
 
 def _owner(inner: np.ndarray, outer: np.ndarray) -> np.ndarray:
@@ -224,8 +226,9 @@ class WindowProposer:
                         ext[:, 3] = np.minimum(H, b[:, 3] + (b[:, 3] - b[:, 1]) // 4 + 1)
                         boxes.append(ext)
                         boxes.append(self._lower_layers(above, regions, fg, height, level))
+        z_hi = float(z_m.max()) if z_m is not None and z_m.size else np.inf
         for reg in regions:
-            sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW)
+            sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW, z_hi)
             if sides:
                 if fg_integral is None:
                     fg_integral = cv2.integral(fg.view(np.uint8))
@@ -269,11 +272,18 @@ class WindowProposer:
         return np.array(out, np.int64).reshape(-1, 4)
 
     def _sub_window_sides(self, reg: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
-                          focal: float | None, IH: int, IW: int) -> list[int]:
-        """Square sub-window sides [px] for a region too large to be one object, else []."""
+                          focal: float | None, IH: int, IW: int,
+                          z_hi: float = np.inf) -> list[int]:
+        """Square sub-window sides [px] for a region too large to be one object, else [].
+
+        z_hi : an upper bound of the depth [m] (a region too small at that depth is
+            too small at its own: no need to look at its pixels).
+        """
         x0, y0, x1, y1, area = (int(v) for v in reg)
         w, h = x1 - x0, y1 - y0
         if z_m is not None and focal:
+            if max(w, h) * z_hi / focal <= self.max_object_m:
+                return []
             zc = z_m[y0:y1, x0:x1][fg[y0:y1, x0:x1]]
             zc = zc[zc > 0]
             if len(zc) == 0:
@@ -295,17 +305,15 @@ class WindowProposer:
         integ : integral image of the foreground, shape (H+1, W+1).
         """
         x0, y0, x1, y1, _ = (int(v) for v in reg)
-        integ = integ[y0:y1 + 1, x0:x1 + 1]
         out = []
         for side in sides:
             bw, bh = min(side, x1 - x0), min(side, y1 - y0)
             step = max(1, int(round(side * self.stride)))
-            xs = np.arange(0, max(0, x1 - x0 - bw) + 1, step)
-            ys = np.arange(0, max(0, y1 - y0 - bh) + 1, step)
-            gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
-            cnt = integ[gy + bh, gx + bw] - integ[gy, gx + bw] - integ[gy + bh, gx] + integ[gy, gx]
-            ok = cnt >= self.min_sub_fill * bw * bh
-            gx, gy = gx[ok] + x0, gy[ok] + y0
+            xs = np.arange(x0, x0 + max(0, x1 - x0 - bw) + 1, step)[None, :]
+            ys = np.arange(y0, y0 + max(0, y1 - y0 - bh) + 1, step)[:, None]
+            cnt = integ[ys + bh, xs + bw] - integ[ys, xs + bw] - integ[ys + bh, xs] + integ[ys, xs]
+            gy, gx = np.nonzero(cnt >= self.min_sub_fill * bw * bh)
+            gx, gy = xs[0, gx], ys[gy, 0]
             out.append(np.stack([gx, gy, gx + bw, gy + bh], 1))
         return np.concatenate(out) if out else np.zeros((0, 4), np.int64)
 
