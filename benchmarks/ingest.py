@@ -11,8 +11,11 @@ mostly measures the neighbours); ``*_fps_wall`` are given too.
 
 The source is a TUM-style folder of 640x480 PNGs (depth at 5000 units per metre) with
 textured, noisy colour so that PNG decoding costs what it costs on real TUM data
-(the source's PNG sizes are printed with the results).  For the 10,000-frame runs rgb.txt/depth.txt list the same
-30 image files over and over at increasing times, which is valid TUM and keeps the
+(the source's PNG sizes are printed with the results).  Its PNGs are written as
+cv2.imwrite writes them (every row Sub-filtered); ``ingest_fps_adaptive_filters`` is
+the same ingest from PNGs with libpng's adaptive row filters (Paeth/Average rows take
+ingest's slower decoding path).  For the 10,000-frame runs rgb.txt/depth.txt list the
+same 30 image files over and over at increasing times, which is valid TUM and keeps the
 benchmark's disk use small; every frame is still decoded and encoded.
 """
 
@@ -35,8 +38,14 @@ TARGETS = {"ingest_fps": 100.0, "read_fps": 300.0, "peak_rss_mb": 300.0}
 
 
 def make_source(folder: Path, n_frames: int, n_files: int, width: int, height: int,
-                seed: int = 0) -> dict:
-    """TUM-style folder with ``n_frames`` entries cycling over ``n_files`` image pairs."""
+                seed: int = 0, png_filter: str = "opencv") -> dict:
+    """TUM-style folder with ``n_frames`` entries cycling over ``n_files`` image pairs.
+
+    png_filter : "opencv" = what cv2.imwrite writes by default (every row Sub-filtered, as
+                 OpenCV has always written PNGs); "adaptive" = libpng's per-row choice among
+                 all five filters (mostly Paeth/Average on natural images), which ingest's
+                 fast decoder hands to libpng instead of unfiltering itself
+    """
     import cv2
     import numpy as np
 
@@ -62,8 +71,11 @@ def make_source(folder: Path, n_frames: int, n_files: int, width: int, height: i
         mm = np.rint(depth_m * 1000 + rng.normal(0, 2.0, depth_m.shape))
         raw = np.clip(mm * 5, 0, 65535).astype(np.uint16)
         raw[:, :8] = 0
-        cv2.imwrite(str(folder / f"rgb/{k:04d}.png"), cv2.cvtColor(color, cv2.COLOR_RGB2BGR))
-        cv2.imwrite(str(folder / f"depth/{k:04d}.png"), raw)
+        params = [] if png_filter == "opencv" else [cv2.IMWRITE_PNG_FILTER,
+                                                    cv2.IMWRITE_PNG_ALL_FILTERS]
+        cv2.imwrite(str(folder / f"rgb/{k:04d}.png"), cv2.cvtColor(color, cv2.COLOR_RGB2BGR),
+                    params)
+        cv2.imwrite(str(folder / f"depth/{k:04d}.png"), raw, params)
         sizes.append(((folder / f"rgb/{k:04d}.png").stat().st_size,
                       (folder / f"depth/{k:04d}.png").stat().st_size))
     t0 = 1305031102.0
@@ -165,6 +177,8 @@ def main() -> None:
         log(f"making a {speed_n}-frame 640x480 TUM-style folder ...")
         png = make_source(tmp / "speed", speed_n, 30 if args.quick else 100, 640, 480)
         make_source(tmp / "memory", memory_n, 30, 640, 480, seed=1)
+        png_adaptive = make_source(tmp / "adaptive", speed_n, 30, 640, 480, seed=2,
+                                   png_filter="adaptive")
         runs = {}
         for name, n in (("speed", speed_n), ("memory", memory_n)):
             log(f"ingest {n} frames ...")
@@ -173,6 +187,8 @@ def main() -> None:
             rd = _child("read", tmp / f"{name}.mcap")
             runs[name] = {"ingest": ing, "read": rd}
             os.remove(tmp / f"{name}.mcap")
+        log(f"ingest {speed_n} frames whose PNGs use libpng's adaptive row filters ...")
+        adaptive_run = _child("ingest", tmp / "adaptive", tmp / "adaptive.mcap")
         log(f"ingest {speed_n} frames with --png (colour PNGs stored as they are) ...")
         png_run = _child("ingest", tmp / "speed", tmp / "png.mcap", png=True)
         log(f"read {speed_n} PNG frames back ...")
@@ -186,6 +202,7 @@ def main() -> None:
         "peak_rss_mb": round(max(memory["ingest"]["peak_rss_mb"], memory["read"]["peak_rss_mb"]), 1),
         "ingest_fps_wall": round(speed["ingest"]["fps_wall"], 1),
         "read_fps_wall": round(speed["read"]["fps_wall"], 1),
+        "ingest_fps_adaptive_filters": round(adaptive_run["fps"], 1),
         "ingest_fps_png": round(png_run["fps"], 1),
         "read_fps_png": round(png_read["fps"], 1),
         "ingest_fps_wall_workers2": round(workers_run["fps_wall"], 1),
@@ -197,6 +214,7 @@ def main() -> None:
                              "memory": round(memory["read"]["peak_rss_mb"], 1)},
         "recording_mb_per_frame": round(speed["ingest"]["mb_per_frame"], 3),
         "source_png_kb": png,
+        "source_png_kb_adaptive_filters": png_adaptive,
         "frame_size": [640, 480],
         "targets": TARGETS,
         "quick": bool(args.quick),
@@ -218,6 +236,9 @@ def main() -> None:
           f"{doc['read_peak_rss_mb']['memory']} at {memory_n} frames; ingest "
           f"{doc['ingest_peak_rss_mb']['speed']}, read {doc['read_peak_rss_mb']['speed']} at "
           f"{speed_n})")
+    print(f"{'ingest, adaptive-filter PNGs':28}{doc['ingest_fps_adaptive_filters']:>12.1f}{'':>10}   "
+          f"(source PNGs {png_adaptive['color_png_kb']} kB colour, "
+          f"{png_adaptive['depth_png_kb']} kB depth)")
     print(f"{'ingest --png [frames/cpu-s]':28}{doc['ingest_fps_png']:>12.1f}{'':>10}   "
           f"(read back {doc['read_fps_png']:.1f} frames/cpu-s)")
     print(f"{'ingest --workers 2 [fr/s]':28}{doc['ingest_fps_wall_workers2']:>12.1f}{'':>10}   "

@@ -1,5 +1,6 @@
-"""The fast PNG path of ingest (tgg_cli/recording/png.py) against OpenCV and against
-pixels filtered by hand, its refusals, and that ingest's output does not change."""
+"""Ingest's fast paths: the PNG decoder (tgg_cli/recording/png.py) against OpenCV and
+against pixels filtered by hand, its refusals; the image messages encoded without
+copies against foxglove-sdk; and that ingest's output does not change."""
 
 from __future__ import annotations
 
@@ -10,9 +11,13 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+from mcap.reader import make_reader
 
 from tgg_cli.recording import png
+from tgg_cli.recording import protobuf as pb
+from tgg_cli.recording import schemas as S
 from tgg_cli.recording.ingest import IngestConfig, ingest
+from tgg_cli.recording.mcap_io import McapStreamWriter
 from tgg_cli.recording.sources.base import (
     BadFrameError,
     depth_units_to_mm,
@@ -21,7 +26,7 @@ from tgg_cli.recording.sources.base import (
 )
 from tgg_cli.recording.synthetic import make_tum_folder
 
-pytestmark = pytest.mark.skipif(not png.available(), reason="isal not installed")
+needs_isal = pytest.mark.skipif(not png.available(), reason="isal not installed")
 
 FILTERS = {
     "none": cv2.IMWRITE_PNG_FILTER_NONE, "sub": cv2.IMWRITE_PNG_FILTER_SUB,
@@ -89,6 +94,7 @@ def _hand_png(img: np.ndarray, filters: np.ndarray, interlace: int = 0,
             + _chunk(b"IEND", b""))
 
 
+@needs_isal
 @pytest.mark.parametrize("shape,dtype", [((19, 23, 3), np.uint8), ((19, 23), np.uint16),
                                          ((19, 23), np.uint8), ((19, 23, 4), np.uint8),
                                          ((19, 23, 3), np.uint16)])
@@ -104,6 +110,7 @@ def test_matches_opencv_for_every_filter(shape, dtype, name):
     assert got.flags.writeable and got.flags.c_contiguous
 
 
+@needs_isal
 def test_the_files_take_the_paths_they_are_meant_to():
     """OpenCV's default writes Sub rows (numpy path); 'all' gives Paeth/Average rows
     (the stored-stream path through libpng); 'fast' mixes None/Sub/Up in runs."""
@@ -116,6 +123,7 @@ def test_the_files_take_the_paths_they_are_meant_to():
                                                         FILTERS["fast"]])[1].tobytes())) >= 2
 
 
+@needs_isal
 def test_hand_filtered_runs_and_split_idat():
     rng = np.random.default_rng(2)
     img = rng.integers(0, 256, (30, 17, 3)).astype(np.uint8)
@@ -125,6 +133,7 @@ def test_hand_filtered_runs_and_split_idat():
     np.testing.assert_array_equal(_opencv(data), img)   # the test's own encoder is right
 
 
+@needs_isal
 def test_refuses_what_it_does_not_decode():
     rng = np.random.default_rng(3)
     img = rng.integers(0, 256, (8, 9, 3)).astype(np.uint8)
@@ -178,6 +187,7 @@ def _readers_agree(tmp_path: Path, monkeypatch):
     return fast, slow
 
 
+@needs_isal
 def test_image_readers_give_the_same_arrays_with_and_without(tmp_path, monkeypatch):
     fast, slow = _readers_agree(tmp_path, monkeypatch)
     for (c1, d1), (c2, d2) in zip(fast, slow, strict=True):
@@ -198,6 +208,7 @@ def test_corrupt_png_is_still_a_bad_frame(tmp_path):
         read_depth_image(p)
 
 
+@needs_isal
 def test_ingest_output_is_byte_identical_with_and_without(tmp_path, monkeypatch):
     tum = make_tum_folder(tmp_path / "tum", n_frames=4, width=40, height=30, seed=5)
     cfg = IngestConfig(intrinsics="50,50,20,15")
@@ -205,3 +216,55 @@ def test_ingest_output_is_byte_identical_with_and_without(tmp_path, monkeypatch)
     monkeypatch.setattr(png, "_isal", None)
     ingest(tum, tmp_path / "slow.mcap", cfg)
     assert (tmp_path / "fast.mcap").read_bytes() == (tmp_path / "slow.mcap").read_bytes()
+
+
+# --- image messages without copies ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("ns", [0, 5, 10**9, 1305031102175304000, 2**40 + 7])
+@pytest.mark.parametrize("n", [0, 1, 127, 128, 16383, 16384, 300_000])
+def test_compressed_image_parts_are_foxglove_bytes(ns, n):
+    data = np.random.default_rng(n).integers(0, 256, n).astype(np.uint8)
+    for fmt in ("jpeg", "png"):
+        parts = pb.compressed_image_parts(ns, data, fmt, S.CAMERA_FRAME)
+        assert b"".join(bytes(p) for p in parts) == S.encode_compressed_image(ns, data.tobytes(), fmt)
+
+
+@pytest.mark.parametrize("ns", [0, 7, 1305031102175304000])
+@pytest.mark.parametrize("hw", [(1, 1), (2, 3), (480, 640), (0, 0)])
+def test_raw_image_parts_are_foxglove_bytes(ns, hw):
+    h, w = hw
+    depth = np.random.default_rng(h).integers(0, 65536, (h, w)).astype(np.uint16)
+    parts = pb.raw_image_parts(ns, w, h, "16UC1", 2 * w, depth, S.CAMERA_FRAME)
+    assert b"".join(bytes(p) for p in parts) == S.encode_depth(ns, depth)
+    decoded = pb.decode_raw_image(b"".join(bytes(p) for p in parts))
+    assert (decoded.width, decoded.height, decoded.step, decoded.encoding) == (w, h, 2 * w, "16UC1")
+
+
+def test_chunk_buffer_copies_parts_grows_and_validates(tmp_path):
+    """Messages given as parts are copied at once (the caller may reuse its arrays), a
+    message larger than the chunk buffer grows it, and every chunk's CRC checks out."""
+    rng = np.random.default_rng(6)
+    path = tmp_path / "m.mcap"
+    sent = []
+    with open(path, "wb") as f:
+        w = McapStreamWriter(f, chunk_size=50_000)
+        w.start()
+        sid = w.register_schema("x", "jsonschema", b"{}")
+        cid = w.register_channel("/x", "json", sid)
+        arr = np.empty(0, np.uint16)
+        for k in range(40):
+            n = int(rng.integers(0, 20_000)) if k != 17 else 400_000   # one oversized
+            arr = rng.integers(0, 65536, n).astype(np.uint16)
+            head = bytes([k])
+            w.add_message(cid, 1000 + k, (head, arr, b"end"))
+            sent.append(head + arr.tobytes() + b"end")
+            arr[:] = 0                                                   # reused by caller
+        w.add_message(cid, 2000, b"plain bytes")
+        sent.append(b"plain bytes")
+        w.finish()
+    with open(path, "rb") as f:
+        reader = make_reader(f, validate_crcs=True)
+        got = [m.data for _, _, m in reader.iter_messages(log_time_order=True)]
+        assert reader.get_summary().statistics.chunk_count > 5
+    assert got == sent

@@ -3,7 +3,8 @@
 The ``mcap`` package's writer compresses every chunk with zstd's default level (3),
 which costs more than the whole rest of ingest for raw 16-bit depth.  This writer is
 the same format with the level chosen by the caller (1 by default: ~2.5x faster,
-~25 % larger depth), message records packed directly into the chunk buffer, and every
+~25 % larger depth), message records copied once, straight into a chunk buffer that is
+reused from chunk to chunk, and every
 index the seeking reader uses (message indexes, chunk indexes, statistics, summary
 offsets, metadata indexes).  Reading goes through ``mcap.reader.make_reader``.
 
@@ -46,6 +47,16 @@ _MSG_HEAD = struct.Struct("<BQHIQQ")   # opcode, length, channel_id, sequence, l
 _MSG_FIXED = 2 + 4 + 8 + 8
 
 
+def _byte_view(buf) -> memoryview:
+    """A flat byte view of a buffer (bytes, bytearray, numpy array, ...)."""
+    m = memoryview(buf)
+    if m.nbytes == 0:
+        return memoryview(b"")
+    if not m.c_contiguous:
+        m = memoryview(m.tobytes())
+    return m if m.format == "B" and m.ndim == 1 else m.cast("B")
+
+
 class McapStreamWriter:
     """Write an MCAP file front to back, one zstd chunk at a time.
 
@@ -76,7 +87,9 @@ class McapStreamWriter:
             self._compressor = zstandard.ZstdCompressor(compression_params=params)
         self._schemas: dict[int, Schema] = {}
         self._channels: dict[int, Channel] = {}
-        self._chunk_parts: list[bytes] = []
+        # the current chunk's records, uncompressed: a buffer kept from chunk to chunk (one
+        # copy of each message, no join); _chunk_len bytes of it are in use
+        self._chunk_buf = bytearray(chunk_size + (1 << 20))
         self._chunk_len = 0
         self._chunk_start = self._chunk_end = 0
         self._chunk_index: dict[int, list[tuple[int, int]]] = {}
@@ -128,22 +141,38 @@ class McapStreamWriter:
         self._metadata_indexes.append(MetadataIndex(offset=offset, length=len(raw), name=name))
 
     # --- messages ---------------------------------------------------------------------------
-    def add_message(self, channel_id: int, log_time: int, data: bytes | memoryview,
+    def add_message(self, channel_id: int, log_time: int, data,
                     publish_time: int | None = None, sequence: int = 0) -> None:
-        """Append one message to the current chunk (``log_time`` in ns)."""
+        """Append one message to the current chunk (``log_time`` in ns).
+
+        data : the message bytes, any contiguous buffer, or a tuple/list of such buffers
+               whose concatenation is the message (copied into the chunk at once, so the
+               caller may reuse them afterwards)
+        """
         if publish_time is None:
             publish_time = log_time
-        head = _MSG_HEAD.pack(Opcode.MESSAGE, _MSG_FIXED + len(data), channel_id, sequence,
+        views = [_byte_view(p) for p in data] if isinstance(data, (tuple, list)) \
+            else [_byte_view(data)]
+        size = sum(v.nbytes for v in views)
+        head = _MSG_HEAD.pack(Opcode.MESSAGE, _MSG_FIXED + size, channel_id, sequence,
                               log_time, publish_time)
-        if not self._chunk_parts:
+        if self._chunk_len == 0:
             self._chunk_start = self._chunk_end = log_time
         else:
             self._chunk_start = min(self._chunk_start, log_time)
             self._chunk_end = max(self._chunk_end, log_time)
         self._chunk_index.setdefault(channel_id, []).append((log_time, self._chunk_len))
-        self._chunk_parts.append(head)
-        self._chunk_parts.append(bytes(data))
-        self._chunk_len += len(head) + len(data)
+        pos = self._chunk_len
+        end = pos + len(head) + size
+        buf = self._chunk_buf
+        if end > len(buf):
+            buf.extend(bytes(max(end - len(buf), len(buf) // 2)))
+        buf[pos:pos + len(head)] = head
+        pos += len(head)
+        for v in views:
+            buf[pos:pos + v.nbytes] = v
+            pos += v.nbytes
+        self._chunk_len = end
         if self._n_messages == 0:
             self._start = self._end = log_time
         else:
@@ -155,16 +184,17 @@ class McapStreamWriter:
             self._finish_chunk()
 
     def _finish_chunk(self) -> None:
-        if not self._chunk_parts:
+        if self._chunk_len == 0:
             return
-        raw = b"".join(self._chunk_parts)
-        self._chunk_parts.clear()
-        compressed = self._compressor.compress(raw)
+        n_raw = self._chunk_len
+        with memoryview(self._chunk_buf)[:n_raw] as raw:
+            compressed = self._compressor.compress(raw)
+            crc = _crc32(raw)
         chunk_start = self._offset
         compression = b"zstd"
         head = struct.pack("<BQQQQI", Opcode.CHUNK,
                            8 + 8 + 8 + 4 + 4 + len(compression) + 8 + len(compressed),
-                           self._chunk_start, self._chunk_end, len(raw), _crc32(raw))
+                           self._chunk_start, self._chunk_end, n_raw, crc)
         self._write(head + struct.pack("<I", len(compression)) + compression
                     + struct.pack("<Q", len(compressed)))
         self._write(compressed)
@@ -185,7 +215,7 @@ class McapStreamWriter:
             message_start_time=self._chunk_start, message_end_time=self._chunk_end,
             chunk_start_offset=chunk_start, chunk_length=chunk_length,
             message_index_offsets=offsets, message_index_length=self._offset - index_start,
-            compression="zstd", compressed_size=len(compressed), uncompressed_size=len(raw)))
+            compression="zstd", compressed_size=len(compressed), uncompressed_size=n_raw))
         self._chunk_index = {}
         self._chunk_len = 0
 

@@ -1,4 +1,5 @@
-"""Decode the few Foxglove protobuf messages a recording holds, without ``google.protobuf``.
+"""Decode the few Foxglove protobuf messages a recording holds, without ``google.protobuf``,
+and encode the two image messages of every frame without copying their pixels.
 
 foxglove-sdk encodes messages (``foxglove.messages.X(...).encode()``) but cannot decode
 them, and the protobuf runtime is not a dependency, so the reader parses the wire format
@@ -7,6 +8,12 @@ itself.  Only the wire format is needed: field numbers below are those of the Fo
 
 Each ``decode_*`` takes the message bytes and returns plain Python / numpy values.
 Unknown fields are skipped, so newer schema versions still read.
+
+``compressed_image_parts`` / ``raw_image_parts`` give a message as ``(head, data, tail)``:
+the bytes ``foxglove.messages.CompressedImage`` / ``RawImage`` would encode, with the
+image buffer in the middle passed through as it is (the writer copies it once, into the
+chunk), instead of foxglove-sdk's three copies of a 600 kB depth image per frame.
+Checked byte for byte against foxglove-sdk in tests/test_recording_fast.py.
 """
 
 from __future__ import annotations
@@ -218,3 +225,57 @@ class LogMsg:
 def decode_log(data: bytes) -> LogMsg:
     f = fields(data)
     return LogMsg(_timestamp_ns(f), int(_last(f, 2, 0)), _str(f, 3), _str(f, 4))
+
+
+# --- encoding (the per-frame image messages) --------------------------------------------------
+
+
+def _put_varint(value: int) -> bytes:
+    out = bytearray()
+    while value > 0x7F:
+        out.append((value & 0x7F) | 0x80)
+        value >>= 7
+    out.append(value)
+    return bytes(out)
+
+
+def _key(number: int, wire: int) -> bytes:
+    return _put_varint((number << 3) | wire)
+
+
+def _len_field(number: int, value: bytes) -> bytes:
+    """A length-delimited field; proto3 leaves out an empty one."""
+    return _key(number, _LEN) + _put_varint(len(value)) + value if value else b""
+
+
+def _fixed32_field(number: int, value: int) -> bytes:
+    return _key(number, _I32) + struct.pack("<I", value) if value else b""
+
+
+def _timestamp_field(ns: int) -> bytes:
+    """Field 1, a ``google.protobuf.Timestamp`` (always written, as foxglove-sdk does)."""
+    sec, nsec = divmod(int(ns), 1_000_000_000)
+    body = ((_key(1, _VARINT) + _put_varint(sec) if sec else b"")
+            + (_key(2, _VARINT) + _put_varint(nsec) if nsec else b""))
+    return _key(1, _LEN) + _put_varint(len(body)) + body
+
+
+def _data_head(number: int, n: int) -> bytes:
+    return _key(number, _LEN) + _put_varint(n) if n else b""
+
+
+def compressed_image_parts(ns: int, data, fmt: str, frame_id: str) -> tuple[bytes, object, bytes]:
+    """``foxglove.CompressedImage`` as (head, data, tail); data : any contiguous buffer."""
+    n = memoryview(data).nbytes
+    head = _timestamp_field(ns) + _data_head(2, n)
+    tail = _len_field(3, fmt.encode()) + _len_field(4, frame_id.encode())
+    return head, data, tail
+
+
+def raw_image_parts(ns: int, width: int, height: int, encoding: str, step: int, data,
+                    frame_id: str) -> tuple[bytes, object, bytes]:
+    """``foxglove.RawImage`` as (head, data, tail); data : contiguous buffer, rows packed."""
+    n = memoryview(data).nbytes
+    head = (_timestamp_field(ns) + _fixed32_field(2, width) + _fixed32_field(3, height)
+            + _len_field(4, encoding.encode()) + _fixed32_field(5, step) + _data_head(6, n))
+    return head, data, _len_field(7, frame_id.encode())

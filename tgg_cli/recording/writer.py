@@ -19,6 +19,7 @@ import cv2
 import numpy as np
 
 from tgg_cli.errors import InputError
+from tgg_cli.recording import protobuf as pb
 from tgg_cli.recording import schemas as S
 from tgg_cli.recording.mcap_io import McapStreamWriter
 from tgg_cli.recording.types import Annotation, FrameDetections, WorldObject
@@ -137,7 +138,8 @@ class RecordingWriter:
         self._channels[topic] = cid
         return cid
 
-    def _put(self, topic: str, ns: int, data: bytes) -> None:
+    def _put(self, topic: str, ns: int, data) -> None:
+        """data : message bytes, or a tuple of buffers that concatenate to them."""
         if self._closed:
             raise InputError(f"{self.path}: writer is closed")
         self._mcap.add_message(self._channel(topic), ns, data)
@@ -203,8 +205,11 @@ class RecordingWriter:
                                  f"{size[1]}x{size[0]} differ in size")
             size = depth_mm.shape
         ns = self._ns(t)
+        # the image messages go to the chunk as (head, pixels, tail): the same bytes as
+        # schemas.encode_compressed_image / encode_depth, without copying the pixels
         if isinstance(color, EncodedColor):
-            self._put(S.COLOR_TOPIC, ns, S.encode_compressed_image(ns, color.data, color.format))
+            self._put(S.COLOR_TOPIC, ns, pb.compressed_image_parts(ns, color.data, color.format,
+                                                                   S.CAMERA_FRAME))
         elif color is not None:
             bgr = cv2.cvtColor(color, cv2.COLOR_RGB2BGR)
             if self.png:
@@ -215,9 +220,12 @@ class RecordingWriter:
                 fmt = "jpeg"
             if not ok:
                 raise InputError(f"could not encode colour frame at t={t}")
-            self._put(S.COLOR_TOPIC, ns, S.encode_compressed_image(ns, buf.tobytes(), fmt))
-        if depth_mm is not None:
-            self._put(S.DEPTH_TOPIC, ns, S.encode_depth(ns, depth_mm))
+            self._put(S.COLOR_TOPIC, ns, pb.compressed_image_parts(ns, buf, fmt, S.CAMERA_FRAME))
+        if depth_mm is not None:   # 16UC1, little-endian, rows packed (step = 2 * width)
+            h, w = depth_mm.shape
+            self._put(S.DEPTH_TOPIC, ns, pb.raw_image_parts(
+                ns, w, h, "16UC1", 2 * w, np.ascontiguousarray(depth_mm, dtype="<u2"),
+                S.CAMERA_FRAME))
         if self._size is None:
             self._size = size
         self.n_frames += 1
