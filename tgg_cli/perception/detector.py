@@ -290,11 +290,11 @@ class Detector:
         A cheap look at the integral images first (the inner window's mean height must
         exceed that of the rest of the outer window), then :meth:`StackTest.plateau_under`.
         """
-        S = fs.features.integ if fs.features is not None else None
+        S = fs.features.integs[:2] if fs.features is not None else None
 
         def sums(b: np.ndarray) -> np.ndarray:
             x0, y0, x1, y1 = (int(v) for v in b)
-            return S[y1, x1, :2] - S[y0, x1, :2] - S[y1, x0, :2] + S[y0, x0, :2]
+            return np.array([s[y1, x1] - s[y0, x1] - s[y1, x0] + s[y0, x0] for s in S])
 
         def test(outer: int, inner: int) -> bool:
             bo, bi = crop[outer], crop[inner]

@@ -77,7 +77,8 @@ class FrameFeatures:
     """
 
     bins: np.ndarray          # (H, W) uint8 histogram bin, 255 = background
-    integ: np.ndarray         # (H+1, W+1, C) float64 integral of the moment channels
+    integs: tuple[np.ndarray, ...]  # per moment channel (fg, h, h^2, z, z^2, x, x^2; fg
+                                    # only without depth): (H+1, W+1) float64 integral
     shape: tuple[int, int]
     fx: float
     fy: float
@@ -105,19 +106,32 @@ class FrameFeatures:
             x_ray = ((np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx))
                      / np.float32(intrinsics.fx))
             xx = zz * x_ray[None, :]
-            chans = cv2.merge([fgf, hh, hh * hh, zz, zz * zz, xx, xx * xx])
+            chans = (fgf, hh, hh * hh, zz, zz * zz, xx, xx * xx)
         else:
-            chans = fgf[..., None]
-        integ = cv2.integral(chans, sdepth=cv2.CV_64F)
-        if integ.ndim == 2:
-            integ = integ[..., None]
-        return cls(hist_bins(hsv, fg, bins), integ, (H, W), float(intrinsics.fx),
+            chans = (fgf,)
+        # one integral per channel: several times cheaper than merging them into one
+        # multi-channel image first
+        integs = tuple(cv2.integral(c, sdepth=cv2.CV_64F) for c in chans)
+        return cls(hist_bins(hsv, fg, bins), integs, (H, W), float(intrinsics.fx),
                    float(intrinsics.fy), z_m is not None,
                    image_shape if image_shape is not None else (H, W))
 
-    def _sums(self, x0, y0, x1, y1) -> np.ndarray:
-        S = self.integ
-        return S[y1, x1] - S[y0, x1] - S[y1, x0] + S[y0, x0]     # (n, C)
+    @property
+    def integ(self) -> np.ndarray:
+        """All channels' integrals as one array, shape (H+1, W+1, C) (a copy)."""
+        return np.dstack(self.integs)
+
+    def _sums(self, x0, y0, x1, y1, n_channels: int | None = None) -> np.ndarray:
+        """Window sums of the first ``n_channels`` channels (all by default), shape (n, C)."""
+        W1 = self.shape[1] + 1
+        i11, i01 = y1 * W1 + x1, y0 * W1 + x1
+        i10, i00 = y1 * W1 + x0, y0 * W1 + x0
+        chans = self.integs if n_channels is None else self.integs[:n_channels]
+        out = np.empty((len(np.atleast_1d(x0)), len(chans)))
+        for c, S in enumerate(chans):
+            f = S.ravel()
+            out[:, c] = f.take(i11) - f.take(i01) - f.take(i10) + f.take(i00)
+        return out
 
     def features(self, boxes: np.ndarray) -> np.ndarray:
         """Feature matrix for windows.
@@ -152,7 +166,7 @@ class FrameFeatures:
         my = np.ceil(h * 0.25).astype(np.int64)
         ex0, ey0 = np.clip(x0 - mx, 0, W), np.clip(y0 - my, 0, H)
         ex1, ey1 = np.clip(x1 + mx, 0, W), np.clip(y1 + my, 0, H)
-        spill = np.clip((self._sums(ex0, ey0, ex1, ey1)[:, 0] - cnt) / safe, 0, 3)
+        spill = np.clip((self._sums(ex0, ey0, ex1, ey1, 1)[:, 0] - cnt) / safe, 0, 3)
         log_aspect = np.log(w / h)
         # 3x3 grids: cell c of a row spans [gx_c, max(gx_{c+1}, gx_c + 1)); the 4 corner
         # gathers give all 9 cells of every window at once, shape (n, 3, 3, channels)
@@ -163,10 +177,10 @@ class FrameFeatures:
         xs, ys = gx[:, :_GRID], gy[:, :_GRID]
         xe, ye = np.maximum(gx[:, 1:], xs + 1), np.maximum(gy[:, 1:], ys + 1)
         nc = 2 if self.has_depth else 1
-        Sg = self.integ[..., :nc]
-        ye_, ys_ = ye[:, :, None], ys[:, :, None]
-        xe_, xs_ = xe[:, None, :], xs[:, None, :]
-        cs = (Sg[ye_, xe_] - Sg[ys_, xe_] - Sg[ye_, xs_] + Sg[ys_, xs_]).reshape(n, -1, nc)
+        cell = (n, _GRID, _GRID)                        # window, row, column
+        cs = self._sums(*(np.broadcast_to(a, cell).ravel() for a in (
+            xs[:, None, :], ys[:, :, None], xe[:, None, :], ye[:, :, None])), nc).reshape(
+                n, -1, nc)
         area = np.maximum(np.diff(gy, axis=1)[:, :, None] * np.diff(gx, axis=1)[:, None, :],
                           1).reshape(n, -1)
         occ = cs[..., 0] / area

@@ -180,7 +180,7 @@ class WindowSearch:
         feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
         boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,
                                       height=height, classes=colour_classes(bins=bins),
-                                      fg_integral=feats.integ[..., 0])
+                                      fg_integral=feats.integs[0])
         X = feats.features(boxes)
         boxes = (boxes + np.array([x0, y0, x0, y0], np.int64)) * scale
         boxes[:, [0, 2]] = np.minimum(boxes[:, [0, 2]], W0)

@@ -302,20 +302,26 @@ class WindowProposer:
     def _sub_windows(self, reg: np.ndarray, sides: list[int], integ: np.ndarray) -> np.ndarray:
         """Square windows of the given sides on a grid over the region, mostly foreground.
 
+        All sides at once: window k of side s sits at ``(x0 + i step_s, y0 + j step_s)``.
         integ : integral image of the foreground, shape (H+1, W+1).
         """
-        x0, y0, x1, y1, _ = (int(v) for v in reg)
-        out = []
-        for side in sides:
-            bw, bh = min(side, x1 - x0), min(side, y1 - y0)
-            step = max(1, int(round(side * self.stride)))
-            xs = np.arange(x0, x0 + max(0, x1 - x0 - bw) + 1, step)[None, :]
-            ys = np.arange(y0, y0 + max(0, y1 - y0 - bh) + 1, step)[:, None]
-            cnt = integ[ys + bh, xs + bw] - integ[ys, xs + bw] - integ[ys + bh, xs] + integ[ys, xs]
-            gy, gx = np.nonzero(cnt >= self.min_sub_fill * bw * bh)
-            gx, gy = xs[0, gx], ys[gy, 0]
-            out.append(np.stack([gx, gy, gx + bw, gy + bh], 1))
-        return np.concatenate(out) if out else np.zeros((0, 4), np.int64)
+        x0, y0, x1, y1 = (int(v) for v in reg[:4])
+        rw, rh = x1 - x0, y1 - y0
+        bw = np.minimum(sides, rw)
+        bh = np.minimum(sides, rh)
+        step = np.maximum(1, np.round(np.asarray(sides, float) * self.stride).astype(np.int64))
+        nx = np.maximum(0, rw - bw) // step + 1
+        ny = np.maximum(0, rh - bh) // step + 1
+        count = nx * ny
+        sid = np.repeat(np.arange(len(sides)), count)
+        local = np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count)
+        st, nxs = step[sid], nx[sid]
+        gx = x0 + (local % nxs) * st
+        gy = y0 + (local // nxs) * st
+        ex, ey = gx + bw[sid], gy + bh[sid]
+        cnt = integ[ey, ex] - integ[gy, ex] - integ[ey, gx] + integ[gy, gx]
+        ok = cnt >= self.min_sub_fill * (bw * bh)[sid]
+        return np.stack([gx[ok], gy[ok], ex[ok], ey[ok]], 1)
 
 
 def _dominant_class(classes: np.ndarray, mask: np.ndarray, boxes: np.ndarray) -> np.ndarray:
