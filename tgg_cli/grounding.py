@@ -52,6 +52,7 @@ from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 STATUSES = frozenset({"ok", "ambiguous", "no-referent", "not-understood"})
 _STATIC = (CLASSES | PROPERTIES) - {"Human", "Robot", "Table", "Bin"}
 _NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
+UNSEEN_FRAMES = 3    # object_states: unseen this many frames before a window -> starts unseen
 COMPATIBLE = 0.5   # see TemporalGrounder._referents: "fits the description" for a set member
 
 
@@ -220,6 +221,7 @@ class TemporalGrounder:
         self.static_window = static_window
         self.horizon = horizon
         self.odds_ratio = odds_ratio
+        self._follower: ObjectFollower | None = None
         self._compat: dict[str, dict[str, float]] = {}   # per-frame fit of the last description
         self._dcg = dcg
         self._tracker = tracker
@@ -322,9 +324,12 @@ class TemporalGrounder:
                 return {v: {} for p in preds if p.name in EVENTS for v in p.args}, None
             return self._static(preds), {"t0": t0, "t1": t1, "source": "world model"}
         try:
-            # the tracker ties tracks to symbols at the first frame and reads nothing
-            # after the window's end; the same list each time keeps its lattice cached
-            res = self.tracker.ground(self.frames, preds, self.world, window=(t0, t1))
+            if has_event:
+                # the tracker ties tracks to symbols at the first frame and reads nothing
+                # after the window's end; the same list each time keeps its lattice cached
+                res = self.tracker.ground(self.frames, preds, self.world, window=(t0, t1))
+            else:
+                res = self._ground_now(preds, t0, t1)
         except (GroundingError, InputError):
             if has_event:
                 return {v: {} for p in preds if p.name in EVENTS for v in p.args}, None
@@ -342,6 +347,26 @@ class TemporalGrounder:
         elif not has_event:
             ev = {"t0": round(t0, 3), "t1": round(t1, 3), "source": "scene"}
         return dists, ev
+
+    def _ground_now(self, preds: list[Predicate], t0: float, t1: float) -> Any:
+        """The sentence tracker over the window only, for a description of the present.
+
+        A description without an event ("the fruit on the table") is about where the
+        objects are now: each object's pose at the window's start comes from following
+        it through the frames before (:class:`ObjectFollower`, incremental), and an
+        object unseen for ``UNSEEN_FRAMES`` frames before the window (in the hand,
+        hidden) starts it unseen (``SentenceTracker.ground_present``).
+        """
+        frames = self._frames_in(t0, t1)
+        if self._follower is None or self._follower.t_ >= t0:
+            self._follower = ObjectFollower(self.world)
+        self._follower.advance(self.frames[: bisect.bisect_left(self._times, t0)], t0)
+        now, missed = self._follower.objects(), self._follower.missed()
+        world = [now[o.id] for o in self.world]
+        if not hasattr(self.tracker, "ground_present"):      # a tracker without it
+            return self.tracker.ground(frames, preds, world, window=(t0, t1))
+        unseen = {o for o, m in missed.items() if m >= UNSEEN_FRAMES}
+        return self.tracker.ground_present(frames, preds, world, unseen=unseen)
 
     def _static_distributions(self, res: Any, *, per_frame: bool = False
                               ) -> dict[str, dict[str, float]]:
@@ -582,6 +607,13 @@ class TemporalGrounder:
         """r(o) for K: singular subjects give their distribution, sets their membership."""
         if v in set_variables(clause) or v in _conjunctions(clause.tree):
             return dict(members.get(v, {}))
+        if v in self._compat:
+            # a description of the present: every object that fits it about as well as
+            # the best one (at least COMPATIBLE times as likely) is measured as a
+            # referent, so that partial statements fuse (paper Fig. 4e)
+            d = dists.get(v, {})
+            mx = max(d.values(), default=0.0)
+            return {o: min(1.0, p / (COMPATIBLE * mx)) for o, p in d.items()} if mx > 0 else {}
         return dict(dists.get(v, {}))
 
     def _resolve_pending(self, t: float, final: bool = False) -> None:
@@ -782,48 +814,102 @@ class TemporalGrounder:
 def objects_at(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
                gate: float = 0.08, gate_growth: float = 0.03,
                hand_radius: float = 0.12) -> dict[str, WorldObject]:
+    """The world's objects with their poses at time ``t`` (see :func:`object_states`)."""
+    return object_states(world, frames, t, gate=gate, gate_growth=gate_growth,
+                         hand_radius=hand_radius)[0]
+
+
+def object_states(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
+                  gate: float = 0.08, gate_growth: float = 0.03, hand_radius: float = 0.12
+                  ) -> tuple[dict[str, WorldObject], dict[str, int]]:
     """The world's objects with their poses at time ``t``, followed through the detections.
 
-    Each object starts at its known initial pose and is associated, frame by frame,
-    with the nearest unclaimed non-hand detection whose class is compatible (greedy
-    assignment on a distance scaled by the class probability).  The gate widens by
-    ``gate_growth`` for every frame the object went unseen (occluded by the hand,
-    carried), so an object put down elsewhere is picked up again.  The plan needs
-    where the objects are now, not where they started.
+    Returns (objects, missed): each object with its last seen pose, and for each the
+    number of frames up to ``t`` it has gone unseen since (0 = seen in the last frame).
+    See :class:`ObjectFollower`.
     """
-    import dataclasses
+    follower = ObjectFollower(world, gate=gate, gate_growth=gate_growth, hand_radius=hand_radius)
+    follower.advance(frames, t)
+    return follower.objects(), follower.missed()
 
-    import numpy as np
 
-    ids = [o.id for o in world]
-    pos = np.array([o.position for o in world], dtype=float).reshape(-1, 3)
-    missed = np.zeros(len(world))
-    for f in frames:
-        if f.t > t:
-            break
-        hands = [np.asarray(d.centre) for d in f.detections if d.cls.get("hand", 0.0) >= 0.5]
-        # a carried object merges with the hand into one detection: nothing within
-        # hand_radius of a hand is trusted as a resting object's pose
-        dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
-                and all(np.linalg.norm(np.asarray(d.centre) - h) > hand_radius for h in hands)]
-        if not dets or not len(world):
-            missed += 1
-            continue
-        c = np.array([d.centre for d in dets], dtype=float)
-        pc = np.array([[max(d.cls.get(o.cls, 0.0), 0.05) for d in dets] for o in world])
-        dist = np.linalg.norm(pos[:, None, :] - c[None, :, :], axis=2)
-        cost = dist / np.sqrt(pc)
-        limit = (gate + gate_growth * missed)[:, None]
-        seen = np.zeros(len(world), bool)
-        used = np.zeros(len(dets), bool)
-        for flat in np.argsort(cost, axis=None):
-            i, j = divmod(int(flat), len(dets))
-            if seen[i] or used[j] or dist[i, j] > limit[i, 0]:
+class ObjectFollower:
+    """Follows each world object through the detections, frame by frame.
+
+    Each object starts at its known initial pose and is associated with the nearest
+    unclaimed non-hand detection whose class is compatible (greedy assignment on a
+    distance scaled by the class probability).  The gate widens by ``gate_growth``
+    for every frame the object went unseen (occluded by the hand, carried), so an
+    object put down elsewhere is picked up again.  The plan needs where the objects
+    are now, not where they started; a description of the present ties tracks to
+    symbols where the objects are now.  :meth:`advance` only reads frames it has not
+    seen, so following an accruing recording costs O(new frames).
+
+    pos_ : array, shape (n_objects, 3) — last seen centres [m], world frame.
+    missed_ : array, shape (n_objects,) — frames unseen since.
+    t_ : time of the last frame read [s].
+    """
+
+    def __init__(self, world: list[WorldObject], *, gate: float = 0.08,
+                 gate_growth: float = 0.03, hand_radius: float = 0.12) -> None:
+        import numpy as np
+
+        self.world = list(world)
+        self.gate, self.gate_growth, self.hand_radius = gate, gate_growth, hand_radius
+        self.pos_ = np.array([o.position for o in self.world], dtype=float).reshape(-1, 3)
+        self.missed_ = np.zeros(len(self.world))
+        self.t_ = -np.inf
+        self._n = 0            # frames of the last sequence read
+
+    def advance(self, frames: Sequence[FrameDetections], t: float) -> ObjectFollower:
+        """Read the frames of ``frames`` (sorted by time) after the last one read, up to ``t``."""
+        import numpy as np
+
+        start = self._n if self._n <= len(frames) and (
+            self._n == 0 or frames[self._n - 1].t == self.t_) else 0
+        if start == 0 and self._n:
+            self.__init__(self.world, gate=self.gate, gate_growth=self.gate_growth,
+                          hand_radius=self.hand_radius)
+        world, pos = self.world, self.pos_
+        k = start
+        for f in frames[start:]:
+            if f.t > t:
+                break
+            k += 1
+            self.t_ = f.t
+            hands = [np.asarray(d.centre) for d in f.detections if d.cls.get("hand", 0.0) >= 0.5]
+            # a carried object merges with the hand into one detection: nothing within
+            # hand_radius of a hand is trusted as a resting object's pose
+            dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
+                    and all(np.linalg.norm(np.asarray(d.centre) - h) > self.hand_radius
+                            for h in hands)]
+            if not dets or not len(world):
+                self.missed_ += 1
                 continue
-            pos[i], seen[i], used[j] = c[j], True, True
-        missed = np.where(seen, 0, missed + 1)
-    return {oid: dataclasses.replace(o, position=tuple(float(v) for v in pos[k]))
-            for k, (oid, o) in enumerate(zip(ids, world, strict=True))}
+            c = np.array([d.centre for d in dets], dtype=float)
+            pc = np.array([[max(d.cls.get(o.cls, 0.0), 0.05) for d in dets] for o in world])
+            dist = np.linalg.norm(pos[:, None, :] - c[None, :, :], axis=2)
+            cost = dist / np.sqrt(pc)
+            limit = self.gate + self.gate_growth * self.missed_
+            seen = np.zeros(len(world), bool)
+            used = np.zeros(len(dets), bool)
+            for flat in np.argsort(cost, axis=None):
+                i, j = divmod(int(flat), len(dets))
+                if seen[i] or used[j] or dist[i, j] > limit[i]:
+                    continue
+                pos[i], seen[i], used[j] = c[j], True, True
+            self.missed_ = np.where(seen, 0, self.missed_ + 1)
+        self._n = k
+        return self
+
+    def objects(self) -> dict[str, WorldObject]:
+        import dataclasses
+
+        return {o.id: dataclasses.replace(o, position=tuple(float(v) for v in self.pos_[k]))
+                for k, o in enumerate(self.world)}
+
+    def missed(self) -> dict[str, int]:
+        return {o.id: int(m) for o, m in zip(self.world, self.missed_, strict=True)}
 
 
 def _phrases(tree: Phrase) -> list[Phrase]:

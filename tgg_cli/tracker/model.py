@@ -20,17 +20,18 @@ the normalised max-marginals of that tie.
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from tgg_cli.errors import InputError, ModelError
+from tgg_cli.errors import GroundingError, InputError, ModelError
 from tgg_cli.language.forms import EVENTS, PERCEPTUAL, RELATIONS, SUPERLATIVES, Predicate
 from tgg_cli.recording.types import FrameDetections, WorldObject
 from tgg_cli.tracker.lattice import DetectionLattice
@@ -157,6 +158,8 @@ class SentenceTracker:
         least one property, or the person) may follow: its best-scoring ones
         (candidate pruning; 0 = all)
     max_candidates_generic : the same for a variable with at most a class
+    present_reacquire, present_identity_sigma : ``reacquire`` and ``identity_sigma``
+        of :meth:`ground_present` (a description of the present, over its window)
     """
 
     def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
@@ -171,7 +174,8 @@ class SentenceTracker:
                  attribute_mismatch: float = -2.3, static_weight: float = 5.0,
                  relation_scale: float = 0.015, temperature: float = 1.0,
                  velocity_lag: float = 0.25, coasting: int = 3, max_candidates: int = 4,
-                 max_candidates_generic: int = 8) -> None:
+                 max_candidates_generic: int = 8, present_reacquire: float = -30.0,
+                 present_identity_sigma: float = 0.01) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()
@@ -200,6 +204,8 @@ class SentenceTracker:
         self.coasting = coasting
         self.max_candidates = max_candidates
         self.max_candidates_generic = max_candidates_generic
+        self.present_reacquire = present_reacquire
+        self.present_identity_sigma = present_identity_sigma
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
@@ -207,7 +213,7 @@ class SentenceTracker:
              "unseen_per_attribute", "held_slots", "held_score", "identity_sigma", "identity_unseen", "identity_unseen_held",
              "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
-             "max_candidates_generic")
+             "max_candidates_generic", "present_reacquire", "present_identity_sigma")
 
     # ------------------------------------------------------------------ io
     @classmethod
@@ -276,6 +282,36 @@ class SentenceTracker:
         prob = self.build(self.lattice(frames), predicates, world, window=window)
         vit = factorial_viterbi(prob.components, prob.factors, prob.lat.n_frames)
         return self.result(prob, vit)
+
+    def ground_present(self, frames: Sequence[FrameDetections], predicates: list[Predicate],
+                       world: list[WorldObject], *, unseen: Collection[str] = ()
+                       ) -> TrackerResult:
+        """Ground a description of the present ("the fruit on the table") over a window.
+
+        ``frames`` are only the window's; ``world`` holds each object's pose at the
+        window's start (followed through the frames before it, e.g. by
+        :class:`tgg_cli.grounding.ObjectFollower`) and ``unseen`` the objects not seen
+        just before it (in the hand, hidden), which start the window unseen.  Tying
+        tracks to symbols at the recording's first frame instead would let a track
+        leave its object (carried away, hidden) and take up another object's detection
+        that fits the description better, so that both symbols score alike.  Here the
+        tie is tight (``present_identity_sigma``) because the poses are fresh, and a
+        lost track does not re-acquire another detection inside the window
+        (``present_reacquire``).
+        """
+        import dataclasses
+
+        frames = list(frames)
+        if not frames:
+            raise GroundingError("no frames in the window")
+        trk = copy.copy(self)
+        trk.reacquire, trk.identity_sigma = self.present_reacquire, self.present_identity_sigma
+        trk._lattice_cache = None
+        lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting,
+                                           held=self.held_slots)
+        hidden = set(unseen)
+        world = [dataclasses.replace(o, on=None) if o.id in hidden else o for o in world]
+        return trk.ground(lat, predicates, world, window=(frames[0].t, frames[-1].t))
 
     def action_scores(self, frames: Sequence[FrameDetections] | DetectionLattice,
                       world: list[WorldObject], *, window: tuple[float, float] | None = None

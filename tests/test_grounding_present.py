@@ -1,0 +1,83 @@
+"""Descriptions of the present ("the fruit on the table") are grounded where the
+objects are now: the sentence tracker over the window only, symbols tied to tracks by
+following each object through the frames before it (ObjectFollower)."""
+
+from __future__ import annotations
+
+import pytest
+
+from tgg_cli.grounding import ObjectFollower, TemporalGrounder, object_states
+from tgg_cli.recording.types import Detection, FrameDetections, Utterance, WorldObject
+
+CLASSES = ("fruit", "cup", "box", "can", "hand")
+
+
+def det(c, cls, colour="green", size="small", ext=(0.06, 0.06, 0.05)):
+    p = {k: (0.96 if k == cls else 0.01) for k in CLASSES}
+    col = {k: (0.96 if k == colour else 0.02) for k in ("red", "green", "yellow")}
+    sz = {k: (0.95 if k == size else 0.05) for k in ("small", "large")}
+    return Detection((0, 0, 10, 10), p, col, sz, tuple(c), ext, 0.95)
+
+
+def carried_fruit_frames(n=75, lift_at=30):
+    """o2 (green lime) rests on the table; o3 (yellow lemon) is lifted at frame
+    ``lift_at`` and carried in the hand (merged with it: no detection of its own)."""
+    frames = []
+    for k in range(n):
+        t = k / 15
+        dets = [det((0.90, 0.07, -0.125), "fruit", "green"),
+                det((0.70, -0.30, -0.10), "cup", "yellow", "large", (0.09, 0.09, 0.1))]
+        if k < lift_at - 6:
+            dets.append(det((0.88, -0.09, -0.123), "fruit", "yellow"))
+            dets.append(det((1.10, -0.10, 0.05), "hand", "red"))
+        elif k < lift_at:        # the hand reaches it
+            dets.append(det((0.88, -0.09, -0.123), "fruit", "yellow"))
+            dets.append(det((0.88, -0.09, -0.03), "hand", "red"))
+        else:                    # carried up and held
+            z = min(0.05, -0.08 + 0.01 * (k - lift_at))
+            dets.append(det((0.88, -0.09, z), "hand", "red", ext=(0.1, 0.1, 0.12)))
+        frames.append(FrameDetections(t, dets))
+    return frames
+
+
+WORLD = [WorldObject("o2", "fruit", "green", "small", (0.90, 0.07, -0.125), (0.05,) * 3),
+         WorldObject("o3", "fruit", "yellow", "small", (0.88, -0.09, -0.123), (0.07, 0.05, 0.05)),
+         WorldObject("o6", "cup", "yellow", "large", (0.70, -0.30, -0.10), (0.09, 0.09, 0.1))]
+
+
+def test_a_carried_object_is_not_on_the_table():
+    frames = carried_fruit_frames()
+    g = TemporalGrounder(WORLD, frames)
+    step = g.step(Utterance(frames[-1].t, "The small fruit on the table is mine."))
+    assert step.status == "ok", step.to_json()
+    b = g.state.belief("Mine", ["o2", "o3"])
+    assert b["o2"] > 0.9 and b["o3"] < 0.6, b
+
+
+def test_partial_statements_fuse_to_one_object():
+    frames = carried_fruit_frames(lift_at=1000)       # nothing is lifted
+    g = TemporalGrounder(WORLD, frames)
+    t = frames[-1].t
+    g.step(Utterance(t, "The yellow object is mine."))     # o3 or o6
+    g.step(Utterance(t, "The fruit on the table is mine."))  # o2 or o3
+    step = g.step(Utterance(t + 0.1, "Point at my fruit."))
+    assert step.status == "ok" and step.targets == ["o3"], step.to_json()
+
+
+def test_follower_is_incremental():
+    frames = carried_fruit_frames()
+    f = ObjectFollower(WORLD)
+    for k in (10, 31, 50, 75):
+        f.advance(frames[:k], frames[k - 1].t)
+    now, missed = object_states(WORLD, frames, frames[-1].t)
+    assert f.objects() == now and f.missed() == missed
+    assert missed["o3"] >= 40 and missed["o2"] == 0
+
+
+def test_ground_present_needs_frames():
+    from tgg_cli.errors import GroundingError
+    from tgg_cli.language.forms import Predicate
+    from tgg_cli.tracker.model import SentenceTracker
+
+    with pytest.raises(GroundingError):
+        SentenceTracker.load().ground_present([], [Predicate("Fruit", ("x",))], WORLD)
