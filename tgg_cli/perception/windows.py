@@ -134,11 +134,14 @@ class WindowProposer:
     min_area_frac : smallest component kept, as a fraction of the image area.
     max_regions : keep at most this many regions (largest first).
     scales : without depth, sub-window sides as fractions of a large region's size.
-    stride : sub-window step as a fraction of the sub-window size.
+    stride : without depth, sub-window step as a fraction of the sub-window size.
     large_region_frac : without depth, regions whose box exceeds this fraction of the
         image's smaller side get sub-windows (sizes ``scales`` of the region).
     max_object_m : with depth, regions larger than this [m] get sub-windows.
-    sub_window_m : with depth, the sub-windows' sides [m].
+    sub_window_m : with depth, the sub-windows' sides [m] (no 6 cm side: on the held-out
+        frames, the windows that only it proposed were false positives 3 times in 4).
+    sub_window_stride : with depth, sub-window step as a fraction of its side (a grid of
+        touching windows at each scale).
     min_sub_fill : sub-windows need at least this foreground fraction.
     depth_jump : depth discontinuity [m] that cuts segments.
     levels : heights above the table [m] whose level sets give more regions (an
@@ -152,7 +155,8 @@ class WindowProposer:
     def __init__(self, min_area_frac: float = 0.0003, max_regions: int = 24,
                  scales: tuple[float, ...] = (0.35, 0.5, 0.7), stride: float = 0.5,
                  large_region_frac: float = 0.3, max_object_m: float = 0.24,
-                 sub_window_m: tuple[float, ...] = (0.06, 0.09, 0.13, 0.19),
+                 sub_window_m: tuple[float, ...] = (0.09, 0.13, 0.19),
+                 sub_window_stride: float = 1.0,
                  min_sub_fill: float = 0.45, depth_jump: float = 0.025,
                  levels: tuple[float, ...] = (0.045, 0.075, 0.11), max_windows: int = 160,
                  min_lower_margin: float = 0.25, min_lower_margin_px: int = 3):
@@ -163,6 +167,7 @@ class WindowProposer:
         self.large_region_frac = large_region_frac
         self.max_object_m = max_object_m
         self.sub_window_m = sub_window_m
+        self.sub_window_stride = sub_window_stride
         self.min_sub_fill = min_sub_fill
         self.depth_jump = depth_jump
         self.levels = levels
@@ -232,7 +237,8 @@ class WindowProposer:
             if sides:
                 if fg_integral is None:
                     fg_integral = cv2.integral(fg.view(np.uint8))
-                boxes.append(self._sub_windows(reg, sides, fg_integral))
+                stride = self.sub_window_stride if z_m is not None and focal else self.stride
+                boxes.append(self._sub_windows(reg, sides, fg_integral, stride))
         out = np.unique(np.concatenate(boxes).astype(np.int64), axis=0)
         out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0, W)
         out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0, H)
@@ -299,7 +305,8 @@ class WindowProposer:
             sides = [int(round(s * max(w, h))) for s in self.scales]
         return sorted({s for s in sides if 4 <= s < max(w, h)})
 
-    def _sub_windows(self, reg: np.ndarray, sides: list[int], integ: np.ndarray) -> np.ndarray:
+    def _sub_windows(self, reg: np.ndarray, sides: list[int], integ: np.ndarray,
+                     stride: float) -> np.ndarray:
         """Square windows of the given sides on a grid over the region, mostly foreground.
 
         All sides at once: window k of side s sits at ``(x0 + i step_s, y0 + j step_s)``.
@@ -309,7 +316,7 @@ class WindowProposer:
         rw, rh = x1 - x0, y1 - y0
         bw = np.minimum(sides, rw)
         bh = np.minimum(sides, rh)
-        step = np.maximum(1, np.round(np.asarray(sides, float) * self.stride).astype(np.int64))
+        step = np.maximum(1, np.round(np.asarray(sides, float) * stride).astype(np.int64))
         nx = np.maximum(0, rw - bw) // step + 1
         ny = np.maximum(0, rh - bh) // step + 1
         count = nx * ny
