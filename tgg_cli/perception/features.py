@@ -78,7 +78,8 @@ class FrameFeatures:
 
     bins: np.ndarray          # (H, W) uint8 histogram bin, 255 = background
     integs: tuple[np.ndarray, ...]  # per moment channel (fg, h, h^2, z, z^2, x, x^2; fg
-                                    # only without depth): (H+1, W+1) float64 integral
+                                    # only without depth): (H+1, W+1) integral (int32
+                                    # for the fg count, else float64)
     shape: tuple[int, int]
     fx: float
     fy: float
@@ -98,20 +99,21 @@ class FrameFeatures:
         ``bins`` : :func:`pixel_bins` of ``hsv`` when already computed.
         """
         H, W = fg.shape
-        fgf = fg.astype(np.float32)
+        fg8 = np.ascontiguousarray(fg).view(np.uint8)
+        # one integral per channel (several times cheaper than merging them into one
+        # multi-channel image first); the pixel count exactly, as int32
+        integs = [cv2.integral(fg8)]
         if z_m is not None and height is not None:
             # z_m, height must be finite (0 for no reading); background pixels are zeroed
-            zz = z_m * fgf
-            hh = height * fgf
+            zz = cv2.bitwise_and(z_m, z_m, mask=fg8)
+            hh = cv2.bitwise_and(height, height, mask=fg8)
             x_ray = ((np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx))
                      / np.float32(intrinsics.fx))
             xx = zz * x_ray[None, :]
-            chans = (fgf, hh, hh * hh, zz, zz * zz, xx, xx * xx)
-        else:
-            chans = (fgf,)
-        # one integral per channel: several times cheaper than merging them into one
-        # multi-channel image first
-        integs = tuple(cv2.integral(c, sdepth=cv2.CV_64F) for c in chans)
+            for c in (hh, cv2.multiply(hh, hh), zz, cv2.multiply(zz, zz), xx,
+                      cv2.multiply(xx, xx)):
+                integs.append(cv2.integral(c, sdepth=cv2.CV_64F))
+        integs = tuple(integs)
         return cls(hist_bins(hsv, fg, bins), integs, (H, W), float(intrinsics.fx),
                    float(intrinsics.fy), z_m is not None,
                    image_shape if image_shape is not None else (H, W))

@@ -103,21 +103,27 @@ class CentreModel:
 
     def apply(self, vb: VisibleBox, cls: str) -> tuple[np.ndarray, np.ndarray]:
         """Centre and extent (world x, y, z) [m] for a visible box of class ``cls``."""
-        k = np.asarray(self.centre_k_.get(cls, [0.0, 0.0, 0.0]))
-        s = np.asarray(self.extent_s_.get(cls, [1.0, 1.0, 1.0]))
-        lo, hi = vb.lo.copy(), vb.hi.copy()
-        if lo[2] - vb.table_z < ON_TABLE_TOLERANCE:
-            lo[2] = vb.table_z
-        mid = (lo + hi) / 2
-        width = max(hi[1] - lo[1], 1e-3)
-        c_view = mid + np.array([k[0] * width, k[1] * width, 0.0])
-        e_view = (hi - lo) * np.array([s[0], s[1], 1.0 if lo[2] == vb.table_z else s[2]])
-        centre = c_view[0] * vb.forward + c_view[1] * vb.lateral + np.array([0, 0, c_view[2]])
+        # plain floats: these are 3-vectors, numpy's per-call cost would dominate
+        k0, k1, _ = self.centre_k_.get(cls, (0.0, 0.0, 0.0))
+        s0, s1, s2 = self.extent_s_.get(cls, (1.0, 1.0, 1.0))
+        lo0, lo1, lo2 = vb.lo.tolist()
+        hi0, hi1, hi2 = vb.hi.tolist()
+        on_support = lo2 - vb.table_z < ON_TABLE_TOLERANCE
+        if on_support:
+            lo2 = vb.table_z
+        width = max(hi1 - lo1, 1e-3)
+        c0 = (lo0 + hi0) / 2 + k0 * width
+        c1 = (lo1 + hi1) / 2 + k1 * width
+        c2 = (lo2 + hi2) / 2 + 0.0
+        e0, e1 = (hi0 - lo0) * s0, (hi1 - lo1) * s1
+        e2 = (hi2 - lo2) * (1.0 if lo2 == vb.table_z else s2)
+        f0, f1, f2 = vb.forward.tolist()
+        l0, l1, l2 = vb.lateral.tolist()
+        centre = np.array([c0 * f0 + c1 * l0 + 0.0, c0 * f1 + c1 * l1 + 0.0,
+                           c0 * f2 + c1 * l2 + c2])
         # extent along world axes of the view-aligned box
-        fx, fy = abs(vb.forward[0]), abs(vb.forward[1])
-        ex = e_view[0] * fx + e_view[1] * fy
-        ey = e_view[0] * fy + e_view[1] * fx
-        return centre, np.array([ex, ey, e_view[2]])
+        fx, fy = abs(f0), abs(f1)
+        return centre, np.array([e0 * fx + e1 * fy, e0 * fy + e1 * fx, e2])
 
 
 def view_axes(world_from_camera: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -224,3 +230,4 @@ def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
     centre = foot + fwd * width / 2
     centre[2] = table_z + tall / 2
     return centre, np.array([width, width, tall])
+

@@ -76,20 +76,24 @@ def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float
 
     Returns edge : array, shape (H, W), bool.
     """
-    edge = np.zeros(classes.shape, bool)
-    dx = classes[:, 1:] != classes[:, :-1]
-    dy = classes[1:, :] != classes[:-1, :]
+    # OpenCV's element-wise operations: 0/255 masks, several times faster than numpy's
+    c = np.ascontiguousarray(classes)
+    dx = cv2.compare(c[:, 1:], c[:, :-1], cv2.CMP_NE)
+    dy = cv2.compare(c[1:, :], c[:-1, :], cv2.CMP_NE)
     if z_m is not None:
-        with np.errstate(invalid="ignore"):
-            dx |= np.abs(z_m[:, 1:] - z_m[:, :-1]) > depth_jump
-            dy |= np.abs(z_m[1:, :] - z_m[:-1, :]) > depth_jump
+        z = np.ascontiguousarray(z_m, np.float32)
+        jump = float(np.float32(depth_jump))
+        dx = cv2.bitwise_or(dx, cv2.compare(cv2.absdiff(z[:, 1:], z[:, :-1]), jump,
+                                            cv2.CMP_GT))
+        dy = cv2.bitwise_or(dy, cv2.compare(cv2.absdiff(z[1:, :], z[:-1, :]), jump,
+                                            cv2.CMP_GT))
     # both sides of every edge: with one side only, 8-connected components leak across
     # the cut diagonally (the hand stayed joined to the sleeve)
-    edge[:, 1:] |= dx
-    edge[:, :-1] |= dx
-    edge[1:, :] |= dy
-    edge[:-1, :] |= dy
-    return edge
+    edge = np.zeros(c.shape, np.uint8)
+    for dst, src in ((edge[:, 1:], dx), (edge[:, :-1], dx), (edge[1:, :], dy),
+                     (edge[:-1, :], dy)):
+        cv2.bitwise_or(dst, src, dst=dst)
+    return cv2.min(edge, 1).view(bool)
 
 
 def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
