@@ -81,3 +81,37 @@ def test_ground_present_needs_frames():
 
     with pytest.raises(GroundingError):
         SentenceTracker.load().ground_present([], [Predicate("Fruit", ("x",))], WORLD)
+
+
+def _two_boxes(names):
+    world = [WorldObject("o7", "box", "red", "large", (0.86, -0.06, -0.12), (0.16, 0.21, 0.06),
+                         name=names[0]),
+             WorldObject("o8", "box", "yellow", "small", (0.87, 0.26, -0.13), (0.09, 0.11, 0.035),
+                         name=names[1])]
+    frames = [FrameDetections(k / 15, [
+        det((0.86, -0.06, -0.12), "box", "red", "large", (0.16, 0.21, 0.06)),
+        det((0.87, 0.26, -0.13), "box", "yellow", "small", (0.09, 0.11, 0.035))])
+        for k in range(30)]
+    return world, frames
+
+
+@pytest.mark.parametrize("names,text,expect", [
+    (("cracker box", "gelatin box"), "The cracker box is my snack.", {"o7"}),
+    (("cracker box", "gelatin box"), "The gelatin box on the table is my snack.", {"o8"}),
+    ((None, None), "The cracker box is my snack.", {"o7", "o8"}),           # unknown names
+    (("cracker box", "gelatin box"), "The shiny box is my snack.", {"o7", "o8"}),  # no name
+])
+def test_object_names_narrow_a_reference(names, text, expect):
+    world, frames = _two_boxes(names)
+    g = TemporalGrounder(world, frames)
+    g.step(Utterance(frames[-1].t, text))
+    b = g.state.belief("Snack", ["o7", "o8"])
+    assert {o for o, p in b.items() if p > 0.8} == expect, b
+
+
+def test_world_object_name_round_trips():
+    o = WorldObject("o1", "can", "red", "small", (0.7, 0.0, -0.1), (0.066, 0.066, 0.1),
+                    name="soup can")
+    assert WorldObject.from_json(o.to_json()) == o
+    bare = WorldObject("o2", "cup", None, None, (0.7, 0.1, -0.1), (0.06,) * 3)
+    assert "name" not in bare.to_json() and WorldObject.from_json(bare.to_json()) == bare

@@ -46,6 +46,8 @@ from tgg_cli.language.forms import (
     Predicate,
     is_fact,
 )
+from tgg_cli.language.lexicon import lookup
+from tgg_cli.language.semantics import fact_name, singular
 from tgg_cli.recording.types import OBJECT_CLASSES, FrameDetections, Utterance, WorldObject
 from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 
@@ -442,6 +444,7 @@ class TemporalGrounder:
             for a in p.args[:1]:
                 by_var.setdefault(a, []).append(p)
         conj = _conjunctions(clause.tree)
+        names = self._name_words(clause)
         out_d: dict[str, dict[str, float]] = {}
         out_m: dict[str, dict[str, float]] = {}
         for v in variables:
@@ -452,7 +455,7 @@ class TemporalGrounder:
                 continue
             d = dict(dists.get(v, uniform)) if any(p.name in PERCEPTUAL for p in preds) \
                 or v in dists else dict(uniform)
-            d = self._symbol_mask(d, preds)
+            d = self._name_mask(self._symbol_mask(d, preds), names.get(v, ()))
             ana = [p for p in preds if p.name in ANAPHORA]
             if ana:
                 ante = self.antecedent_ or {}
@@ -470,7 +473,8 @@ class TemporalGrounder:
             facts = [p for p in preds if is_fact(p.name) and len(p.args) == 1]
             if facts or v in set_vars:
                 if v in self._compat and not ana:
-                    d = self._symbol_mask(dict(self._compat[v]), preds)
+                    d = self._name_mask(self._symbol_mask(dict(self._compat[v]), preds),
+                                        names.get(v, ()))
                 mx = max(d.values()) if d else 0.0
                 # perceptual compatibility with the description: an object that fits it
                 # at least COMPATIBLE times as well as the best one fits fully
@@ -496,6 +500,37 @@ class TemporalGrounder:
             zm = sum(m.values())
             out_d[v] = {o: r / zm for o, r in m.items()} if zm > 0 else {}
         return out_d, out_m, ev
+
+    def _name_words(self, clause: Clause) -> dict[str, list[str]]:
+        """Variable -> the words of its noun phrase the grammar does not know
+        ("cracker" in "the cracker box") that are part of some object's name."""
+        named = [o.name.lower().split() for o in self.world if o.name]
+        if not named or clause.tree is None:
+            return {}
+        facts = {p.name for p in clause.predicates if is_fact(p.name)}
+        out: dict[str, list[str]] = {}
+        for ph in _phrases(clause.tree):
+            if ph.kind != "NP" or not ph.var:
+                continue
+            for w in ph.words:
+                w = w.lower()
+                if lookup(w).category != "UNK" or fact_name(singular(w)) in facts:
+                    continue
+                if any(w in n for n in named):
+                    out.setdefault(ph.var, []).append(w)
+        return out
+
+    def _name_mask(self, d: dict[str, float], words: Sequence[str]) -> dict[str, float]:
+        """Zero the objects whose known name lacks one of ``words``; objects without a
+        name are not constrained (what they are called is unknown)."""
+        if not words:
+            return d
+        out = dict(d)
+        for oid in out:
+            o = self.objects.get(oid)
+            if o is not None and o.name and not all(w in o.name.lower().split() for w in words):
+                out[oid] = 0.0
+        return out
 
     def _symbol_mask(self, d: dict[str, float], preds: list[Predicate]) -> dict[str, float]:
         """Zero the objects whose symbol contradicts a class / colour / size predicate.

@@ -258,7 +258,7 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     world0 = [WorldObject(o, sim.kinds[o].cls, sim.kinds[o].colour, sim.kinds[o].size,
                           tuple(round(float(v), 5) for v in sim.position(o)),
                           tuple(round(float(v), 5) for v in sim.world_extent(o)),
-                          sim.support(o)) for o in ids]
+                          sim.support(o), name=sim.kinds[o].noun) for o in ids]
 
     T = np.zeros(n_total)
     P = np.zeros((n_obj, n_total, 3))

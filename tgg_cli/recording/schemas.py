@@ -48,6 +48,7 @@ WORLD_MODEL_SCHEMA: dict[str, Any] = {
                 "position": {**_VEC3, "description": "bounding-box centre [m]"},
                 "extent": {**_VEC3, "description": "bounding-box size along x, y, z [m]"},
                 "on": {"type": ["string", "null"]},
+                "name": {"type": ["string", "null"]},
             },
         }},
     },

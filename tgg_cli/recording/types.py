@@ -32,12 +32,15 @@ class WorldObject:
     position: Vec3          # centre of the object's bounding box, world frame [m]
     extent: Vec3            # full bounding-box size along world x, y, z [m]
     on: str | None = "table"  # id of what it stands on ("table", another object's id) or None
+    name: str | None = None   # what people call it ("cracker box", "soup can"), if known
 
     def to_json(self) -> dict[str, Any]:
         d = asdict(self)
         d["class"] = d.pop("cls")
         d["position"] = list(self.position)
         d["extent"] = list(self.extent)
+        if d.get("name") is None:
+            d.pop("name", None)
         return d
 
     @classmethod
@@ -50,6 +53,7 @@ class WorldObject:
             position=tuple(float(v) for v in d["position"]),  # type: ignore[arg-type]
             extent=tuple(float(v) for v in d.get("extent", (0.06, 0.06, 0.06))),  # type: ignore[arg-type]
             on=d.get("on", "table"),
+            name=str(d["name"]) if d.get("name") else None,
         )
 
 
