@@ -151,6 +151,9 @@ def test_refuses_what_it_does_not_decode():
     i = good.index(b"tEXt") - 4
     with_trns = good[:i] + _chunk(b"tRNS", b"\x00\x01\x00\x02\x00\x03") + good[i:]
     assert png.decode_png(with_trns) is None                                 # transparency
+    huge = good.replace(good[8:33], _chunk(b"IHDR", struct.pack(">IIBBBBB", 100_000, 100_000,
+                                                               8, 2, 0, 0, 0)))
+    assert png.decode_png(huge) is None                                      # left to OpenCV
 
 
 def test_without_isal_returns_none(monkeypatch):

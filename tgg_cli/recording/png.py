@@ -1,7 +1,7 @@
 """A fast PNG decoder for ingest, on ISA-L's inflate (the ``isal`` package).
 
-Decoding a 640x480 PNG is mostly zlib's inflate (about 80 % of OpenCV's time on TUM-style
-frames), and ISA-L inflates the same stream about three times faster.  The rows are then
+Decoding a 640x480 PNG is mostly zlib's inflate (about three quarters of OpenCV's time
+on TUM-style frames), and ISA-L inflates the same stream about three times faster.  The rows are then
 unfiltered here with numpy where that vectorises (filter types None, Sub and Up: whole
 runs of rows at once), or handed to libpng through OpenCV as a stored (uncompressed)
 zlib stream where it does not (Average, Paeth: each byte depends on the one before it),
@@ -35,6 +35,7 @@ _HARMLESS = frozenset({b"gAMA", b"cHRM", b"sRGB", b"iCCP", b"pHYs", b"tEXt", b"z
                        b"tIME", b"bKGD", b"sBIT", b"hIST", b"sPLT", b"eXIf"})
 _FILTER_NONE, _FILTER_SUB, _FILTER_UP = 0, 1, 2
 _LITTLE = sys.byteorder == "little"
+_MAX_BYTES = 1 << 28                    # larger images (by their IHDR) go to OpenCV
 
 crc32 = _isal.crc32 if _isal is not None else zlib.crc32
 
@@ -56,6 +57,7 @@ def decode_png(data: bytes | memoryview) -> np.ndarray | None:
     if bytes(buf[:8]) != SIGNATURE:
         return None
     ihdr = None
+    ihdr_chunk = b""
     idat: list[memoryview] = []
     i, n = 8, len(buf)
     while True:
@@ -72,6 +74,7 @@ def decode_png(data: bytes | memoryview) -> np.ndarray | None:
             if length != 13 or ihdr is not None:
                 return None
             ihdr = struct.unpack_from(">IIBBBBB", buf, i + 8)
+            ihdr_chunk = bytes(buf[i:end + 4])
         elif kind == b"IDAT":
             idat.append(buf[i + 8:end])
         elif kind == b"IEND":
@@ -88,18 +91,21 @@ def decode_png(data: bytes | memoryview) -> np.ndarray | None:
         return None
     bpp = channels * bit_depth // 8            # bytes per pixel
     stride = width * bpp
-    try:
-        raw = _isal.decompress(b"".join(idat) if len(idat) > 1 else idat[0])
+    expected = height * (stride + 1)
+    if expected > _MAX_BYTES:
+        return None                            # OpenCV applies its own size limits
+    try:  # an output buffer of the right size at once (the default starts at 16 kB)
+        raw = _isal.decompress(b"".join(idat) if len(idat) > 1 else idat[0], 15, expected + 64)
     except Exception:                          # isal raises its own error type
         return None
-    if len(raw) != height * (stride + 1):
+    if len(raw) != expected:
         return None
     rows = np.frombuffer(raw, np.uint8).reshape(height, stride + 1)
     filters = rows[:, 0]
     if filters.max() > 4:
         return None
     if ((filters == 3) | (filters == 4)).any():
-        return _decode_stored(bytes(buf[8:8 + 25]), raw, height, width, channels, bit_depth)
+        return _decode_stored(ihdr_chunk, raw, height, width, channels, bit_depth)
     out = np.empty((height, stride), np.uint8)
     _unfilter(rows[:, 1:], filters, out, width, bpp, bit_depth)
     if bit_depth == 16:
