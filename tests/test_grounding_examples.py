@@ -21,12 +21,8 @@ SPECS = sorted((ROOT / "corpus" / "examples").glob("*.json")) + \
 
 _BUILT: dict[Path, list[Path]] = {}
 
-# Example (a) stands a box on the cracker box.  The detector's depth segmentation
-# joins the two boxes into one detection, so "on the table" cannot tell them apart
-# from real pixels; until the detector splits stacked objects, the filter must
-# answer safely there ("Which box: ...?"), never with the wrong box.
-STACKED_MERGE = {"a_cracker_box_snack"}
-
+# Example (a) stands a box on the cracker box: the detector must see two boxes (the
+# stacked-object split, tgg_cli.perception.stacking), so "on the table" picks the lower.
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
@@ -68,10 +64,6 @@ def test_worked_example(spec, built):
         by_t = {round(s.t, 2): s for s in report.steps}
         for ann in Recording(rec_path).annotations():
             step = by_t[round(ann.t, 2)]
-            if spec.stem in STACKED_MERGE and step.status != "ok":
-                # safe, never the wrong box (see STACKED_MERGE)
-                assert step.status == "ambiguous" and step.question and not step.targets
-                continue
             assert step.status == "ok", (ann.utterance, step.to_json())
             assert (step.action, sorted(step.targets)) == (ann.action, sorted(ann.targets)), \
                 (ann.utterance, step.to_json())

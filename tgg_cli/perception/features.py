@@ -143,6 +143,8 @@ class FrameFeatures:
         """
         boxes = np.asarray(boxes, np.int64).reshape(-1, 4)
         n = len(boxes)
+        if n == 0:
+            return np.zeros((0, len(RGBD_NAMES if self.has_depth else RGB_NAMES)))
         H, W = self.shape
         x0, y0, x1, y1 = (boxes[:, i] for i in range(4))
         w = np.maximum(x1 - x0, 1).astype(np.float64)
