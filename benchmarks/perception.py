@@ -6,9 +6,11 @@ Accuracy on the corpus's *test* split (episodes whose id hashes to it; training
 never sees them): detection recall and precision for objects at least half
 visible (IoU >= 0.5), class / colour / size accuracy, median 3-D centre error, hand
 recall.  Speed on one core (OpenCV and BLAS limited to one thread), as frames per
-CPU-second of the detector (the figure that does not depend on what else the
-machine runs) and per wall-clock second: at 320x240 (the corpus frames) and at
-640x480 (the same frames upsampled, intrinsics scaled).
+CPU-second of the detector (the figure least affected by what else the machine
+runs) and per wall-clock second: at 320x240 (the corpus frames) and at 640x480 (the
+same frames upsampled, intrinsics scaled), on an evenly spaced subset of the
+held-out frames (240, ``--quick`` 60), 3 passes, the two resolutions interleaved
+frame by frame so that both see the same load (see :func:`timed`).
 
 Stacked objects (``stacked``): the same figures for the counted objects that stand on
 another object (``upper``: a box, a fruit or a cup on a box) and for the objects
@@ -33,6 +35,7 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_v, "1")
 
 import argparse  # noqa: E402
+import gc  # noqa: E402
 import json  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
@@ -64,23 +67,40 @@ def upsample(fr: LabelledFrame, factor: int = 2) -> LabelledFrame:
     return LabelledFrame(color, depth, K, fr.world_from_camera, objs, fr.episode, fr.t)
 
 
-def timed(det: Detector, frames: list[LabelledFrame], repeats: int = 1
-          ) -> tuple[float, float, DetectionScore]:
-    """(frames per CPU second, frames per wall second, scores) of ``det`` on ``frames``."""
-    score = DetectionScore()
-    for fr in frames[:3]:                                   # warm-up: caches, plane fit
+def timed(det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame],
+          repeats: int = 3) -> dict[str, float]:
+    """Frames per CPU second and per wall second of ``det`` at both resolutions.
+
+    ``frames`` (320x240) and ``big`` (the same frames at 640x480) are timed
+    interleaved — frame k small, frame k large, alternating which goes first each
+    repeat — so both figures see the same machine load; the garbage collector is
+    paused while timing (as ``timeit`` does): its pauses depend on the caller's heap
+    (here ~1700 decoded frames), not on the detector.
+    """
+    for fr in frames[:3] + big[:3]:                         # warm-up: caches, plane fit
         det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
-    cpu = wall = 0.0
-    for r in range(repeats):
-        for fr in frames:
-            c0, w0 = time.process_time(), time.perf_counter()
-            dets = det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
-            cpu += time.process_time() - c0
-            wall += time.perf_counter() - w0
-            if r == 0:
-                score.add(fr, dets)
+    cpu = {"small": 0.0, "big": 0.0}
+    wall = {"small": 0.0, "big": 0.0}
+    gc.collect()
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        for r in range(repeats):
+            for small, large in zip(frames, big, strict=True):
+                pair = (("small", small), ("big", large))
+                for key, fr in pair if r % 2 == 0 else pair[::-1]:
+                    c0, w0 = time.process_time(), time.perf_counter()
+                    det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
+                    cpu[key] += time.process_time() - c0
+                    wall[key] += time.perf_counter() - w0
+    finally:
+        if was_enabled:
+            gc.enable()
     n = len(frames) * repeats
-    return n / max(cpu, 1e-9), n / max(wall, 1e-9), score
+    return {"fps_320x240": n / max(cpu["small"], 1e-9), "fps_640x480": n / max(cpu["big"], 1e-9),
+            "wall_fps_320x240": n / max(wall["small"], 1e-9),
+            "wall_fps_640x480": n / max(wall["big"], 1e-9),
+            "speed_frames": len(frames), "speed_repeats": repeats}
 
 
 def score_frames(det: Detector, frames: list[LabelledFrame]) -> DetectionScore:
@@ -126,16 +146,19 @@ def main(argv: list[str] | None = None) -> int:
     except TggError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    fps320, wall320, score = timed(det, frames)
+    score = score_frames(det, frames)
     cans = {}
     if str(args.cans) not in ("", "."):
         try:
             cans = can_figures(det, args.cans, args.quick)
         except TggError as e:
             print(f"warning: no can figures: {e}", file=sys.stderr)
-    big = [upsample(f) for f in frames[: (30 if args.quick else 120)]]
-    det640 = Detector.load(args.model)
-    fps640, wall640, score640 = timed(det640, big)
+    # speed: an evenly spaced subset of the same held-out frames, at both resolutions
+    n_speed = 60 if args.quick else 240
+    small = frames[:: max(1, len(frames) // n_speed)][:n_speed]
+    big = [upsample(f) for f in small]
+    score640 = score_frames(det, big)
+    speed = timed(Detector.load(args.model), small, big)
     fig = score.figures()
     stacked = score.stack_figures()
     doc = {
@@ -143,8 +166,7 @@ def main(argv: list[str] | None = None) -> int:
         "class_accuracy": fig["class_accuracy"], "colour_accuracy": fig["colour_accuracy"],
         "size_accuracy": fig["size_accuracy"], "centre_error_cm": fig["centre_error_cm"],
         "hand_recall": fig["hand_recall"],
-        "fps_320x240": fps320, "fps_640x480": fps640,
-        "wall_fps_320x240": wall320, "wall_fps_640x480": wall640,
+        **speed,
         "recall_640x480": score640.figures()["recall"],
         "n_frames": len(frames), "n_objects": fig["n_objects"],
         "n_hand_frames": fig["n_hand_frames"], "misses_by_class": score.per_class_misses,
@@ -186,7 +208,9 @@ def main(argv: list[str] | None = None) -> int:
           f"{stacked['both']['recall']:.3f}")
     print(f"detections called 'can' on the corpus's test frames (no cans there): "
           f"{doc['false_cans_on_corpus']}")
-    print(f"(wall-clock fps: {wall320:.0f} at 320x240, {wall640:.0f} at 640x480; "
+    print(f"(wall-clock fps: {speed['wall_fps_320x240']:.0f} at 320x240, "
+          f"{speed['wall_fps_640x480']:.0f} at 640x480, {speed['speed_frames']} frames x "
+          f"{speed['speed_repeats']}; "
           f"recall at 640x480 {doc['recall_640x480']:.3f}; misses by class "
           f"{score.per_class_misses})")
     return 0
