@@ -152,6 +152,13 @@ def _child(phase: str, *paths: Path, png: bool = False, workers: int = 1) -> dic
     return json.loads(r.stdout.strip().splitlines()[-1])
 
 
+def _png_decoder() -> str:
+    """Which PNG decoder ingest uses here (the fast one needs the isal package)."""
+    from tgg_cli.recording import png
+
+    return "isal+numpy (libpng for Average/Paeth rows)" if png.available() else "opencv"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller runs, under a minute")
@@ -218,6 +225,7 @@ def main() -> None:
         "frame_size": [640, 480],
         "targets": TARGETS,
         "quick": bool(args.quick),
+        "png_decoder": _png_decoder(),
     }
     doc["meets_targets"] = (doc["ingest_fps"] >= TARGETS["ingest_fps"]
                             and doc["read_fps"] >= TARGETS["read_fps"]
@@ -245,6 +253,7 @@ def main() -> None:
           f"(wall time, 2 threads, shared machine)")
     print(f"recording size {doc['recording_mb_per_frame'] * 1e3:.0f} kB/frame; source PNGs "
           f"{png['color_png_kb']} kB colour, {png['depth_png_kb']} kB depth")
+    print(f"PNG decoder: {doc['png_decoder']}")
     print("meets targets:", "yes" if doc["meets_targets"] else "NO")
 
 
