@@ -79,12 +79,14 @@ class FrameFeatures:
     bins: np.ndarray          # (H, W) uint8 histogram bin, 255 = background
     integs: tuple[np.ndarray, ...]  # per moment channel (fg, h, h^2, z, z^2, x, x^2; fg
                                     # only without depth): (H+1, W+1) integral (int32
-                                    # for the fg count, else float64)
+                                    # for the fg count, else float32)
     shape: tuple[int, int]
     fx: float
     fy: float
     has_depth: bool
     image_shape: tuple[int, int]   # the full image's (H, W) (the arrays may be a crop)
+    z_ref: float = 0.0             # the z and x channels hold z - z_ref, x - x_ref [m]
+    x_ref: float = 0.0
 
     @classmethod
     def build(cls, hsv: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
@@ -103,20 +105,27 @@ class FrameFeatures:
         # one integral per channel (several times cheaper than merging them into one
         # multi-channel image first); the pixel count exactly, as int32
         integs = [cv2.integral(fg8)]
+        z_ref = x_ref = 0.0
         if z_m is not None and height is not None:
-            # z_m, height must be finite (0 for no reading); background pixels are zeroed
-            zz = cv2.bitwise_and(z_m, z_m, mask=fg8)
+            # z_m, height must be finite (0 for no reading); background pixels are zeroed.
+            # Float32 integrals (3x cheaper than float64, half the memory): heights are
+            # small; depth and lateral position are taken relative to their frame means
+            # (z_ref, x_ref), so that the window variances do not cancel out
             hh = cv2.bitwise_and(height, height, mask=fg8)
             x_ray = ((np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx))
                      / np.float32(intrinsics.fx))
-            xx = zz * x_ray[None, :]
-            for c in (hh, cv2.multiply(hh, hh), zz, cv2.multiply(zz, zz), xx,
-                      cv2.multiply(xx, xx)):
-                integs.append(cv2.integral(c, sdepth=cv2.CV_64F))
+            z_ref = float(cv2.mean(z_m, mask=fg8)[0])
+            xx = z_m * x_ray[None, :]
+            x_ref = float(cv2.mean(xx, mask=fg8)[0])
+            dz = cv2.subtract(z_m, z_ref, mask=fg8, dtype=cv2.CV_32F)
+            dx = cv2.subtract(xx, x_ref, mask=fg8, dtype=cv2.CV_32F)
+            for c in (hh, cv2.multiply(hh, hh), dz, cv2.multiply(dz, dz), dx,
+                      cv2.multiply(dx, dx)):
+                integs.append(cv2.integral(c, sdepth=cv2.CV_32F))
         integs = tuple(integs)
         return cls(hist_bins(hsv, fg, bins), integs, (H, W), float(intrinsics.fx),
                    float(intrinsics.fy), z_m is not None,
-                   image_shape if image_shape is not None else (H, W))
+                   image_shape if image_shape is not None else (H, W), z_ref, x_ref)
 
     @property
     def integ(self) -> np.ndarray:
@@ -196,10 +205,11 @@ class FrameFeatures:
             return np.column_stack([hist, fill, spill, log_aspect, w / IW, h / IH, occ])
         mean_h = S[:, 1] / safe
         std_h = np.sqrt(np.maximum(S[:, 2] / safe - mean_h ** 2, 0))
-        mean_z = S[:, 3] / safe
-        std_z = np.sqrt(np.maximum(S[:, 4] / safe - mean_z ** 2, 0))
-        mean_x = S[:, 5] / safe
-        std_x = np.sqrt(np.maximum(S[:, 6] / safe - mean_x ** 2, 0))
+        mean_dz = S[:, 3] / safe
+        std_z = np.sqrt(np.maximum(S[:, 4] / safe - mean_dz ** 2, 0))
+        mean_z = mean_dz + self.z_ref
+        mean_dx = S[:, 5] / safe
+        std_x = np.sqrt(np.maximum(S[:, 6] / safe - mean_dx ** 2, 0))
         width_m = w * mean_z / self.fx
         height_m = h * mean_z / self.fy
         top_h = mean_h + 1.7 * std_h
