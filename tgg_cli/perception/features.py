@@ -128,6 +128,14 @@ class FrameFeatures:
                    image_shape if image_shape is not None else (H, W), z_ref, x_ref)
 
     @property
+    def bins_capped(self) -> np.ndarray:
+        """``bins`` with the background (255) as bin ``N_HIST``, cached."""
+        b = self.__dict__.get("_bins_capped")
+        if b is None:
+            b = self.__dict__["_bins_capped"] = cv2.min(self.bins, N_HIST)
+        return b
+
+    @property
     def integ(self) -> np.ndarray:
         """All channels' integrals as one array, shape (H+1, W+1, C) (a copy)."""
         return np.dstack(self.integs)
@@ -163,15 +171,16 @@ class FrameFeatures:
         safe = np.maximum(cnt, 1.0)
         # histogram of the foreground pixels (one bincount per window)
         # one bincount over all windows: window i's bins are offset by 256 i
-        parts = [self.bins[a:b, c:d].ravel() for a, b, c, d in
+        # background (255) counts in an extra bin N_HIST, dropped; window i's bins are
+        # offset by (N_HIST + 1) i
+        bins = self.bins_capped
+        parts = [bins[a:b, c:d].ravel() for a, b, c, d in
                  zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)]
-        if n:
-            sizes = np.array([len(p) for p in parts])
-            flat = np.concatenate(parts).astype(np.int64)
-            flat += np.repeat(np.arange(n, dtype=np.int64) * 256, sizes)
-            hist = np.bincount(flat, minlength=256 * n).reshape(n, 256)[:, :N_HIST]
-        else:
-            hist = np.zeros((0, N_HIST))
+        sizes = (np.minimum(y1, H) - np.minimum(y0, H)).clip(0) * \
+            (np.minimum(x1, W) - np.minimum(x0, W)).clip(0)
+        flat = np.concatenate(parts).astype(np.int32)
+        flat += np.repeat(np.arange(n, dtype=np.int32) * (N_HIST + 1), sizes)
+        hist = np.bincount(flat, minlength=(N_HIST + 1) * n).reshape(n, N_HIST + 1)[:, :N_HIST]
         hist = np.sqrt(hist / safe[:, None])
         fill = cnt / (w * h)
         # foreground just outside the window: the window should hold the whole object

@@ -84,6 +84,9 @@ def project(points_cam: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
                      points_cam[:, 1] / z * intrinsics.fy + intrinsics.cy], axis=-1)
 
 
+_EYE3 = np.eye(3)
+
+
 def check_pose(world_from_camera: np.ndarray | None) -> np.ndarray | None:
     """Validate a 4x4 rigid transform (or None)."""
     if world_from_camera is None:
@@ -92,6 +95,6 @@ def check_pose(world_from_camera: np.ndarray | None) -> np.ndarray | None:
     if T.shape != (4, 4) or not np.all(np.isfinite(T)):
         raise InputError(f"world_from_camera must be a finite 4x4 matrix, got shape {T.shape}")
     R = T[:3, :3]
-    if not np.allclose(R @ R.T, np.eye(3), atol=1e-3):
+    if float(np.abs(R @ R.T - _EYE3).max()) > 1e-3:
         raise InputError("world_from_camera has a rotation part that is not orthonormal")
     return T

@@ -154,7 +154,8 @@ class WindowSearch:
         hsv_full = None
         if plane is not None and depth is not None:
             near, far = plane.depth_band_mm(K, (H, W), self.min_height, self.max_height)
-            fg_full = _open((depth > near) & (depth < far))
+            lo, hi = _inclusive_band(near, far)
+            fg_full = _open(cv2.inRange(depth, lo, hi))          # near < depth < far
             used = "rgbd"
         else:
             hsv_full = cv2.cvtColor(color, cv2.COLOR_RGB2HSV)
@@ -189,11 +190,29 @@ class WindowSearch:
                            scale)
 
 
+_KERNEL3 = np.ones((3, 3), np.uint8)
+_INCLUSIVE: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _inclusive_band(near: np.ndarray, far: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(near + 1, far - 1)`` (uint16, clipped) for ``cv2.inRange``'s inclusive bounds;
+    cached for the (cached, read-only) band arrays."""
+    key = (id(near), id(far))
+    band = _INCLUSIVE.get(key)
+    if band is None or band[2] is not near or band[3] is not far:
+        lo = np.clip(near.astype(np.int32) + 1, 0, 65535).astype(np.uint16)
+        hi = np.clip(far.astype(np.int32) - 1, 0, 65535).astype(np.uint16)
+        if len(_INCLUSIVE) > 8:
+            _INCLUSIVE.clear()
+        band = _INCLUSIVE[key] = (lo, hi, near, far)
+    return band[0], band[1]
+
+
 def _open(mask: np.ndarray) -> np.ndarray:
-    """Remove isolated speckle (3x3 opening)."""
-    m = mask.view(np.uint8) if mask.dtype == bool else mask.astype(np.uint8)
-    out = cv2.morphologyEx(m, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
-    return out.astype(bool)
+    """Remove isolated speckle (3x3 opening).  mask: bool, or uint8 (0 / non-zero)."""
+    m = mask.view(np.uint8) if mask.dtype == bool else mask.astype(np.uint8, copy=False)
+    out = cv2.morphologyEx(m, cv2.MORPH_OPEN, _KERNEL3)
+    return cv2.min(out, 1).view(bool)
 
 
 def salient_mask(hsv: np.ndarray, rare: float = 0.04) -> np.ndarray:

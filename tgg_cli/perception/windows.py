@@ -226,8 +226,11 @@ class WindowProposer:
                                             b[:, 2].max(), b[:, 3].max()]]))
         if height is not None:
             with np.errstate(invalid="ignore"):
+                fg8 = np.ascontiguousarray(fg).view(np.uint8)
+                hgt = np.ascontiguousarray(height, np.float32)
                 for level in self.levels:
-                    above = _components(fg & (height > level), max(4, min_area // 2))
+                    mask = cv2.bitwise_and(cv2.compare(hgt, float(level), cv2.CMP_GT), fg8)
+                    above = _components(mask, max(4, min_area // 2))
                     if len(above):
                         b = above[:, :4].copy()
                         boxes.append(b)
@@ -243,7 +246,7 @@ class WindowProposer:
                     fg_integral = cv2.integral(fg.view(np.uint8))
                 stride = self.sub_window_stride if z_m is not None and focal else self.stride
                 boxes.append(self._sub_windows(reg, sides, fg_integral, stride))
-        out = np.unique(np.concatenate(boxes).astype(np.int64), axis=0)
+        out = _unique_boxes(np.concatenate(boxes).astype(np.int64))
         out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0, W)
         out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0, H)
         out = out[(out[:, 2] - out[:, 0] >= 2) & (out[:, 3] - out[:, 1] >= 2)]
@@ -333,6 +336,17 @@ class WindowProposer:
         cnt = integ[ey, ex] - integ[gy, ex] - integ[ey, gx] + integ[gy, gx]
         ok = cnt >= self.min_sub_fill * (bw * bh)[sid]
         return np.stack([gx[ok], gy[ok], ex[ok], ey[ok]], 1)
+
+
+def _unique_boxes(boxes: np.ndarray) -> np.ndarray:
+    """``np.unique(boxes, axis=0)`` for non-negative int boxes (n, 4) below 2^15, through
+    one int64 key per box (the same lexicographic order, several times faster)."""
+    if len(boxes) == 0:
+        return boxes.reshape(0, 4)
+    b = boxes.astype(np.int64)
+    key = ((b[:, 0] << 48) | (b[:, 1] << 32) | (b[:, 2] << 16) | b[:, 3])
+    u = np.unique(key)
+    return np.stack([u >> 48, (u >> 32) & 0xFFFF, (u >> 16) & 0xFFFF, u & 0xFFFF], 1)
 
 
 def _dominant_class(classes: np.ndarray, mask: np.ndarray, boxes: np.ndarray) -> np.ndarray:
