@@ -9,8 +9,8 @@ recall.  Speed on one core (OpenCV and BLAS limited to one thread), as frames pe
 CPU-second of the detector (the figure least affected by what else the machine
 runs) and per wall-clock second: at 320x240 (the corpus frames) and at 640x480 (the
 same frames upsampled, intrinsics scaled), on an evenly spaced subset of the
-held-out frames (240, ``--quick`` 60), 3 passes, the two resolutions interleaved
-frame by frame so that both see the same load (see :func:`timed`).
+held-out frames (240, ``--quick`` 60), 3 alternating passes per resolution so that
+both see the same load, the fastest pass reported (see :func:`timed`).
 
 Stacked objects (``stacked``): the same figures for the counted objects that stand on
 another object (``upper``: a box, a fruit or a cup on a box) and for the objects
@@ -71,36 +71,48 @@ def timed(det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame],
           repeats: int = 3) -> dict[str, float]:
     """Frames per CPU second and per wall second of ``det`` at both resolutions.
 
-    ``frames`` (320x240) and ``big`` (the same frames at 640x480) are timed
-    interleaved — frame k small, frame k large, alternating which goes first each
-    repeat — so both figures see the same machine load; the garbage collector is
-    paused while timing (as ``timeit`` does): its pauses depend on the caller's heap
-    (here ~1700 decoded frames), not on the detector.
+    ``frames`` (320x240) and ``big`` (the same frames at 640x480) are timed in
+    alternating passes (small then large, large then small, ...), so both figures see
+    the same machine load (interleaving them frame by frame instead would charge each
+    320x240 frame for the 640x480 frame that flushed the caches before it).  As with
+    ``timeit``, the figure is the fastest pass (the others are slowed by whatever else
+    the machine runs; the mean over passes is reported too), and the garbage
+    collector is paused while timing: its pauses depend on the caller's heap (here
+    ~1700 decoded frames), not on the detector.
     """
     for fr in frames[:3] + big[:3]:                         # warm-up: caches, plane fit
         det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
-    cpu = {"small": 0.0, "big": 0.0}
-    wall = {"small": 0.0, "big": 0.0}
+    cpu: dict[str, list[float]] = {"small": [], "big": []}
+    wall: dict[str, list[float]] = {"small": [], "big": []}
     gc.collect()
     was_enabled = gc.isenabled()
     gc.disable()
     try:
         for r in range(repeats):
-            for small, large in zip(frames, big, strict=True):
-                pair = (("small", small), ("big", large))
-                for key, fr in pair if r % 2 == 0 else pair[::-1]:
-                    c0, w0 = time.process_time(), time.perf_counter()
+            passes = (("small", frames), ("big", big))
+            for key, group in passes if r % 2 == 0 else passes[::-1]:
+                c0, w0 = time.process_time(), time.perf_counter()
+                for fr in group:
                     det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
-                    cpu[key] += time.process_time() - c0
-                    wall[key] += time.perf_counter() - w0
+                cpu[key].append(time.process_time() - c0)
+                wall[key].append(time.perf_counter() - w0)
     finally:
         if was_enabled:
             gc.enable()
-    n = len(frames) * repeats
-    return {"fps_320x240": n / max(cpu["small"], 1e-9), "fps_640x480": n / max(cpu["big"], 1e-9),
-            "wall_fps_320x240": n / max(wall["small"], 1e-9),
-            "wall_fps_640x480": n / max(wall["big"], 1e-9),
-            "speed_frames": len(frames), "speed_repeats": repeats}
+    n = len(frames)
+
+    def rate(ts: list[float]) -> float:
+        return n / max(min(ts), 1e-9)
+
+    def mean_rate(ts: list[float]) -> float:
+        return n * len(ts) / max(sum(ts), 1e-9)
+
+    return {"fps_320x240": rate(cpu["small"]), "fps_640x480": rate(cpu["big"]),
+            "wall_fps_320x240": rate(wall["small"]), "wall_fps_640x480": rate(wall["big"]),
+            "fps_320x240_mean": mean_rate(cpu["small"]),
+            "fps_640x480_mean": mean_rate(cpu["big"]),
+            "fps_320x240_passes": [n / max(t, 1e-9) for t in cpu["small"]],
+            "speed_frames": n, "speed_repeats": repeats}
 
 
 def score_frames(det: Detector, frames: list[LabelledFrame]) -> DetectionScore:
@@ -208,9 +220,10 @@ def main(argv: list[str] | None = None) -> int:
           f"{stacked['both']['recall']:.3f}")
     print(f"detections called 'can' on the corpus's test frames (no cans there): "
           f"{doc['false_cans_on_corpus']}")
-    print(f"(wall-clock fps: {speed['wall_fps_320x240']:.0f} at 320x240, "
-          f"{speed['wall_fps_640x480']:.0f} at 640x480, {speed['speed_frames']} frames x "
-          f"{speed['speed_repeats']}; "
+    print(f"(speed: fastest of {speed['speed_repeats']} passes over {speed['speed_frames']} "
+          f"frames; mean over passes {speed['fps_320x240_mean']:.0f} / "
+          f"{speed['fps_640x480_mean']:.0f} fps per CPU second; wall-clock "
+          f"{speed['wall_fps_320x240']:.0f} / {speed['wall_fps_640x480']:.0f}; "
           f"recall at 640x480 {doc['recall_640x480']:.3f}; misses by class "
           f"{score.per_class_misses})")
     return 0
