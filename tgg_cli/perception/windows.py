@@ -214,10 +214,15 @@ class WindowProposer:
             boxes.append(segs[:, :4])
             # union of the same-colour segments of each region
             reg_of = _owner(segs, regions)
-            col_of = _dominant_class(classes, cut, segs)
+            # colours matter only in regions of several segments
+            shared = np.bincount(reg_of + 1, minlength=len(regions) + 1)[reg_of + 1] > 1
+            shared &= reg_of >= 0
+            col_of = np.full(len(segs), -1, np.int64)
+            if shared.any():
+                col_of[shared] = _dominant_class(classes, cut, segs[shared])
             groups: dict[tuple[int, int], list[int]] = {}
             for j, key in enumerate(zip(reg_of.tolist(), col_of.tolist(), strict=True)):
-                if key[0] >= 0:
+                if key[1] >= 0:
                     groups.setdefault(key, []).append(j)
             for members in groups.values():
                 if len(members) > 1:
@@ -266,15 +271,13 @@ class WindowProposer:
         Returns boxes : array, shape (k, 4), int64.
         """
         own = _owner(above, regions)
+        reg = regions[np.maximum(own, 0), :4]
+        margin = (above[:, 0] - reg[:, 0]) + (reg[:, 2] - above[:, 2])
+        need = np.maximum(self.min_lower_margin_px,
+                          self.min_lower_margin * (above[:, 2] - above[:, 0]))
         out = []
-        for a, r in zip(above[:, :4].tolist(), own.tolist(), strict=True):
-            if r < 0:
-                continue
+        for r in own[(own >= 0) & (margin >= need)].tolist():
             rx0, ry0, rx1, ry1 = (int(v) for v in regions[r, :4])
-            wa = a[2] - a[0]
-            if (a[0] - rx0) + (rx1 - a[2]) < max(self.min_lower_margin_px,
-                                                 self.min_lower_margin * wa):
-                continue
             with np.errstate(invalid="ignore"):
                 low = fg[ry0:ry1, rx0:rx1] & (height[ry0:ry1, rx0:rx1] <= level)
             rows = np.flatnonzero(low.any(axis=1))
