@@ -136,7 +136,7 @@ class Detector:
         self.stack = StackTest() if stack is None else (stack or None)
         self.info = info or {}
         self.last_note_: str | None = None
-        self._head_index_: dict[tuple, dict[str, np.ndarray]] = {}
+        self._head_index_cache: dict[tuple, dict[str, np.ndarray]] = {}
 
     # ------------------------------------------------------------------ persistence
     @classmethod
@@ -278,11 +278,11 @@ class Detector:
     def _head_index(self, mode: str) -> dict[str, np.ndarray]:
         """Columns of the head probabilities per group ("object", "class", ...), cached."""
         key = (mode, id(self.heads[mode]))
-        if key not in self._head_index_:
+        if key not in self._head_index_cache:
             col = {n: i for i, n in enumerate(self.heads[mode].names_)}
-            self._head_index_[key] = {g: np.array([col[f"{g}:{v}"] for v in vals])
+            self._head_index_cache[key] = {g: np.array([col[f"{g}:{v}"] for v in vals])
                                       for g, vals in HEAD_GROUPS.items()}
-        return self._head_index_[key]
+        return self._head_index_cache[key]
 
     def _stacked_test(self, fs: FrameSearch, crop: np.ndarray):
         """``f(outer, inner) -> bool``: does window ``inner`` stand on window ``outer``?
