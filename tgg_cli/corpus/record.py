@@ -272,8 +272,8 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     clip_frames: list[tuple[int, int]] = []
     script: HandScript | None = None
     proj = _Projector(intr, scene.camera_pose())
-    with RecordingWriter(mcap_path, force=force, jpeg_quality=jpeg_quality,
-                         zstd_level=3) as w, RGBDCamera(sim.model, width, height) as cam:
+    with RecordingWriter(mcap_path, force=force, jpeg_quality=jpeg_quality, zstd_level=3,
+                         zstd_hash_log=None) as w, RGBDCamera(sim.model, width, height) as cam:
         w.write_calibration(0.0, intr)
         w.write_transform(0.0, scene.camera_pose())
         w.write_world_model(0.0, world0)

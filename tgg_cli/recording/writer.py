@@ -65,10 +65,14 @@ class RecordingWriter:
     start_ns : log_time of ``t = 0`` [ns]; every ``t`` argument is seconds after it
     chunk_size : target uncompressed bytes per MCAP chunk
     zstd_level : chunk compression level
+    zstd_hash_log : log2 of zstd's match-finder table (None = the level's own); the
+        default 12 compresses ~15 % faster for files a few % larger (ingest speed);
+        the corpus, built once and kept, uses None for the smaller files
     """
 
     def __init__(self, path, *, force: bool = False, png: bool = False, jpeg_quality: int = 90,
-                 start_ns: int = 0, chunk_size: int = 4 << 20, zstd_level: int = 1) -> None:
+                 start_ns: int = 0, chunk_size: int = 4 << 20, zstd_level: int = 1,
+                 zstd_hash_log: int | None = 12) -> None:
         if not 1 <= int(jpeg_quality) <= 100:
             raise InputError(f"jpeg quality must be 1..100, got {jpeg_quality}")
         if int(start_ns) < 0:
@@ -88,7 +92,7 @@ class RecordingWriter:
         self._tmp = Path(tmp)
         self._file = os.fdopen(fd, "wb", buffering=1 << 20)
         self._mcap = McapStreamWriter(self._file, chunk_size=chunk_size, zstd_level=zstd_level,
-                                      profile="", library="tgg")
+                                      zstd_hash_log=zstd_hash_log, profile="", library="tgg")
         try:
             self._mcap.start()
         except BaseException:
