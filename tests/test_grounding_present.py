@@ -115,3 +115,20 @@ def test_world_object_name_round_trips():
     assert WorldObject.from_json(o.to_json()) == o
     bare = WorldObject("o2", "cup", None, None, (0.7, 0.1, -0.1), (0.06,) * 3)
     assert "name" not in bare.to_json() and WorldObject.from_json(bare.to_json()) == bare
+
+
+def test_a_specific_noun_narrows_by_name_but_the_class_word_does_not():
+    world = [WorldObject("o1", "cup", "red", "large", (0.70, 0.2, -0.10), (0.09, 0.09, 0.1),
+                         name="mug"),
+             WorldObject("o2", "cup", "green", "small", (0.70, -0.2, -0.11), (0.064, 0.064, 0.07),
+                         name="cup")]
+    frames = [FrameDetections(k / 15, [
+        det((0.70, 0.2, -0.10), "cup", "red", "large", (0.09, 0.09, 0.1)),
+        det((0.70, -0.2, -0.11), "cup", "green", "small", (0.064, 0.064, 0.07))])
+        for k in range(30)]
+    for text, expect in (("The mug is mine.", {"o1"}), ("The cups are mine.", {"o1", "o2"}),
+                         ("The glass is mine.", {"o1", "o2"})):   # no object is called a glass
+        g = TemporalGrounder(world, frames)
+        g.step(Utterance(frames[-1].t, text))
+        b = g.state.belief("Mine", ["o1", "o2"])
+        assert {o for o, p in b.items() if p > 0.8} == expect, (text, b)

@@ -502,8 +502,9 @@ class TemporalGrounder:
         return out_d, out_m, ev
 
     def _name_words(self, clause: Clause) -> dict[str, list[str]]:
-        """Variable -> the words of its noun phrase the grammar does not know
-        ("cracker" in "the cracker box") that are part of some object's name."""
+        """Variable -> the words of its noun phrase that are part of some object's name:
+        words the grammar does not know ("cracker" in "the cracker box") and specific
+        nouns of a class ("the lemon", "the mug"; never the class's own word)."""
         named = [o.name.lower().split() for o in self.world if o.name]
         if not named or clause.tree is None:
             return {}
@@ -514,7 +515,15 @@ class TemporalGrounder:
                 continue
             for w in ph.words:
                 w = w.lower()
-                if lookup(w).category != "UNK" or fact_name(singular(w)) in facts:
+                e = lookup(w)
+                if e.category == "NOUN" and e.name in _STATIC and e.form == "pl":
+                    w = singular(w)
+                # a word the grammar does not know ("cracker"), or a specific noun of a
+                # class ("lemon", "mug"; not the class's own word "fruit", "cup")
+                specific = e.category == "NOUN" and e.name in _STATIC - {"Object"} \
+                    and w != e.name.lower()
+                if not (e.category == "UNK" and fact_name(singular(w)) not in facts) \
+                        and not specific:
                     continue
                 if any(w in n for n in named):
                     out.setdefault(ph.var, []).append(w)
