@@ -333,3 +333,56 @@ def test_large_images_are_searched_at_the_working_resolution(trained):
     dets = det.detect(fr.color, fr.depth_mm, K2, T)
     assert len(dets) >= 2
     assert min(np.linalg.norm(np.subtract(d.centre, fr.objects[0].centre)) for d in dets) < 0.03
+
+
+# ----------------------------------------------------------------------------- lid cues
+def _lid_window(lid_value: int):
+    """A red cylinder-like window: top-centre cell of value ``lid_value``, sides 120."""
+    import cv2
+
+    hsv = np.zeros((40, 40, 3), np.uint8)
+    hsv[..., 0], hsv[..., 1], hsv[..., 2] = 0, 220, 120
+    hsv[5:15, 15:25, 2] = lid_value                 # window rows 5..35, cols 10..30
+    fg = np.zeros((40, 40), bool)
+    fg[5:35, 10:30] = True
+    z = np.full((40, 40), 1.0, np.float32)
+    height = np.where(fg, 0.1, 0.0).astype(np.float32)
+    rgb = cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)
+    hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
+    K40 = default_intrinsics(40, 40)
+    X = FrameFeatures.build(hsv, fg, z, height, K40).features(np.array([[10, 5, 30, 35]]))[0]
+    names = list(RGBD_NAMES)
+    return {n: X[names.index(n)] for n in ("lid_v", "mean_v", "lid_side_v")}, hsv, fg
+
+
+def test_lid_cues_tell_a_bright_closed_top_from_a_shaded_open_one():
+    can, hsv, fg = _lid_window(250)
+    cup, _, _ = _lid_window(100)
+    assert abs(can["lid_v"] - hsv[5:15, 15:25, 2].mean() / 255) < 0.01
+    assert can["lid_v"] > 0.95 and cup["lid_v"] < 0.45
+    assert can["lid_side_v"] > 0.6 > 0.0 > cup["lid_side_v"]     # ratio to the side
+    assert abs(can["mean_v"] - hsv[fg][:, 2].mean() / 255) < 0.01
+
+
+def test_lid_cues_from_integrals_match_direct_pixel_means():
+    fr = labelled_frame(random_scene(np.random.default_rng(SEED), 4), K, T, seed=SEED)
+    fs = WindowSearch().run(fr.color, fr.depth_mm, K, T)
+    import cv2
+
+    ox, oy = fs.origin
+    h, w = fs.fg.shape
+    v = cv2.cvtColor(fr.color, cv2.COLOR_RGB2HSV)[oy:oy + h, ox:ox + w, 2] / 255.0
+    names = list(RGBD_NAMES)
+    crop = fs.crop_boxes(fs.boxes)
+    assert len(crop) > 3
+    for b, x in zip(crop, fs.X, strict=True):
+        x0, y0, x1, y1 = (int(t) for t in b)
+        bw, bh = x1 - x0, y1 - y0
+        q = bw // 4
+        cell = (slice(y0, y0 + max(bh // 3, 1)), slice(x0 + q, max(x1 - q, x0 + q + 1)))
+        f = fs.fg[cell]
+        if f.any():
+            assert abs(x[names.index("lid_v")] - v[cell][f].mean()) < 1e-6
+        f = fs.fg[y0:y1, x0:x1]
+        if f.any():
+            assert abs(x[names.index("mean_v")] - v[y0:y1, x0:x1][f].mean()) < 1e-6

@@ -137,8 +137,7 @@ def test_can_scene_spec_is_valid_and_has_every_can():
 
 def test_shipped_model_knows_cans(folders):
     """The shipped model was trained with the can scenes: its can heads are trained, a
-    rendered can gets a real share of P(can) (though it is still often taken for a cup —
-    docs/perception.md), cups and boxes stay right and get next to none."""
+    rendered can is called a can, cups and boxes stay right and get next to no P(can)."""
     from tgg_cli.corpus.labels import Labels
     from tgg_cli.recording import Recording
 
@@ -162,9 +161,10 @@ def test_shipped_model_knows_cans(folders):
             best = dets[int(iou.argmax())]
             called[(eid, v["kind"])] = max(best.cls, key=best.cls.get)
             p_can[(eid, v["kind"])] = best.cls["can"]
-    # the heads are trained, but the shipped model still calls most cans cups (can class
-    # accuracy 0.14 held out, docs/perception.md): a can only gets a real share of P(can)
-    assert p_can[("cana", "red-can")] >= 0.15 and p_can[("canb", "yellow-can")] >= 0.15
+    # with the lid cues (a can's bright closed top, a cup's shaded inside) the cans are
+    # called cans (held-out can class accuracy 0.84, docs/perception.md)
+    assert called[("cana", "red-can")] == called[("canb", "yellow-can")] == "can"
+    assert p_can[("cana", "red-can")] >= 0.5 and p_can[("canb", "yellow-can")] >= 0.5
     assert called[("cana", "green-cup")] == "cup"
     assert called[("cana", "yellow-box")] == called[("canb", "red-box")] == "box"
     assert max(p for (e, k), p in p_can.items() if not k.endswith("-can")) < 0.1
@@ -189,3 +189,22 @@ def test_svm_sample_weight_zero_drops_a_window_and_class_weights_balance():
     totals = {k: cw[np.array(["cup"] * 30 + ["can"] * 3 + ["box"] * 7) == k].sum()
               for k in ("cup", "can", "box")}
     np.testing.assert_allclose(list(totals.values()), [40 / 3] * 3)
+
+
+def test_lid_cues_are_left_out_of_objectness_only():
+    """The shipped model's objectness heads give the lid cues weight 0 (property_only);
+    the class heads use them (a can's lid is brighter than a cup's inside)."""
+    from tgg_cli.perception.features import LID_NAMES
+
+    det = Detector.load()
+    hs = det.heads["rgbd"]
+    cols = [hs.feature_names.index(n) for n in LID_NAMES]
+    assert det.info["property_only"] == list(LID_NAMES)
+    for i, name in enumerate(hs.names_):
+        w = hs.W_[cols, i]
+        if name.startswith("object:"):
+            assert np.all(w == 0.0), name
+    can = hs.names_.index("class:can")
+    cup = hs.names_.index("class:cup")
+    lid = hs.feature_names.index("lid_v")
+    assert hs.W_[lid, can] > 0 > hs.W_[lid, cup]

@@ -6,6 +6,17 @@ each window's vector also carries cues the depth image gives for free: metric
 width and height, height above the table, depth spread, and coarse 3x3 grids of
 foreground occupancy and height (the object's silhouette and profile).
 
+A can (closed cylinder) and a cup (open cylinder) have the same colour, silhouette
+and height profile (in the rendered depth a cup's inside does not read lower than
+its rim).  What differs is the *top*: seen from the head camera, a can's lid is a
+flat disc that faces the light and renders near white (value ~250), a cup's top is
+its shaded inside (value ~120, like its sides).  The *lid* cues (rgbd only) are the
+mean HSV value of the foreground in the window's top-centre cell (top third of the
+rows, middle half of the columns), the window's overall mean value, and the log
+ratio of the top-centre value to that of the window's lower half (the side), which
+does not depend on the light level.  One more integral image (value of the
+foreground pixels) gives them for a few look-ups per window.
+
 All per-window moments come from integral images, so the cost per window is a
 few table look-ups plus one ``bincount`` for the histogram.
 """
@@ -29,7 +40,9 @@ HIST_NAMES = tuple(f"hist{i}" for i in range(N_HIST))
 RGBD_NAMES = HIST_NAMES + (
     "fill", "spill", "log_aspect", "width_m", "height_m", "mean_h", "std_h", "top_h",
     "std_z", "std_x", "log_width_m", "log_top_h",
-) + tuple(f"occ{i}" for i in range(_GRID * _GRID)) + tuple(f"prof{i}" for i in range(_GRID * _GRID))
+) + tuple(f"occ{i}" for i in range(_GRID * _GRID)) + tuple(
+    f"prof{i}" for i in range(_GRID * _GRID)) + ("lid_v", "mean_v", "lid_side_v")
+LID_NAMES = ("lid_v", "mean_v", "lid_side_v")   # the lid cues (rgbd only; see module doc)
 RGB_NAMES = HIST_NAMES + ("fill", "spill", "log_aspect", "rel_w", "rel_h") + tuple(
     f"occ{i}" for i in range(_GRID * _GRID))
 
@@ -77,9 +90,9 @@ class FrameFeatures:
     """
 
     bins: np.ndarray          # (H, W) uint8 histogram bin, 255 = background
-    integs: tuple[np.ndarray, ...]  # per moment channel (fg, h, h^2, z, z^2, x, x^2; fg
-                                    # only without depth): (H+1, W+1) integral (int32
-                                    # for the fg count, else float32)
+    integs: tuple[np.ndarray, ...]  # per moment channel (fg, h, h^2, z, z^2, x, x^2, v;
+                                    # fg only without depth): (H+1, W+1) integral (int32
+                                    # for the fg count and the value v, else float32)
     shape: tuple[int, int]
     fx: float
     fy: float
@@ -122,6 +135,9 @@ class FrameFeatures:
             for c in (hh, cv2.multiply(hh, hh), dz, cv2.multiply(dz, dz), dx,
                       cv2.multiply(dx, dx)):
                 integs.append(cv2.integral(c, sdepth=cv2.CV_32F))
+            # HSV value of the foreground pixels (the lid cues); int32 holds 255 H W
+            v = cv2.extractChannel(np.ascontiguousarray(hsv), 2)
+            integs.append(cv2.integral(cv2.bitwise_and(v, v, mask=fg8)))
         integs = tuple(integs)
         return cls(hist_bins(hsv, fg, bins), integs, (H, W), float(intrinsics.fx),
                    float(intrinsics.fy), z_m is not None,
@@ -140,12 +156,17 @@ class FrameFeatures:
         """All channels' integrals as one array, shape (H+1, W+1, C) (a copy)."""
         return np.dstack(self.integs)
 
-    def _sums(self, x0, y0, x1, y1, n_channels: int | None = None) -> np.ndarray:
-        """Window sums of the first ``n_channels`` channels (all by default), shape (n, C)."""
+    def _sums(self, x0, y0, x1, y1, n_channels: int | None = None,
+              channels: tuple[int, ...] | None = None) -> np.ndarray:
+        """Window sums of the first ``n_channels`` channels (all by default), or of the
+        channels numbered in ``channels``, shape (n, C)."""
         W1 = self.shape[1] + 1
         i11, i01 = y1 * W1 + x1, y0 * W1 + x1
         i10, i00 = y1 * W1 + x0, y0 * W1 + x0
-        chans = self.integs if n_channels is None else self.integs[:n_channels]
+        if channels is not None:
+            chans = tuple(self.integs[c] for c in channels)
+        else:
+            chans = self.integs if n_channels is None else self.integs[:n_channels]
         out = np.empty((len(np.atleast_1d(x0)), len(chans)))
         for c, S in enumerate(chans):
             f = S.ravel()
@@ -223,11 +244,26 @@ class FrameFeatures:
         height_m = h * mean_z / self.fy
         top_h = mean_h + 1.7 * std_h
         prof = np.clip(prof_sum / np.maximum(top_h, 0.005)[:, None], 0, 2)
+        # lid cues: mean value (HSV V / 255) of the foreground in the top-centre cell
+        # (rows [y0, y0 + h/3), columns [x0 + w/4, x1 - w/4)) and in the lower half
+        mean_v = S[:, 7] / (255.0 * safe)
+        qx = (w // 4).astype(np.int64)
+        lx0, lx1 = x0 + qx, np.minimum(np.maximum(x1 - qx, x0 + qx + 1), W)
+        ly1 = np.minimum(y0 + np.maximum((h // 3).astype(np.int64), 1), H)
+        sy0 = np.clip(y0 + (h // 2).astype(np.int64), 0, np.maximum(y1 - 1, 0))
+        L = self._sums(np.concatenate([lx0, x0]), np.concatenate([y0, sy0]),
+                       np.concatenate([lx1, x1]), np.concatenate([ly1, y1]), channels=(0, 7))
+        lid, side = L[:n], L[n:]
+        lid_v = np.where(lid[:, 0] > 0, lid[:, 1] / (255.0 * np.maximum(lid[:, 0], 1)), mean_v)
+        side_v = np.where(side[:, 0] > 0, side[:, 1] / (255.0 * np.maximum(side[:, 0], 1)),
+                          mean_v)
+        lid_side_v = np.log((lid_v + 0.02) / (side_v + 0.02))
         empty = cnt < 1
-        for arr in (mean_h, std_h, top_h, std_z, std_x, width_m, height_m):
+        for arr in (mean_h, std_h, top_h, std_z, std_x, width_m, height_m, mean_v, lid_v,
+                    lid_side_v):
             arr[empty] = 0
         return np.column_stack([
             hist, fill, spill, log_aspect, width_m, height_m, mean_h, std_h, top_h, std_z,
             std_x, np.log(np.maximum(width_m, 0.005)), np.log(np.maximum(top_h, 0.005)),
-            occ, prof,
+            occ, prof, lid_v, mean_v, lid_side_v,
         ])

@@ -35,6 +35,7 @@ from tgg_cli.perception.detector import (
     Detector,
     HeadSet,
 )
+from tgg_cli.perception.features import LID_NAMES
 from tgg_cli.perception.localise import CentreModel, visible_box
 from tgg_cli.perception.search import WindowSearch
 from tgg_cli.perception.svm import LinearSVM, PlattScaler
@@ -127,13 +128,18 @@ class DetectorTrainer:
         examples (the cans) counts as much among a head's negatives as the others —
         the ``class:cup`` head must learn that a can is not a cup.
     seed : random seed (episode split, negative subsampling).
+    property_only : features the objectness heads (``object:*``) do not use (their
+        weights are 0): the lid cues (``features.LID_NAMES``) tell a can from a cup,
+        not an object from background, and left out of objectness they leave the
+        windows that are kept as they were without them.
     """
 
     def __init__(self, C: float = 1.0, pos_iou: float = 0.6, neg_iou: float = 0.45,
                  min_best_iou: float = 0.5, min_visible: float = 0.3,
                  merge_cover: float = 0.6, merge_iou: float = 0.8,
                  calib_fraction: float = 0.25, max_negatives_per_frame: int = 40, seed: int = 0,
-                 search: WindowSearch | None = None, class_weighted: bool = False):
+                 search: WindowSearch | None = None, class_weighted: bool = False,
+                 property_only: tuple[str, ...] = LID_NAMES):
         self.C = C
         self.pos_iou = pos_iou
         self.neg_iou = neg_iou
@@ -146,6 +152,7 @@ class DetectorTrainer:
         self.seed = seed
         self.search = search or WindowSearch()
         self.class_weighted = class_weighted
+        self.property_only = tuple(property_only)
 
     # ----------------------------------------------------------------- windows
     def label_windows(self, boxes: np.ndarray, objects: list[LabelledObject],
@@ -237,6 +244,7 @@ class DetectorTrainer:
             cm.fit(geo["boxes"], geo["cls"], np.asarray(geo["centre"], float),
                    np.asarray(geo["extent"], float))
         info = {"seed": self.seed, "C": self.C, "class_weighted": self.class_weighted,
+                "property_only": list(self.property_only),
                 "frames": geo["n_frames"],
                 "episodes": len({f.episode for f in frames}),
                 "calibration_episodes": len(calib),
@@ -266,12 +274,22 @@ class DetectorTrainer:
         scale = X.std(0)
         scale[scale < 1e-6] = 1.0
         Z, Zc = (X - mean) / scale, (Xc - mean) / scale
+        # the objectness heads see the features less the property-only ones (set to 0,
+        # the training mean, so they get weight 0)
+        drop = [i for i, n in enumerate(FEATURE_NAMES[mode]) if n in self.property_only]
+        if drop:
+            Zo, Zoc = Z.copy(), Zc.copy()
+            Zo[:, drop] = 0.0
+            Zoc[:, drop] = 0.0
+        else:
+            Zo, Zoc = Z, Zc
         names, W, b, A, B = [], [], [], [], []
 
         untrained: list[str] = []
 
         def head(name: str, rows: np.ndarray, y: np.ndarray, rows_c: np.ndarray,
-                 y_c: np.ndarray, weight: np.ndarray | None = None) -> None:
+                 y_c: np.ndarray, weight: np.ndarray | None = None,
+                 objectness: bool = False) -> None:
             names.append(name)
             if not y.any():
                 # nothing of this value in the training frames (the corpus has no cans):
@@ -284,10 +302,11 @@ class DetectorTrainer:
                 return
             if y.all() or not y.any():
                 raise InputError(f"head {name} ({mode}) has no examples of one side")
-            svm = LinearSVM(C=self.C).fit(Z[rows], y, sample_weight=weight)
-            fc = svm.decision_function(Zc[rows_c])
+            Zf, Zfc = (Zo, Zoc) if objectness else (Z, Zc)
+            svm = LinearSVM(C=self.C).fit(Zf[rows], y, sample_weight=weight)
+            fc = svm.decision_function(Zfc[rows_c])
             if y_c.all() or not y_c.any():        # calibration set lacks a side: use fit set
-                fc, y_c = svm.decision_function(Z[rows]), y
+                fc, y_c = svm.decision_function(Zf[rows]), y
             platt = PlattScaler().fit(fc, y_c)
             W.append(svm.coef_)
             b.append(svm.intercept_)
@@ -298,7 +317,8 @@ class DetectorTrainer:
         for c in HEAD_GROUPS["object"]:
             rows = ~y_obj | (cls == c)
             rows_c = ~yc_obj | (ccls == c)
-            head(f"object:{c}", rows, cls[rows] == c, rows_c, ccls[rows_c] == c)
+            head(f"object:{c}", rows, cls[rows] == c, rows_c, ccls[rows_c] == c,
+                 objectness=True)
         for group in PROPERTY_GROUPS:
             values = HEAD_GROUPS[group]
             lab, lab_c = {"class": (cls, ccls), "colour": (colour, ccol),
