@@ -79,7 +79,7 @@ def test_utterances_say_objects_and_intrinsics(tum, tmp_path):
                    "2\n00:00:00,120 --> 00:00:00,200\npick up\nmy snack\n")
     objs = tmp_path / "objects.json"
     objs.write_text(json.dumps([{"id": "o1", "class": "box", "colour": "red", "size": "small",
-                                 "position": [0.7, 0.0, -0.1]}]))
+                                 "position": [0.7, 0.0, -0.1], "name": "cracker box"}]))
     out = tmp_path / "r.mcap"
     r = run("ingest", tum, "-o", out, "-u", srt, "--say", "0.05:hello", "--objects", objs,
             "--intrinsics", "100,101,15.5,11.5")
@@ -87,7 +87,9 @@ def test_utterances_say_objects_and_intrinsics(tum, tmp_path):
     rec = Recording(out)
     assert [(u.t, u.text) for u in rec.utterances()] == [
         (0.05, "hello"), (0.1, "the red block is mine"), (0.2, "pick up my snack")]
-    assert rec.world_model()[0].id == "o1"
+    assert rec.world_model()[0].id == "o1" and rec.world_model()[0].name == "cracker box"
+    info = run("info", out)
+    assert info.exit_code == 0 and "cracker box" in info.output
     k = rec.calibration()
     assert (k.fx, k.fy, k.cx, k.cy, k.width) == (100, 101, 15.5, 11.5, 32)
     assert "utterances" in r.output and "the red block is mine" in r.output   # summary screen

@@ -49,7 +49,7 @@ def ingest_command(
                                     "row-major numbers or a JSON/YAML 4x4 (default: the scene's "
                                     "camera)."),
     objects: Path = typer.Option(None, "--objects", help="JSON list of world objects (id, class, "
-                                 "position, ...) with their initial poses."),
+                                 "position, ..., optional name) with their initial poses."),
     png: bool = typer.Option(False, "--png", help="Store colour losslessly (PNG, not JPEG)."),
     jpeg_quality: int = typer.Option(90, "--jpeg-quality", min=1, max=100, help="JPEG quality."),
     force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
@@ -176,12 +176,15 @@ def render_summary(s: dict[str, Any], title: str) -> None:
     objs = s.get("objects") or []
     if objs:
         ot = Table(title="world objects", title_justify="left", box=None, pad_edge=False)
-        for col in ("id", "class", "colour", "size", "position [m]", "on"):
+        named = any(o.get("name") for o in objs)
+        for col in ("id", "class", "colour", "size", "position [m]", "on") + (
+                ("name",) if named else ()):
             ot.add_column(col)
         for o in objs[:12]:
             pos = ", ".join(f"{v:.2f}" for v in o["position"])
-            ot.add_row(o["id"], o["class"], o.get("colour") or "-", o.get("size") or "-", pos,
-                       str(o.get("on") or "-"))
+            row = [o["id"], o["class"], o.get("colour") or "-", o.get("size") or "-", pos,
+                   str(o.get("on") or "-")]
+            ot.add_row(*row, *([o.get("name") or "-"] if named else []))
         out_console.print(ot)
 
 
