@@ -73,6 +73,9 @@ class ScriptedTracker:
     events: list[tuple[str, str, float, float]] = field(default_factory=list)
     calls: list[tuple[float, float]] = field(default_factory=list)
 
+    def ground_present(self, frames, predicates, world, unseen=()):
+        return self.ground(frames, predicates, world, (frames[0].t, frames[-1].t))
+
     def ground(self, frames, predicates, world, window):
         self.calls.append(window)
         t0, t1 = window

@@ -54,7 +54,7 @@ from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 STATUSES = frozenset({"ok", "ambiguous", "no-referent", "not-understood"})
 _STATIC = (CLASSES | PROPERTIES) - {"Human", "Robot", "Table", "Bin"}
 _NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
-UNSEEN_FRAMES = 3    # object_states: unseen this many frames before a window -> starts unseen
+UNSEEN_FRAMES = 3    # ObjectFollower: unseen this many frames before a window -> starts unseen
 COMPATIBLE = 0.5   # see TemporalGrounder._referents: "fits the description" for a set member
 
 
@@ -365,8 +365,6 @@ class TemporalGrounder:
         self._follower.advance(self.frames[: bisect.bisect_left(self._times, t0)], t0)
         now, missed = self._follower.objects(), self._follower.missed()
         world = [now[o.id] for o in self.world]
-        if not hasattr(self.tracker, "ground_present"):      # a tracker without it
-            return self.tracker.ground(frames, preds, world, window=(t0, t1))
         unseen = {o for o, m in missed.items() if m >= UNSEEN_FRAMES}
         return self.tracker.ground_present(frames, preds, world, unseen=unseen)
 
