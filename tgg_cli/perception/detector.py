@@ -30,7 +30,7 @@ from tgg_cli.perception.localise import (
     CentreModel,
     locate_without_depth,
     table_height,
-    visible_box,
+    visible_boxes,
 )
 from tgg_cli.perception.search import FrameSearch, WindowSearch
 from tgg_cli.perception.stacking import StackTest
@@ -251,23 +251,18 @@ class Detector:
         cls_of = np.argmax(dists["class"], axis=1).tolist()
         dists = {g: d.tolist() for g, d in dists.items()}
         out: list[Detection] = []
-        table_z = None
-        for n_kept, i in enumerate(keep.tolist()):
+        vbs = [None] * len(keep)
+        if fs.mode == "rgbd" and fs.plane is not None:
+            vbs = visible_boxes(crop[keep], fs.fg, fs.z_m, fs.plane, fs.intrinsics, T,
+                                table_z=table_height(fs.plane, T), height=fs.height,
+                                layers=layers)
+        for n_kept, (i, vb) in enumerate(zip(keep.tolist(), vbs, strict=True)):
             dist = {g: dict(zip(HEAD_GROUPS[g], dists[g][n_kept], strict=True))
                     for g in PROPERTY_GROUPS}
-            cls = DETECTOR_CLASSES[cls_of[n_kept]]
-            cbox = crop[i]
-            centre = extent = None
-            if fs.mode == "rgbd" and fs.plane is not None:
-                if table_z is None:
-                    table_z = table_height(fs.plane, T)
-                vb = visible_box(cbox, fs.fg, fs.z_m, fs.plane, fs.intrinsics, T,
-                                 table_z=table_z, height=fs.height,
-                                 layer=None if layers is None else layers[n_kept])
-                if vb is not None:
-                    centre, extent = self.centre_model.apply(vb, cls)
-            if centre is None:
-                centre, extent = locate_without_depth(cbox, fs.intrinsics, T, fs.plane)
+            if vb is not None:
+                centre, extent = self.centre_model.apply(vb, DETECTOR_CLASSES[cls_of[n_kept]])
+            else:
+                centre, extent = locate_without_depth(crop[i], fs.intrinsics, T, fs.plane)
             out.append(Detection(
                 box=tuple(map(float, fs.boxes[i].tolist())), cls=dist["class"],
                 colour=dist["colour"], size=dist["size"],

@@ -50,10 +50,8 @@ RGB_NAMES = HIST_NAMES + ("fill", "spill", "log_aspect", "rel_w", "rel_h") + tup
 _HUE_BIN = (((np.arange(180) + 5) % 180) * N_HUE // 180).astype(np.uint8)  # hue -> hue bin
 _LUT_H2 = np.zeros(256, np.uint8)
 _LUT_H2[:180] = _HUE_BIN * 2
-_LUT_S_HIGH = (np.arange(256) >= SAT_SPLIT).astype(np.uint8)
-_LUT_S_ACHROM = np.where(np.arange(256) < ACHROMATIC_SAT, 255, 0).astype(np.uint8)
-_LUT_V_DARK = np.where(np.arange(256) < 35, 255, 0).astype(np.uint8)
 _LUT_V_BIN = (N_HUE * 2 + np.minimum(np.arange(256) // 86, 2)).astype(np.uint8)
+_DARK_V = 35
 
 
 def pixel_bins(hsv: np.ndarray) -> np.ndarray:
@@ -64,8 +62,10 @@ def pixel_bins(hsv: np.ndarray) -> np.ndarray:
     high), or, for grey/dark pixels, ``2 N_HUE`` + value bin (dark, mid, light).
     """
     h, s, v = cv2.split(np.ascontiguousarray(hsv))
-    chroma = cv2.add(cv2.LUT(h, _LUT_H2), cv2.LUT(s, _LUT_S_HIGH))
-    achrom = cv2.bitwise_or(cv2.LUT(s, _LUT_S_ACHROM), cv2.LUT(v, _LUT_V_DARK))
+    # thresholds and comparisons (vectorised in OpenCV) where a table look-up is not needed
+    chroma = cv2.add(cv2.LUT(h, _LUT_H2), cv2.threshold(s, SAT_SPLIT - 1, 1, cv2.THRESH_BINARY)[1])
+    achrom = cv2.bitwise_or(cv2.compare(s, ACHROMATIC_SAT, cv2.CMP_LT),
+                            cv2.compare(v, _DARK_V, cv2.CMP_LT))          # 0 / 255
     return cv2.bitwise_or(cv2.bitwise_and(chroma, cv2.bitwise_not(achrom)),
                           cv2.bitwise_and(cv2.LUT(v, _LUT_V_BIN), achrom))
 
@@ -197,8 +197,8 @@ class FrameFeatures:
         bins = self.bins_capped
         parts = [bins[a:b, c:d].ravel() for a, b, c, d in
                  zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)]
-        sizes = (np.minimum(y1, H) - np.minimum(y0, H)).clip(0) * \
-            (np.minimum(x1, W) - np.minimum(x0, W)).clip(0)
+        sizes = (np.maximum(np.minimum(y1, H) - np.minimum(y0, H), 0)
+                 * np.maximum(np.minimum(x1, W) - np.minimum(x0, W), 0))
         flat = np.concatenate(parts).astype(np.int32)
         flat += np.repeat(np.arange(n, dtype=np.int32) * (N_HIST + 1), sizes)
         hist = np.bincount(flat, minlength=(N_HIST + 1) * n).reshape(n, N_HIST + 1)[:, :N_HIST]
@@ -207,9 +207,11 @@ class FrameFeatures:
         # foreground just outside the window: the window should hold the whole object
         mx = np.ceil(w * 0.25).astype(np.int64)
         my = np.ceil(h * 0.25).astype(np.int64)
-        ex0, ey0 = np.clip(x0 - mx, 0, W), np.clip(y0 - my, 0, H)
-        ex1, ey1 = np.clip(x1 + mx, 0, W), np.clip(y1 + my, 0, H)
-        spill = np.clip((self._sums(ex0, ey0, ex1, ey1, 1)[:, 0] - cnt) / safe, 0, 3)
+        # (np.minimum / np.maximum: np.clip's values at a fraction of its overhead)
+        ex0, ey0 = np.maximum(x0 - mx, 0), np.maximum(y0 - my, 0)
+        ex1, ey1 = np.minimum(x1 + mx, W), np.minimum(y1 + my, H)
+        spill = np.minimum(np.maximum((self._sums(ex0, ey0, ex1, ey1, 1)[:, 0] - cnt) / safe,
+                                      0), 3)
         log_aspect = np.log(w / h)
         # 3x3 grids: cell c of a row spans [gx_c, max(gx_{c+1}, gx_c + 1)); the 4 corner
         # gathers give all 9 cells of every window at once, shape (n, 3, 3, channels)
@@ -243,14 +245,14 @@ class FrameFeatures:
         width_m = w * mean_z / self.fx
         height_m = h * mean_z / self.fy
         top_h = mean_h + 1.7 * std_h
-        prof = np.clip(prof_sum / np.maximum(top_h, 0.005)[:, None], 0, 2)
+        prof = np.minimum(np.maximum(prof_sum / np.maximum(top_h, 0.005)[:, None], 0), 2)
         # lid cues: mean value (HSV V / 255) of the foreground in the top-centre cell
         # (rows [y0, y0 + h/3), columns [x0 + w/4, x1 - w/4)) and in the lower half
         mean_v = S[:, 7] / (255.0 * safe)
         qx = (w // 4).astype(np.int64)
         lx0, lx1 = x0 + qx, np.minimum(np.maximum(x1 - qx, x0 + qx + 1), W)
         ly1 = np.minimum(y0 + np.maximum((h // 3).astype(np.int64), 1), H)
-        sy0 = np.clip(y0 + (h // 2).astype(np.int64), 0, np.maximum(y1 - 1, 0))
+        sy0 = np.minimum(np.maximum(y0 + (h // 2).astype(np.int64), 0), np.maximum(y1 - 1, 0))
         L = self._sums(np.concatenate([lx0, x0]), np.concatenate([y0, sy0]),
                        np.concatenate([lx1, x1]), np.concatenate([ly1, y1]), channels=(0, 7))
         lid, side = L[:n], L[n:]

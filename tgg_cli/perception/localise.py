@@ -156,54 +156,105 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
         :class:`~tgg_cli.perception.stacking.Layer` of heights that belong to this
         object (the window also holds an object standing on it, or the one it stands
         on); the object then stands on ``layer.base`` instead of the table.
+
+    One window of :func:`visible_boxes`.
     """
-    x0, y0, x1, y1 = (int(v) for v in box)
-    zc = z_m[y0:y1, x0:x1]
-    m = fg[y0:y1, x0:x1] & (zc > 0)
+    return visible_boxes(np.asarray(box)[None], fg, z_m, plane, intrinsics, world_from_camera,
+                         cluster, table_z, height, None if layer is None else [layer])[0]
+
+
+def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePlane,
+                  intrinsics: Intrinsics, world_from_camera: np.ndarray,
+                  cluster: float = 0.05, table_z: float | None = None,
+                  height: np.ndarray | None = None, layers: list[Layer] | None = None
+                  ) -> list[VisibleBox | None]:
+    """:func:`visible_box` of every window of a frame, boxes (n, 4) (``layers``: one per
+    window, or None).
+
+    Each window's pixels are chosen on their own (foreground with a reading, in its
+    layer, in the main depth cluster); the back-projection, the view axes and the
+    order statistics then run over the pixels of all windows at once (one array op
+    per frame instead of one per window).
+    """
     if table_z is None:
         table_z = table_height(plane, world_from_camera)
-    if layer is not None and height is not None and layer != FULL:
-        hc = height[y0:y1, x0:x1]
-        mm = m & (hc > layer.lo) & (hc <= layer.hi)
-        if np.count_nonzero(mm) >= 4:
-            m = mm
-            table_z = table_z + layer.base
-    vs, us = np.nonzero(m)
-    n = len(vs)
-    if n < 4:
-        return None
-    z = zc[vs, us]
-    # main depth cluster: around the median depth of the window's central half
-    h, w = y1 - y0, x1 - x0
-    c0, c1, r0, r1 = w // 4, w - w // 4, h // 4, h - h // 4
-    zr = zc[r0:r1, c0:c1][m[r0:r1, c0:c1]]
-    if len(zr) < 4:
-        zr = z
-    z_ref = float(np.partition(zr, len(zr) // 2)[len(zr) // 2])
-    width_m = w * z_ref / intrinsics.fx
-    keep = np.abs(z - z_ref) < max(cluster, 0.8 * width_m)
-    n_keep = int(np.count_nonzero(keep))
-    if n_keep >= 4 and n_keep < n:
-        z, us, vs, n = z[keep], us[keep], vs[keep], n_keep
-    zk = z.astype(np.float64)
-    cam = np.empty((n, 3))
-    np.multiply(us + (x0 - intrinsics.cx), zk, out=cam[:, 0])
-    cam[:, 0] /= intrinsics.fx
-    np.multiply(vs + (y0 - intrinsics.cy), zk, out=cam[:, 1])
-    cam[:, 1] /= intrinsics.fy
-    cam[:, 2] = zk
-    # world points P = R cam + t, in the view axes B = (forward, lateral, up):
-    # V = P B = cam (R^T B) + t B, with forward taken at the points' mean
+    out: list[VisibleBox | None] = [None] * len(boxes)
+    sel, bases = [], []            # per window with points: (index, us, vs, z), base height
+    for k, (x0, y0, x1, y1) in enumerate(np.asarray(boxes, np.int64).reshape(-1, 4).tolist()):
+        zc = z_m[y0:y1, x0:x1]
+        m = fg[y0:y1, x0:x1] & (zc > 0)
+        base = table_z
+        layer = None if layers is None else layers[k]
+        if layer is not None and height is not None and layer != FULL:
+            hc = height[y0:y1, x0:x1]
+            mm = m & (hc > layer.lo) & (hc <= layer.hi)
+            if np.count_nonzero(mm) >= 4:
+                m = mm
+                base = table_z + layer.base
+        vs, us = np.nonzero(m)
+        n = len(vs)
+        if n < 4:
+            continue
+        z = zc[vs, us]
+        # main depth cluster: around the median depth of the window's central half
+        h, w = y1 - y0, x1 - x0
+        c0, c1, r0, r1 = w // 4, w - w // 4, h // 4, h - h // 4
+        zr = zc[r0:r1, c0:c1][m[r0:r1, c0:c1]]
+        if len(zr) < 4:
+            zr = z
+        z_ref = float(np.partition(zr, len(zr) // 2)[len(zr) // 2])
+        width_m = w * z_ref / intrinsics.fx
+        keep = np.abs(z - z_ref) < max(cluster, 0.8 * width_m)
+        n_keep = int(np.count_nonzero(keep))
+        if n_keep >= 4 and n_keep < n:
+            z, us, vs = z[keep], us[keep], vs[keep]
+        sel.append((k, us + x0, vs + y0, z))
+        bases.append(base)
+    if not sel:
+        return out
+    # camera points of all windows as rows (x, y, z) of one (3, N) array (reductions and
+    # sorts along contiguous rows are several times faster than down (N, 3) columns)
+    counts = np.array([len(t[3]) for t in sel])
+    starts = np.cumsum(counts) - counts
+    us = np.concatenate([t[1] for t in sel])
+    vs = np.concatenate([t[2] for t in sel])
+    z = np.concatenate([t[3] for t in sel])
+    cam = np.empty((3, len(z)))
+    np.multiply(us - intrinsics.cx, z, out=cam[0])
+    cam[0] /= intrinsics.fx
+    np.multiply(vs - intrinsics.cy, z, out=cam[1])
+    cam[1] /= intrinsics.fy
+    cam[2] = z
+    # world points P = R cam + t; view axes per window: forward = the horizontal
+    # direction from the camera to the window's mean point, lateral = up x forward
     R, t = world_from_camera[:3, :3], world_from_camera[:3, 3]
-    fwd, lat = view_axes(world_from_camera, R @ (cam.sum(axis=0) / n) + t)
-    B = np.array([fwd, lat, (0.0, 0.0, 1.0)]).T
-    V = cam @ (R.T @ B)
-    k_lo, k_hi = int(0.02 * (n - 1)), int(round(0.98 * (n - 1)))
-    part = np.partition(V, (k_lo, k_hi), axis=0)
-    off = t @ B
-    part[k_lo] += off
-    part[k_hi] += off
-    return VisibleBox(part[k_lo], part[k_hi], fwd, lat, table_z, n)
+    P = R @ cam
+    P += t[:, None]
+    mean = np.add.reduceat(P, starts, axis=1) / counts
+    f = mean[:2] - t[:2, None]
+    norm = np.hypot(f[0], f[1])
+    flat = norm < 1e-6
+    f = np.where(flat, np.array([[1.0], [0.0]]), f / np.where(flat, 1.0, norm))
+    fx, fy = np.repeat(f[0], counts), np.repeat(f[1], counts)
+    V = np.empty_like(P)                   # (forward, lateral, up) of every point
+    np.multiply(P[0], fx, out=V[0])
+    V[0] += P[1] * fy
+    np.multiply(P[1], fx, out=V[1])
+    V[1] -= P[0] * fy
+    V[2] = P[2]
+    # the 2 % and 98 % order statistics of each window's rows (sorting the rows is
+    # several times faster than numpy's partition with two kth values)
+    for s0, c in zip(starts.tolist(), counts.tolist(), strict=True):
+        V[:, s0:s0 + c].sort(axis=1)
+    k_lo = starts + (0.02 * (counts - 1)).astype(np.int64)
+    k_hi = starts + np.round(0.98 * (counts - 1)).astype(np.int64)
+    lo, hi = V[:, k_lo].T, V[:, k_hi].T
+    zero = np.zeros(len(sel))
+    fwd = np.stack([f[0], f[1], zero], 1)
+    lat = np.stack([-f[1], f[0], zero], 1)
+    for j, (k, *_rest) in enumerate(sel):
+        out[k] = VisibleBox(lo[j], hi[j], fwd[j], lat[j], bases[j], int(counts[j]))
+    return out
 
 
 def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,

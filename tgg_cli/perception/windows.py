@@ -119,6 +119,7 @@ def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
     return np.array(out, np.int64).reshape(-1, 5)
 
 
+
 def _owner(inner: np.ndarray, outer: np.ndarray) -> np.ndarray:
     """For each inner box (n, >=4), the index of the smallest outer box (m, >=4) holding it."""
     ins = ((outer[None, :, 0] <= inner[:, None, 0]) & (outer[None, :, 1] <= inner[:, None, 1])
@@ -242,9 +243,16 @@ class WindowProposer:
                         ext = b.copy()          # the part below the level, hidden by the cut
                         ext[:, 3] = np.minimum(H, b[:, 3] + (b[:, 3] - b[:, 1]) // 4 + 1)
                         boxes.append(ext)
-                        boxes.append(self._lower_layers(above, regions, fg, height, level))
+                        # the foreground at or below the level: fg8 (0/1) minus mask
+                        boxes.append(self._lower_layers(above, regions,
+                                                        cv2.subtract(fg8, mask)))
         z_hi = float(z_m.max()) if z_m is not None and z_m.size else np.inf
-        for reg in regions:
+        large = regions
+        if z_m is not None and focal:
+            # regions too small at the farthest depth are too small at their own
+            side = np.maximum(regions[:, 2] - regions[:, 0], regions[:, 3] - regions[:, 1])
+            large = regions[side * z_hi / focal > self.max_object_m]
+        for reg in large:
             sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW, z_hi)
             if sides:
                 if fg_integral is None:
@@ -252,8 +260,7 @@ class WindowProposer:
                 stride = self.sub_window_stride if z_m is not None and focal else self.stride
                 boxes.append(self._sub_windows(reg, sides, fg_integral, stride))
         out = _unique_boxes(np.concatenate(boxes).astype(np.int64))
-        out[:, [0, 2]] = np.clip(out[:, [0, 2]], 0, W)
-        out[:, [1, 3]] = np.clip(out[:, [1, 3]], 0, H)
+        np.minimum(np.maximum(out, 0, out=out), (W, H, W, H), out=out)
         out = out[(out[:, 2] - out[:, 0] >= 2) & (out[:, 3] - out[:, 1] >= 2)]
         if len(out) > self.max_windows:
             area = (out[:, 2] - out[:, 0]) * (out[:, 3] - out[:, 1])
@@ -261,13 +268,15 @@ class WindowProposer:
         return out
 
 
-    def _lower_layers(self, above: np.ndarray, regions: np.ndarray, fg: np.ndarray,
-                      height: np.ndarray, level: float) -> np.ndarray:
-        """Windows on what an object above ``level`` stands on: the rest of its region
+    def _lower_layers(self, above: np.ndarray, regions: np.ndarray,
+                      low: np.ndarray) -> np.ndarray:
+        """Windows on what an object above a level stands on: the rest of its region
         below the level, where the region reaches out beside it (the support's top face
         around a box, a cup or a fruit standing on it).
 
         above : (n, >=4) boxes of the components above the level; regions : (m, >=4).
+        low : array, shape (H, W), uint8, non-zero where the foreground is at or below
+            the level.
         Returns boxes : array, shape (k, 4), int64.
         """
         own = _owner(above, regions)
@@ -278,13 +287,9 @@ class WindowProposer:
         out = []
         for r in own[(own >= 0) & (margin >= need)].tolist():
             rx0, ry0, rx1, ry1 = (int(v) for v in regions[r, :4])
-            with np.errstate(invalid="ignore"):
-                low = fg[ry0:ry1, rx0:rx1] & (height[ry0:ry1, rx0:rx1] <= level)
-            rows = np.flatnonzero(low.any(axis=1))
-            if len(rows) == 0:
-                continue
-            cols = np.flatnonzero(low.any(axis=0))
-            out.append((rx0 + cols[0], ry0 + rows[0], rx0 + cols[-1] + 1, ry0 + rows[-1] + 1))
+            x, y, w, h = cv2.boundingRect(low[ry0:ry1, rx0:rx1])   # of its non-zero pixels
+            if w > 0:
+                out.append((rx0 + x, ry0 + y, rx0 + x + w, ry0 + y + h))
         return np.array(out, np.int64).reshape(-1, 4)
 
     def _sub_window_sides(self, reg: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
@@ -362,33 +367,39 @@ def _dominant_class(classes: np.ndarray, mask: np.ndarray, boxes: np.ndarray) ->
     return out
 
 
-def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """IoU between boxes a (n, 4) and b (m, 4) -> (n, m)."""
+def _overlap(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Intersection areas between boxes a (n, 4) and b (m, 4), shape (n, m), and the
+    boxes' areas, shapes (n,) and (m,)."""
     a = np.asarray(a, np.float64).reshape(-1, 4)
     b = np.asarray(b, np.float64).reshape(-1, 4)
-    ix0 = np.maximum(a[:, None, 0], b[None, :, 0])
-    iy0 = np.maximum(a[:, None, 1], b[None, :, 1])
-    ix1 = np.minimum(a[:, None, 2], b[None, :, 2])
-    iy1 = np.minimum(a[:, None, 3], b[None, :, 3])
-    inter = np.clip(ix1 - ix0, 0, None) * np.clip(iy1 - iy0, 0, None)
+    # np.maximum(x, 0) rather than np.clip: the same values, without clip's overhead
+    ix = np.maximum(np.minimum(a[:, None, 2], b[None, :, 2])
+                    - np.maximum(a[:, None, 0], b[None, :, 0]), 0.0)
+    iy = np.maximum(np.minimum(a[:, None, 3], b[None, :, 3])
+                    - np.maximum(a[:, None, 1], b[None, :, 1]), 0.0)
     area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
     area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
+    return ix * iy, area_a, area_b
+
+
+def _iou(inter: np.ndarray, area_a: np.ndarray, area_b: np.ndarray) -> np.ndarray:
     union = area_a[:, None] + area_b[None, :] - inter
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
 
 
+def _containment(inter: np.ndarray, area_a: np.ndarray, area_b: np.ndarray) -> np.ndarray:
+    small = np.minimum(area_a[:, None], area_b[None, :])
+    return np.where(small > 0, inter / np.maximum(small, 1e-12), 0.0)
+
+
+def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """IoU between boxes a (n, 4) and b (m, 4) -> (n, m)."""
+    return _iou(*_overlap(a, b))
+
+
 def box_containment(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Intersection over the smaller box's area between boxes a (n, 4) and b (m, 4) -> (n, m)."""
-    a = np.asarray(a, np.float64).reshape(-1, 4)
-    b = np.asarray(b, np.float64).reshape(-1, 4)
-    ix = np.clip(np.minimum(a[:, None, 2], b[None, :, 2]) - np.maximum(a[:, None, 0], b[None, :, 0]),
-                 0, None)
-    iy = np.clip(np.minimum(a[:, None, 3], b[None, :, 3]) - np.maximum(a[:, None, 1], b[None, :, 1]),
-                 0, None)
-    area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
-    area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
-    small = np.minimum(area_a[:, None], area_b[None, :])
-    return np.where(small > 0, ix * iy / np.maximum(small, 1e-12), 0.0)
+    return _containment(*_overlap(a, b))
 
 
 def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: float = 0.45,
@@ -411,11 +422,12 @@ def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: fl
     if not order:
         return np.zeros(0, np.int64)
     sub = boxes[order]
-    suppress = box_iou(sub, sub) > iou_threshold
+    overlap = _overlap(sub, sub)
+    suppress = _iou(*overlap) > iou_threshold
     nested = None
     if labels is not None:
         lab = np.asarray(labels)[order]
-        nested = ((box_containment(sub, sub) > containment) & (lab[:, None] == lab[None, :])
+        nested = ((_containment(*overlap) > containment) & (lab[:, None] == lab[None, :])
                   & ~suppress)
         suppress |= nested
     if nested_ok is None:
