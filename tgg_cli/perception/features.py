@@ -124,17 +124,21 @@ class FrameFeatures:
             # Float32 integrals (3x cheaper than float64, half the memory): heights are
             # small; depth and lateral position are taken relative to their frame means
             # (z_ref, x_ref), so that the window variances do not cancel out
-            hh = cv2.bitwise_and(height, height, mask=fg8)
+            # few, reused temporaries: fresh full-crop arrays are cold in the cache
             x_ray = ((np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx))
                      / np.float32(intrinsics.fx))
             z_ref = float(cv2.mean(z_m, mask=fg8)[0])
             xx = z_m * x_ray[None, :]
             x_ref = float(cv2.mean(xx, mask=fg8)[0])
-            dz = cv2.subtract(z_m, z_ref, mask=fg8, dtype=cv2.CV_32F)
-            dx = cv2.subtract(xx, x_ref, mask=fg8, dtype=cv2.CV_32F)
-            for c in (hh, cv2.multiply(hh, hh), dz, cv2.multiply(dz, dz), dx,
-                      cv2.multiply(dx, dx)):
+            c = cv2.bitwise_and(height, height, mask=fg8)     # 0 off the foreground
+            sq = np.empty_like(c)
+            for i in range(3):
+                if i == 1:      # masked writes into c leave its zeros off the foreground
+                    cv2.subtract(z_m, z_ref, dst=c, mask=fg8, dtype=cv2.CV_32F)
+                elif i == 2:
+                    cv2.subtract(xx, x_ref, dst=c, mask=fg8, dtype=cv2.CV_32F)
                 integs.append(cv2.integral(c, sdepth=cv2.CV_32F))
+                integs.append(cv2.integral(cv2.multiply(c, c, dst=sq), sdepth=cv2.CV_32F))
             # HSV value of the foreground pixels (the lid cues); int32 holds 255 H W
             v = cv2.extractChannel(np.ascontiguousarray(hsv), 2)
             integs.append(cv2.integral(cv2.bitwise_and(v, v, mask=fg8)))
@@ -160,18 +164,26 @@ class FrameFeatures:
               channels: tuple[int, ...] | None = None) -> np.ndarray:
         """Window sums of the first ``n_channels`` channels (all by default), or of the
         channels numbered in ``channels``, shape (n, C)."""
-        W1 = self.shape[1] + 1
-        i11, i01 = y1 * W1 + x1, y0 * W1 + x1
-        i10, i00 = y1 * W1 + x0, y0 * W1 + x0
-        if channels is not None:
-            chans = tuple(self.integs[c] for c in channels)
-        else:
-            chans = self.integs if n_channels is None else self.integs[:n_channels]
-        out = np.empty((len(np.atleast_1d(x0)), len(chans)))
-        for c, S in enumerate(chans):
-            f = S.ravel()
-            out[:, c] = f.take(i11) - f.take(i01) - f.take(i10) + f.take(i00)
+        idx = self._corners(x0, y0, x1, y1)
+        if channels is None:
+            channels = tuple(range(len(self.integs) if n_channels is None else n_channels))
+        out = np.empty((idx.shape[1], len(channels)))
+        for c, ch in enumerate(channels):
+            out[:, c] = self._corner_sums(idx, ch)
         return out
+
+    def _corners(self, x0, y0, x1, y1) -> np.ndarray:
+        """Flat indices into the integral images of the corners of rectangles, shape (4, n):
+        (x1, y1), (x1, y0), (x0, y1), (x0, y0)."""
+        W1 = self.shape[1] + 1
+        r0, r1 = np.asarray(y0) * W1, np.asarray(y1) * W1
+        return np.stack([r1 + x1, r0 + x1, r1 + x0, r0 + x0])
+
+    def _corner_sums(self, idx: np.ndarray, channel: int) -> np.ndarray:
+        """Sums of one channel over the rectangles of :meth:`_corners` (columns of
+        ``idx``), in the channel's own type, shape (n,)."""
+        t = self.integs[channel].ravel().take(idx)
+        return t[0] - t[1] - t[2] + t[3]
 
     def features(self, boxes: np.ndarray) -> np.ndarray:
         """Feature matrix for windows.
@@ -187,78 +199,79 @@ class FrameFeatures:
         x0, y0, x1, y1 = (boxes[:, i] for i in range(4))
         w = np.maximum(x1 - x0, 1).astype(np.float64)
         h = np.maximum(y1 - y0, 1).astype(np.float64)
-        S = self._sums(x0, y0, x1, y1)
-        cnt = S[:, 0]
-        safe = np.maximum(cnt, 1.0)
-        # histogram of the foreground pixels (one bincount per window)
-        # one bincount over all windows: window i's bins are offset by 256 i
-        # background (255) counts in an extra bin N_HIST, dropped; window i's bins are
-        # offset by (N_HIST + 1) i
-        bins = self.bins_capped
-        parts = [bins[a:b, c:d].ravel() for a, b, c, d in
-                 zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)]
-        sizes = (np.maximum(np.minimum(y1, H) - np.minimum(y0, H), 0)
-                 * np.maximum(np.minimum(x1, W) - np.minimum(x0, W), 0))
-        flat = np.concatenate(parts).astype(np.int32)
-        flat += np.repeat(np.arange(n, dtype=np.int32) * (N_HIST + 1), sizes)
-        hist = np.bincount(flat, minlength=(N_HIST + 1) * n).reshape(n, N_HIST + 1)[:, :N_HIST]
-        hist = np.sqrt(hist / safe[:, None])
-        fill = cnt / (w * h)
-        # foreground just outside the window: the window should hold the whole object
-        mx = np.ceil(w * 0.25).astype(np.int64)
-        my = np.ceil(h * 0.25).astype(np.int64)
-        # (np.minimum / np.maximum: np.clip's values at a fraction of its overhead)
-        ex0, ey0 = np.maximum(x0 - mx, 0), np.maximum(y0 - my, 0)
-        ex1, ey1 = np.minimum(x1 + mx, W), np.minimum(y1 + my, H)
-        spill = np.minimum(np.maximum((self._sums(ex0, ey0, ex1, ey1, 1)[:, 0] - cnt) / safe,
-                                      0), 3)
-        log_aspect = np.log(w / h)
-        # 3x3 grids: cell c of a row spans [gx_c, max(gx_{c+1}, gx_c + 1)); the 4 corner
-        # gathers give all 9 cells of every window at once, shape (n, 3, 3, channels)
+        hist = self._histograms(x0, y0, x1, y1)
+        # every rectangle whose sums a feature needs, for one corner look-up per channel:
+        # [lid cell, lower half] (depth only) | windows | 3x3 cells | windows + margin
+        # 3x3 grids: cell c of a row spans [gx_c, max(gx_{c+1}, gx_c + 1))
         k = np.arange(_GRID + 1)
         gx = x0[:, None] + (w[:, None] * k[None, :] / _GRID).astype(np.int64)
         gy = y0[:, None] + (h[:, None] * k[None, :] / _GRID).astype(np.int64)
         gx[:, _GRID], gy[:, _GRID] = x1, y1
         xs, ys = gx[:, :_GRID], gy[:, :_GRID]
         xe, ye = np.maximum(gx[:, 1:], xs + 1), np.maximum(gy[:, 1:], ys + 1)
-        nc = 2 if self.has_depth else 1
         cell = (n, _GRID, _GRID)                        # window, row, column
-        cs = self._sums(*(np.broadcast_to(a, cell).ravel() for a in (
-            xs[:, None, :], ys[:, :, None], xe[:, None, :], ye[:, :, None])), nc).reshape(
-                n, -1, nc)
+        cx0, cy0, cx1, cy1 = (np.broadcast_to(a, cell).ravel() for a in (
+            xs[:, None, :], ys[:, :, None], xe[:, None, :], ye[:, :, None]))
+        # foreground just outside the window: the window should hold the whole object
+        # (np.minimum / np.maximum: np.clip's values at a fraction of its overhead)
+        mx = np.ceil(w * 0.25).astype(np.int64)
+        my = np.ceil(h * 0.25).astype(np.int64)
+        ex0, ey0 = np.maximum(x0 - mx, 0), np.maximum(y0 - my, 0)
+        ex1, ey1 = np.minimum(x1 + mx, W), np.minimum(y1 + my, H)
+        rects = [[x0, cx0, ex0], [y0, cy0, ey0], [x1, cx1, ex1], [y1, cy1, ey1]]
+        a = 0                                           # where the windows start
+        if self.has_depth:
+            # lid cues: the top-centre cell (rows [y0, y0 + h/3), columns
+            # [x0 + w/4, x1 - w/4)) and the lower half of each window
+            qx = (w // 4).astype(np.int64)
+            lx0, lx1 = x0 + qx, np.minimum(np.maximum(x1 - qx, x0 + qx + 1), W)
+            ly1 = np.minimum(y0 + np.maximum((h // 3).astype(np.int64), 1), H)
+            sy0 = np.minimum(np.maximum(y0 + (h // 2).astype(np.int64), 0),
+                             np.maximum(y1 - 1, 0))
+            for r, (lid, side) in zip(rects, ((lx0, x0), (y0, sy0), (lx1, x1), (ly1, y1)),
+                                      strict=True):
+                r[:0] = [lid, side]
+            a = 2 * n
+        idx = self._corners(*(np.concatenate(r) for r in rects))
+        c_win, c_cells = slice(a, a + n), slice(a + n, a + 10 * n)
+        count = self._corner_sums(idx, 0).astype(np.float64)
+        cnt = count[c_win]
+        safe = np.maximum(cnt, 1.0)
+        hist = np.sqrt(hist / safe[:, None])
+        fill = cnt / (w * h)
+        spill = np.minimum(np.maximum((count[a + 10 * n:] - cnt) / safe, 0), 3)
+        log_aspect = np.log(w / h)
         area = np.maximum(np.diff(gy, axis=1)[:, :, None] * np.diff(gx, axis=1)[:, None, :],
                           1).reshape(n, -1)
-        occ = cs[..., 0] / area
-        prof_sum = np.zeros((n, _GRID * _GRID))
-        if self.has_depth:
-            prof_sum = np.where(cs[..., 0] > 0, cs[..., 1] / np.maximum(cs[..., 0], 1), 0)
+        cells = count[c_cells].reshape(n, -1)
+        occ = cells / area
         if not self.has_depth:
             IH, IW = self.image_shape
             return np.column_stack([hist, fill, spill, log_aspect, w / IW, h / IH, occ])
-        mean_h = S[:, 1] / safe
-        std_h = np.sqrt(np.maximum(S[:, 2] / safe - mean_h ** 2, 0))
-        mean_dz = S[:, 3] / safe
-        std_z = np.sqrt(np.maximum(S[:, 4] / safe - mean_dz ** 2, 0))
+        # the height channel over windows and cells; the others over the windows; the
+        # value channel over the lid rectangles and the windows
+        hs = self._corner_sums(idx[:, a:a + 10 * n], 1).astype(np.float64)
+        S = [hs[:n]] + [self._corner_sums(idx[:, c_win], c).astype(np.float64)
+                        for c in range(2, 7)]
+        vs = self._corner_sums(idx[:, :3 * n], 7).astype(np.float64)
+        prof_sum = np.where(cells > 0, hs[n:].reshape(n, -1) / np.maximum(cells, 1), 0)
+        mean_h = S[0] / safe
+        std_h = np.sqrt(np.maximum(S[1] / safe - mean_h ** 2, 0))
+        mean_dz = S[2] / safe
+        std_z = np.sqrt(np.maximum(S[3] / safe - mean_dz ** 2, 0))
         mean_z = mean_dz + self.z_ref
-        mean_dx = S[:, 5] / safe
-        std_x = np.sqrt(np.maximum(S[:, 6] / safe - mean_dx ** 2, 0))
+        mean_dx = S[4] / safe
+        std_x = np.sqrt(np.maximum(S[5] / safe - mean_dx ** 2, 0))
         width_m = w * mean_z / self.fx
         height_m = h * mean_z / self.fy
         top_h = mean_h + 1.7 * std_h
         prof = np.minimum(np.maximum(prof_sum / np.maximum(top_h, 0.005)[:, None], 0), 2)
-        # lid cues: mean value (HSV V / 255) of the foreground in the top-centre cell
-        # (rows [y0, y0 + h/3), columns [x0 + w/4, x1 - w/4)) and in the lower half
-        mean_v = S[:, 7] / (255.0 * safe)
-        qx = (w // 4).astype(np.int64)
-        lx0, lx1 = x0 + qx, np.minimum(np.maximum(x1 - qx, x0 + qx + 1), W)
-        ly1 = np.minimum(y0 + np.maximum((h // 3).astype(np.int64), 1), H)
-        sy0 = np.minimum(np.maximum(y0 + (h // 2).astype(np.int64), 0), np.maximum(y1 - 1, 0))
-        L = self._sums(np.concatenate([lx0, x0]), np.concatenate([y0, sy0]),
-                       np.concatenate([lx1, x1]), np.concatenate([ly1, y1]), channels=(0, 7))
-        lid, side = L[:n], L[n:]
-        lid_v = np.where(lid[:, 0] > 0, lid[:, 1] / (255.0 * np.maximum(lid[:, 0], 1)), mean_v)
-        side_v = np.where(side[:, 0] > 0, side[:, 1] / (255.0 * np.maximum(side[:, 0], 1)),
-                          mean_v)
+        # lid cues: mean value (HSV V / 255) of the foreground in the top-centre cell and
+        # in the lower half
+        mean_v = vs[2 * n:] / (255.0 * safe)
+        lid_n, side_n = count[:n], count[n:2 * n]
+        lid_v = np.where(lid_n > 0, vs[:n] / (255.0 * np.maximum(lid_n, 1)), mean_v)
+        side_v = np.where(side_n > 0, vs[n:2 * n] / (255.0 * np.maximum(side_n, 1)), mean_v)
         lid_side_v = np.log((lid_v + 0.02) / (side_v + 0.02))
         empty = cnt < 1
         for arr in (mean_h, std_h, top_h, std_z, std_x, width_m, height_m, mean_v, lid_v,
@@ -269,3 +282,29 @@ class FrameFeatures:
             std_x, np.log(np.maximum(width_m, 0.005)), np.log(np.maximum(top_h, 0.005)),
             occ, prof, lid_v, mean_v, lid_side_v,
         ])
+
+    def _histograms(self, x0, y0, x1, y1) -> np.ndarray:
+        """Colour histogram counts of the foreground pixels of each window, shape (n, N_HIST).
+
+        One histogram over all windows' pixels: background (255) counts in an extra bin
+        N_HIST, dropped; window i's bins are offset by (N_HIST + 1) i.  The offset bins fit
+        in uint16, whose histogram ``cv2.calcHist`` counts several times faster than
+        ``np.bincount`` (counts exact in its float32 up to 2^24 pixels).
+        """
+        H, W = self.shape
+        n = len(x0)
+        n_bins = (N_HIST + 1) * n
+        bins = self.bins_capped
+        parts = [bins[a:b, c:d].ravel() for a, b, c, d in
+                 zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)]
+        sizes = (np.maximum(np.minimum(y1, H) - np.minimum(y0, H), 0)
+                 * np.maximum(np.minimum(x1, W) - np.minimum(x0, W), 0))
+        if n_bins >= 2 ** 16 or sizes.sum() >= 2 ** 24 or sizes.sum() == 0:
+            flat = np.concatenate(parts).astype(np.int64)
+            flat += np.repeat(np.arange(n, dtype=np.int64) * (N_HIST + 1), sizes)
+            hist = np.bincount(flat, minlength=n_bins)
+        else:
+            flat = np.concatenate(parts).astype(np.uint16)
+            flat += np.repeat(np.arange(n, dtype=np.uint16) * np.uint16(N_HIST + 1), sizes)
+            hist = cv2.calcHist([flat.reshape(1, -1)], [0], None, [n_bins], [0, n_bins])
+        return hist.reshape(n, N_HIST + 1)[:, :N_HIST]

@@ -233,13 +233,14 @@ class PlaneCache:
 def _on_plane(plane: TablePlane, depth_mm: np.ndarray, intrinsics: Intrinsics) -> float:
     """Share of sampled valid pixels within 2 cm of the plane (NaN when there are none)."""
     sub = depth_mm[::16, ::16]
-    z = depth_to_metres(sub)
-    rays = pixel_rays(intrinsics, depth_mm.shape)[::16, ::16]
-    h = z * (rays @ np.asarray(plane.normal, np.float32)) + plane.offset
-    h = h[np.isfinite(h)]
-    if len(h) < 10:
+    valid = sub > 0
+    n = int(np.count_nonzero(valid))
+    if n < 10:
         return float("nan")
-    return float((np.abs(h) < 0.02).mean())
+    # n . ray of the sampled pixels: a view of the cached full-image map
+    ndr = plane.ray_dot_normal(intrinsics, depth_mm.shape)[::16, ::16]
+    h = sub[valid].astype(np.float32) * np.float32(0.001) * ndr[valid] + plane.offset
+    return np.count_nonzero(np.abs(h) < 0.02) / n
 
 
 def scene_plane(world_from_camera: np.ndarray) -> TablePlane:

@@ -174,9 +174,10 @@ class WindowSearch:
         if used == "rgbd":
             # 0 = no reading (no NaNs: they would poison the integral images); every
             # foreground pixel has a reading, and only foreground pixels are used
-            z_m = depth[y0:y1, x0:x1].astype(np.float32) * np.float32(0.001)
-            ndr = plane.ray_dot_normal(K, (H, W))[y0:y1, x0:x1]
-            height = z_m * ndr + np.float32(plane.offset)
+            z_m = depth[y0:y1, x0:x1].astype(np.float32)
+            z_m *= np.float32(0.001)                  # in place: no second temporary
+            height = z_m * plane.ray_dot_normal(K, (H, W))[y0:y1, x0:x1]
+            height += np.float32(plane.offset)
         bins = pixel_bins(hsv)
         feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
         boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,

@@ -96,12 +96,15 @@ def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float
     return cv2.min(edge, 1).view(bool)
 
 
-def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
+def _components(mask: np.ndarray, min_area: int, area: bool = True) -> np.ndarray:
     """Boxes of the 8-connected components of a mask, shape (n, 5): x0, y0, x1, y1, area.
 
     Outer contours (``cv2.findContours``) give the boxes several times faster than
     labelling every pixel; ``area`` is the pixel count estimated from the contour
-    (polygon area + half its perimeter + 1, exact for rectangles).
+    (polygon area + half its perimeter + 1, exact for rectangles).  With ``area=False``
+    the caller needs the boxes only: a component at least ``min_area`` pixels long is
+    kept without measuring it (its estimate is at least its length) and its area
+    column is 0.
     """
     contours, _ = cv2.findContours(mask.view(np.uint8) if mask.dtype == bool else mask,
                                    cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
@@ -112,12 +115,14 @@ def _components(mask: np.ndarray, min_area: int) -> np.ndarray:
         # specks are dropped without measuring them
         if 3 * w * h < min_area:
             continue
-        area = cv2.contourArea(c) + 0.5 * cv2.arcLength(c, True) + 1.0
-        if area < min_area:
+        if not area and max(w, h) >= min_area:
+            out.append((x, y, x + w, y + h, 0))
             continue
-        out.append((x, y, x + w, y + h, int(round(area))))
+        est = cv2.contourArea(c) + 0.5 * cv2.arcLength(c, True) + 1.0
+        if est < min_area:
+            continue
+        out.append((x, y, x + w, y + h, int(round(est))))
     return np.array(out, np.int64).reshape(-1, 5)
-
 
 
 def _owner(inner: np.ndarray, outer: np.ndarray) -> np.ndarray:
@@ -209,7 +214,7 @@ class WindowProposer:
         if classes is None:
             classes = colour_classes(hsv)
         cut = fg & ~segment_edges(classes, z_m, self.depth_jump)
-        segs = _components(cut, max(4, min_area // 2))
+        segs = _components(cut, max(4, min_area // 2), area=False)
         boxes = [regions[:, :4]]
         if len(segs):
             boxes.append(segs[:, :4])
@@ -236,7 +241,7 @@ class WindowProposer:
                 hgt = np.ascontiguousarray(height, np.float32)
                 for level in self.levels:
                     mask = cv2.bitwise_and(cv2.compare(hgt, float(level), cv2.CMP_GT), fg8)
-                    above = _components(mask, max(4, min_area // 2))
+                    above = _components(mask, max(4, min_area // 2), area=False)
                     if len(above):
                         b = above[:, :4].copy()
                         boxes.append(b)
