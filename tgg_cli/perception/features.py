@@ -62,12 +62,16 @@ def pixel_bins(hsv: np.ndarray) -> np.ndarray:
     high), or, for grey/dark pixels, ``2 N_HUE`` + value bin (dark, mid, light).
     """
     h, s, v = cv2.split(np.ascontiguousarray(hsv))
-    # thresholds and comparisons (vectorised in OpenCV) where a table look-up is not needed
-    chroma = cv2.add(cv2.LUT(h, _LUT_H2), cv2.threshold(s, SAT_SPLIT - 1, 1, cv2.THRESH_BINARY)[1])
-    achrom = cv2.bitwise_or(cv2.compare(s, ACHROMATIC_SAT, cv2.CMP_LT),
-                            cv2.compare(v, _DARK_V, cv2.CMP_LT))          # 0 / 255
-    return cv2.bitwise_or(cv2.bitwise_and(chroma, cv2.bitwise_not(achrom)),
-                          cv2.bitwise_and(cv2.LUT(v, _LUT_V_BIN), achrom))
+    # thresholds and comparisons (vectorised in OpenCV) where a table look-up is not
+    # needed; results written into two reused buffers (fresh arrays are cold in cache)
+    chroma = cv2.LUT(h, _LUT_H2)
+    t = cv2.threshold(s, SAT_SPLIT - 1, 1, cv2.THRESH_BINARY)[1]
+    cv2.add(chroma, t, dst=chroma)                                 # hue bin * 2 + high
+    achrom = cv2.compare(s, ACHROMATIC_SAT, cv2.CMP_LT)            # 0 / 255
+    cv2.bitwise_or(achrom, cv2.compare(v, _DARK_V, cv2.CMP_LT, dst=t), dst=achrom)
+    cv2.bitwise_and(chroma, cv2.bitwise_not(achrom, dst=t), dst=chroma)
+    cv2.bitwise_and(cv2.LUT(v, _LUT_V_BIN, dst=t), achrom, dst=t)
+    return cv2.bitwise_or(chroma, t, dst=chroma)
 
 
 def hist_bins(hsv: np.ndarray, fg: np.ndarray, bins: np.ndarray | None = None) -> np.ndarray:

@@ -74,26 +74,29 @@ def colour_classes(hsv: np.ndarray | None = None, bins: np.ndarray | None = None
 def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float) -> np.ndarray:
     """Pixels on either side of a colour-class boundary or a depth discontinuity.
 
-    Returns edge : array, shape (H, W), bool.
+    Returns edge : array, shape (H, W), uint8, 1 on an edge, else 0.
     """
     # OpenCV's element-wise operations: 0/255 masks, several times faster than numpy's
     c = np.ascontiguousarray(classes)
+    H, W = c.shape
     dx = cv2.compare(c[:, 1:], c[:, :-1], cv2.CMP_NE)
     dy = cv2.compare(c[1:, :], c[:-1, :], cv2.CMP_NE)
     if z_m is not None:
         z = np.ascontiguousarray(z_m, np.float32)
         jump = float(np.float32(depth_jump))
-        dx = cv2.bitwise_or(dx, cv2.compare(cv2.absdiff(z[:, 1:], z[:, :-1]), jump,
-                                            cv2.CMP_GT))
-        dy = cv2.bitwise_or(dy, cv2.compare(cv2.absdiff(z[1:, :], z[:-1, :]), jump,
-                                            cv2.CMP_GT))
+        # one float buffer for both differences, one byte buffer for both tests
+        buf, jb = np.empty(H * W, np.float32), np.empty(H * W, np.uint8)
+        for d, a, b in ((dx, z[:, 1:], z[:, :-1]), (dy, z[1:, :], z[:-1, :])):
+            diff = cv2.absdiff(a, b, dst=buf[: d.size].reshape(d.shape))
+            cv2.bitwise_or(d, cv2.compare(diff, jump, cv2.CMP_GT,
+                                          dst=jb[: d.size].reshape(d.shape)), dst=d)
     # both sides of every edge: with one side only, 8-connected components leak across
     # the cut diagonally (the hand stayed joined to the sleeve)
     edge = np.zeros(c.shape, np.uint8)
     for dst, src in ((edge[:, 1:], dx), (edge[:, :-1], dx), (edge[1:, :], dy),
                      (edge[:-1, :], dy)):
         cv2.bitwise_or(dst, src, dst=dst)
-    return cv2.min(edge, 1).view(bool)
+    return cv2.min(edge, 1, dst=edge)
 
 
 def _components(mask: np.ndarray, min_area: int, area: bool = True) -> np.ndarray:
@@ -213,7 +216,9 @@ class WindowProposer:
         regions = regions[order]
         if classes is None:
             classes = colour_classes(hsv)
-        cut = fg & ~segment_edges(classes, z_m, self.depth_jump)
+        # the foreground off the edges: fg (0/1) - edge (0/1), saturated at 0
+        cut = cv2.subtract(np.ascontiguousarray(fg).view(np.uint8),
+                           segment_edges(classes, z_m, self.depth_jump)).view(bool)
         segs = _components(cut, max(4, min_area // 2), area=False)
         boxes = [regions[:, :4]]
         if len(segs):
