@@ -189,3 +189,32 @@ def test_short_windows_still_answer(tracker):
     assert sum(now.distributions["y"].values()) == pytest.approx(1.0)
     tiny = tracker.ground(clip.frames[:2], form, clip.world)       # too short for an event
     assert tiny.event_span is None and np.isfinite(tiny.log_score)
+
+
+def test_identity_ties_by_appearance_as_well_as_pose():
+    """A lime lying on a box is 6 cm from the box's pose: by position alone the box's
+    symbol could take the lime's track for half a nat; the world model's class and
+    colour of each object make that tie cost several nats."""
+    from tgg_cli.recording.types import WorldObject
+
+    def det(cls, colour, z):
+        return Detection((0, 0, 1, 1), {c: (0.96 if c == cls else 0.01)
+                                        for c in ("fruit", "cup", "box", "can", "hand")},
+                         {c: (0.98 if c == colour else 0.01) for c in ("red", "green", "yellow")},
+                         {"small": 0.5, "large": 0.5}, (0.78, 0.28, z), (0.06, 0.06, 0.06), 0.95)
+
+    frames = [FrameDetections(0.0, [det("box", "red", -0.12), det("fruit", "green", -0.06)])]
+    world = [WorldObject("o2", "fruit", "green", "small", (0.78, 0.28, -0.06), (0.05,) * 3, "o7"),
+             WorldObject("o7", "box", "red", "large", (0.78, 0.28, -0.12), (0.2, 0.1, 0.1))]
+    lat = DetectionLattice.from_frames(frames, coasting=0)
+    preds = [Predicate("Object", ("y",))]
+    tie = SentenceTracker()._identity(lat, "y", preds, world)       # (D + 1, objects)
+    lime, box = 1, 0
+    assert tie[lime, 0] - tie[lime, 1] > 5.0       # the lime's detection is o2's, not o7's
+    assert tie[box, 1] - tie[box, 0] > 5.0
+    loose = SentenceTracker(identity_appearance=0.0)._identity(lat, "y", preds, world)
+    assert tie[lime, 0] - tie[lime, 1] > 5 * (loose[lime, 0] - loose[lime, 1])
+    # a property the world model leaves open adds nothing
+    world[1] = WorldObject("o7", "box", None, "large", (0.78, 0.28, -0.12), (0.2, 0.1, 0.1))
+    open_colour = SentenceTracker()._identity(lat, "y", preds, world)
+    assert open_colour[box, 1] > tie[box, 1] - 1e-9

@@ -33,7 +33,7 @@ import numpy as np
 
 from tgg_cli.errors import GroundingError, InputError, ModelError
 from tgg_cli.language.forms import EVENTS, PERCEPTUAL, RELATIONS, SUPERLATIVES, Predicate
-from tgg_cli.recording.types import FrameDetections, WorldObject
+from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, FrameDetections, WorldObject
 from tgg_cli.tracker.lattice import DetectionLattice
 from tgg_cli.tracker.predicates import (
     ACTIONS,
@@ -175,7 +175,8 @@ class SentenceTracker:
                  relation_scale: float = 0.015, temperature: float = 1.0,
                  velocity_lag: float = 0.25, coasting: int = 3, max_candidates: int = 4,
                  max_candidates_generic: int = 8, present_reacquire: float = -30.0,
-                 present_identity_sigma: float = 0.01) -> None:
+                 present_identity_sigma: float = 0.01, identity_appearance: float = 1.0,
+                 appearance_floor: float = 0.02) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()
@@ -206,6 +207,8 @@ class SentenceTracker:
         self.max_candidates_generic = max_candidates_generic
         self.present_reacquire = present_reacquire
         self.present_identity_sigma = present_identity_sigma
+        self.identity_appearance = identity_appearance
+        self.appearance_floor = appearance_floor
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
@@ -213,7 +216,8 @@ class SentenceTracker:
              "unseen_per_attribute", "held_slots", "held_score", "identity_sigma", "identity_unseen", "identity_unseen_held",
              "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
-             "max_candidates_generic", "present_reacquire", "present_identity_sigma")
+             "max_candidates_generic", "present_reacquire", "present_identity_sigma",
+             "identity_appearance", "appearance_floor")
 
     # ------------------------------------------------------------------ io
     @classmethod
@@ -605,6 +609,8 @@ class SentenceTracker:
         d2 = ((lat.centre[0][:, None, :] - pos[None]) ** 2).sum(-1)        # (D, O)
         out = np.empty((D + 1, len(world)))
         out[:D] = -0.5 * d2 / self.identity_sigma ** 2
+        if self.identity_appearance:
+            out[:D] += self.identity_appearance * self._appearance_match(lat, world)
         out[:D][~lat.valid[0]] = -np.inf
         out[D] = [self.identity_unseen_held if o.on is None else self.identity_unseen
                   for o in world]
@@ -621,6 +627,28 @@ class SentenceTracker:
                 elif p.name in SIZE_OF and o.size and o.size != SIZE_OF[p.name]:
                     prior[j] += self.attribute_mismatch
         return out + prior[None, :]
+
+    def _appearance_match(self, lat: DetectionLattice, world: list[WorldObject]) -> np.ndarray:
+        """log P(class) + log P(colour) of each frame-0 detection being each object as the
+        world model describes it (floored at ``appearance_floor``; a property the world
+        model leaves open adds 0), shape (D, n_objects).
+
+        Position alone ties a track loosely (``identity_sigma``): a lime lying on a box
+        is 6 cm from the box's pose, so without this the box's symbol could take the
+        lime's track at the cost of half a nat.
+        """
+        out = np.zeros((lat.n_detections, len(world)))
+        fl = np.log(self.appearance_floor)
+        for probs, names, attr in ((lat.cls[0], DETECTOR_CLASSES, "cls"),
+                                   (lat.colour[0], COLOURS, "colour")):
+            logp = np.log(np.clip(probs, self.appearance_floor, 1.0))          # (D, C)
+            for j, o in enumerate(world):
+                val = getattr(o, attr, None)
+                if val in names:
+                    out[:, j] += np.maximum(logp[:, names.index(val)], fl)
+        if lat.virtual is not None:     # a held slot shows the hand, not the object in it
+            out[lat.virtual[0]] = 0.0
+        return out
 
     def _relation_factor(self, lat_a: DetectionLattice, lat_b: DetectionLattice, p: Predicate,
                          ka: int, kb: int, wt: np.ndarray) -> Factor:
