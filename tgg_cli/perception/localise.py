@@ -180,36 +180,12 @@ def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: Tab
         table_z = table_height(plane, world_from_camera)
     out: list[VisibleBox | None] = [None] * len(boxes)
     sel, bases = [], []            # per window with points: (index, us, vs, z), base height
-    for k, (x0, y0, x1, y1) in enumerate(np.asarray(boxes, np.int64).reshape(-1, 4).tolist()):
-        zc = z_m[y0:y1, x0:x1]
-        m = fg[y0:y1, x0:x1] & (zc > 0)
-        base = table_z
-        layer = None if layers is None else layers[k]
-        if layer is not None and height is not None and layer != FULL:
-            hc = height[y0:y1, x0:x1]
-            mm = m & (hc > layer.lo) & (hc <= layer.hi)
-            if np.count_nonzero(mm) >= 4:
-                m = mm
-                base = table_z + layer.base
-        vs, us = np.nonzero(m)
-        n = len(vs)
-        if n < 4:
-            continue
-        z = zc[vs, us]
-        # main depth cluster: around the median depth of the window's central half
-        h, w = y1 - y0, x1 - x0
-        c0, c1, r0, r1 = w // 4, w - w // 4, h // 4, h - h // 4
-        zr = zc[r0:r1, c0:c1][m[r0:r1, c0:c1]]
-        if len(zr) < 4:
-            zr = z
-        z_ref = float(np.partition(zr, len(zr) // 2)[len(zr) // 2])
-        width_m = w * z_ref / intrinsics.fx
-        keep = np.abs(z - z_ref) < max(cluster, 0.8 * width_m)
-        n_keep = int(np.count_nonzero(keep))
-        if n_keep >= 4 and n_keep < n:
-            z, us, vs = z[keep], us[keep], vs[keep]
-        sel.append((k, us + x0, vs + y0, z))
-        bases.append(base)
+    for k, box in enumerate(np.asarray(boxes, np.int64).reshape(-1, 4).tolist()):
+        pts = _window_points(box, fg, z_m, height, None if layers is None else layers[k],
+                             cluster, intrinsics.fx)
+        if pts is not None:
+            sel.append((k, *pts[:3]))
+            bases.append(table_z + pts[3])
     if not sel:
         return out
     # camera points of all windows as rows (x, y, z) of one (3, N) array (reductions and
@@ -255,6 +231,41 @@ def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: Tab
     for j, (k, *_rest) in enumerate(sel):
         out[k] = VisibleBox(lo[j], hi[j], fwd[j], lat[j], bases[j], int(counts[j]))
     return out
+
+
+def _window_points(box: list[int], fg: np.ndarray, z_m: np.ndarray, height: np.ndarray | None,
+                   layer: Layer | None, cluster: float, fx: float
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | None:
+    """The pixels of one window that belong to its object: (us, vs, z, base), image
+    columns, rows and depths [m] of the foreground pixels with a reading (in ``layer``
+    when it holds at least 4 of them; ``base`` is then the layer's support height, else
+    0), in the main depth cluster around the median depth of the window's central half.
+    None with fewer than 4 pixels."""
+    x0, y0, x1, y1 = box
+    zc = z_m[y0:y1, x0:x1]
+    m = fg[y0:y1, x0:x1] & (zc > 0)
+    base = 0.0
+    if layer is not None and height is not None and layer != FULL:
+        hc = height[y0:y1, x0:x1]
+        mm = m & (hc > layer.lo) & (hc <= layer.hi)
+        if np.count_nonzero(mm) >= 4:
+            m, base = mm, layer.base
+    vs, us = np.nonzero(m)
+    n = len(vs)
+    if n < 4:
+        return None
+    z = zc[vs, us]
+    h, w = y1 - y0, x1 - x0
+    c0, c1, r0, r1 = w // 4, w - w // 4, h // 4, h - h // 4
+    zr = zc[r0:r1, c0:c1][m[r0:r1, c0:c1]]
+    if len(zr) < 4:
+        zr = z
+    z_ref = float(np.partition(zr, len(zr) // 2)[len(zr) // 2])
+    keep = np.abs(z - z_ref) < max(cluster, 0.8 * (w * z_ref / fx))
+    n_keep = int(np.count_nonzero(keep))
+    if n_keep >= 4 and n_keep < n:
+        z, us, vs = z[keep], us[keep], vs[keep]
+    return us + x0, vs + y0, z, base
 
 
 def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
