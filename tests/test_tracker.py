@@ -218,3 +218,29 @@ def test_identity_ties_by_appearance_as_well_as_pose():
     world[1] = WorldObject("o7", "box", None, "large", (0.78, 0.28, -0.12), (0.2, 0.1, 0.1))
     open_colour = SentenceTracker()._identity(lat, "y", preds, world)
     assert open_colour[box, 1] > tie[box, 1] - 1e-9
+
+
+def test_a_coast_carries_on_its_own_detection_only():
+    """A track on a red box stepping onto the coasting slot of the yellow box just
+    lifted off it pays for the change of class/colour; the yellow box's own track and
+    steps onto real detections pay nothing."""
+    def det(colour, z):
+        return Detection((0, 0, 1, 1), {"fruit": 0.01, "cup": 0.01, "box": 0.96, "can": 0.01,
+                                        "hand": 0.01},
+                         {c: (0.98 if c == colour else 0.01) for c in ("red", "green", "yellow")},
+                         {"small": 0.5, "large": 0.5}, (0.74, 0.31, z), (0.1,) * 3, 0.95)
+
+    frames = [FrameDetections(0.0, [det("red", -0.12), det("yellow", -0.03)]),
+              FrameDetections(1 / 15, [det("red", -0.12)])]
+    lat = DetectionLattice.from_frames(frames, coasting=2)
+    coast = int(np.flatnonzero(lat.virtual[1])[0])
+    red, yellow = 0, 1
+    assert lat.colour[1, coast].argmax() == 2                   # the yellow box, carried on
+    A = SentenceTracker()._coast_appearance(lat, np.array([0]), np.array([1]))[0]
+    assert A[red, coast] < -3.0
+    assert A[yellow, coast] > -0.2
+    assert A[red, red] == 0.0 and A[yellow, red] == 0.0
+    full = SentenceTracker()._transitions(lat, 0.15)(1, 2)[0]
+    plain = SentenceTracker(coast_appearance=0.0)._transitions(lat, 0.15)(1, 2)[0]
+    assert full[red, coast] < plain[red, coast] - 3.0
+    assert full[yellow, coast] == pytest.approx(plain[yellow, coast], abs=0.2)

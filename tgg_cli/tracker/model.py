@@ -176,7 +176,7 @@ class SentenceTracker:
                  velocity_lag: float = 0.25, coasting: int = 3, max_candidates: int = 4,
                  max_candidates_generic: int = 8, present_reacquire: float = -30.0,
                  present_identity_sigma: float = 0.01, identity_appearance: float = 1.0,
-                 appearance_floor: float = 0.02) -> None:
+                 appearance_floor: float = 0.02, coast_appearance: float = 1.0) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()
@@ -209,6 +209,7 @@ class SentenceTracker:
         self.present_identity_sigma = present_identity_sigma
         self.identity_appearance = identity_appearance
         self.appearance_floor = appearance_floor
+        self.coast_appearance = coast_appearance
         self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
@@ -217,7 +218,7 @@ class SentenceTracker:
              "attribute_mismatch",
              "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
              "max_candidates_generic", "present_reacquire", "present_identity_sigma",
-             "identity_appearance", "appearance_floor")
+             "identity_appearance", "appearance_floor", "coast_appearance")
 
     # ------------------------------------------------------------------ io
     @classmethod
@@ -527,6 +528,8 @@ class SentenceTracker:
             wide = (np.log(self.p_wide) + 1.5 * np.log(sig2 / (sig2 + self.wide_sigma ** 2))
                     - 0.5 * d2 / (sig2 + self.wide_sigma ** 2))
             A[:, :D, :D] = np.where(ok, log_keep + np.logaddexp(narrow, wide), -np.inf)
+            if self.coast_appearance:
+                A[:, :D, :D] += self.coast_appearance * self._coast_appearance(lat, prev, idx)
             goes_on = np.where(ok, d2, np.inf).min(axis=2) < self.continue_gate ** 2
             A[:, :D, D] = np.where(goes_on, log_leave, log_miss)
             held_now = lat.held[idx]
@@ -627,6 +630,28 @@ class SentenceTracker:
                 elif p.name in SIZE_OF and o.size and o.size != SIZE_OF[p.name]:
                     prior[j] += self.attribute_mismatch
         return out + prior[None, :]
+
+    def _coast_appearance(self, lat: DetectionLattice, prev: np.ndarray,
+                          idx: np.ndarray) -> np.ndarray:
+        """Log-agreement of class and colour of a step onto a coasting slot: log of the
+        probability sum_c P_i(c) P_j(c) that the two show the same class (colour), per
+        property, floored at ``appearance_floor`` (about -0.1 onto a detection's own
+        coast when the detector is sure of it); shape (len(idx), D, D), 0 onto anything
+        else.  (The Bhattacharyya coefficient, 0 onto its own coast, penalises a change
+        less and was measured too: the same 246 of 255 episodes, but s010 answered the
+        wrong object where this asks.)
+
+        A coasting slot carries on a missed detection with its appearance; without
+        this a track on a red box could step onto the coast of the yellow box lifted
+        off it (5 cm away) and so into the hand."""
+        out = np.zeros((len(idx), lat.n_detections, lat.n_detections))
+        coast = lat.virtual[idx] & ~lat.held[idx] if lat.held is not None else lat.virtual[idx]
+        if not coast.any():
+            return out
+        for probs in (lat.cls, lat.colour):
+            agree = np.einsum("tic,tjc->tij", probs[prev], probs[idx])
+            out += np.log(np.clip(agree, self.appearance_floor, 1.0))
+        return np.where(coast[:, None, :], out, 0.0)
 
     def _appearance_match(self, lat: DetectionLattice, world: list[WorldObject]) -> np.ndarray:
         """log P(class) + log P(colour) of each frame-0 detection being each object as the
