@@ -9,7 +9,7 @@ recall.  Speed on one core (OpenCV and BLAS limited to one thread), as frames pe
 CPU-second of the detector (the figure least affected by what else the machine
 runs) and per wall-clock second: at 320x240 (the corpus frames) and at 640x480 (the
 same frames upsampled, intrinsics scaled), on an evenly spaced subset of the
-held-out frames (240, ``--quick`` 60), 3 alternating passes per resolution so that
+held-out frames (240, ``--quick`` 60), 5 alternating passes per resolution so that
 both see the same load, the fastest pass reported (see :func:`timed`).
 
 Stacked objects (``stacked``): the same figures for the counted objects that stand on
@@ -68,7 +68,7 @@ def upsample(fr: LabelledFrame, factor: int = 2) -> LabelledFrame:
 
 
 def timed(det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame],
-          repeats: int = 3) -> dict[str, float]:
+          repeats: int = 5) -> dict[str, float]:
     """Frames per CPU second and per wall second of ``det`` at both resolutions.
 
     ``frames`` (320x240) and ``big`` (the same frames at 640x480) are timed in
