@@ -164,18 +164,6 @@ class FrameFeatures:
         """All channels' integrals as one array, shape (H+1, W+1, C) (a copy)."""
         return np.dstack(self.integs)
 
-    def _sums(self, x0, y0, x1, y1, n_channels: int | None = None,
-              channels: tuple[int, ...] | None = None) -> np.ndarray:
-        """Window sums of the first ``n_channels`` channels (all by default), or of the
-        channels numbered in ``channels``, shape (n, C)."""
-        idx = self._corners(x0, y0, x1, y1)
-        if channels is None:
-            channels = tuple(range(len(self.integs) if n_channels is None else n_channels))
-        out = np.empty((idx.shape[1], len(channels)))
-        for c, ch in enumerate(channels):
-            out[:, c] = self._corner_sums(idx, ch)
-        return out
-
     def _corners(self, x0, y0, x1, y1) -> np.ndarray:
         """Flat indices into the integral images of the corners of rectangles, shape (4, n):
         (x1, y1), (x1, y0), (x0, y1), (x0, y0)."""
