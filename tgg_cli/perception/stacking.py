@@ -145,15 +145,14 @@ class StackTest:
         cont = box_containment(b, b)
         hi = np.full(n, np.inf)
         lo = np.full(n, -np.inf)
-        for i in range(n):                      # i outer, j inner
-            for j in range(n):
-                if i == j or area[j] >= area[i] or cont[i, j] < containment:
-                    continue
-                h_p = self.plateau_under(b[i], b[j], fg, height)
-                if h_p is None:
-                    continue
-                hi[i] = min(hi[i], h_p + self.split_margin)
-                lo[j] = max(lo[j], h_p + self.split_margin)
+        # i outer, j inner: the smaller window mostly inside the larger one
+        pairs = np.argwhere((area[None, :] < area[:, None]) & (cont >= containment))
+        for i, j in pairs.tolist():
+            h_p = self.plateau_under(b[i], b[j], fg, height)
+            if h_p is None:
+                continue
+            hi[i] = min(hi[i], h_p + self.split_margin)
+            lo[j] = max(lo[j], h_p + self.split_margin)
         for i in range(n):
             if np.isfinite(hi[i]) or np.isfinite(lo[i]):
                 base = lo[i] - self.split_margin if np.isfinite(lo[i]) else 0.0

@@ -428,7 +428,8 @@ def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: fl
         True keeps both (e.g. a box standing on another box:
         :class:`tgg_cli.perception.stacking.StackTest`).
     """
-    order = [int(i) for i in np.argsort(-scores, kind="stable") if scores[i] >= min_score]
+    ranked = np.argsort(-scores, kind="stable")
+    order = ranked[scores[ranked] >= min_score].tolist()
     if not order:
         return np.zeros(0, np.int64)
     sub = boxes[order]
