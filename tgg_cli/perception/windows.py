@@ -241,34 +241,8 @@ class WindowProposer:
                     boxes.append(np.array([[b[:, 0].min(), b[:, 1].min(),
                                             b[:, 2].max(), b[:, 3].max()]]))
         if height is not None:
-            with np.errstate(invalid="ignore"):
-                fg8 = np.ascontiguousarray(fg).view(np.uint8)
-                hgt = np.ascontiguousarray(height, np.float32)
-                for level in self.levels:
-                    mask = cv2.bitwise_and(cv2.compare(hgt, float(level), cv2.CMP_GT), fg8)
-                    above = _components(mask, max(4, min_area // 2), area=False)
-                    if len(above):
-                        b = above[:, :4].copy()
-                        boxes.append(b)
-                        ext = b.copy()          # the part below the level, hidden by the cut
-                        ext[:, 3] = np.minimum(H, b[:, 3] + (b[:, 3] - b[:, 1]) // 4 + 1)
-                        boxes.append(ext)
-                        # the foreground at or below the level: fg8 (0/1) minus mask
-                        boxes.append(self._lower_layers(above, regions,
-                                                        cv2.subtract(fg8, mask)))
-        z_hi = float(z_m.max()) if z_m is not None and z_m.size else np.inf
-        large = regions
-        if z_m is not None and focal:
-            # regions too small at the farthest depth are too small at their own
-            side = np.maximum(regions[:, 2] - regions[:, 0], regions[:, 3] - regions[:, 1])
-            large = regions[side * z_hi / focal > self.max_object_m]
-        for reg in large:
-            sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW, z_hi)
-            if sides:
-                if fg_integral is None:
-                    fg_integral = cv2.integral(fg.view(np.uint8))
-                stride = self.sub_window_stride if z_m is not None and focal else self.stride
-                boxes.append(self._sub_windows(reg, sides, fg_integral, stride))
+            boxes += self._level_windows(fg, height, regions, max(4, min_area // 2))
+        boxes += self._large_region_windows(regions, fg, z_m, focal, IH, IW, fg_integral)
         out = _unique_boxes(np.concatenate(boxes).astype(np.int64))
         np.minimum(np.maximum(out, 0, out=out), (W, H, W, H), out=out)
         out = out[(out[:, 2] - out[:, 0] >= 2) & (out[:, 3] - out[:, 1] >= 2)]
@@ -277,6 +251,46 @@ class WindowProposer:
             out = out[np.sort(np.argsort(-area, kind="stable")[: self.max_windows])]
         return out
 
+
+    def _level_windows(self, fg: np.ndarray, height: np.ndarray, regions: np.ndarray,
+                       min_area: int) -> list[np.ndarray]:
+        """Windows from the level sets of the height (``levels``): each component above a
+        level, the same extended down by a quarter of its height (the part below the
+        level, hidden by the cut), and the lower layer it stands on (:meth:`_lower_layers`)."""
+        H = fg.shape[0]
+        out = []
+        fg8 = np.ascontiguousarray(fg).view(np.uint8)
+        hgt = np.ascontiguousarray(height, np.float32)
+        for level in self.levels:
+            mask = cv2.bitwise_and(cv2.compare(hgt, float(level), cv2.CMP_GT), fg8)
+            above = _components(mask, min_area, area=False)
+            if len(above):
+                b = above[:, :4].copy()
+                ext = b.copy()
+                ext[:, 3] = np.minimum(H, b[:, 3] + (b[:, 3] - b[:, 1]) // 4 + 1)
+                # the foreground at or below the level: fg8 (0/1) minus mask
+                out += [b, ext, self._lower_layers(above, regions, cv2.subtract(fg8, mask))]
+        return out
+
+    def _large_region_windows(self, regions: np.ndarray, fg: np.ndarray,
+                              z_m: np.ndarray | None, focal: float | None, IH: int, IW: int,
+                              fg_integral: np.ndarray | None) -> list[np.ndarray]:
+        """Multi-scale sub-windows inside the regions too large to be one object."""
+        z_hi = float(z_m.max()) if z_m is not None and z_m.size else np.inf
+        large = regions
+        if z_m is not None and focal:
+            # regions too small at the farthest depth are too small at their own
+            side = np.maximum(regions[:, 2] - regions[:, 0], regions[:, 3] - regions[:, 1])
+            large = regions[side * z_hi / focal > self.max_object_m]
+        stride = self.sub_window_stride if z_m is not None and focal else self.stride
+        out = []
+        for reg in large:
+            sides = self._sub_window_sides(reg, fg, z_m, focal, IH, IW, z_hi)
+            if sides:
+                if fg_integral is None:
+                    fg_integral = cv2.integral(fg.view(np.uint8))
+                out.append(self._sub_windows(reg, sides, fg_integral, stride))
+        return out
 
     def _lower_layers(self, above: np.ndarray, regions: np.ndarray,
                       low: np.ndarray) -> np.ndarray:
