@@ -159,11 +159,6 @@ class FrameFeatures:
             b = self.__dict__["_bins_capped"] = cv2.min(self.bins, N_HIST)
         return b
 
-    @property
-    def integ(self) -> np.ndarray:
-        """All channels' integrals as one array, shape (H+1, W+1, C) (a copy)."""
-        return np.dstack(self.integs)
-
     def _corners(self, x0, y0, x1, y1) -> np.ndarray:
         """Flat indices into the integral images of the corners of rectangles, shape (4, n):
         (x1, y1), (x1, y0), (x0, y1), (x0, y0)."""
