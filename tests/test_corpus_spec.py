@@ -57,6 +57,24 @@ def test_malformed_episodes_name_the_episode_and_field(over, words):
         assert w in msg
 
 
+def test_negated_sentence_and_empty_targets_round_trip():
+    e = episode_from_json(_episode(
+        sentences=[{"text": "The cup is not mine.", "fact": "mine", "negated": True,
+                    "refer": {"class": "cup"}}],
+        command={"text": "Lift my cup.", "action": "pick-up", "refer": {"fact": "mine"}},
+        expected={"action": "pick-up", "targets": []}))
+    assert e.sentences[0].negated is True and e.expected == {"action": "pick-up", "targets": []}
+    again = episode_from_json(e.to_json())
+    assert again.sentences[0].negated is True and again.expected["targets"] == []
+    # an affirmative sentence's JSON is unchanged (no "negated" key)
+    plain = episode_from_json(_episode(sentences=[{"text": "The cup is mine.", "fact": "mine",
+                                                   "refer": {"class": "cup"}}]))
+    assert "negated" not in plain.to_json()["sentences"][0]
+    with pytest.raises(InputError, match="negated"):
+        episode_from_json(_episode(sentences=[{"text": "x", "fact": "mine", "negated": "yes",
+                                               "refer": {"class": "cup"}}]))
+
+
 def test_yaml_on_key_is_not_a_boolean(tmp_path):
     p = tmp_path / "s.yaml"
     p.write_text("episodes:\n  - id: y\n    objects:\n      - {id: o1, kind: red-box, at: [0.8, 0]}\n"

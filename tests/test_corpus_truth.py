@@ -74,8 +74,46 @@ def test_facts_fuse_by_intersection_and_aggregate_by_union():
     assert gt.command({"it": True}, 7.0) == {"o3"}
 
 
+def test_negated_statement_removes_its_referents_from_the_fact():
+    gt = _gt()
+    gt.state("mine", {"class": "cup", "on": "table"}, 6.5)                      # red cup, green cup
+    gt.state("mine", {"class": "cup", "colour": "red"}, 6.5, negated=True)      # not the red one
+    assert gt.command({"fact": "mine", "class": "cup"}, 7.0) == {"o5"}
+    gt.state("mine", {"class": "cup", "colour": "green"}, 6.5, negated=True)    # nor the green one
+    assert gt.command({"fact": "mine"}, 7.0) == set()
+    # a denial said first still holds against a later affirmative statement
+    gt2 = _gt()
+    gt2.state("snack", {"class": "fruit"}, 6.5, negated=True)
+    gt2.state("snack", {"class": "object", "colour": "red"}, 6.5)               # apple, cup, box
+    assert gt2.command({"fact": "snack"}, 7.0) == {"o3", "o4"}
+
+
 @pytest.mark.parametrize("bad", [{"colr": "red"}, {"event": "jump"}, {"tense": "later"},
                                  {"and": [{"clas": "cup"}]}, "red"])
 def test_check_refer_rejects_bad_references(bad):
     with pytest.raises(InputError):
         check_refer(bad, "episode 'x' command.refer")
+
+
+def test_annotate_expected_empty_targets_agrees_with_an_ill_posed_command():
+    from tgg_cli.corpus.record import annotate
+    from tgg_cli.corpus.spec import episode_from_json
+
+    def spec(refer, targets):
+        return episode_from_json({
+            "id": "e", "objects": [{"id": "o1", "kind": "red-cup", "at": [0.7, 0.2]},
+                                   {"id": "o2", "kind": "green-cup", "at": [0.9, -0.2]}],
+            "actions": [{"action": "slide", "object": "o1"}, {"action": "slide", "object": "o2"}],
+            "command": {"text": "x", "action": "point", "refer": refer},
+            "expected": {"action": "point", "targets": targets}})
+
+    t = np.array([0.0, 3.4, 6.4])
+    support = {"o1": ["table"] * 3, "o2": ["table"] * 3}
+    events = [Event(0, "slide", "o1", 0.4, 3.4), Event(1, "slide", "o2", 3.4, 6.4)]
+    both = {"class": "cup", "event": "slide"}                       # two cups: ambiguous
+    none = {"class": "box", "event": "slide"}                       # no box: no referent
+    one = {"class": "cup", "colour": "green", "event": "slide"}     # well-posed
+    for refer, targets, agrees, ok in [(both, [], True, False), (none, [], True, False),
+                                       (one, [], False, True), (one, ["o2"], True, True)]:
+        ann, info = annotate(spec(refer, targets), t, support, events)
+        assert info == {"well_posed": ok, "agrees_with_spec": agrees}, refer

@@ -371,7 +371,7 @@ def annotate(spec: EpisodeSpec, t: np.ndarray, support: dict[str, list[str | Non
         if s.refer is None:
             continue
         if s.fact:
-            gt.state(s.fact, s.refer, spec.sentence_time(s))
+            gt.state(s.fact, s.refer, spec.sentence_time(s), negated=bool(s.negated))
         else:   # narration: only introduces a referent for a later pronoun
             gt.last = gt.resolve(s.refer, spec.sentence_time(s))
         last_plural = bool("and" in s.refer or s.refer.get("plural"))
@@ -386,8 +386,11 @@ def annotate(spec: EpisodeSpec, t: np.ndarray, support: dict[str, list[str | Non
                      kind=spec.kind, construction=construction)
     info: dict[str, Any] = {"well_posed": ok}
     if spec.expected is not None:
+        want = sorted(spec.expected["targets"])
+        # "targets: []" is the author's "ill-posed": it agrees with any command the
+        # simulation finds ill-posed (no referent, or several for a singular one)
         info["agrees_with_spec"] = (spec.expected["action"] == ann.action
-                                    and sorted(spec.expected["targets"]) == targets)
+                                    and (want == targets or (not want and not ok)))
     if not math.isfinite(ann.t):
         raise InputError(f"episode {spec.id!r}: bad command time")
     return ann, info
@@ -395,5 +398,5 @@ def annotate(spec: EpisodeSpec, t: np.ndarray, support: dict[str, list[str | Non
 
 def _fact_plural(spec: EpisodeSpec, refer: dict) -> bool:
     fact = refer.get("fact")
-    return any(s.fact == fact and s.refer is not None and ("and" in s.refer or s.refer.get("plural"))
-               for s in spec.sentences)
+    return any(s.fact == fact and s.refer is not None and not s.negated
+               and ("and" in s.refer or s.refer.get("plural")) for s in spec.sentences)

@@ -52,6 +52,7 @@ class SentenceSpec:
     fact: str | None = None                # declaratives: the fact asserted ("snack")
     refer: dict | None = None              # what the subject refers to (truth.py)
     construction: list[str] = field(default_factory=list)
+    negated: bool | None = None            # True: "REFER is not FACT" (None: affirmative)
 
 
 @dataclass
@@ -97,8 +98,11 @@ class EpisodeSpec:
         return self.duration - 1.0 / scene.CAMERA_FPS
 
     def to_json(self) -> dict[str, Any]:
-        d = asdict(self)
-        return _clean(d)
+        d = _clean(asdict(self))
+        if self.expected is not None:   # keep "targets: []" (an ill-posed command's answer)
+            d["expected"] = {"action": self.expected["action"],
+                             "targets": list(self.expected["targets"])}
+        return d
 
 
 def _clean(d: Any) -> Any:
@@ -195,7 +199,8 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
             s = {"text": s}
         if not isinstance(s, dict):
             raise InputError(f"{ws}: must be a mapping or a string")
-        _allowed(s, {"text", "t", "after", "before", "fact", "refer", "construction"}, ws)
+        _allowed(s, {"text", "t", "after", "before", "fact", "refer", "construction", "negated"},
+                 ws)
         for key in ("after", "before"):
             if key in s and not (isinstance(s[key], int) and 0 <= s[key] < len(acts)):
                 raise InputError(f"{ws}.{key}: must be a clip index 0..{len(acts) - 1}")
@@ -203,9 +208,14 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
             check_refer(s["refer"], f"{ws}.refer")
         if "fact" in s and "refer" not in s:
             raise InputError(f"{ws}: a 'fact' needs the 'refer' it is asserted of")
+        neg = s.get("negated")
+        if neg is not None and not isinstance(neg, bool):
+            raise InputError(f"{ws}.negated: must be true or false, got {neg!r}")
+        if neg and "fact" not in s:
+            raise InputError(f"{ws}: 'negated' needs the 'fact' it denies")
         sents.append(SentenceSpec(str(_req(s, "text", ws)), s.get("t"), s.get("after"),
                                   s.get("before"), s.get("fact"), s.get("refer"),
-                                  list(s.get("construction", []))))
+                                  list(s.get("construction", [])), True if neg else None))
     cmd = None
     if d.get("command") is not None:
         c = d["command"]

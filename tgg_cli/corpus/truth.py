@@ -11,7 +11,9 @@ referent is computed here from the simulated trajectories:
 * facts: a fact's extension is the intersection of the referent sets of all
   the statements made about it so far (so "the fruit on the table is mine" and
   "the green fruit is mine" fuse), and a statement naming several objects
-  ("the box and the can are my snack") gives their union.
+  ("the box and the can are my snack") gives their union; a negated statement
+  ("the red cup is not mine") removes its referents from the fact, now and from
+  any later statement of it.
 
 A reference is a dict (the spec format, docs/corpus.md) with any of
 ``kind`` (a catalogue name, "red-box": "the cracker box"),
@@ -92,6 +94,7 @@ class GroundTruth:
                  support: dict[str, list[str | None]], events: list[Event]):
         self.kinds, self.t, self.support, self.events = kinds, np.asarray(t), support, events
         self.facts: dict[str, set[str]] = {}
+        self.denied: dict[str, set[str]] = {}   # objects a negated statement excluded
         self.last: set[str] = set()
 
     def _frame(self, t: float) -> int:
@@ -132,14 +135,23 @@ class GroundTruth:
             ids &= self.facts.get(refer["fact"], set())
         return ids
 
-    def state(self, fact: str, refer: dict, t: float, *, t_resolve: float | None = None) -> set[str]:
-        """Record a statement "REFER is FACT" made at ``t``; returns its referents.
+    def state(self, fact: str, refer: dict, t: float, *, t_resolve: float | None = None,
+              negated: bool = False) -> set[str]:
+        """Record a statement "REFER is FACT" (or, ``negated``, "REFER is not FACT")
+        made at ``t``; returns its referents.
 
         ``t_resolve`` is when the reference is evaluated (for a future event: the
-        end of the episode); the fact's extension intersects the statements.
+        end of the episode); the fact's extension intersects the statements, minus
+        every object a negated statement named.
         """
         ids = self.resolve(refer, t if t_resolve is None else t_resolve)
-        self.facts[fact] = ids if fact not in self.facts else self.facts[fact] & ids
+        if negated:
+            self.denied[fact] = self.denied.get(fact, set()) | ids
+            if fact in self.facts:
+                self.facts[fact] = self.facts[fact] - ids
+        else:
+            ext = ids if fact not in self.facts else self.facts[fact] & ids
+            self.facts[fact] = ext - self.denied.get(fact, set())
         self.last = ids
         return ids
 
