@@ -19,7 +19,10 @@ from typing import Any
 
 CLASSES = frozenset({"Human", "Robot", "Object", "Fruit", "Cup", "Box", "Can", "Block",
                      "Tray", "Bin", "Table"})
-PROPERTIES = frozenset({"Red", "Green", "Yellow", "Small", "Large"})
+# colours: the corpus's three and the common real ones; sizes
+COLOURS = frozenset({"Red", "Green", "Yellow", "Blue", "Pink", "Purple", "White", "Black",
+                     "Brown", "Grey", "Orange"})
+PROPERTIES = COLOURS | {"Small", "Large"}
 RELATIONS = frozenset({"On", "Under", "Near", "LeftOf", "RightOf", "InFrontOf", "Behind"})
 EVENTS = frozenset({"PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom", "Approach"})
 # superlatives and ordinals are perceptual, relative to the other candidates
@@ -28,7 +31,11 @@ SUPERLATIVES = frozenset({"Biggest", "Smallest", "Leftmost", "Rightmost", "Neare
 # reference predicates the parser emits for pronouns and "the other one";
 # the grounding filter resolves them against earlier referents
 ANAPHORA = frozenset({"Anaphor", "Other"})
-ROBOT_ACTIONS = frozenset({"PickUp", "Point", "PackUp", "Place"})
+# the robot's commands; "Slide" is a push along the table ("push the red block
+# left"): understood, and refused by the grounding filter where the robot cannot do it
+ROBOT_ACTIONS = frozenset({"PickUp", "Point", "PackUp", "Place", "Slide"})
+# which way a slid object goes ("push the block left"): Clause.direction
+DIRECTIONS = frozenset({"left", "right", "middle", "aside", "away", "toward"})
 PERCEPTUAL = CLASSES | PROPERTIES | RELATIONS | EVENTS | SUPERLATIVES
 
 TENSES = frozenset({"past", "present", "future"})
@@ -108,6 +115,10 @@ class Clause:
     plural: list[str] = field(default_factory=list)  # variables whose NP is plural
     tree: Phrase | None = None                       # phrase tree for the DCG
     text: str = ""                                   # the words of this clause
+    # imperatives: variables of objects the person excluded ("..., not the red one");
+    # their description is among ``predicates``, they are never targets
+    excluded: list[str] = field(default_factory=list)
+    direction: str | None = None                     # Slide: one of DIRECTIONS, or None
 
     @property
     def logical_form(self) -> str:
@@ -134,6 +145,10 @@ class Clause:
             d["action"] = self.action
             d["target"] = list(self.target)
             d["destination"] = self.destination
+            if self.excluded:
+                d["excluded"] = list(self.excluded)
+            if self.direction is not None:
+                d["direction"] = self.direction
         if self.tree is not None:
             d["tree"] = self.tree.to_json()
         return d
@@ -146,7 +161,10 @@ class ParsedUtterance:
     text: str
     clauses: list[Clause]
     dropped: list[str] = field(default_factory=list)   # unknown modifiers that were dropped
+    # words the robust layer removed: fillers, adverbs, request wrappers, discourse
+    # markers ("could you", "please", "very"); they carry no fact and no reference
+    skipped: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
         return {"text": self.text, "clauses": [c.to_json() for c in self.clauses],
-                "dropped": list(self.dropped)}
+                "dropped": list(self.dropped), "skipped": list(self.skipped)}

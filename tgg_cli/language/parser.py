@@ -13,7 +13,7 @@ same shapes parses at the speed of the semantics alone.
 from __future__ import annotations
 
 import re
-from functools import lru_cache
+from functools import cache, lru_cache
 
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -21,7 +21,17 @@ from lark.lexer import Lexer
 
 from tgg_cli.errors import ParseError
 from tgg_cli.language.forms import ParsedUtterance
-from tgg_cli.language.lexicon import FILLERS, LEXICON, OPENINGS, tokenise
+from tgg_cli.language.lexicon import (
+    ADVERB_PHRASES,
+    DISCOURSE_END,
+    DISCOURSE_START,
+    LEXICON,
+    REQUEST_END,
+    REQUEST_GIVE,
+    REQUEST_START,
+    SKIPPED_EVERYWHERE,
+    tokenise,
+)
 from tgg_cli.language.semantics import Semantics
 
 MAX_WORDS = 64          # longer "utterances" are not speech: refuse them early
@@ -51,14 +61,26 @@ _CONTRACTIONS: tuple[tuple[re.Pattern[str], str], ...] = tuple(
 _SENTENCE_END = re.compile(r"[.!?;:]+")
 _WORD = re.compile(r"[^\W_]+(?:[-'][^\W_]+)*|[.,]")
 _CLAUSE_LINKS = frozenset({".", ",", "and", "then"})
-_VOCATIVES = frozenset({"robot", "baxter"})
-_COMMAND_CATEGORIES = frozenset({"V_PICK", "V_LIFT", "V_PUT", "V_PLACE", "V_POINT",
-                                 "V_SHOW", "V_PACK", "V_MOVE"})
+_BOUNDARIES = frozenset({".", ","})
+# after "I want", "I'd like": these start a verb or a clause, not an object
+_NOT_AN_OBJECT = frozenset({"to", "you", "it", "that", "if", "for"})
 
 
 def normalise(text: str) -> list[str]:
-    """Lower-case words of ``text`` with contractions expanded, fillers and polite
-    openings dropped, and sentence punctuation as ``"."``."""
+    """Lower-case words of ``text`` with contractions expanded, the words that carry
+    no meaning removed (see :func:`robust_words`) and sentence punctuation as ``"."``."""
+    return robust_words(text)[0]
+
+
+def robust_words(text: str) -> tuple[list[str], list[str]]:
+    """The robust layer: ``(words, skipped)``.
+
+    ``words``: lower case, contractions expanded, sentence punctuation as ``"."``;
+    fillers and adverbs (``lexicon.FILLERS``, ``ADVERBS``, ``ADVERB_PHRASES``)
+    removed everywhere; request wrappers, vocatives and discourse markers
+    (``REQUEST_START``, ``DISCOURSE_START``; ``REQUEST_END``, ``DISCOURSE_END``)
+    removed at either end of a clause.  ``skipped``: what was removed, in order.
+    """
     s = text.translate(_APOSTROPHES).lower()
     for pattern, repl in _CONTRACTIONS:
         s = pattern.sub(repl, s)
@@ -70,21 +92,12 @@ def normalise(text: str) -> list[str]:
             words.extend([joined] if joined in LEXICON else w.replace("'", "").split("-"))
         else:
             words.append(w.replace("'", ""))
-    words = [w for w in words if w not in FILLERS]
-    words = _drop_openings(words)
-    # "... for me" at the end of a clause
-    out: list[str] = []
-    for i, w in enumerate(words):
-        if w == "for" and i + 1 < len(words) and words[i + 1] == "me" and \
-                (i + 2 == len(words) or words[i + 2] in _CLAUSE_LINKS):
-            continue
-        if w == "me" and i > 0 and words[i - 1] == "for" and \
-                (i + 1 == len(words) or words[i + 1] in _CLAUSE_LINKS):
-            continue
-        out.append(w)
+    skipped: list[str] = []
+    words = _drop_everywhere(words, skipped)
+    words = _drop_at_edges(words, skipped)
     # collapse repeated sentence ends; a comma survives only between words
     collapsed: list[str] = []
-    for w in out:
+    for w in words:
         if w in ".," and (not collapsed or collapsed[-1] in ".,"):
             if w == "." and collapsed and collapsed[-1] == ",":
                 collapsed[-1] = "."
@@ -94,34 +107,109 @@ def normalise(text: str) -> list[str]:
         collapsed.append(w)
     while collapsed and collapsed[-1] in ".,":
         collapsed.pop()
-    return collapsed
+    return collapsed, skipped
 
 
-def _drop_openings(words: list[str]) -> list[str]:
-    """Remove "can you", "could you please", "robot," ... at the start of a clause."""
+def _match(words: list[str], i: int, phrases: tuple[tuple[str, ...], ...]) -> int:
+    """Length of the longest of ``phrases`` at ``words[i:]`` (0 if none)."""
+    if i >= len(words):
+        return 0
+    for p in _by_first_word(phrases).get(words[i], ()):
+        if tuple(words[i:i + len(p)]) == p:
+            return len(p)
+    return 0
+
+
+@cache
+def _by_first_word(phrases: tuple[tuple[str, ...], ...]
+                   ) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """``phrases`` indexed by their first word, longest first."""
+    out: dict[str, list[tuple[str, ...]]] = {}
+    for p in phrases:
+        out.setdefault(p[0], []).append(p)
+    return {w: tuple(sorted(ps, key=len, reverse=True)) for w, ps in out.items()}
+
+
+def _drop_everywhere(words: list[str], skipped: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
-    n = len(words)
-    while i < n:
-        at_start = not out or out[-1] in _CLAUSE_LINKS
-        if at_start:
-            for opening in OPENINGS:
-                k = len(opening)
-                if tuple(words[i:i + k]) == opening:
-                    i += k
-                    break
-            else:
-                if words[i] in _VOCATIVES and i + 1 < n and (
-                        words[i + 1] == ","
-                        or LEXICON.get(words[i + 1]) is not None
-                        and LEXICON[words[i + 1]].category in _COMMAND_CATEGORIES
-                        or any(tuple(words[i + 1:i + 1 + len(o)]) == o for o in OPENINGS)):
-                    i += 1
-                    continue
-                out.append(words[i])
-                i += 1
+    while i < len(words):
+        k = _match(words, i, ADVERB_PHRASES)
+        if k:
+            skipped.append(" ".join(words[i:i + k]))
+            i += k
             continue
-        out.append(words[i])
+        if words[i] in SKIPPED_EVERYWHERE:
+            skipped.append(words[i])
+        else:
+            out.append(words[i])
+        i += 1
+    return out
+
+
+def _drop_at_edges(words: list[str], skipped: list[str]) -> list[str]:
+    """Remove wrappers and markers at the start and end of every clause (clauses end at
+    "." and ","; a request may also follow "and"/"then")."""
+    clauses: list[list[str]] = [[]]
+    seps: list[str] = []
+    for w in words:
+        if w in _BOUNDARIES:
+            clauses.append([])
+            seps.append(w)
+        else:
+            clauses[-1].append(w)
+    out: list[str] = []
+    for n, clause in enumerate(clauses):
+        out.extend(_trim(clause, skipped))
+        if n < len(seps):
+            out.append(seps[n])
+    return out
+
+
+def _trim(clause: list[str], skipped: list[str]) -> list[str]:
+    start, end = 0, len(clause)
+    changed = True
+    while changed and start < end:
+        changed = False
+        k = _match(clause[:end], start, REQUEST_START)
+        if k:
+            skipped.append(" ".join(clause[start:start + k]))
+            start += k
+            changed = True
+        elif (k := _match(clause[:end], start, REQUEST_GIVE)) and (
+                start + k >= end or clause[start + k] not in _NOT_AN_OBJECT):
+            # "can I have the banana": a request for an object is "give me"
+            skipped.append(" ".join(clause[start:start + k]))
+            clause = clause[:start] + ["give", "me"] + clause[start + k:end]
+            end = len(clause)
+            changed = True
+        elif clause[start] in DISCOURSE_START:
+            skipped.append(clause[start])
+            start += 1
+            changed = True
+        if start >= end:
+            break
+        for p in REQUEST_END:
+            if end - start >= len(p) and tuple(clause[end - len(p):end]) == p:
+                skipped.append(" ".join(p))
+                end -= len(p)
+                changed = True
+                break
+        else:
+            if clause[end - 1] in DISCOURSE_END:
+                skipped.append(clause[end - 1])
+                end -= 1
+                changed = True
+    # a request after "and"/"then": "pick up the box and could you point at it"
+    out: list[str] = []
+    i = start
+    while i < end:
+        out.append(clause[i])
+        if clause[i] in ("and", "then"):
+            k = _match(clause[:end], i + 1, REQUEST_START)
+            if k and i + 1 + k < end:
+                skipped.append(" ".join(clause[i + 1:i + 1 + k]))
+                i += k
         i += 1
     return out
 
@@ -165,7 +253,7 @@ def parse(text: str, *, cache: bool = True) -> ParsedUtterance:
         raise ParseError(f"an utterance must be text, not {type(text).__name__}")
     if len(text) > 40 * MAX_WORDS:
         raise ParseError(f"utterance too long to parse ({len(text)} characters)")
-    words = normalise(text)
+    words, skipped = robust_words(text)
     if not [w for w in words if w not in ".,"]:
         raise ParseError(f"nothing to parse in {text.strip()[:60]!r}")
     if len(words) > MAX_WORDS:
@@ -175,13 +263,14 @@ def parse(text: str, *, cache: bool = True) -> ParsedUtterance:
         # a comma may separate clauses or list items ("the box, the can and the
         # cup"); elsewhere speech-to-text puts them anywhere: then parse without
         try:
-            return _parse_words(words, text, cache)
+            return _parse_words(words, text, cache, skipped)
         except ParseError:
             words = [w for w in words if w != ","]
-    return _parse_words(words, text, cache)
+    return _parse_words(words, text, cache, skipped)
 
 
-def _parse_words(words: list[str], text: str, cache: bool) -> ParsedUtterance:
+def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]
+                 ) -> ParsedUtterance:
     toks = tokenise(words)
     categories = tuple(c for c, _, _ in toks)
     norm_words = [w for _, w, _ in toks]
@@ -200,7 +289,9 @@ def _parse_words(words: list[str], text: str, cache: bool) -> ParsedUtterance:
         raise ParseError(msg) from None
     except LarkError as e:                     # pragma: no cover - grammar bug guard
         raise ParseError(f"cannot parse {' '.join(norm_words)!r}: {e}") from None
-    return Semantics(norm_words, [e for _, _, e in toks]).utterance(tree, text)
+    parsed = Semantics(norm_words, [e for _, _, e in toks]).utterance(tree, text)
+    parsed.skipped = list(skipped)
+    return parsed
 
 
 # ---- error messages ----------------------------------------------------------------------

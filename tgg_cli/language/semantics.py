@@ -5,6 +5,8 @@ clause needs the variable of the noun it modifies) and builds, per clause, a
 conjunction of :class:`~tgg_cli.language.forms.Predicate` over temporary variables.
 At the end of a clause the variables are renamed ``x, y, z, w, v, u, ...`` in order
 of first mention in the logical form.  Method names are the grammar's rule aliases.
+Noun phrases are read by :class:`~tgg_cli.language.nounphrases.NounPhrases`, the
+copula by :mod:`tgg_cli.language.copula`.
 
 Order of the predicates of a noun phrase (the convention later stages rely on):
 what its relative clause says first (the agent, then the event), then the noun's
@@ -18,30 +20,27 @@ cached by its sequence of word categories and may carry another sentence's words
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from lark import Token, Tree
 
-from tgg_cli.errors import ParseError
+from tgg_cli.language.copula import Copula
 from tgg_cli.language.forms import (
-    CLASSES,
     Assertion,
     Clause,
     ParsedUtterance,
     Phrase,
     Predicate,
-    is_fact,
 )
-from tgg_cli.language.lexicon import Entry
+from tgg_cli.language.nounphrases import NounPhrase, aggregate, fact_name, singular
+from tgg_cli.language.nounphrases import agent_class as _agent_class
+
+__all__ = ["Semantics", "fact_name", "singular", "variable_name"]
 
 # robot actions by command alias
-ACTIONS = {"pickup": "PickUp", "point": "Point", "packup": "PackUp", "place": "Place"}
-# events by verb alias (ev_move/ev_slide take their direction into account)
-EVENTS_BY_VERB = {"ev_pick": "PickUp", "ev_lift": "PickUp", "ev_put": "PutDown",
-                  "ev_place": "PutDown", "ev_left": "PutDown", "ev_slide": "Slide",
-                  "ev_move": "Slide", "ev_approach": "Approach"}
-_FLIP = {"MoveToward": "MoveAwayFrom", "MoveAwayFrom": "MoveToward"}
+ACTIONS = {"pickup": "PickUp", "point": "Point", "packup": "PackUp", "place": "Place",
+           "slide": "Slide"}
 _NAMES = "xyzwvutsrqponmlkjihgfedcba"
+# the direction of a slide command, by position name
+_DIRECTION_OF = {"Leftmost": "left", "Rightmost": "right", "Middle": "middle"}
 
 
 def variable_name(i: int) -> str:
@@ -50,122 +49,113 @@ def variable_name(i: int) -> str:
     return _NAMES[r] + (str(q) if q else "")
 
 
-def fact_name(word: str) -> str:
-    """A new fact predicate named after a word: "fresh" -> "Fresh"."""
-    return word[:1].upper() + word[1:]
+def _move(direction: str, goal_class: str | None) -> str | None:
+    """The event of a move "toward"/"away from" a goal, in the robot's frame (the
+    tracker's and the paper's: MoveToward = toward the robot / the camera)."""
+    if goal_class == "Robot":
+        return "MoveToward" if direction == "toward" else "MoveAwayFrom"
+    if goal_class == "Human":           # toward the person = away from the robot
+        return "MoveAwayFrom" if direction == "toward" else "MoveToward"
+    return None
 
 
-def singular(word: str) -> str:
-    """A plural noun's singular, for naming facts ("snacks" -> "snack")."""
-    if len(word) > 4 and word.endswith("ies"):
-        return word[:-3] + "y"
-    if len(word) > 3 and word.endswith(("ches", "shes", "xes", "sses")):
-        return word[:-2]
-    if len(word) > 3 and word.endswith("s") and not word.endswith(("ss", "us", "is")):
-        return word[:-1]
-    return word
-
-
-@dataclass
-class NounPhrase:
-    """The meaning of a noun phrase: its referent and everything said of it."""
-
-    var: str
-    preds: list[Predicate]
-    phrase: Phrase
-    plural: bool = False
-
-
-@dataclass
-class _ClauseState:
-    """Per-clause accumulators."""
-
-    plural: list[str] = field(default_factory=list)
-
-
-class Semantics:
+class Semantics(Copula):
     """Interpret the parse of one utterance.
 
     ``words``, ``entries``: the normalised words and their lexicon entries, indexed by
     the tokens' ``start_pos``.
     """
 
-    def __init__(self, words: list[str], entries: list[Entry]):
-        self.words = words
-        self.entries = entries
-        self.dropped: list[str] = []
-        self._n = 0
-        self._clause = _ClauseState()
-
-    # ---- helpers ------------------------------------------------------------------
-    def _new_var(self) -> str:
-        self._n += 1
-        return f"_{self._n}"
-
-    def _word(self, tok: Token) -> str:
-        return self.words[tok.start_pos]
-
-    def _entry(self, tok: Token) -> Entry:
-        return self.entries[tok.start_pos]
-
-    def _tokens(self, tree: Tree | Token) -> list[Token]:
-        if isinstance(tree, Token):
-            return [tree]
-        toks = list(tree.scan_values(lambda v: isinstance(v, Token)))
-        return sorted(toks, key=lambda t: t.start_pos)
-
-    def _is_one(self, tok: Token) -> bool:
-        return tok.type == "NOUN" and self._word(tok) in ("one", "ones")
-
-    def _text(self, tree: Tree | Token) -> str:
-        return " ".join(self._word(t) for t in self._tokens(tree))
-
-    def _own_words(self, children: list) -> tuple[str, ...]:
-        return tuple(self._word(c) for c in children if isinstance(c, Token))
-
     # ---- utterance and clauses ----------------------------------------------------------
     def utterance(self, tree: Tree, text: str) -> ParsedUtterance:
-        clauses = []
+        clauses: list[Clause] = []
         for sentence in tree.children:              # start: SEP* sentence (SEP+ sentence)*
             if not isinstance(sentence, Tree):
                 continue
             for child in sentence.children:
                 if isinstance(child, Tree):
-                    clauses.append(self.clause(child))
+                    clauses.extend(self.clause(child))
         return ParsedUtterance(text=text, clauses=clauses, dropped=list(self.dropped))
 
-    def clause(self, tree: Tree) -> Clause:
-        self._clause = _ClauseState()
-        method = getattr(self, tree.data)
-        clause: Clause = method(tree)
-        clause.text = self._text(tree)
-        clause.plural = list(self._clause.plural)
-        return _rename(clause)
+    def clause(self, tree: Tree) -> list[Clause]:
+        """The clauses of one clause tree (coordinated verb phrases give several)."""
+        self._start_clause()
+        out = getattr(self, tree.data)(tree)
+        clauses = out if isinstance(out, list) else [out]
+        renamed = []
+        for clause in clauses:
+            if not clause.text:
+                clause.text = self._text(tree)
+            clause.plural = [v for v in self._clause_plural if v in _vars(clause)]
+            renamed.append(_rename(clause))
+        return renamed
 
     # ---- commands -------------------------------------------------------------------
+    def command(self, tree: Tree) -> Clause:
+        excluded: list[NounPhrase] = []
+        clause: Clause | None = None
+        for c in tree.children:
+            if c.data in ("excl_head", "excl_tail"):
+                excluded.extend(self.nps(next(t for t in c.children if isinstance(t, Tree))))
+            else:
+                clause = self._command(c)
+        assert clause is not None
+        for np in excluded:
+            clause.predicates.extend(np.preds)
+            clause.excluded.append(np.var)
+        return clause
+
     def _command(self, tree: Tree) -> Clause:
         targets: list[NounPhrase] = []
         dest: NounPhrase | None = None
         dest_phrase: Phrase | None = None
         verb_words: list[str] = []
+        src_preds: list[Predicate] = []
+        direction: str | None = None
         for c in tree.children:
             if isinstance(c, Token):
-                verb_words.append(self._word(c))
+                if c.type != "PERS":                # "give me": the recipient is the person
+                    verb_words.append(self._word(c))
             elif c.data == "nps":
                 targets = self.nps(c)
+            elif c.data == "where_np":
+                targets = self.nps(next(t for t in c.children if isinstance(t, Tree)))
             elif c.data in ("dest", "dest_to"):
                 dest, dest_phrase = self.dest(c)
-        preds = [p for np in targets for p in np.preds]
-        children: list[Phrase] = [_aggregate(targets)]
+            elif c.data == "src":
+                np = self.np(c.children[-1])
+                src_preds = [Predicate("On", (t.var, np.var)) for t in targets] + np.preds
+            elif c.data == "push_dir":
+                direction = self._push_direction(c)
+        action = ACTIONS[tree.data]
+        if dest is not None and action in ("Place", "PackUp") and \
+                _agent_class(dest) == "Bin":
+            action, dest = "PackUp", None       # "put it in the bin": pack it up
+        preds = [p for np in targets for p in np.preds] + src_preds
+        children: list[Phrase] = [aggregate(targets)]
         if dest is not None and dest_phrase is not None:
             preds += dest.preds
             children.append(dest_phrase)
-        return Clause(mood="imperative", predicates=preds, action=ACTIONS[tree.data],
+        return Clause(mood="imperative", predicates=preds, action=action,
                       target=[np.var for np in targets],
                       destination=dest.var if dest is not None else None,
-                      tree=Phrase("VP", tuple(verb_words), children))
+                      tree=Phrase("VP", tuple(verb_words), children), direction=direction)
 
-    pickup = point = packup = place = _command
+    pickup = point = packup = place = slide = _command
+
+    def _push_direction(self, tree: Tree) -> str:
+        tok = tree.children[-1]
+        if tok.type in ("LEFT", "RIGHT", "REGION"):
+            return _DIRECTION_OF.get(self._entry(tok).name or "", "aside")
+        return "away" if tok.type == "AWAY" else "aside"
+
+    def where(self, tree: Tree) -> Clause:
+        """"where is the lime?" asks the robot to point at it."""
+        where_np = tree.children[0]
+        targets = self.nps(next(t for t in where_np.children if isinstance(t, Tree)))
+        return Clause(mood="imperative", predicates=[p for np in targets for p in np.preds],
+                      action="Point", target=[np.var for np in targets],
+                      tree=Phrase("VP", ("where",), [aggregate(targets)]))
 
     def dest(self, tree: Tree) -> tuple[NounPhrase, Phrase]:
         prep_words: list[str] = []
@@ -183,11 +173,28 @@ class Semantics:
     dest_to = dest
 
     # ---- statements: events as declaratives ------------------------------------------
-    def active(self, tree: Tree) -> Clause:
-        agent_t, vgroup_t, event_t = tree.children
+    def active(self, tree: Tree) -> list[Clause]:
+        """"I lifted the can and put it down": one clause per verb phrase, the agent
+        shared."""
+        agent_t, *rest = [c for c in tree.children if isinstance(c, Tree)]
+        clauses: list[Clause] = []
+        for vgroup_t, event_t in zip(rest[0::2], rest[1::2], strict=True):
+            agent = self.agent(agent_t)
+            patients, ev_children = self._event_object(event_t)
+            preds = self._event(event_t, vgroup_t, agent, patients, ev_children)
+            clauses.append(Clause(mood="declarative", predicates=preds))
+        if len(clauses) > 1:
+            for c, event_t in zip(clauses, rest[1::2], strict=True):
+                c.text = self._text(agent_t) + " " + self._text(event_t)
+        return clauses
+
+    def seen(self, tree: Tree) -> Clause:
+        """"you saw me pick up the apple": the event seen, in the tense of the seeing."""
+        _, see_vgroup, see_verb, agent_t, _, event_t = tree.children
         agent = self.agent(agent_t)
         patients, ev_children = self._event_object(event_t)
-        preds = self._event(event_t, vgroup_t, agent, patients, ev_children)
+        preds = self._event(event_t, see_vgroup, agent, patients, ev_children,
+                            verb_form=self._entry(see_verb).form)
         return Clause(mood="declarative", predicates=preds)
 
     def patient_subject(self, tree: Tree) -> Clause:
@@ -195,6 +202,27 @@ class Semantics:
         patients = self.nps(nps_t)
         preds = self._event(event_t, vgroup_t, None, patients, list(event_t.children))
         return Clause(mood="declarative", predicates=preds)
+
+    def keeping(self, tree: Tree) -> Clause:
+        """"I'm keeping the lime for later" asserts Later of the lime."""
+        _, vgroup_t, _, nps_t, _, kept_for = tree.children
+        subjects = self.nps(nps_t)
+        negated = any(t.type == "NOT" for t in vgroup_t.children)
+        names = self._purpose(kept_for)
+        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
+                      asserts=[Assertion(n, (s.var,), negated) for n in names
+                               for s in subjects], tree=aggregate(subjects))
+
+    def owning(self, tree: Tree) -> Clause:
+        """"I own the tin" = "the tin is mine"."""
+        agent_t, vgroup_t, _, nps_t = tree.children
+        owner = agent_t.children[0]
+        name = self._owner(owner)
+        subjects = self.nps(nps_t)
+        negated = any(t.type == "NOT" for t in vgroup_t.children)
+        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
+                      asserts=[Assertion(name, (s.var,), negated) for s in subjects],
+                      tree=aggregate(subjects))
 
     def _event_object(self, event_t: Tree) -> tuple[list[NounPhrase], list]:
         patients: list[NounPhrase] = []
@@ -208,11 +236,11 @@ class Semantics:
 
     def _event(self, event_t: Tree, vgroup_t: Tree, agent: NounPhrase | None,
                patients: list[NounPhrase], ev_children: list,
-               rc_words: tuple[str, ...] = ()) -> list[Predicate]:
+               verb_form: str | None = None) -> list[Predicate]:
         """Predicates of an event clause: agent, then per patient the event and the
         patient's own predicates, then where the patients ended up."""
         name, tense, negated, agent, after, _ = self._event_parts(
-            event_t, vgroup_t, agent, [p.var for p in patients], ev_children)
+            event_t, vgroup_t, agent, [p.var for p in patients], ev_children, verb_form)
         preds = list(agent.preds)
         for p in patients:
             preds.append(Predicate(name, (agent.var, p.var), tense, negated))
@@ -220,19 +248,23 @@ class Semantics:
         return preds + after
 
     def _event_parts(self, event_t: Tree, vgroup_t: Tree, agent: NounPhrase | None,
-                     patient_vars: list[str], ev_children: list):
+                     patient_vars: list[str], ev_children: list,
+                     verb_form: str | None = None):
         """Name, tense, negation, agent, trailing predicates and child phrases of an
-        event verb with its auxiliaries and trailing phrases (``epp``)."""
-        name = EVENTS_BY_VERB[event_t.data]
-        verb_form = None
+        event verb with its auxiliaries, particles and trailing phrases (``epp``)."""
+        name = "Approach"
+        own_form = None
         by_agent: NounPhrase | None = None
         after: list[Predicate] = []
         phrases: list[Phrase] = []
-        direction: str | None = None
+        toward: tuple[str, str | None] | None = None   # (toward|away, goal class or None)
         for c in ev_children:
             if isinstance(c, Token):
                 if c.type.startswith("V_") or c.type == "LEFT":
-                    verb_form = self._entry(c).form or "past"
+                    own_form = self._entry(c).form or "past"
+                    name = "PutDown" if c.type == "LEFT" else self._entry(c).name or name
+                elif c.type == "AWAY":
+                    toward = ("away", None)
                 continue
             kind = c.data
             if kind in ("ev_pp", "ev_to"):
@@ -246,25 +278,42 @@ class Semantics:
                 by_agent = self.agent(c.children[-1])
                 phrases.append(Phrase("PP", ("by",), [by_agent.phrase]))
             elif kind in ("ev_toward", "ev_away_from"):
-                direction = "MoveToward" if kind == "ev_toward" else "MoveAwayFrom"
-                goal_t = c.children[-1]
-                goal = self.agent(goal_t)
+                goal = self.agent(c.children[-1])
                 goal_class = _agent_class(goal)
-                if goal_class == "Human":            # toward me = away from the robot
-                    direction = _FLIP[direction]
-                elif goal_class != "Robot":
+                toward = ("toward" if kind == "ev_toward" else "away", goal_class)
+                if goal_class not in ("Human", "Robot"):
                     self.dropped.append(self._text(c))
                 phrases.append(Phrase("PP", self._pp_words(c), [goal.phrase]))
             elif kind == "ev_away":
-                direction = "MoveAwayFrom"
-        if direction is not None and name == "Slide":
-            name = direction
+                toward = ("away", None)
+            elif kind == "ev_direction":
+                who = self._entry(c.children[0]).name
+                toward = ("toward", "Robot" if who == "you" else "Human")
+            elif kind == "ev_degree":
+                adj = self._entry(c.children[0]).name
+                if adj in ("Nearest", "Farthest"):      # "brought closer", "pushed further"
+                    if toward is None or toward[1] is None:
+                        toward = ("toward" if adj == "Nearest" else "away", None)
+                else:
+                    self.dropped.append(self._word(c.children[0]))
+            elif kind == "ev_region":
+                tok = c.children[-1]
+                if name in ("PutDown", "PickUp"):   # where it ended up: a position
+                    region = self._entry(tok).name or "Middle"
+                    after.extend(Predicate(region, (v,)) for v in patient_vars)
+                # a slide's direction ("to the left") says which way, not which object
         if agent is None:
             agent = by_agent
         if agent is None:                            # "the cup that was slid"
             v = self._new_var()
             agent = NounPhrase(v, [Predicate("Human", (v,))], Phrase("NP", (), var=v))
-        tense, negated = self._tense(vgroup_t, verb_form)
+        if toward is not None and name == "Slide":
+            direction, goal = toward
+            # no goal ("pushed it away", "brought it closer"): relative to the agent
+            moved = _move(direction, goal if goal is not None else _agent_class(agent))
+            if moved is not None:
+                name = moved
+        tense, negated = self._tense(vgroup_t, verb_form or own_form)
         return name, tense, negated, agent, after, phrases
 
     def _pp_words(self, tree: Tree) -> tuple[str, ...]:
@@ -302,289 +351,50 @@ class Semantics:
             return "present", negated
         return "past", negated
 
-    def agent(self, tree: Tree) -> NounPhrase:
-        (c,) = tree.children
-        if isinstance(c, Token):
-            v = self._new_var()
-            cls = self._entry(c).name or "Human"
-            return NounPhrase(v, [Predicate(cls, (v,))], Phrase("NP", (self._word(c),), var=v))
-        # simple_np: "the person", "the robot", "a man"
-        v = self._new_var()
-        noun = c.children[-1]
-        return NounPhrase(v, [Predicate(self._entry(noun).name or "Object", (v,))],
-                          Phrase("NP", self._own_words(c.children), var=v))
-
-    # ---- declaratives with the copula ------------------------------------------------------
-    def copular(self, tree: Tree) -> Clause:
-        subjects: list[NounPhrase] = []
-        negated = False
-        asserts: list[Assertion] = []
-        preds: list[Predicate] = []
-        for c in tree.children:
-            if isinstance(c, Token):
-                if c.type == "NOT":
-                    negated = True
-                elif c.type == "AND":
-                    negated = False
-                continue
-            if c.data == "nps":
-                subjects = self.nps(c)
-                preds = [p for s in subjects for p in s.preds]
-                continue
-            names, args_extra, extra_preds = self.complement(c)
-            preds.extend(extra_preds)
-            for name in names:
-                for s in subjects:
-                    asserts.append(Assertion(name, (s.var, *args_extra), negated))
-            negated = False
-        return Clause(mood="declarative", predicates=preds, asserts=asserts,
-                      tree=_aggregate(subjects) if subjects else None)
-
-    def belongs(self, tree: Tree) -> Clause:
-        """"X belongs to me" = "X is mine"; "X belongs to you" = "X is yours"."""
-        nps_t, vgroup_t, *_, owner = tree.children
-        subjects = self.nps(nps_t)
-        negated = any(t.type == "NOT" for t in vgroup_t.children)
-        owner_word = self._word(owner)
-        if self._entry(owner).name == "Robot":
-            name = "Yours"
-        elif owner_word in ("me", "us", "myself", "ourselves"):
-            name = "Mine"
-        else:
-            raise ParseError(f'say "belongs to me" or "to you", not "to {owner_word}"')
-        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
-                      asserts=[Assertion(name, (s.var,), negated) for s in subjects],
-                      tree=_aggregate(subjects))
-
-    def complement(self, tree: Tree) -> tuple[list[str], tuple[str, ...], list[Predicate]]:
-        """What a copula complement says: predicate names, extra arguments (a
-        relation's object) and the predicates describing that object."""
-        kind = tree.data
-        if kind == "c_mine":
-            return [self._entry(tree.children[0]).name or "Mine"], (), []
-        if kind == "c_region":
-            return [self._entry(tree.children[0].children[0]).name or "Middle"], (), []
-        if kind == "c_relation":
-            np = self.np(tree.children[1])
-            return [self._prep_name(tree.children[0])], (np.var,), np.preds
-        # c_nominal: "my snack", "the oldest", "fresh", "a cup", "my favourite cup"
-        facts: list[str] = []
-        perceptual: list[str] = []
-        possessive: str | None = None
-        class_head = False
-        for c in tree.children:
-            tok = c if isinstance(c, Token) else c.children[0]
-            e = self._entry(tok)
-            if tok.type == "DET":
-                possessive = e.name
-                continue
-            if tok.type == "UNK":
-                name = fact_name(singular(self._word(tok)) if isinstance(c, Tree)
-                                 and c.data == "chead" else self._word(tok))
-            elif self._is_one(tok):
-                class_head = True
-                continue
-            else:
-                name = e.name
-                if tok.type == "NOUN":
-                    class_head = True
-            if name is None or name == "Other":
-                continue
-            (facts if is_fact(name) else perceptual).append(name)
-        if possessive is not None and class_head:
-            facts.insert(0, possessive)
-        names = facts or perceptual
-        if not names:
-            raise ParseError(f'nothing is said of the subject in "{self._text(tree)}"')
-        return _unique(names), (), []
-
-    # ---- noun phrases ------------------------------------------------------------------
-    def nps(self, tree: Tree) -> list[NounPhrase]:
-        return [self.np(c) for c in tree.children if isinstance(c, Tree)]
-
-    def np(self, tree: Tree) -> NounPhrase:
-        return getattr(self, tree.data)(tree)
-
-    def np_pronoun(self, tree: Tree) -> NounPhrase:
-        (tok,) = tree.children
-        v = self._new_var()
-        e = self._entry(tok)
-        if e.form == "pl":
-            self._clause.plural.append(v)
-        return NounPhrase(v, [Predicate("Anaphor", (v,))],
-                          Phrase("PRO", (self._word(tok),), var=v), e.form == "pl")
-
-    def np_headless(self, tree: Tree) -> NounPhrase:
-        return self.np_full(tree)
-
-    def np_full(self, tree: Tree) -> NounPhrase:
-        v = self._new_var()
-        det_names: list[str] = []
-        det_words: list[str] = []
-        plural = False
-        mods: list[tuple[Token, str]] = []       # (token, rule) for premod/hmod
-        head: Token | None = None
-        postmods: list[Tree] = []
-        for c in tree.children:
-            if isinstance(c, Token):
-                if c.type == "DET":
-                    e = self._entry(c)
-                    det_words.append(self._word(c))
-                    if e.name:
-                        det_names.append(e.name)
-                    plural = plural or e.form == "pl"
-                continue
-            if c.data in ("premod", "hmod"):
-                mods.append((c.children[0], c.data))
-            elif c.data == "head":
-                head = c.children[0]
-            else:
-                postmods.append(c)
-        own_words = det_words + [self._word(t) for t, _ in mods]
-        if head is not None:
-            own_words.append(self._word(head))
-        mod_names = [self._entry(t).name for t, _ in mods]
-
-        # pronoun-like: "that one", "this one", "the other one", "the other"
-        if head is not None and self._is_one(head) and not mods and \
-                any(w in ("this", "that") for w in det_words):
-            return self._anaphor(v, "Anaphor", own_words, postmods)
-        if mod_names == ["Other"] and (head is None or self._is_one(head)):
-            return self._anaphor(v, "Other", own_words, postmods)
-
-        own: list[Predicate] = []
-        head_class = head is not None and head.type == "NOUN"
-        for name in det_names:
-            if head_class:                          # "my box" -> Mine(x) ∧ Box(x)
-                own.append(Predicate(name, (v,)))
-        for tok, _ in mods:
-            e = self._entry(tok)
-            if tok.type == "UNK":
-                self.dropped.append(self._word(tok))
-                continue
-            plural = plural or e.form == "pl"
-            if e.name is not None:
-                own.append(Predicate(e.name, (v,)))
-        if head is not None:
-            e = self._entry(head)
-            plural = plural or e.form == "pl"
-            if head.type == "UNK":                  # "my snack" -> Snack(x)
-                own.append(Predicate(fact_name(singular(self._word(head))), (v,)))
-            else:
-                own.append(Predicate(e.name or "Object", (v,)))
-        if not own:                                  # only dropped words: still a thing
-            own.append(Predicate("Object", (v,)))
-        phrase = Phrase("NP", tuple(own_words), var=v)
-        before, after = self._postmods(v, postmods, phrase)
-        if plural:
-            self._clause.plural.append(v)
-        return NounPhrase(v, before + own + after, phrase, plural)
-
-    def _anaphor(self, v: str, name: str, words: list[str], postmods: list[Tree]
-                 ) -> NounPhrase:
-        phrase = Phrase("PRO", tuple(words), var=v)
-        before, after = self._postmods(v, postmods, phrase)
-        return NounPhrase(v, before + [Predicate(name, (v,))] + after, phrase)
-
-    def _postmods(self, v: str, postmods: list[Tree], phrase: Phrase
-                  ) -> tuple[list[Predicate], list[Predicate]]:
-        """Predicates a noun's modifiers add: (before its own, after its own)."""
-        before: list[Predicate] = []
-        after: list[Predicate] = []
-        rc_after: list[Predicate] = []
-        words = list(phrase.words)
-        for m in postmods:
-            if m.data == "pp":
-                np = self.np(m.children[1])
-                after.append(Predicate(self._prep_name(m.children[0]), (v, np.var)))
-                after.extend(np.preds)
-                phrase.children.append(Phrase("PP", self._pp_words(m), [np.phrase]))
-            elif m.data == "region":
-                tok = m.children[0]
-                after.append(Predicate(self._entry(tok).name or "Middle", (v,)))
-                words.append(self._word(tok))
-            else:
-                b, a, rc_phrase = self.rc(m, v)
-                before.extend(b)
-                rc_after.extend(a)
-                phrase.children.append(rc_phrase)
-        phrase.words = tuple(words)
-        return before, after + rc_after
-
-    def _prep_name(self, prep: Tree) -> str:
-        return self._entry(prep.children[0]).name or "On"
-
     # ---- relative clauses -------------------------------------------------------------------
     def rc(self, tree: Tree, head_var: str) -> tuple[list[Predicate], list[Predicate], Phrase]:
         """A relative clause on ``head_var``: (predicates before the head's own,
         predicates after them, its phrase)."""
         if tree.data == "rc_copular":
             return self._rc_copular(tree, head_var)
-        agent: NounPhrase | None = None
-        vgroup_t: Tree | None = None
+        agents: list[NounPhrase] = []
+        vgroups: list[Tree] = []
         event_t: Tree | None = None
+        see_form: str | None = None
         words: list[str] = []
         for c in tree.children:
             if isinstance(c, Token):
+                if c.type == "V_SEE":
+                    see_form = self._entry(c).form
+                words.append(self._word(c))
                 continue
             if c.data == "relpro":
                 words.append(self._word(c.children[0]))
             elif c.data == "agent":
-                agent = self.agent(c)
+                agents.append(self.agent(c))
             elif c.data == "vgroup":
-                vgroup_t = c
+                vgroups.append(c)
                 words.extend(self._own_words(c.children))
             else:
                 event_t = c
         assert event_t is not None
-        if vgroup_t is None:                     # reduced: "the box placed on the table"
-            vgroup_t = Tree("vgroup", [])
+        vgroup_t = vgroups[0] if vgroups else Tree("vgroup", [])
+        # "the crate you watched me nudge": the event's agent is the one seen
+        agent = agents[-1] if agents else None
         explicit_agent = agent is not None
         name, tense, negated, agent, after, phrases = self._event_parts(
-            event_t, vgroup_t, agent, [head_var], list(event_t.children))
+            event_t, vgroup_t, agent, [head_var], list(event_t.children), see_form)
         words.extend(self._own_words(event_t.children))
         before = list(agent.preds) + [Predicate(name, (agent.var, head_var), tense, negated)]
         children = ([agent.phrase] if explicit_agent else []) + phrases
         return before, after, Phrase("RC", tuple(words), children, var=head_var)
 
-    def _rc_copular(self, tree: Tree, head_var: str
-                    ) -> tuple[list[Predicate], list[Predicate], Phrase]:
-        after: list[Predicate] = []
-        negated = False
-        for c in tree.children:
-            if isinstance(c, Token):
-                negated = c.type == "NOT" or (negated and c.type != "AND")
-                continue
-            if c.data == "relpro":
-                continue
-            names, extra, extra_preds = self.complement(c)
-            for name in names:
-                after.append(Predicate(name, (head_var, *extra), None, negated))
-            after.extend(extra_preds)
-            negated = False
-        return [], after, Phrase("RC", self._own_words(tree.children) or ("that",),
-                                 var=head_var)
+    rc_object = rc_subject = rc_seen = rc
 
 
-def _aggregate(nps: list[NounPhrase]) -> Phrase:
-    """One phrase for a list of noun phrases: the phrase itself, or a CONJ of them."""
-    if len(nps) == 1:
-        return nps[0].phrase
-    return Phrase("CONJ", ("and",), [np.phrase for np in nps])
-
-
-def _agent_class(np: NounPhrase) -> str | None:
-    for p in np.preds:
-        if p.args == (np.var,) and p.name in CLASSES:
-            return p.name
-    return None
-
-
-def _unique(names: list[str]) -> list[str]:
-    out: list[str] = []
-    for n in names:
-        if n not in out:
-            out.append(n)
+def _vars(clause: Clause) -> set[str]:
+    out = {a for p in clause.predicates for a in p.args}
+    out |= {a for x in clause.asserts for a in x.args}
     return out
 
 
@@ -618,7 +428,10 @@ def _rename(clause: Clause) -> Clause:
         action=clause.action,
         target=[m(v) for v in clause.target],
         destination=m(clause.destination) if clause.destination is not None else None,
-        plural=_unique([m(v) for v in clause.plural if v in mapping]),
+        plural=list(dict.fromkeys(m(v) for v in clause.plural if v in mapping)),
         tree=phrase(clause.tree),
         text=clause.text,
+        excluded=[m(v) for v in clause.excluded],
+        direction=clause.direction,
     )
+
