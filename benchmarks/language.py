@@ -1,4 +1,5 @@
-"""Benchmark: parse speed of the utterance grammar (target: >= 200 utterances/s).
+"""Benchmark: the language front end — parse speed (target: >= 200 utterances/s),
+template coverage, and the held-out tables.
 
 * ``utterances_per_s``: utterances parsed per second with the parse-tree cache off,
   so that every utterance runs the whole pipeline (normalise, tokenise, Earley
@@ -11,7 +12,13 @@
   an earlier one ("pick up the red cup" / "lift the green box"), as in a corpus.
 * ``mean_ms_wall`` / ``p95_ms_wall`` / ``max_ms_wall``: per-utterance wall-clock
   latency without the cache.
-* ``coverage``: share of the utterances that parse (all should).
+* ``coverage``: share of the utterances that parse (all should): the template
+  coverage, target 100 %.
+* ``paraphrase_accuracy`` (target >= 0.97), per category, and ``unknown_as_fact``
+  (target 0): tests/data/paraphrases.tsv, compared row by row as
+  ``tgg_cli/language/heldout.py`` documents (with the conventions it normalises).
+* ``calvin_understood`` (target >= 0.9) and ``calvin_out_of_domain_rejected``:
+  the CALVIN instructions of tests/data/calvin/calvin.tsv.
 
 The utterances: every sentence the paper quotes, sentences built from templates
 (commands, relative clauses with varied agents and tenses, passives, copular
@@ -34,6 +41,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = 200.0
+PARAPHRASES = ROOT / "tests" / "data" / "paraphrases.tsv"
+CALVIN = ROOT / "tests" / "data" / "calvin" / "calvin.tsv"
+TARGETS = {"paraphrase_accuracy": 0.97, "unknown_as_fact": 0, "calvin_understood": 0.9}
 
 PAPER = [
     "The fruit I placed on the table is my snack.", "Pack up my snack.",
@@ -148,6 +158,20 @@ def run(n: int, repeat: int) -> dict:
     }
 
 
+def held_out() -> dict:
+    """The paraphrase and CALVIN measures (the tables' failing rows included)."""
+    from tgg_cli.language import parse
+    from tgg_cli.language.heldout import evaluate, evaluate_calvin, read_calvin, read_table
+
+    out: dict = {}
+    if PARAPHRASES.exists():
+        out.update(evaluate(read_table(PARAPHRASES), parse))
+    if CALVIN.exists():
+        out.update(evaluate_calvin(read_calvin(CALVIN), parse))
+    out["targets"] = TARGETS
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer utterances (< 1 min)")
@@ -157,8 +181,9 @@ def main(argv: list[str] | None = None) -> int:
     n = 300 if a.quick else 1500
     repeat = a.repeat or (1 if a.quick else 3)
     res = run(n, repeat)
+    res.update(held_out())
     if a.json:
-        print(json.dumps(res, indent=2))
+        print(json.dumps(res, indent=2, ensure_ascii=False))
         return 0
     print(f"{'utterances':<28}{res['n_utterances']:>10d}")
     print(f"{'distinct category shapes':<28}{res['n_distinct_shapes']:>10d}")
@@ -169,6 +194,20 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'utterances/s (cached, CPU)':<28}{res['utterances_per_s_cached']:>10.1f}")
     print(f"{'wall ms mean / p95 / max':<28}{res['mean_ms_wall']:>10.2f} / "
           f"{res['p95_ms_wall']:.2f} / {res['max_ms_wall']:.2f}")
+    if "paraphrase_accuracy" in res:
+        print(f"{'paraphrase accuracy':<28}{res['paraphrase_accuracy']:>10.3f}   "
+              f"(target >= 0.97; {res['paraphrase_rows']} rows)")
+        for cat, acc in res["paraphrase_per_category"].items():
+            print(f"{'  ' + cat:<28}{acc:>10.3f}")
+        print(f"{'unknown word as a fact':<28}{res['unknown_as_fact']:>10d}   (target 0)")
+        for w in res["paraphrase_failures"]:
+            print(f"  wrong: {w['text']!r}\n    want {w['want']}\n    got  {w['got']}")
+    if "calvin_understood" in res:
+        print(f"{'CALVIN understood':<28}{res['calvin_understood']:>10.3f}   "
+              f"(target >= 0.9; {res['calvin_in_domain']} in domain)")
+        print(f"{'CALVIN out of domain refused':<28}"
+              f"{res['calvin_out_of_domain_rejected']:>10.3f}   "
+              f"({res['calvin_out_of_domain']} out of domain)")
     return 0
 
 

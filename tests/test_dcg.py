@@ -232,6 +232,25 @@ def test_fact_set_gives_several_targets(small_model):
     assert (g.action, g.targets) == ("pack-up", ["o3", "o4"])
 
 
+def test_new_verbs_reach_their_action(small_model):
+    """The action comes from the parsed action and the verb's lexeme, not its word."""
+    dcg, _ = small_model
+    w = _world()
+    for text, action in (("give me the yellow box", "pick-up"), ("hand me the red can", "pick-up"),
+                         ("show me the green cup", "point"), ("indicate the yellow box", "point"),
+                         ("tidy away the red can", "pack-up"), ("put the red can in the bin", "pack-up")):
+        g = dcg.ground(PARSE(text).clauses[0], w, {}, beam=8)
+        assert g.action == action, text
+
+
+def test_a_command_without_an_action_symbol_grounds_to_nothing(small_model):
+    dcg, _ = small_model
+    clause = PARSE("push the yellow box to the left").clauses[0]
+    assert clause.action == "Slide"
+    g = dcg.ground(clause, _world(), {}, beam=8)
+    assert (g.action, g.targets) == (None, [])
+
+
 def test_beam_width_one_still_grounds(small_model):
     dcg, _ = small_model
     g = dcg.ground(PARSE("lift the yellow box").clauses[0], _world(), {}, beam=1)

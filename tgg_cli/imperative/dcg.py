@@ -209,6 +209,10 @@ class DCG:
             raise GroundingError(f"beam width must be at least 1, got {beam}")
         if clause.tree is None:
             raise GroundingError(f"no phrase tree for {clause.text!r}")
+        if clause.action is not None and clause.action not in ACTION_NAMES:
+            # a command the robot has no action symbol for ("push the block left" is
+            # a Slide): nothing to ground, never another action
+            return ImperativeGrounding(None, [], None, 0.0, None)
         referents = referents or {}
         objs = {o.id: o for o in world}
         gamma = world_symbols(world)

@@ -381,6 +381,7 @@ _DEMONSTRATIVES = {"this": "PRON", "that": "THAT", "these": "PRON", "those": "PR
 _POSITIONS = frozenset({"LEFT", "RIGHT", "MIDDLE"})
 _QUANTIFIERS = frozenset({"all", "both", "each", "either"})
 _DET_WORDS = frozenset({"the", "my", "our", "your", "these", "those"})
+_PARTICIPLES = frozenset({"part", "past_part", "base_past"})
 _INDEFINITES = frozenset({"something", "anything", "everything"})
 _GET = {"get": "present", "gets": "present", "got": "past", "gotten": "past"}
 
@@ -457,6 +458,9 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
         elif w == "orange" and not _before_noun(words, i + 1):
             cat = "NOUN"
             e = Entry("NOUN", "Fruit")
+        elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
+                out[-1][0] == "DET" and _before_noun(words, i + 1):
+            cat = "UNK"                     # "the grasped block": a modifier, dropped
         elif w in NOUN_READINGS and out and out[-1][0] in ("DET", "ADJ"):
             cat = "NOUN"                    # "in the bin": the noun, not "to bin"
             e = NOUN_READINGS[w]

@@ -1,6 +1,7 @@
-"""The held-out paraphrase table (tests/data/paraphrases.tsv) and how a parse is
-compared with one of its rows; read by ``benchmarks/language.py`` and the tests.
+"""The held-out language tables and how a parse is compared with their rows; read
+by ``benchmarks/language.py`` and the tests.
 
+**Paraphrases** (tests/data/paraphrases.tsv, :func:`evaluate`).
 A row: ``category text mood action predicates facts unknown``.  ``predicates`` is a
 set of canonical names (events ``NAME:TENSE``, negated events ``not-NAME:TENSE``;
 ``Object``/``Human``/``Robot`` never listed); ``facts``: asserted (``X``, ``¬X``) or
@@ -21,6 +22,12 @@ Conventions normalised (the table's way -> tgg's):
   is anchored on the person (or on nobody: "pushed it away" = away from the
   person), so the comparison swaps the two names in the table's column.
 * action names: ``pick-up`` ... as in PLAN.json, ``slide`` for ``Slide``.
+
+**CALVIN** (tests/data/calvin/calvin.tsv, :func:`evaluate_calvin`): human-written
+tabletop instructions, ``task text action colour cls in_domain``.  An in-domain one
+is understood when its last command has the row's action and its commands describe
+an object of the row's class and colour (blocks are boxes); an out-of-domain one
+(drawers, sliders, switches, lights, rotation) must raise ParseError.
 """
 
 from __future__ import annotations
@@ -177,3 +184,68 @@ def evaluate(rows: Iterable[Row], parse: Callable[[str], ParsedUtterance]) -> di
             "paraphrase_per_category": {k: v[0] / v[1] for k, v in sorted(per.items())},
             "unknown_as_fact": n_unknown_fact,
             "paraphrase_failures": wrong}
+
+
+@dataclass(frozen=True)
+class CalvinRow:
+    """One CALVIN instruction: its task, text, and the expected reading."""
+
+    task: str
+    text: str
+    action: str | None
+    colour: str | None
+    cls: str | None
+    in_domain: bool
+
+
+def read_calvin(path: Path) -> list[CalvinRow]:
+    rows: list[CalvinRow] = []
+    with path.open(encoding="utf-8", newline="") as f:
+        for rec in csv.reader(f, delimiter="\t"):
+            if not rec or rec[0] in ("task", "") or rec[0].startswith("#"):
+                continue
+            task, text, action, colour, cls, in_domain = (rec + [""] * 6)[:6]
+            rows.append(CalvinRow(task, text, _field(action), _field(colour), _field(cls),
+                                  in_domain.strip() == "yes"))
+    return rows
+
+
+def calvin_understood(row: CalvinRow, parsed: ParsedUtterance) -> bool:
+    """The last command has the row's action; the commands name its class and colour."""
+    commands = [c for c in parsed.clauses if c.mood == "imperative"]
+    if not commands or ACTION_NAMES.get(commands[-1].action or "") != row.action:
+        return False
+    names = {p.name for c in commands for p in c.predicates if len(p.args) == 1}
+    return (row.cls is None or row.cls.capitalize() in names) and \
+        (row.colour is None or row.colour.capitalize() in names)
+
+
+def evaluate_calvin(rows: Iterable[CalvinRow], parse: Callable[[str], ParsedUtterance]
+                    ) -> dict:
+    """``calvin_understood`` (in-domain share read right) and
+    ``calvin_out_of_domain_rejected`` (out-of-domain share refused as not understood),
+    with the rows that failed."""
+    n_in = ok_in = n_out = ok_out = 0
+    wrong: list[dict] = []
+    for row in rows:
+        try:
+            parsed = parse(row.text)
+        except ParseError as e:
+            parsed, error = None, str(e)
+        else:
+            error = None
+        if row.in_domain:
+            n_in += 1
+            ok = parsed is not None and calvin_understood(row, parsed)
+            ok_in += ok
+        else:
+            n_out += 1
+            ok = parsed is None
+            ok_out += ok
+        if not ok:
+            got = error if parsed is None else [
+                (c.mood, c.action, c.logical_form) for c in parsed.clauses]
+            wrong.append({"task": row.task, "text": row.text, "got": got})
+    return {"calvin_understood": ok_in / n_in if n_in else 0.0, "calvin_in_domain": n_in,
+            "calvin_out_of_domain_rejected": ok_out / n_out if n_out else 0.0,
+            "calvin_out_of_domain": n_out, "calvin_failures": wrong}
