@@ -28,6 +28,7 @@ from lark import Token, Tree
 from tgg_cli.errors import ParseError
 from tgg_cli.language.forms import Assertion, Clause, Phrase, Predicate, is_fact
 from tgg_cli.language.nounphrases import NounPhrase, NounPhrases, aggregate
+from tgg_cli.language.nounphrases import substitute as _substitute
 
 
 @dataclass
@@ -221,11 +222,6 @@ class Copula(NounPhrases):
             negated = False
         return [], after, Phrase("RC", self._own_words(tree.children) or ("that",),
                                  var=head_var)
-
-
-def _substitute(preds: list[Predicate], old: str, new: str) -> list[Predicate]:
-    return [Predicate(p.name, tuple(new if a == old else a for a in p.args), p.tense,
-                      p.negated) for p in preds]
 
 
 def _dedupe(preds: list[Predicate]) -> list[Predicate]:

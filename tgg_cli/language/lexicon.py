@@ -250,7 +250,8 @@ _verbs("V_SEE", "See", "see sees saw seen seeing, watch, notice, observe")
 
 _verb("BELONG", "Mine", "belong", "belongs", "belonged", "belonged", "belonging")
 _verbs("V_OWN", "Mine", "own")
-# where a thing is, without an event: "the cup sitting on the box", "that rests on"
+# where a thing is, without an event: "the cup sitting on the box", "that rests on";
+# tokenise() reads them as the copula they stand for
 _add("LOC", "sitting resting lying standing located positioned sat sits rests lies "
             "stands kept")
 
@@ -458,6 +459,13 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
         elif w == "orange" and not _before_noun(words, i + 1):
             cat = "NOUN"
             e = Entry("NOUN", "Fruit")
+        elif cat == "LOC":
+            # "the cup (that is) sitting on the box" = "the cup (that is) on the box";
+            # "that sits on" = "that is on"
+            if out and out[-1][0] in ("THAT", "WHICH"):
+                out.append(("BE", w, Entry("BE", None, "present")))
+            i += 1
+            continue
         elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
                 out[-1][0] == "DET" and _before_noun(words, i + 1):
             cat = "UNK"                     # "the grasped block": a modifier, dropped
@@ -466,6 +474,29 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
             e = NOUN_READINGS[w]
         out.append((cat, w, e))
         i += 1
+    return _embedded_seeing(out)
+
+
+_AUXILIARIES = frozenset({"AUX", "BE", "NOT"})
+
+
+def _embedded_seeing(toks: list[tuple[str, str, Entry]]) -> list[tuple[str, str, Entry]]:
+    """"you saw me pick up the apple" states what the person did: the seer and the
+    verb of seeing go, the one seen takes their auxiliaries ("you didn't see me ..."
+    -> "me didn't ..."; "the crate you watched me nudge" -> "the crate me nudge")."""
+    out = list(toks)
+    for k in range(len(out) - 1, 0, -1):
+        if out[k][0] != "V_SEE" or k + 1 >= len(out) or out[k + 1][0] != "PERS":
+            continue
+        j = k
+        while j > 0 and out[j - 1][0] in _AUXILIARIES:
+            j -= 1
+        if j == 0 or out[j - 1][0] not in ("PERS", "NOUN"):
+            continue
+        start = j - 1
+        if out[start][0] == "NOUN" and start > 0 and out[start - 1][0] == "DET":
+            start -= 1                      # "the robot saw me ..."
+        out[start:k + 2] = [out[k + 1], *out[j:k]]
     return out
 
 

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 
 from lark import Token, Tree
 
+from tgg_cli.errors import ParseError
 from tgg_cli.language.forms import CLASSES, Phrase, Predicate, is_fact
 from tgg_cli.language.lexicon import Entry
 
@@ -66,6 +67,13 @@ def agent_class(np: NounPhrase) -> str | None:
     return None
 
 
+def substitute(preds: list[Predicate], old: str, new: str) -> list[Predicate]:
+    """``preds`` with the variable ``old`` renamed ``new``."""
+    return [Predicate(p.name, tuple(new if a == old else a for a in p.args), p.tense,
+                      p.negated) for p in preds]
+
+
+
 class NounPhrases:
     """Reads noun phrases; the base of the interpreter (see :mod:`semantics`)."""
 
@@ -75,6 +83,7 @@ class NounPhrases:
         self.dropped: list[str] = []
         self._n = 0
         self._clause_plural: list[str] = []
+        self._excluded: list[Tree] = []
 
     def _start_clause(self) -> None:
         self._clause_plural = []
@@ -156,19 +165,6 @@ class NounPhrases:
         return NounPhrase(v, [Predicate(name, (v,))], Phrase("NP", (self._word(tok),), var=v),
                           facts=[name])
 
-    def np_partitive(self, tree: Tree) -> NounPhrase:
-        """"the biggest of the red boxes": one of a set, with the superlative."""
-        adjs = [c.children[0] for c in tree.children if isinstance(c, Tree)
-                and c.data in ("premod", "hmod")]
-        inner = self.np(tree.children[-1])
-        names = [self._entry(a).name for a in adjs]
-        own = [Predicate(n, (inner.var,)) for n in names if n is not None]
-        if inner.var in self._clause_plural:
-            self._clause_plural.remove(inner.var)
-        inner.phrase.words = tuple(self._word(a) for a in adjs) + inner.phrase.words
-        return NounPhrase(inner.var, own + inner.preds, inner.phrase, False,
-                          [n for n in names if n is not None and is_fact(n)] + inner.facts)
-
     def np_headless(self, tree: Tree) -> NounPhrase:
         return self.np_full(tree)
 
@@ -240,6 +236,19 @@ class NounPhrases:
         if not own:
             own.append(Predicate("Object", (v,)))
         if one_of:
+            plural = False
+        partitive = [m for m in postmods if m.data == "partitive"]
+        if partitive:                    # "the biggest of the red boxes": one of them
+            if head is not None:
+                raise ParseError(f'"{self._word(head)} of ..." is not understood')
+            inner = self.np(partitive[0].children[-1])
+            if inner.var in self._clause_plural:
+                self._clause_plural.remove(inner.var)
+            own = [p for p in own if p.name != "Object"] + substitute(
+                inner.preds, inner.var, v)
+            facts += inner.facts
+            own_words += ["of", *inner.phrase.words]
+            postmods = [m for m in postmods if m.data != "partitive"]
             plural = False
         phrase = Phrase("NP", tuple(own_words), var=v)
         before, after = self._postmods(v, postmods, phrase)

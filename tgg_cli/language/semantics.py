@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
+from tgg_cli.errors import ParseError
 from tgg_cli.language.copula import Copula
 from tgg_cli.language.forms import (
     Assertion,
@@ -72,14 +73,18 @@ class Semantics(Copula):
         for sentence in tree.children:              # start: SEP* sentence (SEP+ sentence)*
             if not isinstance(sentence, Tree):
                 continue
-            for child in sentence.children:
-                if isinstance(child, Tree):
-                    clauses.extend(self.clause(child))
+            kids = [c for c in sentence.children if isinstance(c, Tree)]
+            excluded = _excluded_by_command(kids)
+            for i, child in enumerate(kids):
+                if child.data != "excluded":
+                    clauses.extend(self.clause(child, excluded.get(i, [])))
         return ParsedUtterance(text=text, clauses=clauses, dropped=list(self.dropped))
 
-    def clause(self, tree: Tree) -> list[Clause]:
-        """The clauses of one clause tree (coordinated verb phrases give several)."""
+    def clause(self, tree: Tree, excluded: list[Tree] | None = None) -> list[Clause]:
+        """The clauses of one clause tree (coordinated verb phrases give several);
+        ``excluded``: the "not ..." phrases that go with a command."""
         self._start_clause()
+        self._excluded = excluded or []
         out = getattr(self, tree.data)(tree)
         clauses = out if isinstance(out, list) else [out]
         renamed = []
@@ -92,17 +97,11 @@ class Semantics(Copula):
 
     # ---- commands -------------------------------------------------------------------
     def command(self, tree: Tree) -> Clause:
-        excluded: list[NounPhrase] = []
-        clause: Clause | None = None
-        for c in tree.children:
-            if c.data in ("excl_head", "excl_tail"):
-                excluded.extend(self.nps(next(t for t in c.children if isinstance(t, Tree))))
-            else:
-                clause = self._command(c)
-        assert clause is not None
-        for np in excluded:
-            clause.predicates.extend(np.preds)
-            clause.excluded.append(np.var)
+        clause = self._command(tree.children[0])
+        for excl in self._excluded:              # "..., not the red one"
+            for np in self.nps(excl.children[-1]):
+                clause.predicates.extend(np.preds)
+                clause.excluded.append(np.var)
         return clause
 
     def _command(self, tree: Tree) -> Clause:
@@ -188,15 +187,6 @@ class Semantics(Copula):
                 c.text = self._text(agent_t) + " " + self._text(event_t)
         return clauses
 
-    def seen(self, tree: Tree) -> Clause:
-        """"you saw me pick up the apple": the event seen, in the tense of the seeing."""
-        _, see_vgroup, see_verb, agent_t, _, event_t = tree.children
-        agent = self.agent(agent_t)
-        patients, ev_children = self._event_object(event_t)
-        preds = self._event(event_t, see_vgroup, agent, patients, ev_children,
-                            verb_form=self._entry(see_verb).form)
-        return Clause(mood="declarative", predicates=preds)
-
     def patient_subject(self, tree: Tree) -> Clause:
         nps_t, vgroup_t, event_t = tree.children
         patients = self.nps(nps_t)
@@ -235,12 +225,11 @@ class Semantics(Copula):
         return patients, rest
 
     def _event(self, event_t: Tree, vgroup_t: Tree, agent: NounPhrase | None,
-               patients: list[NounPhrase], ev_children: list,
-               verb_form: str | None = None) -> list[Predicate]:
+               patients: list[NounPhrase], ev_children: list) -> list[Predicate]:
         """Predicates of an event clause: agent, then per patient the event and the
         patient's own predicates, then where the patients ended up."""
         name, tense, negated, agent, after, _ = self._event_parts(
-            event_t, vgroup_t, agent, [p.var for p in patients], ev_children, verb_form)
+            event_t, vgroup_t, agent, [p.var for p in patients], ev_children)
         preds = list(agent.preds)
         for p in patients:
             preds.append(Predicate(name, (agent.var, p.var), tense, negated))
@@ -248,8 +237,7 @@ class Semantics(Copula):
         return preds + after
 
     def _event_parts(self, event_t: Tree, vgroup_t: Tree, agent: NounPhrase | None,
-                     patient_vars: list[str], ev_children: list,
-                     verb_form: str | None = None):
+                     patient_vars: list[str], ev_children: list):
         """Name, tense, negation, agent, trailing predicates and child phrases of an
         event verb with its auxiliaries, particles and trailing phrases (``epp``)."""
         name = "Approach"
@@ -313,7 +301,7 @@ class Semantics(Copula):
             moved = _move(direction, goal if goal is not None else _agent_class(agent))
             if moved is not None:
                 name = moved
-        tense, negated = self._tense(vgroup_t, verb_form or own_form)
+        tense, negated = self._tense(vgroup_t, own_form)
         return name, tense, negated, agent, after, phrases
 
     def _pp_words(self, tree: Tree) -> tuple[str, ...]:
@@ -360,12 +348,9 @@ class Semantics(Copula):
         agents: list[NounPhrase] = []
         vgroups: list[Tree] = []
         event_t: Tree | None = None
-        see_form: str | None = None
         words: list[str] = []
         for c in tree.children:
             if isinstance(c, Token):
-                if c.type == "V_SEE":
-                    see_form = self._entry(c).form
                 words.append(self._word(c))
                 continue
             if c.data == "relpro":
@@ -379,17 +364,32 @@ class Semantics(Copula):
                 event_t = c
         assert event_t is not None
         vgroup_t = vgroups[0] if vgroups else Tree("vgroup", [])
-        # "the crate you watched me nudge": the event's agent is the one seen
-        agent = agents[-1] if agents else None
+        agent = agents[0] if agents else None
         explicit_agent = agent is not None
         name, tense, negated, agent, after, phrases = self._event_parts(
-            event_t, vgroup_t, agent, [head_var], list(event_t.children), see_form)
+            event_t, vgroup_t, agent, [head_var], list(event_t.children))
         words.extend(self._own_words(event_t.children))
         before = list(agent.preds) + [Predicate(name, (agent.var, head_var), tense, negated)]
         children = ([agent.phrase] if explicit_agent else []) + phrases
         return before, after, Phrase("RC", tuple(words), children, var=head_var)
 
-    rc_object = rc_subject = rc_seen = rc
+    rc_object = rc_subject = rc
+
+
+def _excluded_by_command(kids: list[Tree]) -> dict[int, list[Tree]]:
+    """Which command each "not ..." of a sentence goes with: the one before it, else
+    the one after it ("not the yellow one, grab the green one")."""
+    commands = [i for i, k in enumerate(kids) if k.data == "command"]
+    out: dict[int, list[Tree]] = {}
+    for i, k in enumerate(kids):
+        if k.data != "excluded":
+            continue
+        before = [j for j in commands if j < i]
+        after = [j for j in commands if j > i]
+        if not before and not after:
+            raise ParseError("\"not ...\" needs a command to go with")
+        out.setdefault(before[-1] if before else after[0], []).append(k)
+    return out
 
 
 def _vars(clause: Clause) -> set[str]:
