@@ -170,6 +170,36 @@ TABLE = [
     ('show me the box that you picked up', [I('Robot(x) ∧ PickUp(x,y) ∧ Box(y)', 'Point', ['y'], tense='past')]),
     ('pick up a set of blocks', [I('Box(x)', 'PickUp', ['x'], plural=['x'])]),
     ('the block and the can are mine', [D('Box(x) ∧ Can(y)', ['Mine(x)', 'Mine(y)'])]),
+    # ---- the robust front end (issue 15): lexicon frames, wrappers, statements ----
+    ('hand me the yellow cup', [I('Yellow(x) ∧ Cup(x)', 'PickUp', ['x'])]),
+    ('pass the lime to me', [I('Fruit(x)', 'PickUp', ['x'])]),
+    ('bring me the small tin', [I('Small(x) ∧ Can(x)', 'PickUp', ['x'])]),
+    ('may I have the red box?', [I('Red(x) ∧ Box(x)', 'PickUp', ['x'])]),
+    ('throw the can away', [I('Can(x)', 'PackUp', ['x'])]),
+    ('clear up the mugs', [I('Cup(x)', 'PackUp', ['x'], plural=['x'])]),
+    ('drop the pear in the basket', [I('Fruit(x)', 'PackUp', ['x'])]),
+    ('indicate where the lemon is', [I('Fruit(x)', 'Point', ['x'])]),
+    ('where is my lunch?', [I('Lunch(x)', 'Point', ['x'])]),
+    ('nudge the green box to the right', [I('Green(x) ∧ Box(x)', 'Slide', ['x'])]),
+    ('would you be so kind as to grab the mug, robot?', [I('Cup(x)', 'PickUp', ['x'])]),
+    ('lift the cube resting on the tray', [I('Box(x) ∧ On(x,y) ∧ Tray(y)', 'PickUp', ['x'])]),
+    ('point at the smallest of the cups', [I('Smallest(x) ∧ Cup(x)', 'Point', ['x'])]),
+    ('give me something red', [I('Red(x) ∧ Object(x)', 'PickUp', ['x'])]),
+    ('take one of the apples', [I('Fruit(x)', 'PickUp', ['x'])]),
+    ('my mug is the red one', [D('Cup(x) ∧ Red(x)', ['Mine(x)'])]),
+    ('my dinner is the box and the can', [D('Box(x) ∧ Can(y)', ['Dinner(x)', 'Dinner(y)'])]),
+    ('my lunch is small', [D('Small(x)', ['Lunch(x)'])]),
+    ('the pear is extremely sticky', [D('Fruit(x)', ['Sticky(x)'])]),
+    ('neither the cup nor the can is heavy', [D('Cup(x) ∧ Can(y)', ['¬Heavy(x)', '¬Heavy(y)'])]),
+    ("I'm saving the tin for my supper", [D('Can(x)', ['Supper(x)'])]),
+    ('we own the big box', [D('Large(x) ∧ Box(x)', ['Mine(x)'])]),
+    ('the tin is for later', [D('Can(x)', ['Later(x)'])]),
+    ('I drew the cup closer to me', [D('Human(x) ∧ MoveAwayFrom(x,y) ∧ Cup(y)', [], tense='past')]),
+    ('I shoved the box towards you', [D('Human(x) ∧ MoveToward(x,y) ∧ Box(y)', [], tense='past')]),
+    ('I pushed the can away', [D('Human(x) ∧ MoveToward(x,y) ∧ Can(y)', [], tense='past')]),
+    ('the cup got dragged to the side', [D('Human(x) ∧ Slide(x,y) ∧ Cup(y)', [], tense='past')]),
+    ('you watched me lower the tin', [D('Human(x) ∧ PutDown(x,y) ∧ Can(y)', [], tense='past')]),
+    ('I grabbed the mug and set it down', [D('Human(x) ∧ PickUp(x,y) ∧ Cup(y)', [], tense='past'), D('Human(x) ∧ PutDown(x,y) ∧ Anaphor(y)', [], tense='past')]),
     ('pick up the box. the cup is mine. point at it and pack up my snack', [I('Box(x)', 'PickUp', ['x']), D('Cup(x)', ['Mine(x)']), I('Anaphor(x)', 'Point', ['x']), I('Snack(x)', 'PackUp', ['x'])]),
 ]
 
@@ -291,12 +321,35 @@ def test_phrase_tree_for_the_dcg():
     assert dest.kind == "PP" and dest.children[0].var == "y"
 
 
-def test_unknown_words_become_facts_in_declaratives():
-    c = parse("the red cup is crunchy").clauses[0]
+def test_fact_words_are_lexicon_entries_and_unknown_words_are_errors():
+    c = parse("the red cup is crunchy").clauses[0]          # a fact adjective
     assert [str(a) for a in c.asserts] == ["Crunchy(x)"]
     assert is_fact("Crunchy")
-    c = parse("the box is my lunch").clauses[0]
+    c = parse("the box is my lunch").clauses[0]              # a fact noun
     assert [str(a) for a in c.asserts] == ["Lunch(x)"]
+    for text, word in (("the red cup is snorfy", "snorfy"), ("the flim is my snack", "flim"),
+                       ("pick up the gizmo", "gizmo"), ("the box is for my zibbet", "zibbet"),
+                       ("wibble the cup", "wibble")):
+        with pytest.raises(ParseError, match=f'"{word}"'):
+            parse(text)
+
+
+def test_skipped_words_are_reported():
+    u = parse("Um, okay robot, could you just grab the very small box for me, thanks?")
+    assert u.clauses[0].logical_form == "Small(x) ∧ Box(x)"
+    assert {"um", "okay robot", "could you", "just", "very", "for me"} <= set(u.skipped)
+    assert u.to_json()["skipped"] == u.skipped
+
+
+def test_excluded_objects_and_slide_direction():
+    (c,) = parse("point at the green mug, not the red one").clauses
+    assert c.target == ["x"] and c.excluded == ["y"]
+    assert c.logical_form == "Green(x) ∧ Cup(x) ∧ Red(y) ∧ Object(y)"
+    (c,) = parse("not the can, lift the box").clauses
+    assert c.logical_form == "Box(x) ∧ Can(y)" and c.excluded == ["y"]
+    (c,) = parse("slide left the blue block").clauses
+    assert (c.action, c.direction) == ("Slide", "left")
+    assert c.to_json()["direction"] == "left"
 
 
 def test_unknown_modifier_dropped_in_command():

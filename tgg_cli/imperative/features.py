@@ -39,18 +39,23 @@ def phrase_words(phrase: Phrase) -> list[str]:
     return out
 
 
-def lexemes(words: list[str]) -> list[str]:
-    """The lexicon's canonical names of the words ("mugs" -> "Cup", "big" -> "Large").
+def lexemes(words: list[str], tokens: tuple[str, ...] = ()) -> list[str]:
+    """The lexicon's canonical names of the words ("mugs" -> "Cup", "big" -> "Large"),
+    and of the phrase's multi-word tokens ("get rid of" -> "PackUp").
 
     Word features generalise to synonyms and plural forms through these.
     """
-    from tgg_cli.language.lexicon import lookup
+    from tgg_cli.language.lexicon import MULTIWORD, lookup
 
     out = []
     for w in words:
         name = lookup(w).name
         if name and name not in out:
             out.append(name)
+    for t in tokens:
+        e = MULTIWORD.get(tuple(str(t).lower().split()))
+        if e is not None and e.name and e.name not in out:
+            out.append(e.name)
     return out
 
 
@@ -83,7 +88,9 @@ class PhraseContext:
         if not self.words:
             self.words = phrase_words(self.phrase)
         if not self.lex:
-            self.lex = lexemes(self.words)
+            # a command's multi-word verb ("get rid of") also gives its own lexeme
+            self.lex = lexemes(self.words,
+                               self.phrase.words if self.phrase.kind == "VP" else ())
 
 
 def factor_features(ctx: PhraseContext, cand: Symbol, world: Mapping[str, WorldObject]) -> Features:

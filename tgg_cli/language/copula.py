@@ -109,11 +109,11 @@ class Copula(NounPhrases):
             out.facts = [self._entry(tree.children[0]).name or "Mine"]
         elif kind == "c_adj":
             for tok in tree.children:
-                name = self._entry(tok).name
+                name = self._known(tok).name
                 if name is not None:
                     (out.facts if is_fact(name) else out.percepts).append(name)
         elif kind == "c_sup_ref":
-            name = self._entry(tree.children[0]).name
+            name = self._known(tree.children[0]).name
             if name is not None:
                 out.percepts.append(name)
         elif kind == "c_region":
@@ -192,8 +192,9 @@ class Copula(NounPhrases):
                           tree=aggregate(nps))
         preds = list(described)
         for sub in subjects:
-            for np in nps:
-                preds.extend(_substitute(np.preds, np.var, sub.var))
+            for np in nps:       # "my mug is the red one": Cup ∧ Red, the "one" adds nothing
+                preds.extend(_substitute([p for p in np.preds if not (
+                    p.name == "Object" and p.args == (np.var,))], np.var, sub.var))
             preds.extend(Predicate(n, (sub.var,)) for n in adjs)
         asserts = [Assertion(f, (sub.var,), negated) for sub in subjects for f in facts]
         return Clause(mood="declarative", predicates=_dedupe(preds), asserts=asserts,
@@ -207,8 +208,6 @@ class Copula(NounPhrases):
             if isinstance(c, Token):
                 if c.type == "NOT":
                     negated = True
-                continue
-            if c.data == "relpro":
                 continue
             s = self._said(negated, c)
             for name in s.facts + s.percepts:

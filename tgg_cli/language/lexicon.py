@@ -468,10 +468,16 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
             continue
         elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
                 out[-1][0] == "DET" and _before_noun(words, i + 1):
-            cat = "UNK"                     # "the grasped block": a modifier, dropped
+            cat, e = "UNK", UNKNOWN         # "the grasped block": a modifier, dropped
         elif w in NOUN_READINGS and out and out[-1][0] in ("DET", "ADJ"):
             cat = "NOUN"                    # "in the bin": the noun, not "to bin"
             e = NOUN_READINGS[w]
+        elif cat == "WHICH" and out and out[-1][0] in ("NOUN", "ADJ", "PRON"):
+            cat = "THAT"                    # "the cup which I ...": a relative pronoun
+        if cat == "UNK":
+            # an unknown word can only be a modifier ("the cracker box"); the grammar
+            # reads it as an adjective, the interpreter drops it or refuses it
+            cat = "ADJ"
         out.append((cat, w, e))
         i += 1
     return _embedded_seeing(out)

@@ -125,15 +125,23 @@ class NounPhrases:
 
     # ---- agents ---------------------------------------------------------------------
     def agent(self, tree: Tree) -> NounPhrase:
-        (c,) = tree.children
+        """"I", "you", "the person", "the robot", "a man"."""
         v = self._new_var()
-        if isinstance(c, Token):
-            cls = self._entry(c).name or "Human"
-            return NounPhrase(v, [Predicate(cls, (v,))], Phrase("NP", (self._word(c),), var=v))
-        # simple_np: "the person", "the robot", "a man"
-        noun = c.children[-1]
-        return NounPhrase(v, [Predicate(self._entry(noun).name or "Object", (v,))],
-                          Phrase("NP", self._own_words(c.children), var=v))
+        last = tree.children[-1]
+        default = "Human" if last.type == "PERS" else "Object"
+        return NounPhrase(v, [Predicate(self._entry(last).name or default, (v,))],
+                          Phrase("NP", self._own_words(tree.children), var=v))
+
+    def _known(self, tok: Token) -> Entry:
+        """The entry of a word that must be in the lexicon (else ParseError naming it)."""
+        e = self._entry(tok)
+        if e.category == "UNK":
+            unknown = [w for w, x in zip(self.words, self.entries, strict=True)
+                       if x.category == "UNK"]
+            names = ", ".join(f'"{w}"' for w in dict.fromkeys(unknown))
+            raise ParseError(f'cannot parse "{" ".join(self.words)}": unknown word'
+                             f'{"s" if len(set(unknown)) > 1 else ""} {names}')
+        return e
 
     # ---- noun phrases ------------------------------------------------------------------
     def nps(self, tree: Tree) -> list[NounPhrase]:
@@ -186,13 +194,14 @@ class NounPhrases:
                     plural = plural or e.form == "pl"
                     one_of = one_of or e.form == "one"
                     negative = negative or e.form == "neg"
+                elif c.type == "ADJ":
+                    mods.append(c)
+                elif c.type == "NOUN":
+                    head = c
                 continue
-            if c.data in ("premod", "hmod"):
-                mods.append(c.children[0])
-            elif c.data == "head":
-                head = c.children[0]
-            else:
-                postmods.append(c)
+            postmods.append(c)
+        if head is None and mods:
+            self._known(mods[-1])            # "the zorp": an unknown word is no object
         own_words = det_words + [self._word(t) for t in mods]
         if head is not None:
             own_words.append(self._word(head))
@@ -214,7 +223,7 @@ class NounPhrases:
         head_class = head_entry is not None and not is_fact(head_entry.name or "Object")
         for tok in mods:
             e = self._entry(tok)
-            if tok.type == "UNK":            # "the cracker box": part of a name, dropped
+            if e.category == "UNK":          # "the cracker box": part of a name, dropped
                 self.dropped.append(self._word(tok))
                 continue
             plural = plural or e.form == "pl"
@@ -283,7 +292,7 @@ class NounPhrases:
                 words.append(self._word(tok))
             elif m.data == "sup_ref":            # "the can farthest from me"
                 tok = m.children[0]
-                name = self._entry(tok).name
+                name = self._known(tok).name
                 if name is not None:
                     after.append(Predicate(name, (v,)))
                 words.append(self._word(tok))

@@ -93,6 +93,9 @@ def robust_words(text: str) -> tuple[list[str], list[str]]:
         else:
             words.append(w.replace("'", ""))
     skipped: list[str] = []
+    # wrappers first ("would you be so kind as to" holds an adverb), then the
+    # adverbs and fillers, then the wrappers they hid ("um, could you ...")
+    words = _drop_at_edges(words, skipped)
     words = _drop_everywhere(words, skipped)
     words = _drop_at_edges(words, skipped)
     # collapse repeated sentence ends; a comma survives only between words
@@ -281,7 +284,7 @@ def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]
             tree = grammar().parse([Token(c, c, start_pos=i)
                                     for i, c in enumerate(categories)])
     except UnexpectedInput as e:
-        unknown = [w for c, w, _ in toks if c == "UNK"]
+        unknown = [w for _, w, e in toks if e.category == "UNK"]
         msg = _describe(e, norm_words)
         if unknown:
             msg += "; unknown word" + ("s " if len(unknown) > 1 else " ") + \

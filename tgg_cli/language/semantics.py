@@ -113,8 +113,7 @@ class Semantics(Copula):
         direction: str | None = None
         for c in tree.children:
             if isinstance(c, Token):
-                if c.type != "PERS":                # "give me": the recipient is the person
-                    verb_words.append(self._word(c))
+                verb_words.append(self._word(c))   # the verb, its particles, "me"
             elif c.data == "nps":
                 targets = self.nps(c)
             elif c.data == "where_np":
@@ -278,7 +277,7 @@ class Semantics(Copula):
                 who = self._entry(c.children[0]).name
                 toward = ("toward", "Robot" if who == "you" else "Human")
             elif kind == "ev_degree":
-                adj = self._entry(c.children[0]).name
+                adj = self._known(c.children[0]).name
                 if adj in ("Nearest", "Farthest"):      # "brought closer", "pushed further"
                     if toward is None or toward[1] is None:
                         toward = ("toward" if adj == "Nearest" else "away", None)
@@ -353,9 +352,7 @@ class Semantics(Copula):
             if isinstance(c, Token):
                 words.append(self._word(c))
                 continue
-            if c.data == "relpro":
-                words.append(self._word(c.children[0]))
-            elif c.data == "agent":
+            if c.data == "agent":
                 agents.append(self.agent(c))
             elif c.data == "vgroup":
                 vgroups.append(c)
