@@ -48,19 +48,9 @@ class Copula(NounPhrases):
     _last_complements: list[tuple[bool, Tree]] | None = None
 
     def copular(self, tree: Tree) -> Clause:
-        subjects: list[NounPhrase] = []
-        complements: list[tuple[bool, Tree]] = []
-        negated = False
-        for c in tree.children:
-            if isinstance(c, Token):
-                if c.type == "NOT":
-                    negated = True
-                continue
-            if c.data in ("nps", "nps_neither"):
-                subjects = self.nps(c)
-            else:
-                complements.append((negated, c))
-                negated = False
+        nps_t, _, complements_t = tree.children
+        subjects = self.nps(nps_t)
+        complements = _complements(complements_t)
         self._last_complements = complements
         return self._copula(subjects, complements)
 
@@ -203,12 +193,7 @@ class Copula(NounPhrases):
     def _rc_copular(self, tree: Tree, head_var: str
                     ) -> tuple[list[Predicate], list[Predicate], Phrase]:
         after: list[Predicate] = []
-        negated = False
-        for c in tree.children:
-            if isinstance(c, Token):
-                if c.type == "NOT":
-                    negated = True
-                continue
+        for negated, c in _complements(tree.children[-1]):
             s = self._said(negated, c)
             for name in s.facts + s.percepts:
                 after.append(Predicate(name, (head_var,), None, s.negated))
@@ -218,9 +203,18 @@ class Copula(NounPhrases):
                 after.extend(np.preds)
             elif s.np is not None:           # "the box that is my snack": its relations
                 after.extend(p for p in s.np.preds if p.args != (s.np.var,))
-            negated = False
         return [], after, Phrase("RC", self._own_words(tree.children) or ("that",),
                                  var=head_var)
+
+
+def _complements(tree: Tree) -> list[tuple[bool, Tree]]:
+    """``complements: ncomp (_clist ncomp)*`` as (negated, complement) pairs."""
+    out = []
+    for c in tree.children:
+        if isinstance(c, Tree):
+            negated = c.data == "ncomp"
+            out.append((negated, c.children[-1] if negated else c))
+    return out
 
 
 def _dedupe(preds: list[Predicate]) -> list[Predicate]:

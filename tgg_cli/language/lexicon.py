@@ -1,7 +1,7 @@
 """The lexicon: every word the grammar knows, with its category and canonical name.
 
 The grammar (``grammar.lark``) is written over word *categories* (its terminals:
-``NOUN``, ``ADJ``, ``V_PICK``, ...), so that a new synonym is one line here and
+``NOUN``, ``ADJ``, ``V_LIFT``, ...), so that a new synonym is one line here and
 never a grammar change.  :func:`lookup` gives a word's :class:`Entry`.
 
 The entries, by kind (docs/language.md lists them):
@@ -10,8 +10,8 @@ The entries, by kind (docs/language.md lists them):
   nouns that name a fact a person states ("snack", "breakfast"), the fact;
 * **adjectives** with the attribute they name: a perceptual property (colour,
   size), a superlative, or a *fact* ("heavy", "fragile", "oldest");
-* **verbs** by argument frame (the terminal: ``V_PICK`` needs the particle "up",
-  ``V_LIFT`` takes its object directly, ``V_GIVE`` "give me X", ...) with the
+* **verbs** by argument frame (the terminal: ``V_LIFT`` takes its object, with or
+  without "up", ``V_GIVE`` a recipient, "give me X", ``V_PLACE`` a place, ...) with the
   person's event they name (``PickUp``) — the frame decides the robot's action;
 * function words (determiners, pronouns, auxiliaries, prepositions, particles);
 * **skipped words** (:data:`FILLERS`, :data:`ADVERBS`, :data:`DISCOURSE`,
@@ -214,19 +214,17 @@ _add("WHICH", "which who whom")
 # --- verbs -------------------------------------------------------------------------
 # the frame (terminal) decides the robot's action in a command and the syntax;
 # the name is the person's event in a statement.
-# V_PICK needs a particle: "pick up"
-_verb("V_PICK", "PickUp", "pick", "picks", "picked", "picked", "picking")
-# V_LIFT: transitive pick-up verbs, "up" optional
+# V_LIFT: pick-up verbs, "up" before or after the object ("pick the mug up")
 _verbs("V_LIFT", "PickUp",
-       "lift, raise, grab grabs grabbed grabbed grabbing, take takes took taken taking,"
+       "pick, lift, raise, grab grabs grabbed grabbed grabbing, take takes took taken taking,"
        "get gets got gotten getting, grasp, hold holds held held holding, fetch,"
        "collect, snatch, seize, grip grips gripped gripped gripping, retrieve, hoist,"
        "scoop")
 # V_GIVE: the robot brings something to the person, "give me X" / "hand X to me"
 _verbs("V_GIVE", "PickUp", "give gives gave given giving, hand, pass")
-_verb("V_PUT", "PutDown", "put", "puts", "put", "put", "putting")
+# V_PLACE: put-down verbs, with a place or a particle ("put it down", "put it away")
 _verbs("V_PLACE", "PutDown",
-       "place, set sets set set setting, lay lays laid laid laying,"
+       "put puts put put putting, place, set sets set set setting, lay lays laid laid laying,"
        "drop drops dropped dropped dropping, rest, lower, leave leaves left left leaving,"
        "return, deposit, plonk, plop plops plopped plopped plopping")
 _verbs("V_SLIDE", "Slide",

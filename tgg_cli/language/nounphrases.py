@@ -152,10 +152,18 @@ class NounPhrases:
         return out
 
     def np(self, tree: Tree) -> NounPhrase:
-        return getattr(self, tree.data)(tree)
+        """``np: core postmod*``; the core is a nominal ("the red cup"), a headless one
+        ("the oldest"), a pronoun or "mine"."""
+        core, *postmods = tree.children
+        if isinstance(core, Token):
+            if core.type in ("PRON", "THAT"):
+                return self._pronoun(core, postmods)
+            if core.type == "MINE":
+                return self._mine(core)
+            return self._nominal([core], postmods)          # a bare noun: "cups"
+        return self._nominal(list(core.children), postmods)
 
-    def np_pronoun(self, tree: Tree) -> NounPhrase:
-        tok, *postmods = tree.children
+    def _pronoun(self, tok: Token, postmods: list[Tree]) -> NounPhrase:
         v = self._new_var()
         e = self._entry(tok)
         if e.form == "pl":
@@ -165,26 +173,23 @@ class NounPhrases:
         return NounPhrase(v, before + [Predicate("Anaphor", (v,))] + after, phrase,
                           e.form == "pl")
 
-    def np_mine(self, tree: Tree) -> NounPhrase:
+    def _mine(self, tok: Token) -> NounPhrase:
         """"mine" as a noun phrase: "mine is the red one", "pick up mine"."""
-        (tok,) = tree.children
         v = self._new_var()
         name = self._entry(tok).name or "Mine"
         return NounPhrase(v, [Predicate(name, (v,))], Phrase("NP", (self._word(tok),), var=v),
                           facts=[name])
 
-    def np_headless(self, tree: Tree) -> NounPhrase:
-        return self.np_full(tree)
-
-    def np_full(self, tree: Tree) -> NounPhrase:
+    def _nominal(self, children: list, postmods: list[Tree]) -> NounPhrase:
+        """"the red cup", "my snack", "the oldest", "one of the boxes" with its
+        modifiers after it."""
         v = self._new_var()
         det_names: list[str] = []
         det_words: list[str] = []
         plural = one_of = negative = False
         mods: list[Token] = []
         head: Token | None = None
-        postmods: list[Tree] = []
-        for c in tree.children:
+        for c in children:
             if isinstance(c, Token):
                 if c.type == "DET":
                     e = self._entry(c)
@@ -198,8 +203,6 @@ class NounPhrases:
                     mods.append(c)
                 elif c.type == "NOUN":
                     head = c
-                continue
-            postmods.append(c)
         if head is None and mods:
             self._known(mods[-1])            # "the zorp": an unknown word is no object
         own_words = det_words + [self._word(t) for t in mods]

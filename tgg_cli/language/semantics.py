@@ -114,7 +114,7 @@ class Semantics(Copula):
         for c in tree.children:
             if isinstance(c, Token):
                 verb_words.append(self._word(c))   # the verb, its particles, "me"
-            elif c.data == "nps":
+            elif c.data in ("nps", "nps_neither"):
                 targets = self.nps(c)
             elif c.data == "where_np":
                 targets = self.nps(next(t for t in c.children if isinstance(t, Tree)))
@@ -173,10 +173,13 @@ class Semantics(Copula):
     # ---- statements: events as declaratives ------------------------------------------
     def active(self, tree: Tree) -> list[Clause]:
         """"I lifted the can and put it down": one clause per verb phrase, the agent
-        shared."""
+        shared; "I'm keeping the lime for later", "I own the tin" state a fact."""
         agent_t, *rest = [c for c in tree.children if isinstance(c, Tree)]
         clauses: list[Clause] = []
         for vgroup_t, event_t in zip(rest[0::2], rest[1::2], strict=True):
+            if event_t.data in ("keep", "own"):
+                clauses.append(self._kept_or_owned(agent_t, vgroup_t, event_t))
+                continue
             agent = self.agent(agent_t)
             patients, ev_children = self._event_object(event_t)
             preds = self._event(event_t, vgroup_t, agent, patients, ev_children)
@@ -186,38 +189,31 @@ class Semantics(Copula):
                 c.text = self._text(agent_t) + " " + self._text(event_t)
         return clauses
 
+    def _kept_or_owned(self, agent_t: Tree, vgroup_t: Tree, event_t: Tree) -> Clause:
+        """"I'm keeping the lime for later" asserts Later; "I own the tin" Mine."""
+        nps_t = next(c for c in event_t.children if isinstance(c, Tree)
+                     and c.data in ("nps", "nps_neither"))
+        subjects = self.nps(nps_t)
+        negated = any(t.type == "NOT" for t in vgroup_t.children)
+        if event_t.data == "own":
+            names = [self._owner(agent_t.children[-1])]
+        else:
+            names = self._purpose(event_t.children[-1])
+        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
+                      asserts=[Assertion(n, (s.var,), negated) for n in names
+                               for s in subjects], tree=aggregate(subjects))
+
     def patient_subject(self, tree: Tree) -> Clause:
         nps_t, vgroup_t, event_t = tree.children
         patients = self.nps(nps_t)
         preds = self._event(event_t, vgroup_t, None, patients, list(event_t.children))
         return Clause(mood="declarative", predicates=preds)
 
-    def keeping(self, tree: Tree) -> Clause:
-        """"I'm keeping the lime for later" asserts Later of the lime."""
-        _, vgroup_t, _, nps_t, _, kept_for = tree.children
-        subjects = self.nps(nps_t)
-        negated = any(t.type == "NOT" for t in vgroup_t.children)
-        names = self._purpose(kept_for)
-        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
-                      asserts=[Assertion(n, (s.var,), negated) for n in names
-                               for s in subjects], tree=aggregate(subjects))
-
-    def owning(self, tree: Tree) -> Clause:
-        """"I own the tin" = "the tin is mine"."""
-        agent_t, vgroup_t, _, nps_t = tree.children
-        owner = agent_t.children[0]
-        name = self._owner(owner)
-        subjects = self.nps(nps_t)
-        negated = any(t.type == "NOT" for t in vgroup_t.children)
-        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
-                      asserts=[Assertion(name, (s.var,), negated) for s in subjects],
-                      tree=aggregate(subjects))
-
     def _event_object(self, event_t: Tree) -> tuple[list[NounPhrase], list]:
         patients: list[NounPhrase] = []
         rest = []
         for c in event_t.children:
-            if isinstance(c, Tree) and c.data == "nps":
+            if isinstance(c, Tree) and c.data in ("nps", "nps_neither"):
                 patients = self.nps(c)
             else:
                 rest.append(c)
