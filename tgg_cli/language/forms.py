@@ -35,7 +35,7 @@ ANAPHORA = frozenset({"Anaphor", "Other"})
 # left"): understood, and refused by the grounding filter where the robot cannot do it
 ROBOT_ACTIONS = frozenset({"PickUp", "Point", "PackUp", "Place", "Slide"})
 # which way a slid object goes ("push the block left"): Clause.direction
-DIRECTIONS = frozenset({"left", "right", "middle", "aside", "away", "toward"})
+DIRECTIONS = frozenset({"left", "right", "middle", "aside", "away"})
 PERCEPTUAL = CLASSES | PROPERTIES | RELATIONS | EVENTS | SUPERLATIVES
 
 TENSES = frozenset({"past", "present", "future"})

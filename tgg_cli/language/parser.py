@@ -1,7 +1,7 @@
 """Utterance text -> :class:`~tgg_cli.language.forms.ParsedUtterance`.
 
 Three steps: :func:`normalise` (what speech-to-text leaves: case, punctuation,
-contractions, filler words, polite openings), :func:`~tgg_cli.language.lexicon.tokenise`
+contractions, filler words, polite openings), :func:`~tgg_cli.language.tokens.tokenise`
 (word categories), and the Lark grammar ``grammar.lark`` (Earley), whose tree
 :class:`~tgg_cli.language.semantics.Semantics` turns into predicate–argument forms.
 
@@ -30,9 +30,9 @@ from tgg_cli.language.lexicon import (
     REQUEST_GIVE,
     REQUEST_START,
     SKIPPED_EVERYWHERE,
-    tokenise,
 )
 from tgg_cli.language.semantics import Semantics
+from tgg_cli.language.tokens import tokenise
 
 MAX_WORDS = 64          # longer "utterances" are not speech: refuse them early
 CACHE_SIZE = 4096       # parse trees kept, by category sequence
