@@ -137,7 +137,7 @@ class NounPhrases:
         e = self._entry(tok)
         if e.category == "UNK":
             unknown = [w for w, x in zip(self.words, self.entries, strict=True)
-                       if x.category == "UNK"]
+                       if x.category == "UNK" and x.form is None]
             names = ", ".join(f'"{w}"' for w in dict.fromkeys(unknown))
             raise ParseError(f'cannot parse "{" ".join(self.words)}": unknown word'
                              f'{"s" if len(set(unknown)) > 1 else ""} {names}')

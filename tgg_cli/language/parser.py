@@ -284,7 +284,7 @@ def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]
             tree = grammar().parse([Token(c, c, start_pos=i)
                                     for i, c in enumerate(categories)])
     except UnexpectedInput as e:
-        unknown = [w for _, w, e in toks if e.category == "UNK"]
+        unknown = [w for _, w, e in toks if e.category == "UNK" and e.form is None]
         msg = _describe(e, norm_words)
         if unknown:
             msg += "; unknown word" + ("s " if len(unknown) > 1 else " ") + \

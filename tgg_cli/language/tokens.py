@@ -10,7 +10,6 @@ from tgg_cli.language.lexicon import (
     MAX_MULTI,
     MULTIWORD,
     NOUN_READINGS,
-    UNKNOWN,
     Entry,
     lookup,
 )
@@ -108,7 +107,8 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
             continue
         elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
                 out[-1][0] == "DET" and _before_noun(words, i + 1):
-            cat, e = "UNK", UNKNOWN         # "the grasped block": a modifier, dropped
+            # "the grasped block": a modifier, dropped like an unknown one
+            cat, e = "UNK", Entry("UNK", None, "participle")
         elif w in NOUN_READINGS and out and out[-1][0] in ("DET", "ADJ"):
             cat = "NOUN"                    # "in the bin": the noun, not "to bin"
             e = NOUN_READINGS[w]
