@@ -111,6 +111,19 @@ class ScriptedTracker:
             out[v] = {o: x / z for o, x in w.items()}
         return type("R", (), {"distributions": out, "event_span": span, "log_score": 0.0})()
 
+    def event_evidence(self, frames, predicates, world, window, allowed=None):
+        """The null hypothesis as the real tracker's: +50 nats when a scripted event
+        of the form happened to an allowed object in the window, else -10."""
+        res = self.ground(frames, predicates, world, window)
+        ids = {o.id for o in world} if allowed is None else set(allowed)
+        t0, t1 = window
+        names = {p.name for p in predicates if p.name in EVENTS and not p.negated}
+        hit = [e for e in self.events if e[0] in names and e[1] in ids
+               and e[2] >= t0 and e[3] <= t1]
+        if hit:
+            res.event_span = hit[-1][2:]
+        return res, (50.0 if hit else -10.0)
+
 
 def _world():
     return [WorldObject("o1", "box", "red", "large", (0.8, 0.2, -0.04), (0.16, 0.06, 0.22)),

@@ -23,8 +23,10 @@ class Executor(StrEnum):
 @eval_app.command("corpus")
 @handle_errors
 def corpus(
-    corpus_dir: Path = typer.Argument(Path("recordings/corpus"),
-                                      help="A built corpus (default recordings/corpus/)."),
+    corpus_dirs: list[Path] = typer.Argument(
+        None, help="Built corpus folders, each an evaluation set reported on its own line "
+        "(default recordings/corpus/; e.g. also recordings/adversarial/, built with "
+        "`tgg corpus build --spec corpus/sets/adversarial.yaml -o recordings/adversarial`)."),
     workers: int = typer.Option(2, "--workers", "-j", min=1, help="Worker processes."),
     executor: Executor = typer.Option(Executor.process, help="Where episodes run."),
     address: str = typer.Option(None, help="Ray cluster HOST:PORT (with --executor ray)."),
@@ -37,11 +39,24 @@ def corpus(
                              "failing episode (or the first episode) here."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
-    """Ground every corpus episode and compare action + targets with the annotation."""
+    """Ground every corpus episode and compare action + targets with the annotation.
+
+    An ill-posed command (it refers to nothing, or to several objects where it means
+    one) is correct only when refused; a wrong action is a command executed on the
+    wrong objects or executed when it should have been refused.
+    """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     from tgg_cli.evaluation import evaluate_corpus
 
+    corpus_dirs = list(corpus_dirs or [Path("recordings/corpus")])
+    corpus_dir = corpus_dirs[0]
+    for d in corpus_dirs[1:]:
+        if not (d / "index.json").exists():
+            from tgg_cli.errors import InputError
+
+            raise InputError(f"{d}: no corpus here; build it with "
+                             f"`tgg corpus build --spec SPEC -o {d}`")
     if not (corpus_dir / "index.json").exists():
         if not build:
             from tgg_cli.errors import InputError
@@ -67,9 +82,9 @@ def corpus(
 
         from tgg_cli.evaluation.runner import episode_paths
 
-        n = len(episode_paths(corpus_dir))
-        bar.update(task, total=min(n, limit) if limit else n)
-        report = evaluate_corpus(corpus_dir, workers=workers, executor=executor.value,
+        n = sum(min(len(episode_paths(d)), limit or 10**9) for d in corpus_dirs)
+        bar.update(task, total=n)
+        report = evaluate_corpus(corpus_dirs, workers=workers, executor=executor.value,
                                  address=address, simulate=simulate, limit=limit,
                                  on_result=on_result)
     doc = report.to_json()
@@ -79,13 +94,10 @@ def corpus(
         eps = report.episodes
         pick = next((e for e in eps if not e["correct"]), eps[0] if eps else None)
         if pick is not None:
-            import tempfile
-
             from tgg_cli.viz.episode import write_grounding_rrd
 
-            with tempfile.TemporaryDirectory(prefix="tgg-plans-") as plans:
-                rep = ground_recording(pick["path"], plans_dir=plans)
-                write_grounding_rrd(pick["path"], rep, rrd)
+            rep = ground_recording(pick["path"], plan=True)
+            write_grounding_rrd(pick["path"], rep, rrd)
             err_console.print(f"wrote {rrd} ({pick['episode']}); open it with `rerun {rrd}`")
     if json_out:
         print_json(doc)
@@ -111,6 +123,16 @@ def print_report(doc: dict[str, Any]) -> None:
         t.add_row("plan success", f"{s['correct']}/{s['n']}", f"{100 * s['accuracy']:.1f} %",
                   f"{100 * s['ci95'][0]:.1f}–{100 * s['ci95'][1]:.1f} %", "")
     out_console.print(t)
+    st = Table(title="evaluation sets", title_justify="left")
+    for c in ("set", "episodes", "accuracy", "well-posed", "refused_right", "wrong_actions"):
+        st.add_column(c, justify="left" if c == "set" else "right")
+    for name, s in doc["sets"].items():
+        st.add_row(name or "corpus", str(s["episodes"]), f"{100 * s['accuracy']:.1f} %",
+                   f"{100 * s['well_posed_accuracy']:.1f} % of {s['well_posed']}",
+                   "—" if s["refused_right"] is None else
+                   f"{100 * s['refused_right']:.1f} % of {s['ill_posed']}",
+                   str(s["wrong_actions"]))
+    out_console.print(st)
     for title, key in (("per action", "per_action"), ("per construction", "per_construction")):
         tt = Table(title=title, title_justify="left")
         tt.add_column("")
@@ -124,9 +146,14 @@ def print_report(doc: dict[str, Any]) -> None:
         for c in ("episode", "stage", "utterance", "expected", "got", "detail"):
             ft.add_column(c, overflow="fold")
         for f in doc["failures"]:
-            exp = f"{f['expected']['action']} {','.join(f['expected']['targets'])}"
-            got = f"{f['got']['action']} {','.join(f['got']['targets'])}" if f["got"] else f["status"]
-            ft.add_row(f["episode"], str(f["stage"]), f["utterance"], exp, got, f["detail"])
+            exp = f"{f['expected']['action']} {','.join(f['expected']['targets'])}" \
+                if f.get("well_posed", True) else "refusal"
+            got = f"{f['got']['action']} {','.join(f['got']['targets'])}" \
+                if f["got"] and f["status"] == "ok" else f["status"]
+            if f.get("wrong_action"):
+                got = f"[red]{got} (wrong action)[/]"
+            ft.add_row(f["episode"], str(f["stage"]), f["utterance"], exp, got,
+                       f["detail"] or f.get("message") or "")
         out_console.print(ft)
     out_console.print(f"{doc['seconds']:.1f} s in all, {doc['seconds_per_episode']:.2f} s "
                       "per episode (worker time)")

@@ -32,13 +32,10 @@ def ground(
 
     k = FactState.load(state) if state is not None and state.exists() else FactState()
     k0 = k.copy()
-    tmp_plans = None
-    if plans is None and (simulate or rrd is not None):
-        import tempfile
-
-        tmp_plans = tempfile.TemporaryDirectory(prefix="tgg-plans-")
-        plans = Path(tmp_plans.name)
-    report = ground_recording(recording, state=k, beam=beam, plans_dir=plans)
+    report = ground_recording(recording, state=k, beam=beam,
+                              plan=plans is not None or simulate or rrd is not None)
+    if plans is not None:
+        report.write_plans(plans)
     if state is not None:
         k.save(state)
         err_console.print(f"saved fact state to {state}")
@@ -53,9 +50,6 @@ def ground(
         for i, r in sims.items():
             doc["steps"][i]["simulation"] = {"success": r.success, "checks": r.checks,
                                              "ik_error_m": r.ik_error_m, "message": r.message}
-        if tmp_plans is not None:
-            for s in doc["steps"]:
-                s.pop("plan", None)
         print_json(doc)
         return
     print_grounding_table(report, recording.name, sims)
@@ -63,16 +57,12 @@ def ground(
 
 def simulate_steps(report) -> dict:
     """Simulate the plan of every grounded command; step index -> SimResult."""
-    import json as _json
-
-    from tgg_cli.planning import Plan
     from tgg_cli.planning import simulate as run_sim
 
     out = {}
     for i, s in enumerate(report.steps):
-        if s.plan and Path(s.plan).exists():
-            plan = Plan.from_json(_json.loads(Path(s.plan).read_text()))
-            res = run_sim(plan)
+        if s.plan is not None:
+            res = run_sim(s.plan)
             out[i] = res
             style = "green" if res.success else "red"
             err_console.print(f"simulated {s.action} {', '.join(s.targets)}: "

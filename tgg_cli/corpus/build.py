@@ -367,8 +367,10 @@ def check_corpus(corpus_dir: str | Path = DEFAULT_DIR) -> dict[str, Any]:
         if (got.action, sorted(got.targets)) != (replay.action, replay.targets):
             problems.append(f"{eid}: annotation {got.action} {got.targets} but the replay gives "
                             f"{replay.action} {replay.targets}")
-        elif not info["well_posed"]:
+        elif not info["well_posed"] and (e.get("intended") or {}).get("targets") != []:
             problems.append(f"{eid}: command picks out {replay.targets}, not one object")
+        elif not info["well_posed"]:
+            n_ok += 1      # an ill-posed command by design (adversarial sets): to be refused
         elif e.get("expected", {}).get("targets") != replay.targets:
             problems.append(f"{eid}: index.json says {e.get('expected')}")
         else:

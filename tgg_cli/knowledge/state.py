@@ -13,7 +13,19 @@ the likelihood ratio
 
 where α is the reliability of a statement (the probability that what a person
 asserts of the thing they refer to is true).  A negated statement swaps α and
-1-α.  Before each measurement a small transition pulls the beliefs of the
+1-α.
+
+Facts are closed-world: a person who says "the box the person put down is
+fragile" would have said so of another box that is fragile too.  Not being named
+in a statement of σ is weak evidence against σ(o): an object with r(o) = 0 in an
+affirmative statement is updated by the likelihood ratio β (``closed_world``,
+0.25), i.e. with
+
+    L(o) = (r·α + (1-r)·β·½) / (r·(1-α) + (1-r)·½),
+
+and an object no statement of a known σ has measured has the closed-world prior
+β / (1 + β) = 0.2.  A negated statement says nothing of the objects it does not
+name (β = 1 for it).  Before each measurement a small transition pulls the beliefs of the
 updated fact towards ½ (a two-state Markov chain that flips with probability
 ε), so that a later statement can change a fact.  docs/model.md derives this.
 """
@@ -30,7 +42,8 @@ from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import InputError
 
 SCHEMA_VERSION = 1
-PRIOR = 0.5                       # uniform prior of every σ(o)
+PRIOR = 0.5                       # prior of σ(o) before anything is known of σ
+CLOSED_WORLD = 0.25               # β: likelihood ratio of not being named in a statement of σ
 _EPS = 1e-6                       # beliefs are kept in [_EPS, 1-_EPS]
 
 
@@ -44,9 +57,16 @@ class FactState:
     forgetting : float, in [0, 0.5)
         ε, the per-statement probability that a fact changed since it was last
         heard; applied to every object's belief of the fact being updated.
+    closed_world : float, in (0, 1]
+        β, the likelihood ratio of an object not being named in an affirmative
+        statement of σ (1: open world, the paper's uniform prior).
     """
 
-    def __init__(self, reliability: float = 0.95, forgetting: float = 0.05) -> None:
+    def __init__(self, reliability: float = 0.95, forgetting: float = 0.05,
+                 closed_world: float = CLOSED_WORLD) -> None:
+        if not 0.0 < closed_world <= 1.0:
+            raise ValueError(f"closed_world must be in (0, 1], got {closed_world}")
+        self.closed_world = closed_world
         if not 0.5 < reliability < 1.0:
             raise ValueError(f"reliability must be in (0.5, 1), got {reliability}")
         if not 0.0 <= forgetting < 0.5:
@@ -61,7 +81,8 @@ class FactState:
         """P(z | σ(o)=true) / P(z | σ(o)=false) for a referent probability ``r``."""
         r = min(max(float(r), 0.0), 1.0)
         a = 1.0 - self.reliability if negated else self.reliability
-        return (r * a + (1.0 - r) * 0.5) / (r * (1.0 - a) + (1.0 - r) * 0.5)
+        beta = 1.0 if negated else self.closed_world
+        return (r * a + (1.0 - r) * 0.5 * beta) / (r * (1.0 - a) + (1.0 - r) * 0.5)
 
     def update(self, fact: str, referent: Mapping[str, float], *, negated: bool = False) -> None:
         """Fuse one statement "σ holds (or, negated, does not hold) of the referent".
@@ -73,7 +94,8 @@ class FactState:
         referent : mapping object id -> float in [0, 1]
             r(o), the probability that o is (one of) what the subject refers to.
             Several objects may have r near 1 ("the box and the can are my
-            snack"); objects not listed have r = 0 and keep their belief apart
+            snack"); a listed object with r = 0 was not named (closed world: its
+            odds are multiplied by β); objects not listed keep their belief apart
             from the forgetting transition.
         negated : bool
             The statement denies σ ("the cup is not mine").
@@ -88,7 +110,7 @@ class FactState:
             r = float(r)
             if not math.isfinite(r) or r < 0.0 or r > 1.0 + 1e-9:
                 raise InputError(f"referent probability of {o} for {fact} must be in [0, 1], got {r}")
-            if r <= 0.0:
+            if r <= 0.0 and (negated or self.closed_world == 1.0):
                 continue
             b = table.get(o, PRIOR)
             odds = b / (1.0 - b) * self.likelihood_ratio(r, negated=negated)
@@ -97,7 +119,8 @@ class FactState:
 
     # -- queries --------------------------------------------------------------------
     def belief(self, fact: str, objects: Iterable[str] | None = None) -> dict[str, float]:
-        """P(σ(o)) per object; objects never mentioned get the prior ½.
+        """P(σ(o)) per object; objects never measured get the prior: ½ for a fact
+        nothing is known of, the closed-world prior β/(1+β) for a known one.
 
         With ``objects`` the result covers exactly those ids; otherwise only the
         objects the fact has been stated of (an empty dict for an unknown fact).
@@ -105,7 +128,8 @@ class FactState:
         table = self.beliefs_.get(fact, {})
         if objects is None:
             return dict(table)
-        return {o: table.get(o, PRIOR) for o in objects}
+        prior = self.closed_world / (1.0 + self.closed_world) if fact in self.beliefs_ else PRIOR
+        return {o: table.get(o, prior) for o in objects}
 
     def facts(self) -> dict[str, dict[str, float]]:
         """fact -> object id -> belief, for every fact heard so far."""
@@ -115,7 +139,7 @@ class FactState:
         return fact in self.beliefs_
 
     def copy(self) -> FactState:
-        k = FactState(self.reliability, self.forgetting)
+        k = FactState(self.reliability, self.forgetting, self.closed_world)
         k.beliefs_ = {f: dict(t) for f, t in self.beliefs_.items()}
         k.n_updates_ = self.n_updates_
         return k
@@ -123,7 +147,8 @@ class FactState:
     # -- persistence ----------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:
         return {"schema_version": SCHEMA_VERSION, "reliability": self.reliability,
-                "forgetting": self.forgetting, "n_updates": self.n_updates_,
+                "forgetting": self.forgetting, "closed_world": self.closed_world,
+                "n_updates": self.n_updates_,
                 "facts": self.facts()}
 
     def save(self, path: str | Path) -> Path:
@@ -141,7 +166,8 @@ class FactState:
         if version != SCHEMA_VERSION:
             raise InputError(f"{source}: schema_version {version!r} is not {SCHEMA_VERSION}")
         try:
-            k = cls(float(doc.get("reliability", 0.95)), float(doc.get("forgetting", 0.05)))
+            k = cls(float(doc.get("reliability", 0.95)), float(doc.get("forgetting", 0.05)),
+                    float(doc.get("closed_world", CLOSED_WORLD)))
             facts = doc.get("facts", {})
             if not isinstance(facts, dict):
                 raise TypeError("facts")

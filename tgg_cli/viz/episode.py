@@ -50,8 +50,19 @@ def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
             log.log_grounding_graph(t, step.graph)
         if step.facts:
             for upd in step.facts:
-                state.update(upd["fact"], upd["referent"], negated=upd.get("negated", False))
+                if "belief" in upd:      # K as the filter left it (closed world included)
+                    state.beliefs_[upd["fact"]] = dict(upd["belief"])
+                else:
+                    state.update(upd["fact"], upd["referent"], negated=upd.get("negated", False))
             log.log_facts(float(step.resolved_at or t), state.facts())
+        if step.status != "ok":
+            # a refusal says why, and what it rests on (the evidence of --json)
+            why = f"{step.status}: {step.message or ''}"
+            if step.question:
+                why += f" — {step.question}"
+            if step.evidence:
+                why += f"  evidence: {json.dumps(step.evidence, default=str)}"
+            log.log_utterance(t, "tgg", why, level="WARN")
         if step.mood == "imperative" and step.status == "ok" and step.targets:
             log.log_target(t, list(step.targets), world, action=step.action)
             if not plan_logged:
@@ -61,11 +72,11 @@ def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
 
 def _log_plan(log: Any, step: Any, sim: Any, t0: float) -> bool:
     """Animate the first command's Baxter plan (the robot meshes are large)."""
-    from tgg_cli.planning import Plan, link_poses, robot_visual_meshes
+    from tgg_cli.planning import link_poses, robot_visual_meshes
 
-    if not step.plan or not Path(step.plan).exists():
+    plan = step.plan
+    if plan is None:
         return False
-    plan = Plan.from_json(json.loads(Path(step.plan).read_text()))
     times, q = (sim.times, sim.q) if sim is not None else (plan.times, plan.q)
     log.log_plan(t0, times, q, plan.joint_names, link_poses, robot_visual_meshes())
     return True

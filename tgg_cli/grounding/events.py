@@ -1,0 +1,217 @@
+"""Which objects did an event: motion intervals, each explained by the sentence tracker.
+
+The null hypothesis of an event reference ("the box I slid") is that no object of
+that description did that.  Every action of the person (pick up, put down, slide,
+move toward or away) moves its object or takes it into the hand, so the candidates
+are the objects seen to move (:func:`motion_intervals`, from following each object
+through the detections).  Each candidate's motion is then explained by the sentence
+tracker (:func:`classify_motion`): over the interval, padded by ``PAD`` seconds, the
+event HMM of each of the person's five actions is scored against the background
+(``SentenceTracker.event_evidence``, the patient tied to that object), and the
+object did the described event when that event's log-likelihood ratio is above
+``safety.EVENT_THRESHOLD`` and within ``safety.RIVAL_EVENT_MARGIN`` of the best
+action's.  On the corpus's 96 seed clips the true action beats every other one by
+at least 12.7 nats and a wrong one trails the best by at least 12.7 nats
+(benchmarks/null_hypothesis.py, docs/model.md).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tgg_cli.errors import GroundingError, InputError
+from tgg_cli.grounding.follower import UNSEEN_FRAMES, ObjectFollower
+from tgg_cli.language.forms import Predicate
+from tgg_cli.recording.types import FrameDetections, WorldObject
+
+PERSON_EVENTS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
+PAD = 0.7            # seconds around a motion interval given to the event HMMs (reach, release)
+
+
+MOVE_STEP = 0.01     # a followed centre moving this much between frames is in motion [m]
+MOVE_NET = 0.03      # net displacement over an interval that counts as moved [m]
+HIDDEN_FRAMES = 4    # unseen or lifted this many frames in a row: carried [frames]
+LIFTED = 0.05        # a centre this far above where the motion started is off the table [m]
+MERGE_GAP = 0.5      # motion intervals closer than this are one [s]
+
+
+def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections],
+                     t0: float, t1: float) -> dict[str, list[tuple[float, float]]]:
+    """When each object moved, as seen by following it (:class:`ObjectFollower`).
+
+    Every action of the person (pick up, put down, slide, move toward or away)
+    moves the object or takes it out of view into the hand, so an object that
+    stays where it is in the detections did none of them.  A motion is a run of
+    frames in which the object's followed centre moves more than ``MOVE_STEP`` per
+    frame or it is unseen (runs closer than ``MERGE_GAP`` merged), kept when the
+    object ends ``MOVE_NET`` from where it started or was unseen for
+    ``HIDDEN_FRAMES`` frames in a row.  A motion in which the object is carried
+    (unseen in the hand, or ``LIFTED`` above where it started) and then rests again
+    is two actions, taking it and putting it down: it is split in the middle of the
+    carry.
+
+    Returns object id -> [(start, end)] [s] within [t0, t1].
+    """
+    follower = ObjectFollower(world)
+    sel = [f for f in frames if f.t <= t1]
+    if not sel:
+        return {o.id: [] for o in world}
+    times = np.array([f.t for f in sel])
+    pos = np.empty((len(sel), len(world), 3))
+    hidden = np.zeros((len(sel), len(world)), bool)
+    for k, f in enumerate(sel):
+        follower.advance(sel, f.t)
+        pos[k], hidden[k] = follower.pos_, follower.missed_ > 0
+    step = np.r_[np.zeros((1, len(world))),
+                 np.linalg.norm(np.diff(pos, axis=0), axis=2)]
+    active = (step > MOVE_STEP) | hidden
+    out: dict[str, list[tuple[float, float]]] = {}
+    for i, o in enumerate(world):
+        runs: list[list[int]] = []
+        for k in np.flatnonzero(active[:, i] & (times >= t0)):
+            if runs and times[k] - times[runs[-1][1]] <= MERGE_GAP:
+                runs[-1][1] = int(k)
+            else:
+                runs.append([int(k), int(k)])
+        kept: list[tuple[float, float]] = []
+        for a, b in runs:
+            before, after = pos[max(a - 1, 0), i], pos[min(b + 1, len(sel) - 1), i]
+            carried = hidden[a:b + 1, i] | (pos[a:b + 1, i, 2] - before[2] > LIFTED)
+            longest = _longest_run(carried)
+            if longest < HIDDEN_FRAMES and np.linalg.norm(after - before) < MOVE_NET:
+                continue
+            cut = _carry_middle(carried, seen_before=a > 0, seen_after=b + 1 < len(sel)) \
+                if longest >= HIDDEN_FRAMES else None
+            if cut is not None:
+                kept += [(float(times[a]), float(times[a + cut])),
+                         (float(times[a + cut]), float(times[b]))]
+            else:
+                kept.append((float(times[a]), float(times[b])))
+        out[o.id] = kept
+    return out
+
+
+def _longest_run(mask: np.ndarray) -> int:
+    best = cur = 0
+    for m in mask:
+        cur = cur + 1 if m else 0
+        best = max(best, cur)
+    return best
+
+
+def _carry_middle(hidden: np.ndarray, *, seen_before: bool, seen_after: bool) -> int | None:
+    """The middle frame of the longest carried run when the object rests on both sides
+    of it (taken, carried, put down), else None.  ``seen_before`` / ``seen_after``: the
+    motion has frames before / after it (the object rests there)."""
+    best, start, cur = (0, 0), 0, 0
+    for k, m in enumerate(hidden):
+        if m:
+            start = k if cur == 0 else start
+            cur += 1
+            if cur > best[0]:
+                best = (cur, start)
+        else:
+            cur = 0
+    n, s0 = best
+    if n < HIDDEN_FRAMES or (s0 == 0 and not seen_before) or \
+            (s0 + n >= len(hidden) and not seen_after):
+        return None
+    if s0 + n // 2 == 0:
+        return None
+    return s0 + n // 2
+
+
+@dataclass
+class Explained:
+    """One object's motion interval and how the five actions explain it.
+
+    llr : event name -> log-likelihood ratio [nats] against the background
+    """
+
+    object: str
+    interval: tuple[float, float]
+    llr: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def best(self) -> str:
+        return max(self.llr, key=lambda e: self.llr[e])
+
+    def did(self, event: str, threshold: float, margin: float) -> bool:
+        x = self.llr.get(event, -np.inf)
+        return bool(x >= threshold and x >= self.llr[self.best] - margin)
+
+    def to_json(self) -> dict[str, Any]:
+        return {"object": self.object, "interval": [round(self.interval[0], 3),
+                                                    round(self.interval[1], 3)],
+                "llr_nats": {e: round(float(x), 1) for e, x in self.llr.items()}}
+
+
+def classify_motion(tracker: Any, frames: Sequence[FrameDetections], times: Sequence[float],
+                    world: list[WorldObject], oid: str, interval: tuple[float, float],
+                    tense: str = "past") -> Explained:
+    """Score the five actions on one object's motion interval (padded by ``PAD``).
+
+    The tracker runs over the padded interval's frames only, with every object where
+    it is at the interval's start (followed through the frames before) and an
+    object unseen just before it (in the hand) starting it unseen, as for a
+    description of the present.
+    """
+    import bisect
+
+    a, b = interval[0] - PAD, interval[1] + PAD
+    i, j = bisect.bisect_left(times, a), bisect.bisect_right(times, b)
+    sub = list(frames[i:j])
+    out = Explained(oid, (float(interval[0]), float(interval[1])))
+    if len(sub) < 3:
+        return out
+    follower = ObjectFollower(world).advance(frames[:i], sub[0].t)
+    now, missed = follower.objects(), follower.missed()
+    here = [dataclasses.replace(now[o.id], on=None) if missed[o.id] >= UNSEEN_FRAMES
+            else now[o.id] for o in world]
+    for name in PERSON_EVENTS:
+        form = [Predicate("Human", ("x",)), Predicate(name, ("x", "y"), tense),
+                Predicate("Object", ("y",))]
+        try:
+            _, x = tracker.event_evidence(sub, form, here, window=(sub[0].t, sub[-1].t),
+                                          allowed=[oid])
+        except (GroundingError, InputError):
+            x = -np.inf
+        out.llr[name] = float(x)
+    return out
+
+
+def one_hand(done: list[Explained], others: list[Explained], event: str,
+             overlap: float = 0.3) -> list[Explained]:
+    """One person, one hand: of motions that overlap in time (intersection at least
+    ``overlap`` of the shorter one), only the best-explained one was the person's
+    action, unless another is within ``safety.RIVAL_EVENT_MARGIN`` of it.  A
+    candidate loses to a simultaneous motion it explains worse: its own, borrowed
+    evidence is the other object's action seen through a nearby track (an object
+    nudged by the hand, a track that swapped onto the carried object)."""
+    from tgg_cli.grounding.safety import RIVAL_EVENT_MARGIN
+
+    keep = []
+    rivals = done + others
+    for c in done:
+        mine = c.llr[event]
+        beaten = False
+        for r in rivals:
+            if r is c or r.object == c.object or not r.llr:
+                continue
+            a0, a1 = c.interval
+            b0, b1 = r.interval
+            inter = min(a1, b1) - max(a0, b0)
+            shorter = max(1e-6, min(a1 - a0, b1 - b0))
+            if inter / shorter < overlap:
+                continue
+            if max(r.llr.values()) - mine > RIVAL_EVENT_MARGIN:
+                beaten = True
+                break
+        if not beaten:
+            keep.append(c)
+    return keep
