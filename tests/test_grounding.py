@@ -137,8 +137,26 @@ def _world():
                         on="o1")]
 
 
-def _frames(t_end=10.0, fps=15.0):
-    return [FrameDetections(i / fps) for i in range(int(t_end * fps) + 1)]
+def _frames(world=None, events=(), t_end=10.0, fps=15.0):
+    """Frames in which every object is detected where it is; during a scripted event
+    its detection slides 10 cm along y (what an object the person acts on does, and
+    what the filter's motion test looks for)."""
+    from tgg_cli.recording.types import Detection
+
+    out = []
+    for i in range(int(t_end * fps) + 1):
+        t = i / fps
+        dets = []
+        for o in world or []:
+            dy = 0.0
+            for _, oid, t0, t1 in events:
+                if oid == o.id and t >= t0:
+                    dy += 0.1 * min(1.0, (t - t0) / max(t1 - t0, 1e-6))
+            x, y, z = o.position
+            dets.append(Detection((0, 0, 1, 1), {o.cls: 1.0}, {o.colour: 1.0}, {o.size: 1.0},
+                                  (x, y + dy, z), o.extent, 1.0))
+        out.append(FrameDetections(t, dets))
+    return out
 
 
 @pytest.fixture(scope="module")
@@ -155,7 +173,8 @@ def dcg(tmp_path_factory):
 
 
 def _run(dcg, lines, events=(), state=None, world=None):
-    g = TemporalGrounder(world or _world(), _frames(), state=state, dcg=dcg,
+    world = world or _world()
+    g = TemporalGrounder(world, _frames(world, events), state=state, dcg=dcg,
                          tracker=ScriptedTracker(list(events)), parser=parse)
     steps = [g.step(Utterance(t, text)) for t, text in lines]
     g.finish()

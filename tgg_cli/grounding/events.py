@@ -33,7 +33,8 @@ PERSON_EVENTS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
 PAD = 0.7            # seconds around a motion interval given to the event HMMs (reach, release)
 
 
-MOVE_STEP = 0.01     # a followed centre moving this much between frames is in motion [m]
+MOVE_STEP = 0.01     # a followed centre moving this much in MOVE_LAG is in motion [m]
+MOVE_LAG = 0.25      # [s]
 MOVE_NET = 0.03      # net displacement over an interval that counts as moved [m]
 HIDDEN_FRAMES = 4    # unseen or lifted this many frames in a row: carried [frames]
 LIFTED = 0.05        # a centre this far above where the motion started is off the table [m]
@@ -47,10 +48,10 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     Every action of the person (pick up, put down, slide, move toward or away)
     moves the object or takes it out of view into the hand, so an object that
     stays where it is in the detections did none of them.  A motion is a run of
-    frames in which the object's followed centre moves more than ``MOVE_STEP`` per
-    frame or it is unseen (runs closer than ``MERGE_GAP`` merged), kept when the
+    frames in which the object's followed centre moved more than ``MOVE_STEP`` in the
+    last ``MOVE_LAG`` seconds or it is unseen (runs closer than ``MERGE_GAP`` merged), kept when the
     object ends ``MOVE_NET`` from where it started or was unseen for
-    ``HIDDEN_FRAMES`` frames in a row.  A motion in which the object is carried
+    ``HIDDEN_FRAMES`` frames in a row (carried: picked up and put back where it was).  A motion in which the object is carried
     (unseen in the hand, or ``LIFTED`` above where it started) and then rests again
     is two actions, taking it and putting it down: it is split in the middle of the
     carry.
@@ -67,8 +68,10 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     for k, f in enumerate(sel):
         follower.advance(sel, f.t)
         pos[k], hidden[k] = follower.pos_, follower.missed_ > 0
-    step = np.r_[np.zeros((1, len(world))),
-                 np.linalg.norm(np.diff(pos, axis=0), axis=2)]
+    # displacement over the last MOVE_LAG seconds (a frame-to-frame step would miss
+    # a slow slide under the detector's noise)
+    lag = np.searchsorted(times, times - MOVE_LAG, side="left")
+    step = np.linalg.norm(pos - pos[lag], axis=2)
     active = (step > MOVE_STEP) | hidden
     out: dict[str, list[tuple[float, float]]] = {}
     for i, o in enumerate(world):
@@ -83,6 +86,9 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
             before, after = pos[max(a - 1, 0), i], pos[min(b + 1, len(sel) - 1), i]
             carried = hidden[a:b + 1, i] | (pos[a:b + 1, i, 2] - before[2] > LIFTED)
             longest = _longest_run(carried)
+            # moved: it ends elsewhere, or it was out of sight long enough to have been
+            # carried (a cup picked up and put back where it was; an arm passing in front
+            # of an object is the price: it becomes a candidate the actions explain)
             if longest < HIDDEN_FRAMES and np.linalg.norm(after - before) < MOVE_NET:
                 continue
             cut = _carry_middle(carried, seen_before=a > 0, seen_after=b + 1 < len(sel)) \
@@ -185,18 +191,19 @@ def classify_motion(tracker: Any, frames: Sequence[FrameDetections], times: Sequ
     return out
 
 
-def one_hand(done: list[Explained], others: list[Explained], event: str,
-             overlap: float = 0.3) -> list[Explained]:
+def one_hand(done: list[Explained], explained: list[Explained], event: str,
+             overlap: float = 0.5) -> list[Explained]:
     """One person, one hand: of motions that overlap in time (intersection at least
     ``overlap`` of the shorter one), only the best-explained one was the person's
     action, unless another is within ``safety.RIVAL_EVENT_MARGIN`` of it.  A
     candidate loses to a simultaneous motion it explains worse: its own, borrowed
     evidence is the other object's action seen through a nearby track (an object
-    nudged by the hand, a track that swapped onto the carried object)."""
+    nudged by the hand, a track that swapped onto the carried object).  ``explained``:
+    every motion of the window, explained."""
     from tgg_cli.grounding.safety import RIVAL_EVENT_MARGIN
 
     keep = []
-    rivals = done + others
+    rivals = explained
     for c in done:
         mine = c.llr[event]
         beaten = False

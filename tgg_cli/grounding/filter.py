@@ -45,6 +45,7 @@ from tgg_cli.knowledge import FactState
 from tgg_cli.language.forms import (
     ANAPHORA,
     CLASSES,
+    COLOURS,
     EVENTS,
     PERCEPTUAL,
     Clause,
@@ -54,7 +55,7 @@ from tgg_cli.language.forms import (
 )
 from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
 from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
-from tgg_cli.tracker.predicates import CLASS_OF, COLOUR_OF, SIZE_OF
+from tgg_cli.tracker.predicates import CLASS_OF, SIZE_OF
 
 
 class TemporalGrounder:
@@ -171,7 +172,9 @@ class TemporalGrounder:
             self.steps_.append(step)
             return step
         imperative = [c for c in clauses if c.mood == "imperative"]
-        step = GroundingStep(t, utterance.text, "imperative" if imperative else "declarative", "ok")
+        step = GroundingStep(t, utterance.text, "imperative" if imperative else "declarative", "ok",
+                             skipped=list(getattr(parsed, "skipped", []) or [])
+                             + list(getattr(parsed, "dropped", []) or []))
         for clause in clauses:
             if clause.mood == "declarative":
                 self._declarative(clause, t, step)
@@ -268,7 +271,7 @@ class TemporalGrounder:
                 (et.candidates if oid in allowed else et.others).append(ex)
         done = [c for c in et.candidates
                 if c.did(ev_pred.name, self.event_threshold, S.RIVAL_EVENT_MARGIN)]
-        done = one_hand(done, et.others, ev_pred.name)
+        done = one_hand(done, et.candidates + et.others, ev_pred.name)
         did: dict[str, float] = {}
         for c in done:
             did[c.object] = max(did.get(c.object, -np.inf), c.llr[ev_pred.name])
@@ -279,10 +282,14 @@ class TemporalGrounder:
             # over them, or (when it favours none of them) their evidence
             d = {o: out.dists.get(v, {}).get(o, 0.0) for o in et.did}
             out.dists[v] = R.normalised(d) or {o: 1.0 / len(et.did) for o in et.did}
-            mine = [c for c in et.candidates if c.object in et.did]
-            c = max(mine, key=lambda c: c.llr[ev_pred.name])
-            out.evidence = {"t0": round(c.interval[0], 3), "t1": round(c.interval[1], 3),
-                            "source": "event"}
+            top = max(out.dists[v], key=lambda o: out.dists[v][o])
+            if out.evidence is None or top != max(res.distributions.get(v, {top: 1.0}).items(),
+                                                  key=lambda kv: kv[1])[0]:
+                # the tracker's own event span is another object's: the motion's interval
+                c = max((c for c in et.candidates if c.object == top),
+                        key=lambda c: c.llr[ev_pred.name])
+                out.evidence = {"t0": round(c.interval[0], 3), "t1": round(c.interval[1], 3),
+                                "source": "event"}
         return out
 
     def _allowed(self, v: str, preds: list[Predicate], clause: Clause) -> list[str]:
@@ -399,10 +406,29 @@ class TemporalGrounder:
         return S.event_verdict(test, self._description(clause, test.variable), self.objects,
                                singular=singular)
 
+    def _exclude(self, clause: Clause, ref: R.Referents) -> None:
+        """"…, not the red one": the objects the excluded phrases single out are no
+        candidates for the targets (an excluded phrase that fits several objects
+        removes none of them: it does not say which)."""
+        gone: set[str] = set()
+        for x in getattr(clause, "excluded", None) or []:
+            d = ref.dists.get(x, {})
+            top = sorted(d.items(), key=lambda kv: -kv[1])
+            if top and top[0][1] > 0 and (len(top) < 2 or
+                                          top[1][1] < self.ambiguity_ratio * top[0][1]):
+                gone.add(top[0][0])
+        if not gone:
+            return
+        for v in clause.target or []:
+            for table in (ref.dists, ref.members):
+                if v in table:
+                    table[v] = {o: (0.0 if o in gone else p) for o, p in table[v].items()}
+            ref.dists[v] = R.normalised(ref.dists.get(v, {}))
+
     def _description(self, clause: Clause, v: str) -> str:
         """"red box" / "object": the words of v's class, colour and size."""
         preds = [p for p in clause.predicates if p.args == (v,) and not p.negated]
-        colour = [p.name.lower() for p in preds if p.name in COLOUR_OF]
+        colour = [p.name.lower() for p in preds if p.name in COLOURS]
         size = [p.name.lower() for p in preds if p.name in SIZE_OF]
         cls = [p.name.lower() for p in preds if p.name in CLASS_OF and p.name != "Human"]
         return " ".join(size + colour + (cls[:1] or ["object"]))
@@ -618,6 +644,11 @@ class TemporalGrounder:
             step.refuse("not-understood", "no phrase tree for the command")
             return
         step.action = ACTION_NAMES.get(clause.action or "")
+        if step.action is None:
+            what = (clause.action or "that").lower()
+            step.refuse("not-understood", f"the robot cannot {what} objects: it can pick "
+                        "them up, point at them and pack them up")
+            return
         if self.discourse_.awaited is not None and any(
                 p.name in ANAPHORA for p in clause.predicates):
             step.refuse("no-referent", "the event the pronoun refers to has not happened yet")
@@ -632,6 +663,7 @@ class TemporalGrounder:
             return
         conj = R.conjunctions(clause.tree)
         set_vars = set_variables(clause) | set(conj)
+        self._exclude(clause, ref)
         for v in [k for tv in clause.target or [] for k in (*conj.get(tv, []), tv)]:
             verdict = self._check_reference(v, clause, ref, set_vars)
             if verdict is not None:

@@ -19,11 +19,19 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from tgg_cli.language.forms import CLASSES, PROPERTIES, Clause, Phrase, Predicate, is_fact
+from tgg_cli.language.forms import (
+    CLASSES,
+    COLOURS,
+    PROPERTIES,
+    Clause,
+    Phrase,
+    Predicate,
+    is_fact,
+)
 from tgg_cli.language.lexicon import lookup
 from tgg_cli.language.semantics import fact_name, singular
 from tgg_cli.recording.types import OBJECT_CLASSES, WorldObject
-from tgg_cli.tracker.predicates import CLASS_OF, COLOUR_OF, SIZE_OF
+from tgg_cli.tracker.predicates import CLASS_OF, SIZE_OF
 
 NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
 STATIC = (CLASSES | PROPERTIES) - NON_OBJECT
@@ -128,8 +136,8 @@ def attribute_holds(p: Predicate, o: WorldObject) -> bool | None:
     n = p.name
     if n in CLASS_OF and n != "Human":
         return None if o.cls not in OBJECT_CLASSES else o.cls == CLASS_OF[n]
-    if n in COLOUR_OF:
-        return None if o.colour is None else o.colour == COLOUR_OF[n]
+    if n in COLOURS:
+        return None if o.colour is None else o.colour == n.lower()
     if n in SIZE_OF:
         return None if o.size is None else o.size == SIZE_OF[n]
     return None

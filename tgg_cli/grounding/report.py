@@ -44,6 +44,7 @@ class GroundingStep:
     plan_file: str | None = None           # where the CLI wrote it (PLAN.json), if it did
     plan_error: str | None = None
     graph: dict[str, Any] | None = None    # the DCG's grounding graph (for the viz)
+    skipped: list[str] = field(default_factory=list)  # words the parser dropped or skipped
 
     def refuse(self, status: str, message: str, question: str | None = None,
                evidence: dict[str, Any] | None = None) -> None:
@@ -72,6 +73,8 @@ class GroundingStep:
             d["evidence"] = self.evidence
         if self.question:
             d["question"] = self.question
+        if self.skipped:
+            d["skipped"] = list(self.skipped)
         if self.message:
             d["message"] = self.message
         if self.facts:

@@ -24,7 +24,7 @@ from tgg_cli.recording.types import WorldObject
 
 # The event test's constants [nats], calibrated on the corpus's 96 seed clips by
 # benchmarks/null_hypothesis.py (docs/model.md "Event references"):
-EVENT_THRESHOLD = 0.0       # the event's track against the background
+EVENT_THRESHOLD = 30.0      # the event's track against the background (1 of 96 true below)
 RIVAL_EVENT_MARGIN = 12.0   # another action explaining the same motion better by more refutes it
 
 EVENT_WORDS = {"PickUp": ("picked up", "being picked up"),
