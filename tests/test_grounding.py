@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import dataclass, field
 
 import pytest
+from helpers.grounding import ScriptedTracker
+from helpers.grounding import scripted_frames as _frames
 from test_dcg import _np, _Vars, standin_parse
 from typer.testing import CliRunner
 
@@ -25,7 +26,7 @@ from tgg_cli.imperative.dcg import DCG
 from tgg_cli.imperative.training import train_dcg
 from tgg_cli.knowledge import FactState
 from tgg_cli.language.forms import EVENTS, Assertion, Clause, ParsedUtterance, Predicate
-from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
+from tgg_cli.recording.types import Utterance, WorldObject
 
 
 # -- stand-ins ---------------------------------------------------------------------------
@@ -65,66 +66,6 @@ def _real_parser():
 parse = _real_parser() or standin_full_parse
 
 
-@dataclass
-class ScriptedTracker:
-    """Grounds static predicates in the world model and events in a script of
-    (event, object id, t0, t1), as the sentence tracker would from the frames."""
-
-    events: list[tuple[str, str, float, float]] = field(default_factory=list)
-    calls: list[tuple[float, float]] = field(default_factory=list)
-
-    def ground_present(self, frames, predicates, world, unseen=()):
-        return self.ground(frames, predicates, world, (frames[0].t, frames[-1].t))
-
-    def ground(self, frames, predicates, world, window):
-        self.calls.append(window)
-        t0, t1 = window
-        by_id = {o.id: o for o in world}
-        out, span = {}, None
-        variables = {a for p in predicates for a in p.args}
-        for v in variables:
-            unary = [p for p in predicates if p.args == (v,)]
-            if any(p.name in ("Human", "Table") for p in unary):
-                continue
-            ok = []
-            for o in world:
-                good = True
-                for p in unary:
-                    n = p.name.lower()
-                    if n in ("fruit", "cup", "box", "can"):
-                        good &= o.cls == n
-                    elif n in ("red", "green", "yellow"):
-                        good &= o.colour == n
-                for p in predicates:
-                    if p.name == "On" and p.args[0] == v:
-                        good &= o.on == "table"
-                    if p.name in EVENTS and p.args[-1] == v:
-                        hits = [e for e in self.events if e[0] == p.name and e[1] == o.id
-                                and e[2] >= t0 and e[3] <= t1]
-                        good &= bool(hits)
-                        if hits:
-                            span = hits[0][2:]
-                if good:
-                    ok.append(o.id)
-            w = {o: (1.0 if o in ok else 0.01) for o in by_id}
-            z = sum(w.values())
-            out[v] = {o: x / z for o, x in w.items()}
-        return type("R", (), {"distributions": out, "event_span": span, "log_score": 0.0})()
-
-    def event_evidence(self, frames, predicates, world, window, allowed=None):
-        """The null hypothesis as the real tracker's: +50 nats when a scripted event
-        of the form happened to an allowed object in the window, else -10."""
-        res = self.ground(frames, predicates, world, window)
-        ids = {o.id for o in world} if allowed is None else set(allowed)
-        t0, t1 = window
-        names = {p.name for p in predicates if p.name in EVENTS and not p.negated}
-        hit = [e for e in self.events if e[0] in names and e[1] in ids
-               and e[2] >= t0 and e[3] <= t1]
-        if hit:
-            res.event_span = hit[-1][2:]
-        return res, (50.0 if hit else -10.0)
-
-
 def _world():
     return [WorldObject("o1", "box", "red", "large", (0.8, 0.2, -0.04), (0.16, 0.06, 0.22)),
             WorldObject("o2", "box", "yellow", "large", (0.7, -0.2, -0.04), (0.16, 0.06, 0.22)),
@@ -135,28 +76,6 @@ def _world():
             WorldObject("o7", "fruit", "red", "small", (0.9, 0.3, -0.11), (0.07, 0.07, 0.07)),
             WorldObject("o8", "fruit", "green", "small", (0.8, 0.0, 0.1), (0.07, 0.07, 0.07),
                         on="o1")]
-
-
-def _frames(world=None, events=(), t_end=10.0, fps=15.0):
-    """Frames in which every object is detected where it is; during a scripted event
-    its detection slides 10 cm along y (what an object the person acts on does, and
-    what the filter's motion test looks for)."""
-    from tgg_cli.recording.types import Detection
-
-    out = []
-    for i in range(int(t_end * fps) + 1):
-        t = i / fps
-        dets = []
-        for o in world or []:
-            dy = 0.0
-            for _, oid, t0, t1 in events:
-                if oid == o.id and t >= t0:
-                    dy += 0.1 * min(1.0, (t - t0) / max(t1 - t0, 1e-6))
-            x, y, z = o.position
-            dets.append(Detection((0, 0, 1, 1), {o.cls: 1.0}, {o.colour: 1.0}, {o.size: 1.0},
-                                  (x, y + dy, z), o.extent, 1.0))
-        out.append(FrameDetections(t, dets))
-    return out
 
 
 @pytest.fixture(scope="module")

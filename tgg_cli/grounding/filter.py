@@ -411,8 +411,15 @@ class TemporalGrounder:
         candidates for the targets (an excluded phrase that fits several objects
         removes none of them: it does not say which)."""
         gone: set[str] = set()
+        heads = [p for v in clause.target or [] for p in clause.predicates
+                 if p.args == (v,) and p.name in CLASS_OF and not p.negated]
         for x in getattr(clause, "excluded", None) or []:
             d = ref.dists.get(x, {})
+            own = [p for p in clause.predicates if p.args == (x,)]
+            if not any(p.name in CLASS_OF for p in own):
+                # "not the green one": "one" stands for the target's noun
+                d = R.normalised(R.symbol_mask(d, [type(p)(p.name, (x,)) for p in heads],
+                                               self.objects))
             top = sorted(d.items(), key=lambda kv: -kv[1])
             if top and top[0][1] > 0 and (len(top) < 2 or
                                           top[1][1] < self.ambiguity_ratio * top[0][1]):

@@ -1,0 +1,1 @@
+"""Shared test helpers (test doubles and fixture builders)."""
