@@ -55,6 +55,15 @@ class ScriptedTracker:
             out[v] = {o: x / z for o, x in w.items()}
         return type("R", (), {"distributions": out, "event_span": span, "log_score": 0.0})()
 
+    def explain(self, frames, patient, events, world, window, tense="past", allowed=None):
+        """The five actions' evidence as the real tracker's ``explain``: +50 nats for a
+        scripted event of that name on an allowed object in the window, else -10."""
+        ids = {o.id for o in world} if allowed is None else set(allowed)
+        t0, t1 = window
+        return {e: (50.0 if any(s[0] == e and s[1] in ids and s[2] >= t0 - 1e-6
+                                and s[3] <= t1 + 1e-6 for s in self.events) else -10.0)
+                for e in events}
+
     def event_evidence(self, frames, predicates, world, window, allowed=None):
         """The null hypothesis as the real tracker's: +50 nats when a scripted event
         of the form happened to an allowed object in the window, else -10."""

@@ -33,8 +33,10 @@ PERSON_EVENTS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
 PAD = 0.7            # seconds around a motion interval given to the event HMMs (reach, release)
 
 
-MOVE_STEP = 0.01     # a followed centre moving this much in MOVE_LAG is in motion [m]
-MOVE_LAG = 0.25      # [s]
+MOVE_STEP = 0.015    # a followed centre moving this much in MOVE_LAG is in motion [m]
+MOVE_LAG = 0.3       # [s]
+SMOOTH = 5           # frames of the running median over followed centres
+MISSED_FRAMES = 2    # unseen at least this many frames in a row counts (one miss is noise)
 MOVE_NET = 0.03      # net displacement over an interval that counts as moved [m]
 HIDDEN_FRAMES = 4    # unseen or lifted this many frames in a row: carried [frames]
 LIFTED = 0.05        # a centre this far above where the motion started is off the table [m]
@@ -48,8 +50,9 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     Every action of the person (pick up, put down, slide, move toward or away)
     moves the object or takes it out of view into the hand, so an object that
     stays where it is in the detections did none of them.  A motion is a run of
-    frames in which the object's followed centre moved more than ``MOVE_STEP`` in the
-    last ``MOVE_LAG`` seconds or it is unseen (runs closer than ``MERGE_GAP`` merged), kept when the
+    frames in which the object's followed centre (a running median over ``SMOOTH``
+    frames) moved more than ``MOVE_STEP`` in the last ``MOVE_LAG`` seconds or it is
+    unseen (``MISSED_FRAMES`` in a row) (runs closer than ``MERGE_GAP`` merged), kept when the
     object ends ``MOVE_NET`` from where it started or was unseen for
     ``HIDDEN_FRAMES`` frames in a row (carried: picked up and put back where it was).  A motion in which the object is carried
     (unseen in the hand, or ``LIFTED`` above where it started) and then rests again
@@ -65,11 +68,15 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     times = np.array([f.t for f in sel])
     pos = np.empty((len(sel), len(world), 3))
     hidden = np.zeros((len(sel), len(world)), bool)
+    seen = np.zeros((len(sel), len(world)), bool)
     for k, f in enumerate(sel):
         follower.advance(sel, f.t)
-        pos[k], hidden[k] = follower.pos_, follower.missed_ > 0
-    # displacement over the last MOVE_LAG seconds (a frame-to-frame step would miss
-    # a slow slide under the detector's noise)
+        pos[k], hidden[k] = follower.pos_, follower.missed_ >= MISSED_FRAMES
+        seen[k] = follower.missed_ == 0
+    # the detector's noise: positions as a running median over SMOOTH frames, and the
+    # displacement over the last MOVE_LAG seconds (a frame-to-frame step would miss a
+    # slow slide and flag the noise)
+    pos = _running_median(pos, SMOOTH)
     lag = np.searchsorted(times, times - MOVE_LAG, side="left")
     step = np.linalg.norm(pos - pos[lag], axis=2)
     active = (step > MOVE_STEP) | hidden
@@ -91,7 +98,9 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
             # of an object is the price: it becomes a candidate the actions explain)
             if longest < HIDDEN_FRAMES and np.linalg.norm(after - before) < MOVE_NET:
                 continue
-            cut = _carry_middle(carried, seen_before=a > 0, seen_after=b + 1 < len(sel)) \
+            cut = _carry_middle(carried, rested_before=bool(seen[max(0, a - 3):a, i].any()),
+                                rests_after=bool((seen[b + 1:b + 4, i] & (
+                                    pos[b + 1:b + 4, i, 2] - before[2] <= LIFTED)).any())) \
                 if longest >= HIDDEN_FRAMES else None
             if cut is not None:
                 kept += [(float(times[a]), float(times[a + cut])),
@@ -102,6 +111,16 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     return out
 
 
+def _running_median(x: np.ndarray, n: int) -> np.ndarray:
+    """Running median over ``n`` frames (centred, edges repeated), shape kept."""
+    if n <= 1 or len(x) < 2:
+        return x
+    h = n // 2
+    padded = np.concatenate([np.repeat(x[:1], h, 0), x, np.repeat(x[-1:], h, 0)])
+    win = np.lib.stride_tricks.sliding_window_view(padded, n, axis=0)
+    return np.median(win, axis=-1)
+
+
 def _longest_run(mask: np.ndarray) -> int:
     best = cur = 0
     for m in mask:
@@ -110,10 +129,14 @@ def _longest_run(mask: np.ndarray) -> int:
     return best
 
 
-def _carry_middle(hidden: np.ndarray, *, seen_before: bool, seen_after: bool) -> int | None:
+def _carry_middle(hidden: np.ndarray, *, rested_before: bool, rests_after: bool) -> int | None:
     """The middle frame of the longest carried run when the object rests on both sides
-    of it (taken, carried, put down), else None.  ``seen_before`` / ``seen_after``: the
-    motion has frames before / after it (the object rests there)."""
+    of it within the motion (taken, carried, put down), else None.  ``rested_before``:
+    the object was seen at rest just before the motion (a carry from the motion's
+    first frame then counts as taken); ``rests_after``: it is seen just after it (a
+    carry to the motion's last frame then counts as put down).  A carry still going
+    on (in the hand at the end) or there from the recording's start (held, then put
+    down) is one action."""
     best, start, cur = (0, 0), 0, 0
     for k, m in enumerate(hidden):
         if m:
@@ -124,8 +147,8 @@ def _carry_middle(hidden: np.ndarray, *, seen_before: bool, seen_after: bool) ->
         else:
             cur = 0
     n, s0 = best
-    if n < HIDDEN_FRAMES or (s0 == 0 and not seen_before) or \
-            (s0 + n >= len(hidden) and not seen_after):
+    if n < HIDDEN_FRAMES or (s0 == 0 and not rested_before) or \
+            (s0 + n >= len(hidden) and not rests_after):
         return None
     if s0 + n // 2 == 0:
         return None
@@ -179,15 +202,11 @@ def classify_motion(tracker: Any, frames: Sequence[FrameDetections], times: Sequ
     now, missed = follower.objects(), follower.missed()
     here = [dataclasses.replace(now[o.id], on=None) if missed[o.id] >= UNSEEN_FRAMES
             else now[o.id] for o in world]
-    for name in PERSON_EVENTS:
-        form = [Predicate("Human", ("x",)), Predicate(name, ("x", "y"), tense),
-                Predicate("Object", ("y",))]
-        try:
-            _, x = tracker.event_evidence(sub, form, here, window=(sub[0].t, sub[-1].t),
-                                          allowed=[oid])
-        except (GroundingError, InputError):
-            x = -np.inf
-        out.llr[name] = float(x)
+    try:
+        out.llr = tracker.explain(sub, [Predicate("Object", ("y",))], PERSON_EVENTS, here,
+                                  window=(sub[0].t, sub[-1].t), tense=tense, allowed=[oid])
+    except (GroundingError, InputError):
+        out.llr = dict.fromkeys(PERSON_EVENTS, -np.inf)
     return out
 
 

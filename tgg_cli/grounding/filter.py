@@ -130,6 +130,8 @@ class TemporalGrounder:
         self._parser = parser
         self.steps_: list[GroundingStep] = []
         self.discourse_ = Discourse()
+        self._motion_cache: dict[tuple[float, float], dict[str, list[tuple[float, float]]]] = {}
+        self._explained_cache: dict[tuple[str, tuple[float, float], str], Any] = {}
         self.fact_evidence_: dict[str, dict[str, Any]] = {}
 
     # -- factors, loaded when first needed -------------------------------------------------
@@ -262,13 +264,18 @@ class TemporalGrounder:
             return out
         v = ev_pred.args[1] if len(ev_pred.args) >= 2 else ev_pred.args[0]
         allowed = self._allowed(v, preds, clause)
-        moved = motion_intervals(self.world, self.frames, *window)
+        moved = self._motions(window)
+        tense = ev_pred.tense or "past"
         et = R.EventTest(v, ev_pred.name)
+        et.candidates = [self._explained(o, iv, tense) for o in allowed for iv in moved.get(o, [])]
+        # the other objects' motions that overlap a candidate's (for the one-hand rule)
         for oid, intervals in moved.items():
+            if oid in allowed:
+                continue
             for iv in intervals:
-                ex = classify_motion(self.tracker, self.frames, self._times, self.world, oid, iv,
-                                     ev_pred.tense or "past")
-                (et.candidates if oid in allowed else et.others).append(ex)
+                if any(min(iv[1], c.interval[1]) > max(iv[0], c.interval[0])
+                       for c in et.candidates):
+                    et.others.append(self._explained(oid, iv, tense))
         done = [c for c in et.candidates
                 if c.did(ev_pred.name, self.event_threshold, S.RIVAL_EVENT_MARGIN)]
         done = one_hand(done, et.candidates + et.others, ev_pred.name)
@@ -276,6 +283,10 @@ class TemporalGrounder:
         for c in done:
             did[c.object] = max(did.get(c.object, -np.inf), c.llr[ev_pred.name])
         et.did = sorted(did, key=lambda o: -did[o])
+        if not et.did:      # a refusal says what was seen instead: every motion explained
+            seen = {(c.object, c.interval) for c in et.others}
+            et.others += [self._explained(o, iv, tense) for o, ivs in moved.items()
+                          if o not in allowed for iv in ivs if (o, iv) not in seen]
         out.event = et
         if et.did:
             # the answer is among the objects that did it: the tracker's distribution
@@ -291,6 +302,21 @@ class TemporalGrounder:
                 out.evidence = {"t0": round(c.interval[0], 3), "t1": round(c.interval[1], 3),
                                 "source": "event"}
         return out
+
+    def _motions(self, window: tuple[float, float]) -> dict[str, list[tuple[float, float]]]:
+        """The objects' motions in a window (cached: every command of a recording asks)."""
+        key = (round(window[0], 6), round(window[1], 6))
+        if key not in self._motion_cache:
+            self._motion_cache[key] = motion_intervals(self.world, self.frames, *window)
+        return self._motion_cache[key]
+
+    def _explained(self, oid: str, interval: tuple[float, float], tense: str) -> Any:
+        """One motion explained by the five actions (cached by object, interval, tense)."""
+        key = (oid, interval, tense)
+        if key not in self._explained_cache:
+            self._explained_cache[key] = classify_motion(
+                self.tracker, self.frames, self._times, self.world, oid, interval, tense)
+        return self._explained_cache[key]
 
     def _allowed(self, v: str, preds: list[Predicate], clause: Clause) -> list[str]:
         """The objects the description of ``v`` can denote (the world model's symbols)."""

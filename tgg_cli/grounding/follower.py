@@ -15,6 +15,8 @@ import numpy as np
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
 UNSEEN_FRAMES = 3    # unseen this many frames before a window -> the object starts it unseen
+MIN_FIT = 0.01       # P(class)·P(colour) below this: the detection is not the object (both
+                     # wrong: at the 0.05 floors, 0.0025), whatever the distance
 
 
 def objects_at(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
@@ -43,8 +45,9 @@ class ObjectFollower:
     """Follows each world object through the detections, frame by frame.
 
     Each object starts at its known initial pose and is associated with the nearest
-    unclaimed non-hand detection whose class is compatible (greedy assignment on a
-    distance scaled by the class probability).  The gate widens by ``gate_growth``
+    unclaimed non-hand detection whose class and colour are compatible (greedy
+    assignment on a distance divided by √(P(class) · P(colour)) of the detection
+    being the object as the world model describes it).  The gate widens by ``gate_growth``
     for every frame the object went unseen (occluded by the hand, carried), so an
     object put down elsewhere is picked up again.  The plan needs where the objects
     are now, not where they started; a description of the present ties tracks to
@@ -89,7 +92,12 @@ class ObjectFollower:
                 self.missed_ += 1
                 continue
             c = np.array([d.centre for d in dets], dtype=float)
-            pc = np.array([[max(d.cls.get(o.cls, 0.0), 0.05) for d in dets] for o in world])
+            # the world model's class and colour of each object against each detection's
+            # (an unknown colour does not constrain)
+            pc = np.array([[max(d.cls.get(o.cls, 0.0), 0.05)
+                            * (max(d.colour.get(o.colour, 0.0), 0.05)
+                               if o.colour and d.colour and o.colour in d.colour else 1.0)
+                            for d in dets] for o in world])
             dist = np.linalg.norm(pos[:, None, :] - c[None, :, :], axis=2)
             cost = dist / np.sqrt(pc)
             limit = self.gate + self.gate_growth * self.missed_
@@ -97,7 +105,7 @@ class ObjectFollower:
             used = np.zeros(len(dets), bool)
             for flat in np.argsort(cost, axis=None):
                 i, j = divmod(int(flat), len(dets))
-                if seen[i] or used[j] or dist[i, j] > limit[i]:
+                if seen[i] or used[j] or dist[i, j] > limit[i] or pc[i, j] < MIN_FIT:
                     continue
                 pos[i], seen[i], used[j] = c[j], True, True
             self.missed_ = np.where(seen, 0, self.missed_ + 1)

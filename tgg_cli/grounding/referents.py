@@ -220,7 +220,8 @@ def name_words(clause: Clause, world: Sequence[WorldObject]) -> dict[str, list[s
 def name_mask(d: Mapping[str, float], words: Sequence[str],
               objects: Mapping[str, WorldObject]) -> dict[str, float]:
     """Zero the objects whose known name lacks one of ``words``; objects without a
-    name are not constrained (what they are called is unknown)."""
+    name are not constrained (what they are called is unknown).  When that would zero
+    every candidate, the words narrow nothing (they are another name of the class)."""
     out = dict(d)
     if not words:
         return out
@@ -228,6 +229,10 @@ def name_mask(d: Mapping[str, float], words: Sequence[str],
         o = objects.get(oid)
         if o is not None and o.name and not all(w in o.name.lower().split() for w in words):
             out[oid] = 0.0
+    if not any(p > 0 for p in out.values()):
+        # no candidate is called that: the word names the class ("the green mug" for a
+        # green cup called "cup"), and narrows nothing
+        return dict(d)
     return out
 
 

@@ -361,6 +361,33 @@ class SentenceTracker:
             llr = min(llr, x)
         return res, llr
 
+    def explain(self, frames: Sequence[FrameDetections] | DetectionLattice,
+                patient: list[Predicate], events: Sequence[str], world: list[WorldObject], *,
+                window: tuple[float, float] | None = None, tense: str = "past",
+                allowed: Collection[str] | None = None) -> dict[str, float]:
+        """How well each of ``events`` explains what happened to the patient ``y``.
+
+        ``patient`` describes ``y`` (e.g. ``[Object(y)]``); for each event name E the
+        form ``Human(x) ∧ E(x, y) ∧ patient`` is scored against the null hypothesis
+        as in :meth:`event_evidence`, the null (the same form without the event)
+        computed once.  Returns event name -> LLR [nats].
+        """
+        lat = self.lattice(frames)
+        null = [Predicate("Human", ("x",))] + list(patient)
+        res0 = self.ground(lat, null, world, window=window)
+        ids = [o.id for o in world] if allowed is None else list(allowed)
+        s0 = max((res0.scores.get("y", {}).get(o, -np.inf) for o in ids), default=-np.inf)
+        out: dict[str, float] = {}
+        for name in events:
+            if name not in self.events:
+                out[name] = -np.inf
+                continue
+            form = null + [Predicate(name, ("x", "y"), tense)]
+            res = self.ground(lat, form, world, window=window)
+            s1 = max((res.scores.get("y", {}).get(o, -np.inf) for o in ids), default=-np.inf)
+            out[name] = float(s1 - s0) if np.isfinite(s1) and np.isfinite(s0) else -np.inf
+        return out
+
     def action_scores(self, frames: Sequence[FrameDetections] | DetectionLattice,
                       world: list[WorldObject], *, window: tuple[float, float] | None = None
                       ) -> dict[str, dict[str, float]]:

@@ -1,0 +1,88 @@
+"""Which objects did an event: motions from followed detections, one hand at a time."""
+
+from __future__ import annotations
+
+from tgg_cli.grounding.events import Explained, motion_intervals, one_hand
+from tgg_cli.recording.types import Detection, FrameDetections, WorldObject
+
+FPS = 15.0
+
+
+def _det(c, cls="cup"):
+    p = dict.fromkeys(("fruit", "cup", "box", "can", "hand"), 0.0)
+    p[cls] = 1.0
+    return Detection((0, 0, 1, 1), p, {"red": 1.0}, {"small": 1.0}, c, (0.06,) * 3, 0.9)
+
+
+def _world():
+    return [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, -0.1), (0.06,) * 3),
+            WorldObject("o2", "box", "red", "large", (0.8, 0.3, -0.1), (0.1,) * 3)]
+
+
+def _frames(o1_at, n=90, hidden=()):
+    """o1 where ``o1_at(k)`` says (None: not detected), o2 always at rest."""
+    out = []
+    for k in range(n):
+        dets = [_det((0.8, 0.3, -0.1), "box")]
+        c = o1_at(k)
+        if c is not None and k not in hidden:
+            dets.append(_det(c))
+        out.append(FrameDetections(k / FPS, dets))
+    return out
+
+
+def test_objects_at_rest_did_nothing():
+    frames = _frames(lambda k: (0.7, 0.0, -0.1))
+    assert motion_intervals(_world(), frames, 0.0, frames[-1].t) == {"o1": [], "o2": []}
+
+
+def test_a_slide_is_one_motion():
+    # frames 30-50: o1 slides 20 cm along y
+    def at(k):
+        return (0.7, 0.01 * min(max(k - 30, 0), 20), -0.1)
+
+    m = motion_intervals(_world(), _frames(at), 0.0, 89 / FPS)
+    assert m["o2"] == [] and len(m["o1"]) == 1
+    a, b = m["o1"][0]
+    assert 1.8 <= a <= 2.3 and 3.0 <= b <= 3.6
+
+
+def test_taken_carried_and_put_back_is_two_motions():
+    # o1 disappears into the hand for frames 25-60 and comes back 1 cm away
+    def at(k):
+        return (0.7, 0.0 if k < 25 else 0.01, -0.1)
+
+    m = motion_intervals(_world(), _frames(at, hidden=range(25, 61)), 0.0, 89 / FPS)
+    assert len(m["o1"]) == 2 and m["o1"][0][1] == m["o1"][1][0]
+
+
+def test_held_from_the_start_then_put_down_is_one_motion():
+    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, 0.1), (0.06,) * 3),
+             _world()[1]]
+
+    def at(k):
+        return (0.7, 0.1, -0.1)
+
+    m = motion_intervals(world, _frames(at, hidden=range(0, 30)), 0.0, 89 / FPS)
+    assert len(m["o1"]) == 1 and m["o1"][0][0] < 0.2
+
+
+def test_a_brief_miss_is_not_a_motion():
+    frames = _frames(lambda k: (0.7, 0.0, -0.1), hidden={40})
+    assert motion_intervals(_world(), frames, 0.0, frames[-1].t)["o1"] == []
+
+
+def test_one_hand_drops_the_borrowed_motion():
+    actor = Explained("o1", (1.0, 3.0), {"Slide": 90.0, "PickUp": 10.0})
+    nudged = Explained("o2", (1.2, 2.8), {"Slide": 60.0, "PickUp": 5.0})
+    later = Explained("o3", (5.0, 7.0), {"Slide": 60.0, "PickUp": 5.0})
+    kept = one_hand([actor, nudged, later], [actor, nudged, later], "Slide")
+    assert [c.object for c in kept] == ["o1", "o3"]
+    close = Explained("o2", (1.2, 2.8), {"Slide": 85.0, "PickUp": 5.0})
+    assert len(one_hand([actor, close], [actor, close], "Slide")) == 2   # a question
+
+
+def test_an_action_counts_within_the_margin_of_the_best():
+    e = Explained("o1", (1.0, 3.0), {"PickUp": 100.0, "PutDown": 95.0, "Slide": 20.0})
+    assert e.did("PickUp", 30.0, 12.0) and e.did("PutDown", 30.0, 12.0)
+    assert not e.did("Slide", 30.0, 12.0)
