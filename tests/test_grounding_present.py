@@ -117,18 +117,27 @@ def test_world_object_name_round_trips():
     assert "name" not in bare.to_json() and WorldObject.from_json(bare.to_json()) == bare
 
 
-def test_a_specific_noun_narrows_by_name_but_the_class_word_does_not():
+def test_a_noun_of_a_kind_narrows_by_name_but_a_synonym_of_the_class_does_not():
+    # fruit nouns name kinds (a lemon is not a lime); cup nouns are synonyms (a mug is a
+    # cup, whatever the world model calls each one)
     world = [WorldObject("o1", "cup", "red", "large", (0.70, 0.2, -0.10), (0.09, 0.09, 0.1),
                          name="mug"),
              WorldObject("o2", "cup", "green", "small", (0.70, -0.2, -0.11), (0.064, 0.064, 0.07),
-                         name="cup")]
+                         name="cup"),
+             WorldObject("o3", "fruit", "yellow", "small", (0.85, 0.2, -0.11), (0.06,) * 3,
+                         name="lemon"),
+             WorldObject("o4", "fruit", "yellow", "small", (0.85, -0.2, -0.11), (0.06,) * 3,
+                         name="yellow apple")]
     frames = [FrameDetections(k / 15, [
         det((0.70, 0.2, -0.10), "cup", "red", "large", (0.09, 0.09, 0.1)),
-        det((0.70, -0.2, -0.11), "cup", "green", "small", (0.064, 0.064, 0.07))])
+        det((0.70, -0.2, -0.11), "cup", "green", "small", (0.064, 0.064, 0.07)),
+        det((0.85, 0.2, -0.11), "fruit", "yellow", "small", (0.06,) * 3),
+        det((0.85, -0.2, -0.11), "fruit", "yellow", "small", (0.06,) * 3)])
         for k in range(30)]
-    for text, expect in (("The mug is mine.", {"o1"}), ("The cups are mine.", {"o1", "o2"}),
-                         ("The glass is mine.", {"o1", "o2"})):   # no object is called a glass
+    for text, expect in (("The lemon is mine.", {"o3"}), ("The fruit is mine.", {"o3", "o4"}),
+                         ("The cups are mine.", {"o1", "o2"}),
+                         ("The mug is mine.", {"o1", "o2"})):
         g = TemporalGrounder(world, frames)
         g.step(Utterance(frames[-1].t, text))
-        b = g.state.belief("Mine", ["o1", "o2"])
+        b = g.state.belief("Mine", ["o1", "o2", "o3", "o4"])
         assert {o for o, p in b.items() if p > 0.8} == expect, (text, b)

@@ -28,7 +28,7 @@ from tgg_cli.language.forms import (
     Predicate,
     is_fact,
 )
-from tgg_cli.language.lexicon import lookup
+from tgg_cli.language.lexicon import KIND_NOUN_CLASSES, lookup
 from tgg_cli.language.semantics import fact_name, singular
 from tgg_cli.recording.types import OBJECT_CLASSES, WorldObject
 from tgg_cli.tracker.predicates import CLASS_OF, SIZE_OF
@@ -192,8 +192,9 @@ def world_model_distributions(preds: Sequence[Predicate], world: Sequence[WorldO
 # --- names ----------------------------------------------------------------------------------
 def name_words(clause: Clause, world: Sequence[WorldObject]) -> dict[str, list[str]]:
     """Variable -> the words of its noun phrase that are part of some object's name:
-    words the grammar does not know ("cracker" in "the cracker box") and specific
-    nouns of a class ("the lemon", "the mug"; never the class's own word)."""
+    words the grammar does not know ("cracker" in "the cracker box") and nouns of a
+    kind ("the lemon": ``lexicon.KIND_NOUN_CLASSES``; never the class's own word, and
+    never a synonym of it: "the mug" is any cup, whatever the cups are called)."""
     named = [o.name.lower().split() for o in world if o.name]
     if not named or clause.tree is None:
         return {}
@@ -207,7 +208,7 @@ def name_words(clause: Clause, world: Sequence[WorldObject]) -> dict[str, list[s
             e = lookup(w)
             if e.category == "NOUN" and e.name in STATIC and e.form == "pl":
                 w = singular(w)
-            specific = e.category == "NOUN" and e.name in STATIC - {"Object"} \
+            specific = e.category == "NOUN" and e.name in KIND_NOUN_CLASSES \
                 and w != e.name.lower()
             if not (e.category == "UNK" and fact_name(singular(w)) not in facts) \
                     and not specific:

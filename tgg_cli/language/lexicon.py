@@ -168,6 +168,9 @@ _noun("Fruit", "fruit/fruits apple/apples banana/bananas lemon/lemons pear/pears
                "peach/peaches plum/plums lime/limes kiwi/kiwis mango/mangos "
                "tangerine/tangerines grapefruit/grapefruits nectarine/nectarines")
 _noun("Cup", "cup/cups mug/mugs glass/glasses beaker/beakers tumbler/tumblers")
+# classes whose nouns name distinct kinds (an apple is not a lemon); the nouns of the
+# other classes are synonyms (a mug is a cup, a crate a box, a tin a can)
+KIND_NOUN_CLASSES = frozenset({"Fruit"})
 # blocks are boxes: the detector's class for a cuboid (CALVIN's blocks, paper's "block")
 _noun("Box", "box/boxes carton/cartons package/packages packet/packets crate/crates "
              "block/blocks cube/cubes brick/bricks")
