@@ -319,8 +319,9 @@ def superlative_log_score(lat: DetectionLattice, name: str, scale: float) -> np.
         key = -key
 
     def margin(k: np.ndarray) -> np.ndarray:
-        others = np.where(obj[:, None, :], k[:, None, :], -np.inf)
-        D = k.shape[1]
+        T, D = k.shape
+        # others[t, i, j]: detection j's key as a rival of detection i (not itself)
+        others = np.broadcast_to(np.where(obj, k, -np.inf)[:, None, :], (T, D, D)).copy()
         others[:, np.arange(D), np.arange(D)] = -np.inf
         best_other = others.max(axis=2)
         m = k - best_other
