@@ -109,3 +109,26 @@ def test_cli_missing_corpus_is_a_clear_error(tmp_path):
     r = runner.invoke(app, ["eval", "corpus", str(tmp_path / "nothing"), "--no-build"])
     assert r.exit_code == 2
     assert "tgg corpus build" in r.output
+
+
+def test_each_set_reports_refused_right_and_wrong_actions():
+    from tgg_cli.evaluation.runner import EvalReport
+
+    def ep(name, set_, well, status, correct, wrong):
+        return {"episode": name, "set": set_, "kind": "short" if set_ == "corpus" else "spec",
+                "construction": [], "expected": {"action": "pick-up", "targets": ["o1"]},
+                "well_posed": well, "status": status, "correct": correct,
+                "wrong_action": wrong, "stage": None, "seconds": 0.1}
+
+    eps = [ep("s1", "corpus", True, "ok", True, False),
+           ep("s2", "corpus", True, "ok", False, True),           # acted on the wrong object
+           ep("a1", "adversarial", False, "no-referent", True, False),
+           ep("a2", "adversarial", False, "ok", False, True),     # acted: should have refused
+           ep("a3", "adversarial", True, "ambiguous", False, False)]
+    doc = EvalReport(eps, 1.0, False, sets=["corpus", "adversarial"]).to_json()
+    assert doc["accuracy"]["all"] == 0.5 and doc["episodes"] == 2     # the first set's
+    adv = doc["sets"]["adversarial"]
+    assert adv["refused_right"] == 0.5 and adv["wrong_actions"] == 1
+    assert adv["ill_posed"] == 2 and adv["well_posed_accuracy"] == 0.0
+    assert doc["sets"]["corpus"]["wrong_action_episodes"] == ["s2"]
+    assert doc["wrong_actions"] == 2

@@ -40,8 +40,10 @@ class EvalReport:
     by_kind: dict[str, dict[str, Any]] = field(default_factory=dict)
     sets: list[str] = field(default_factory=list)
 
-    def accuracy(self, key: Callable[[dict[str, Any]], bool] | None = None) -> dict[str, Any]:
-        eps = [e for e in self.episodes if key is None or key(e)]
+    def accuracy(self, key: Callable[[dict[str, Any]], bool] | None = None,
+                 episodes: list[dict[str, Any]] | None = None) -> dict[str, Any]:
+        eps = [e for e in (self.episodes if episodes is None else episodes)
+               if key is None or key(e)]
         return rate(sum(e["correct"] for e in eps), len(eps))
 
     def set_figures(self, name: str) -> dict[str, Any]:
@@ -65,15 +67,18 @@ class EvalReport:
     def to_json(self) -> dict[str, Any]:
         main = self.sets[0] if self.sets else ""
         eps = [e for e in self.episodes if e.get("set", "") == main] or self.episodes
-        acc = {"all": self.accuracy(), "short": self.accuracy(lambda e: e["kind"] == "short"),
-               "long": self.accuracy(lambda e: e["kind"] == "long")}
+        # the top-level figures are the first set's (the paper-shaped corpus when given
+        # first); every set has its own line in "sets"
+        acc = {"all": self.accuracy(episodes=eps),
+               "short": self.accuracy(lambda e: e["kind"] == "short", eps),
+               "long": self.accuracy(lambda e: e["kind"] == "long", eps)}
         per_action: dict[str, Any] = {}
         for a in sorted({e["expected"]["action"] for e in eps}):
-            per_action[a] = self.accuracy(lambda e, a=a: e["expected"]["action"] == a)
+            per_action[a] = self.accuracy(lambda e, a=a: e["expected"]["action"] == a, eps)
         per_cons: dict[str, Any] = {}
         for c in sorted({c for e in eps for c in e["construction"]}):
-            per_cons[c] = self.accuracy(lambda e, c=c: c in e["construction"])
-        sims = [e for e in eps if e.get("sim_success") is not None]
+            per_cons[c] = self.accuracy(lambda e, c=c: c in e["construction"], eps)
+        sims = [e for e in eps if e.get("sim_success") is not None]   # the first set's
         sim = rate(sum(bool(e["sim_success"]) for e in sims), len(sims))
         stages: dict[str, int] = defaultdict(int)
         for e in eps:
