@@ -145,6 +145,10 @@ def evaluate_episode(path: str, simulate: bool = True, well_posed: bool = True,
         return {**base, "got": None, "status": "error", "correct": False, "wrong_action": False,
                 "stage": "parse", "detail": str(e), "seconds": time.perf_counter() - t0,
                 "sim_success": None}
+    except Exception as e:  # noqa: BLE001 - a bug in one episode is that episode's failure
+        return {**base, "got": None, "status": "error", "correct": False, "wrong_action": False,
+                "stage": "bug", "detail": f"{type(e).__name__}: {e}",
+                "seconds": time.perf_counter() - t0, "sim_success": None}
     return _score(base, rec, world, report, ann, simulate, t0)
 
 
