@@ -244,3 +244,25 @@ def test_a_coast_carries_on_its_own_detection_only():
     plain = SentenceTracker(coast_appearance=0.0)._transitions(lat, 0.15)(1, 2)[0]
     assert full[red, coast] < plain[red, coast] - 3.0
     assert full[yellow, coast] == pytest.approx(plain[yellow, coast], abs=0.2)
+
+
+def test_explain_tells_the_action_done_to_an_object(tracker):
+    """The null hypothesis per object: of the five actions, the one done to the target
+    explains its frames best, and better than the background (LLR > 0)."""
+    events = ["PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom"]
+    right = 0
+    for k, action in enumerate(events):
+        clip = generate_clip(action, seed=700 + k, miss_rate=0.0, occluded_miss_rate=0.0)
+        oid = clip.script[0][1]
+        llr = tracker.explain(clip.frames, [Predicate("Object", ("y",))], events, clip.world,
+                              allowed=[oid])
+        print(action, {e: round(x, 1) for e, x in llr.items()})
+        assert llr[action] > 0
+        right += max(llr, key=llr.get) == action
+    assert right >= 4
+    # the same form against the null, as one call
+    clip = generate_clip("Slide", seed=720, miss_rate=0.0, occluded_miss_rate=0.0)
+    form = [Predicate("Human", ("x",)), Predicate("Slide", ("x", "y"), "past"),
+            Predicate("Object", ("y",))]
+    _, x = tracker.event_evidence(clip.frames, form, clip.world, allowed=[clip.script[0][1]])
+    assert x > 0

@@ -26,6 +26,7 @@ import numpy as np
 
 from tgg_cli.errors import GroundingError, InputError
 from tgg_cli.grounding.follower import UNSEEN_FRAMES, ObjectFollower
+from tgg_cli.grounding.referents import EventTest
 from tgg_cli.language.forms import Predicate
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
@@ -241,3 +242,59 @@ def one_hand(done: list[Explained], explained: list[Explained], event: str,
         if not beaten:
             keep.append(c)
     return keep
+
+
+class EventWitness:
+    """The event test over one recording, its motions and explanations cached (every
+    command of a recording asks about the same frames)."""
+
+    def __init__(self, tracker: Any, world: list[WorldObject],
+                 frames: Sequence[FrameDetections]) -> None:
+        self.tracker, self.world, self.frames = tracker, list(world), list(frames)
+        self.times = [f.t for f in self.frames]
+        self._motions: dict[tuple[float, float], dict[str, list[tuple[float, float]]]] = {}
+        self._explained: dict[tuple[str, tuple[float, float], str], Explained] = {}
+
+    def motions(self, window: tuple[float, float]) -> dict[str, list[tuple[float, float]]]:
+        key = (round(window[0], 6), round(window[1], 6))
+        if key not in self._motions:
+            self._motions[key] = motion_intervals(self.world, self.frames, *window)
+        return self._motions[key]
+
+    def explained(self, oid: str, interval: tuple[float, float], tense: str) -> Explained:
+        key = (oid, interval, tense)
+        if key not in self._explained:
+            self._explained[key] = classify_motion(self.tracker, self.frames, self.times,
+                                                   self.world, oid, interval, tense)
+        return self._explained[key]
+
+    def test(self, event: Predicate, v: str, allowed: Sequence[str],
+             window: tuple[float, float], threshold: float) -> EventTest:
+        """Which of the ``allowed`` objects (those the description can denote) did
+        ``event`` in ``window``: a motion of theirs that the event explains, not a
+        simultaneous motion's borrowed evidence (:func:`one_hand`)."""
+        from tgg_cli.grounding.safety import RIVAL_EVENT_MARGIN
+
+        moved = self.motions(window)
+        tense = event.tense or "past"
+        et = EventTest(v, event.name)
+        et.candidates = [self.explained(o, iv, tense) for o in allowed for iv in moved.get(o, [])]
+        # the other objects' motions that overlap a candidate's (for the one-hand rule)
+        for oid, intervals in moved.items():
+            if oid in allowed:
+                continue
+            for iv in intervals:
+                if any(min(iv[1], c.interval[1]) > max(iv[0], c.interval[0])
+                       for c in et.candidates):
+                    et.others.append(self.explained(oid, iv, tense))
+        done = [c for c in et.candidates if c.did(event.name, threshold, RIVAL_EVENT_MARGIN)]
+        done = one_hand(done, et.candidates + et.others, event.name)
+        did: dict[str, float] = {}
+        for c in done:
+            did[c.object] = max(did.get(c.object, -np.inf), c.llr[event.name])
+        et.did = sorted(did, key=lambda o: -did[o])
+        if not et.did:      # a refusal says what was seen instead: every motion explained
+            seen = {(c.object, c.interval) for c in et.others}
+            et.others += [self.explained(o, iv, tense) for o, ivs in moved.items()
+                          if o not in allowed for iv in ivs if (o, iv) not in seen]
+        return et

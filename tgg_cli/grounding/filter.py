@@ -25,19 +25,13 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from tgg_cli.errors import GroundingError, InputError, ParseError, PlanningError
 from tgg_cli.grounding import referents as R
 from tgg_cli.grounding import safety as S
 from tgg_cli.grounding.discourse import Discourse, Pending, pronoun_number
-from tgg_cli.grounding.events import (
-    PERSON_EVENTS,
-    classify_motion,
-    motion_intervals,
-    one_hand,
-)
-from tgg_cli.grounding.follower import UNSEEN_FRAMES, ObjectFollower, objects_at
+from tgg_cli.grounding.events import PERSON_EVENTS, EventWitness
+from tgg_cli.grounding.follower import UNSEEN_FRAMES, ObjectFollower
+from tgg_cli.grounding.plans import plan_command
 from tgg_cli.grounding.report import GroundingReport, GroundingStep
 from tgg_cli.imperative.dcg import DCG, set_variables
 from tgg_cli.imperative.symbols import ACTION_NAMES
@@ -54,7 +48,6 @@ from tgg_cli.language.forms import (
     is_fact,
 )
 from tgg_cli.recording.types import FrameDetections, Utterance, WorldObject
-from tgg_cli.scene import BIN_CENTRE, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 from tgg_cli.tracker.predicates import CLASS_OF, SIZE_OF
 
 
@@ -130,8 +123,7 @@ class TemporalGrounder:
         self._parser = parser
         self.steps_: list[GroundingStep] = []
         self.discourse_ = Discourse()
-        self._motion_cache: dict[tuple[float, float], dict[str, list[tuple[float, float]]]] = {}
-        self._explained_cache: dict[tuple[str, tuple[float, float], str], Any] = {}
+        self._witness: EventWitness | None = None
         self.fact_evidence_: dict[str, dict[str, Any]] = {}
 
     # -- factors, loaded when first needed -------------------------------------------------
@@ -148,6 +140,13 @@ class TemporalGrounder:
 
             self._tracker = SentenceTracker.load()
         return self._tracker
+
+    @property
+    def witness(self) -> EventWitness:
+        """Which objects did an event (motions and their explanations, cached)."""
+        if self._witness is None:
+            self._witness = EventWitness(self.tracker, self.world, self.frames)
+        return self._witness
 
     def parse(self, text: str) -> ParsedUtterance:
         if self._parser is None:
@@ -263,30 +262,8 @@ class TemporalGrounder:
         if ev_pred is None or not test:
             return out
         v = ev_pred.args[1] if len(ev_pred.args) >= 2 else ev_pred.args[0]
-        allowed = self._allowed(v, preds, clause)
-        moved = self._motions(window)
-        tense = ev_pred.tense or "past"
-        et = R.EventTest(v, ev_pred.name)
-        et.candidates = [self._explained(o, iv, tense) for o in allowed for iv in moved.get(o, [])]
-        # the other objects' motions that overlap a candidate's (for the one-hand rule)
-        for oid, intervals in moved.items():
-            if oid in allowed:
-                continue
-            for iv in intervals:
-                if any(min(iv[1], c.interval[1]) > max(iv[0], c.interval[0])
-                       for c in et.candidates):
-                    et.others.append(self._explained(oid, iv, tense))
-        done = [c for c in et.candidates
-                if c.did(ev_pred.name, self.event_threshold, S.RIVAL_EVENT_MARGIN)]
-        done = one_hand(done, et.candidates + et.others, ev_pred.name)
-        did: dict[str, float] = {}
-        for c in done:
-            did[c.object] = max(did.get(c.object, -np.inf), c.llr[ev_pred.name])
-        et.did = sorted(did, key=lambda o: -did[o])
-        if not et.did:      # a refusal says what was seen instead: every motion explained
-            seen = {(c.object, c.interval) for c in et.others}
-            et.others += [self._explained(o, iv, tense) for o, ivs in moved.items()
-                          if o not in allowed for iv in ivs if (o, iv) not in seen]
+        et = self.witness.test(ev_pred, v, self._allowed(v, preds, clause), window,
+                               self.event_threshold)
         out.event = et
         if et.did:
             # the answer is among the objects that did it: the tracker's distribution
@@ -302,21 +279,6 @@ class TemporalGrounder:
                 out.evidence = {"t0": round(c.interval[0], 3), "t1": round(c.interval[1], 3),
                                 "source": "event"}
         return out
-
-    def _motions(self, window: tuple[float, float]) -> dict[str, list[tuple[float, float]]]:
-        """The objects' motions in a window (cached: every command of a recording asks)."""
-        key = (round(window[0], 6), round(window[1], 6))
-        if key not in self._motion_cache:
-            self._motion_cache[key] = motion_intervals(self.world, self.frames, *window)
-        return self._motion_cache[key]
-
-    def _explained(self, oid: str, interval: tuple[float, float], tense: str) -> Any:
-        """One motion explained by the five actions (cached by object, interval, tense)."""
-        key = (oid, interval, tense)
-        if key not in self._explained_cache:
-            self._explained_cache[key] = classify_motion(
-                self.tracker, self.frames, self._times, self.world, oid, interval, tense)
-        return self._explained_cache[key]
 
     def _allowed(self, v: str, preds: list[Predicate], clause: Clause) -> list[str]:
         """The objects the description of ``v`` can denote (the world model's symbols)."""
@@ -727,36 +689,9 @@ class TemporalGrounder:
             self._plan(step, g.action, targets, g.destination)
 
     # -- the plan --------------------------------------------------------------------------
-    def _destination_point(self, dest: str | None, targets: list[str]
-                           ) -> tuple[float, float, float] | None:
-        if dest is None:
-            return None
-        if dest == "region:bin":
-            return (float(BIN_CENTRE[0]), float(BIN_CENTRE[1]), float(BIN_CENTRE[2]))
-        if dest.startswith("region:on:"):
-            o = self.objects[dest.split(":", 2)[2]]
-            return (o.position[0], o.position[1], o.position[2] + o.extent[2] / 2)
-        # on the table: the free workspace spot farthest from every other object
-        others = [o for o in self.world if o.id not in targets]
-        best, best_d = (0.8, 0.0), -1.0
-        for i in range(8):
-            for j in range(8):
-                x = WORKSPACE_X[0] + (WORKSPACE_X[1] - WORKSPACE_X[0]) * i / 7
-                y = WORKSPACE_Y[0] + (WORKSPACE_Y[1] - WORKSPACE_Y[0]) * j / 7
-                d = min(((x - o.position[0]) ** 2 + (y - o.position[1]) ** 2 for o in others),
-                        default=1.0)
-                if d > best_d:
-                    best, best_d = (x, y), d
-        return (best[0], best[1], TABLE_TOP_Z)
-
     def _plan(self, step: GroundingStep, action: str, targets: list[str], dest: str | None) -> None:
-        from tgg_cli.planning import make_plan
-
-        now = objects_at(self.world, self.frames, step.t)
         try:
-            step.plan = make_plan(action, [now[o] for o in targets], list(now.values()),
-                                  self._destination_point(dest, targets) if action == "place"
-                                  else None)
+            step.plan = plan_command(self.world, self.frames, step.t, action, targets, dest)
         except (PlanningError, InputError) as e:
             step.plan_error = str(e)
 
