@@ -210,7 +210,7 @@ class SentenceTracker:
         self.identity_appearance = identity_appearance
         self.appearance_floor = appearance_floor
         self.coast_appearance = coast_appearance
-        self._lattice_cache: tuple[int, int, DetectionLattice] | None = None
+        self._lattice_cache: tuple[Any, int, DetectionLattice] | None = None
 
     HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
              "p_miss", "p_leave", "continue_gate", "p_stay_unseen", "unseen_base",
@@ -265,12 +265,14 @@ class SentenceTracker:
         """The padded lattice of ``frames`` (cached for the last list seen)."""
         if isinstance(frames, DetectionLattice):
             return frames
-        key = (id(frames), len(frames))
-        if self._lattice_cache is not None and self._lattice_cache[:2] == key:
-            return self._lattice_cache[2]
+        # the cache holds the list itself: an id alone can be reused by a new list once
+        # the old one is freed, which handed a later window an earlier window's lattice
+        c = self._lattice_cache
+        if c is not None and c[0] is frames and c[1] == len(frames):
+            return c[2]
         lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting,
                                            held=self.held_slots)
-        self._lattice_cache = (*key, lat)
+        self._lattice_cache = (frames, len(frames), lat)
         return lat
 
     def ground(self, frames: Sequence[FrameDetections] | DetectionLattice,
