@@ -90,6 +90,8 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
                 what += f" → {s.destination.removeprefix('region:')}"
             if s.question:
                 what = s.question
+            elif s.status != "ok" and s.message:
+                what = s.message       # a refusal: its reason
         elif s.facts:
             what = "; ".join(
                 f"{'¬' if f['negated'] else ''}{f['fact']}: "
