@@ -103,7 +103,7 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
             what = s.message or ""
         conf = f"{s.confidence:.2f}" if s.confidence is not None else ""
         ev = f"{s.evidence['t0']:.1f}-{s.evidence['t1']:.1f} {s.evidence['source']}" \
-            if s.evidence else ""
+            if s.evidence and s.evidence.get("t0") is not None else ""
         style = {"ok": "green", "ambiguous": "yellow"}.get(s.status, "red")
         row = [f"{s.t:.1f}", s.utterance, f"[{style}]{s.status}[/]", what, conf, ev]
         if sims:

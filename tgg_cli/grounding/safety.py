@@ -86,6 +86,8 @@ def event_verdict(test: EventTest, description: str, objects: Mapping[str, World
     past, being = EVENT_WORDS.get(test.event, (test.event, test.event))
     if not test.did:
         reason = f"I saw no {description} {being}"
+        evidence: dict = {"event_test": test.to_json(), "t0": None, "t1": None,
+                          "source": "no event"}
         seen = [c for c in test.candidates + test.others if c.llr]
         if seen:
             c = max(seen, key=lambda c: c.llr[c.best])
@@ -93,7 +95,9 @@ def event_verdict(test: EventTest, description: str, objects: Mapping[str, World
             what = describe(o) if o is not None else c.object
             reason += (f"; I saw {what} {EVENT_WORDS.get(c.best, (c.best,))[0]} at "
                        f"{c.interval[0]:.1f}–{c.interval[1]:.1f} s")
-        return Verdict("no-referent", reason, None, {"event_test": test.to_json()})
+            evidence.update(t0=round(c.interval[0], 3), t1=round(c.interval[1], 3),
+                            source="seen instead", object=c.object, event=c.best)
+        return Verdict("no-referent", reason, None, evidence)
     if singular and len(test.did) >= 2:
         return ambiguous_between(test.did, objects,
                                  (f"both {test.did[0]} and {test.did[1]} were {past}" if len(test.did) == 2 else f"{', '.join(test.did)} were all {past}"),
