@@ -260,9 +260,3 @@ def test_explain_tells_the_action_done_to_an_object(tracker):
         assert llr[action] > 0
         right += max(llr, key=llr.get) == action
     assert right >= 4
-    # the same form against the null, as one call
-    clip = generate_clip("Slide", seed=720, miss_rate=0.0, occluded_miss_rate=0.0)
-    form = [Predicate("Human", ("x",)), Predicate("Slide", ("x", "y"), "past"),
-            Predicate("Object", ("y",))]
-    _, x = tracker.event_evidence(clip.frames, form, clip.world, allowed=[clip.script[0][1]])
-    assert x > 0

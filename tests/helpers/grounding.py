@@ -64,18 +64,6 @@ class ScriptedTracker:
                                 and s[3] <= t1 + 1e-6 for s in self.events) else -10.0)
                 for e in events}
 
-    def event_evidence(self, frames, predicates, world, window, allowed=None):
-        """The null hypothesis as the real tracker's: +50 nats when a scripted event
-        of the form happened to an allowed object in the window, else -10."""
-        res = self.ground(frames, predicates, world, window)
-        ids = {o.id for o in world} if allowed is None else set(allowed)
-        t0, t1 = window
-        names = {p.name for p in predicates if p.name in EVENTS and not p.negated}
-        hit = [e for e in self.events if e[0] in names and e[1] in ids
-               and e[2] >= t0 and e[3] <= t1]
-        if hit:
-            res.event_span = hit[-1][2:]
-        return res, (50.0 if hit else -10.0)
 
 
 def scripted_frames(world=None, events=(), t_end=10.0, fps=15.0):

@@ -17,13 +17,10 @@ from typing import TYPE_CHECKING, Any
 
 from tgg_cli.grounding.referents import phrases
 from tgg_cli.language.forms import Clause
+from tgg_cli.language.lexicon import lookup
 
 if TYPE_CHECKING:
     from tgg_cli.grounding.report import GroundingStep
-
-PLURAL_PRONOUNS = frozenset({"them", "those", "these", "both", "they", "all"})
-SINGULAR_PRONOUNS = frozenset({"it", "that", "this", "one"})
-
 
 @dataclass
 class Antecedent:
@@ -83,8 +80,10 @@ class Discourse:
 def pronoun_number(clause: Clause, var: str) -> str:
     """"plural" / "singular" / "any" for the pronoun that introduces ``var``.
 
-    The number comes from the parser (``clause.plural``) and from the pronoun's own
-    word in the phrase tree ("them", "both" are plural; "it", "that one" singular).
+    The number comes from the parser (``clause.plural``) and from the lexicon's entries
+    for the phrase's words: a plural pronoun or determiner ("them", "those", "both")
+    makes it plural; a singular pronoun ("it") or the pro-noun "one" ("that one")
+    singular.
     """
     if var in clause.plural:
         return "plural"
@@ -92,9 +91,10 @@ def pronoun_number(clause: Clause, var: str) -> str:
         for ph in phrases(clause.tree):
             if ph.var != var:
                 continue
-            words = {w.lower() for w in ph.words}
-            if words & PLURAL_PRONOUNS:
+            entries = [lookup(w.lower()) for w in ph.words]
+            if any(e.category in ("PRON", "DET") and e.form == "pl" for e in entries):
                 return "plural"
-            if words & SINGULAR_PRONOUNS:
+            if any((e.category == "PRON" or (e.category == "NOUN" and e.name == "Object"))
+                   and e.form != "pl" for e in entries):
                 return "singular"
     return "any"

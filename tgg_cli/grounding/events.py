@@ -7,7 +7,7 @@ are the objects seen to move (:func:`motion_intervals`, from following each obje
 through the detections).  Each candidate's motion is then explained by the sentence
 tracker (:func:`classify_motion`): over the interval, padded by ``PAD`` seconds, the
 event HMM of each of the person's five actions is scored against the background
-(``SentenceTracker.event_evidence``, the patient tied to that object), and the
+(``SentenceTracker.explain``, the patient tied to that object), and the
 object did the described event when that event's log-likelihood ratio is above
 ``safety.EVENT_THRESHOLD`` and within ``safety.RIVAL_EVENT_MARGIN`` of the best
 action's.  On the corpus's 96 seed clips the true action beats every other one by
@@ -17,6 +17,7 @@ at least 12.7 nats and a wrong one trails the best by at least 12.7 nats
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -183,23 +184,24 @@ class Explained:
 
 def classify_motion(tracker: Any, frames: Sequence[FrameDetections], times: Sequence[float],
                     world: list[WorldObject], oid: str, interval: tuple[float, float],
-                    tense: str = "past") -> Explained:
+                    tense: str = "past", follower: ObjectFollower | None = None) -> Explained:
     """Score the five actions on one object's motion interval (padded by ``PAD``).
 
     The tracker runs over the padded interval's frames only, with every object where
     it is at the interval's start (followed through the frames before) and an
     object unseen just before it (in the hand) starting it unseen, as for a
-    description of the present.
+    description of the present.  ``follower``: one already following ``frames`` up to
+    before the interval (it is advanced; a new one when None or past the start).
     """
-    import bisect
-
     a, b = interval[0] - PAD, interval[1] + PAD
     i, j = bisect.bisect_left(times, a), bisect.bisect_right(times, b)
     sub = list(frames[i:j])
     out = Explained(oid, (float(interval[0]), float(interval[1])))
     if len(sub) < 3:
         return out
-    follower = ObjectFollower(world).advance(frames[:i], sub[0].t)
+    if follower is None or follower.t_ >= sub[0].t:
+        follower = ObjectFollower(world)
+    follower.advance(frames, times[i - 1] if i > 0 else -np.inf)
     now, missed = follower.objects(), follower.missed()
     here = [dataclasses.replace(now[o.id], on=None) if missed[o.id] >= UNSEEN_FRAMES
             else now[o.id] for o in world]
@@ -254,6 +256,7 @@ class EventWitness:
         self.times = [f.t for f in self.frames]
         self._motions: dict[tuple[float, float], dict[str, list[tuple[float, float]]]] = {}
         self._explained: dict[tuple[str, tuple[float, float], str], Explained] = {}
+        self._follower = ObjectFollower(self.world)   # advanced from one motion to the next
 
     def motions(self, window: tuple[float, float]) -> dict[str, list[tuple[float, float]]]:
         key = (round(window[0], 6), round(window[1], 6))
@@ -264,8 +267,11 @@ class EventWitness:
     def explained(self, oid: str, interval: tuple[float, float], tense: str) -> Explained:
         key = (oid, interval, tense)
         if key not in self._explained:
+            if self._follower.t_ >= interval[0] - PAD:     # only ever moves forward
+                self._follower = ObjectFollower(self.world)
             self._explained[key] = classify_motion(self.tracker, self.frames, self.times,
-                                                   self.world, oid, interval, tense)
+                                                   self.world, oid, interval, tense,
+                                                   follower=self._follower)
         return self._explained[key]
 
     def test(self, event: Predicate, v: str, allowed: Sequence[str],

@@ -77,10 +77,6 @@ class EventTest:
     others: list[Any] = field(default_factory=list)
     did: list[str] = field(default_factory=list)
 
-    @property
-    def passed(self) -> bool:
-        return bool(self.did)
-
     def to_json(self) -> dict[str, Any]:
         return {"variable": self.variable, "event": self.event, "did": list(self.did),
                 "candidates": [c.to_json() for c in self.candidates],

@@ -66,9 +66,7 @@ def question(a: WorldObject, b: WorldObject) -> str:
             return f"{head}: the {a.size} one or the {b.size} one?"
         left, right = (a, b) if a.position[1] >= b.position[1] else (b, a)
         return f"{head}: the one on the left ({left.id}) or the one on the right ({right.id})?"
-    da = " ".join(w for w in (a.colour, a.cls) if w)
-    db = " ".join(w for w in (b.colour, b.cls) if w)
-    return f"Which one: the {da} or the {db}?"
+    return f"Which one: {describe(a)} or {describe(b)}?"
 
 
 def ambiguous_between(ids: Sequence[str], objects: Mapping[str, WorldObject], reason: str,

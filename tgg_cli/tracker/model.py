@@ -320,49 +320,6 @@ class SentenceTracker:
         world = [dataclasses.replace(o, on=None) if o.id in hidden else o for o in world]
         return trk.ground(lat, predicates, world, window=(frames[0].t, frames[-1].t))
 
-    def event_evidence(self, frames: Sequence[FrameDetections] | DetectionLattice,
-                       predicates: list[Predicate], world: list[WorldObject], *,
-                       window: tuple[float, float] | None = None,
-                       allowed: Collection[str] | None = None) -> tuple[TrackerResult, float]:
-        """Ground a form with an event, and test it against the null hypothesis.
-
-        The null hypothesis of an event reference ("the box I slid") is that nothing
-        of that description did that: the same factorial HMM without its event chains
-        (every event HMM in its background state, whose emission ratio is 0; the
-        tracks re-chosen freely).  The log-likelihood ratio
-
-            LLR = log score of the best joint path with the event
-                  − log score of the best joint path without it        [nats]
-
-        says how much better the best track is explained by the event than by the
-        background.  With ``allowed`` (object ids) both maxima are over the paths whose
-        patient is tied to one of those objects (the symbols the description can
-        denote: "the cup I put down" is not answered by the box that was put down).
-        Returns (the event run's result, LLR); LLR is +inf for a form without an
-        event (nothing to test), -inf when no allowed object has a path.
-        """
-        lat = self.lattice(frames)
-        res = self.ground(lat, predicates, world, window=window)
-        events = [p for p in predicates if p.name in EVENTS and not p.negated
-                  and p.name in self.events]
-        if not events:
-            return res, float("inf")
-        null = [p for p in predicates if p.name not in EVENTS or p.negated]
-        for p in events:
-            v = p.args[1] if len(p.args) >= 2 else p.args[0]
-            if not any(q.args == (v,) for q in null):
-                null.append(Predicate("Object", (v,)))
-        res0 = self.ground(lat, null, world, window=window)
-        ids = [o.id for o in world] if allowed is None else list(allowed)
-        llr = float("inf")
-        for p in events:
-            v = p.args[1] if len(p.args) >= 2 else p.args[0]
-            s1 = max((res.scores.get(v, {}).get(o, -np.inf) for o in ids), default=-np.inf)
-            s0 = max((res0.scores.get(v, {}).get(o, -np.inf) for o in ids), default=-np.inf)
-            x = float(s1 - s0) if np.isfinite(s1) and np.isfinite(s0) else -np.inf
-            llr = min(llr, x)
-        return res, llr
-
     def explain(self, frames: Sequence[FrameDetections] | DetectionLattice,
                 patient: list[Predicate], events: Sequence[str], world: list[WorldObject], *,
                 window: tuple[float, float] | None = None, tense: str = "past",
@@ -370,9 +327,13 @@ class SentenceTracker:
         """How well each of ``events`` explains what happened to the patient ``y``.
 
         ``patient`` describes ``y`` (e.g. ``[Object(y)]``); for each event name E the
-        form ``Human(x) ∧ E(x, y) ∧ patient`` is scored against the null hypothesis
-        as in :meth:`event_evidence`, the null (the same form without the event)
-        computed once.  Returns event name -> LLR [nats].
+        form ``Human(x) ∧ E(x, y) ∧ patient`` is scored against the null hypothesis,
+        the null (the same form without the event) computed once.  Returns event name -> LLR [nats].
+
+        The null hypothesis is the same factorial HMM without the event chain (the
+        event HMM in its background state, whose emission ratio is 0; the tracks
+        re-chosen freely), so LLR = log score of the best joint path whose patient is
+        tied to one of ``allowed`` with the event − the same without it.
         """
         lat = self.lattice(frames)
         null = [Predicate("Human", ("x",))] + list(patient)
