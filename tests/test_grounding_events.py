@@ -19,16 +19,25 @@ def _world():
             WorldObject("o2", "box", "red", "large", (0.8, 0.3, -0.1), (0.1,) * 3)]
 
 
-def _frames(o1_at, n=90, hidden=()):
-    """o1 where ``o1_at(k)`` says (None: not detected), o2 always at rest."""
+def _frames(o1_at, n=90, hidden=(), hand=None):
+    """o1 where ``o1_at(k)`` says (None: not detected), o2 always at rest, a hand where
+    ``hand(k)`` says (None: no hand)."""
     out = []
     for k in range(n):
         dets = [_det((0.8, 0.3, -0.1), "box")]
         c = o1_at(k)
         if c is not None and k not in hidden:
             dets.append(_det(c))
+        h = hand(k) if hand else None
+        if h is not None:
+            dets.append(_det(h, "hand"))
         out.append(FrameDetections(k / FPS, dets))
     return out
+
+
+def _hand_over_o1(first, last):
+    """A hand 10 cm above o1 from frame ``first`` to ``last`` (taking it, putting it down)."""
+    return lambda k: (0.7, 0.0, 0.0) if first <= k <= last else None
 
 
 def test_objects_at_rest_did_nothing():
@@ -52,18 +61,56 @@ def test_taken_carried_and_put_back_is_two_motions():
     def at(k):
         return (0.7, 0.0 if k < 25 else 0.01, -0.1)
 
-    m = motion_intervals(_world(), _frames(at, hidden=range(25, 61)), 0.0, 89 / FPS)
+    frames = _frames(at, hidden=range(25, 61), hand=_hand_over_o1(22, 64))
+    m = motion_intervals(_world(), frames, 0.0, 89 / FPS)
     assert len(m["o1"]) == 2 and m["o1"][0][1] == m["o1"][1][0]
 
 
+def test_out_of_sight_with_no_hand_at_it_is_occluded_not_moved():
+    # the same frames, but the hand is 30 cm away (passing between o1 and the camera)
+    def at(k):
+        return (0.7, 0.0 if k < 25 else 0.01, -0.1)
+
+    far = lambda k: (0.7, 0.3, 0.0) if 22 <= k <= 64 else None  # noqa: E731
+    m = motion_intervals(_world(), _frames(at, hidden=range(25, 61), hand=far), 0.0, 89 / FPS)
+    assert m["o1"] == []
+
+
+def test_an_object_in_the_hand_comes_back_under_the_hand_not_at_a_stray_detection():
+    from tgg_cli.grounding.follower import ObjectFollower
+
+    # o1 is taken at frame 10; the hand carries it 30 cm along y and puts it down at
+    # frame 40; meanwhile (frames 20-30) a stray cup-like detection appears 25 cm away
+    def hand(k):
+        return None if not 8 <= k <= 46 else (0.7, min(0.3, 0.01 * max(0, k - 10)), 0.0)
+
+    frames = []
+    for k in range(50):
+        dets = [_det((0.8, 0.3, -0.1), "box")]
+        if k < 10:
+            dets.append(_det((0.7, 0.0, -0.1)))
+        elif k >= 45:
+            dets.append(_det((0.7, 0.3, -0.1)))
+        if 20 <= k <= 30:
+            dets.append(_det((0.95, 0.0, -0.1)))
+        if hand(k) is not None:
+            dets.append(_det(hand(k), "hand"))
+        frames.append(FrameDetections(k / FPS, dets))
+    f = ObjectFollower(_world()).advance(frames, frames[30].t)
+    assert f.held_[0] and f.missed_[0] > 10         # not the stray detection
+    f.advance(frames, frames[-1].t)
+    assert not f.held_[0] and abs(f.pos_[0][1] - 0.3) < 0.01
+
+
 def test_held_from_the_start_then_put_down_is_one_motion():
-    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, 0.1), (0.06,) * 3),
+    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, 0.1), (0.06,) * 3, on=None),
              _world()[1]]
 
     def at(k):
         return (0.7, 0.1, -0.1)
 
-    m = motion_intervals(world, _frames(at, hidden=range(0, 30)), 0.0, 89 / FPS)
+    m = motion_intervals(world, _frames(at, hidden=range(0, 30), hand=lambda k: (
+        (0.7, 0.1, 0.0) if k <= 32 else None)), 0.0, 89 / FPS)
     assert len(m["o1"]) == 1 and m["o1"][0][0] < 0.2
 
 

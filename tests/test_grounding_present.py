@@ -98,13 +98,20 @@ def _two_boxes(names):
 @pytest.mark.parametrize("names,text,expect", [
     (("cracker box", "gelatin box"), "The cracker box is my snack.", {"o7"}),
     (("cracker box", "gelatin box"), "The gelatin box on the table is my snack.", {"o8"}),
-    ((None, None), "The cracker box is my snack.", {"o7", "o8"}),           # unknown names
-    (("cracker box", "gelatin box"), "The shiny box is my snack.", {"o7", "o8"}),  # no name
+    # a word no object is called and the grammar does not know narrows the reference
+    # in a way the robot cannot follow: not understood, nothing asserted
+    ((None, None), "The cracker box is my snack.", None),
+    (("cracker box", "gelatin box"), "The shiny box is my snack.", None),
 ])
 def test_object_names_narrow_a_reference(names, text, expect):
     world, frames = _two_boxes(names)
     g = TemporalGrounder(world, frames)
-    g.step(Utterance(frames[-1].t, text))
+    step = g.step(Utterance(frames[-1].t, text))
+    if expect is None:
+        word = "cracker" if "cracker" in text else "shiny"
+        assert step.status == "not-understood" and repr(word) in step.message
+        assert not step.facts and not g.state.known("Snack")
+        return
     b = g.state.belief("Snack", ["o7", "o8"])
     assert {o for o, p in b.items() if p > 0.8} == expect, b
 

@@ -56,6 +56,22 @@ def test_an_event_that_did_not_happen_to_the_described_object_is_no_referent():
     assert (s[0].status, s[0].targets) == ("ok", ["o4"])
 
 
+def test_a_relation_the_chosen_object_does_not_stand_in_is_no_referent():
+    # no cup is on a box: the tracker still ranks one cup first
+    _, s = _run([(5.0, "Pick up the cup on the red box.")])
+    assert s[0].status == "no-referent" and "no cup on a red box" in s[0].message
+    assert s[0].evidence["relation"] == "On" and s[0].evidence["p_relation"] < 0.5
+    _, s = _run([(5.0, "Pick up the red cup on the table.")])
+    assert (s[0].status, s[0].targets) == ("ok", ["o4"])
+
+
+def test_an_unknown_word_that_would_narrow_the_reference_is_not_understood():
+    _, s = _run([(5.0, "Pick up the stacked box.")])
+    assert s[0].status == "not-understood" and "'stacked'" in s[0].message
+    _, s = _run([(5.0, "Pick up the cracker box.")])      # part of o1's name
+    assert (s[0].status, s[0].targets) == ("ok", ["o1"])
+
+
 def test_the_same_event_on_two_objects_is_a_question():
     _, s = _run([(8.0, "Pick up the cup I slid.")],
                 events=[("Slide", "o4", 1.0, 2.5), ("Slide", "o5", 4.0, 5.5)])

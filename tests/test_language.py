@@ -358,6 +358,16 @@ def test_unknown_modifier_dropped_in_command():
     assert u.dropped == ["shiny"]
 
 
+def test_a_participle_before_the_noun_is_a_reduced_relative():
+    # "the slid box" is "the box that was slid", not "the box" with a word dropped
+    for text in ("pick up the slid box", "pick up the box that was slid"):
+        (c,) = parse(text).clauses
+        assert c.logical_form == "Human(x) ∧ Slide(x,y) ∧ Box(y)" and c.target == ["y"]
+    u = parse("lift the placed red cup")
+    assert u.clauses[0].logical_form == "Human(x) ∧ PutDown(x,y) ∧ Red(y) ∧ Cup(y)"
+    assert u.dropped == []
+
+
 def test_normalisation():
     base = parse("pick up the red cup").clauses[0].logical_form
     for variant in ("Pick up the RED cup!", "um, pick up the red cup, please",

@@ -16,6 +16,7 @@ class ScriptedTracker:
 
     events: list[tuple[str, str, float, float]] = field(default_factory=list)
     calls: list[tuple[float, float]] = field(default_factory=list)
+    relation_scale: float = 0.015     # [m], as the shipped tracker's
 
     def ground_present(self, frames, predicates, world, unseen=()):
         return self.ground(frames, predicates, world, (frames[0].t, frames[-1].t))

@@ -69,16 +69,20 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
         return {o.id: [] for o in world}
     times = np.array([f.t for f in sel])
     pos = np.empty((len(sel), len(world), 3))
-    hidden = np.zeros((len(sel), len(world)), bool)
-    seen = np.zeros((len(sel), len(world)), bool)
+    missed = np.zeros((len(sel), len(world)))
+    held = np.zeros((len(sel), len(world)), bool)
     for k, f in enumerate(sel):
         follower.advance(sel, f.t)
-        pos[k], hidden[k] = follower.pos_, follower.missed_ >= MISSED_FRAMES
-        seen[k] = follower.missed_ == 0
-    # the detector's noise: positions as a running median over SMOOTH frames, and the
-    # displacement over the last MOVE_LAG seconds (a frame-to-frame step would miss a
-    # slow slide and flag the noise)
-    pos = _running_median(pos, SMOOTH)
+        pos[k], missed[k], held[k] = follower.pos_, follower.missed_, follower.held_
+    seen = missed == 0
+    # out of sight in the hand (an object out of sight with no hand at it is occluded:
+    # the arm or a carried object between it and the camera; it did not move by it)
+    hidden = (missed >= MISSED_FRAMES) & held
+    # the detector's noise: positions as a running median over SMOOTH seen frames (an
+    # unseen object keeps its last pose, and a pose half-hidden just before it goes out
+    # of sight is one outlier), and the displacement over the last MOVE_LAG seconds (a
+    # frame-to-frame step would miss a slow slide and flag the noise)
+    pos = _seen_median(pos, seen, SMOOTH)
     lag = np.searchsorted(times, times - MOVE_LAG, side="left")
     step = np.linalg.norm(pos - pos[lag], axis=2)
     active = (step > MOVE_STEP) | hidden
@@ -113,14 +117,21 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     return out
 
 
-def _running_median(x: np.ndarray, n: int) -> np.ndarray:
-    """Running median over ``n`` frames (centred, edges repeated), shape kept."""
-    if n <= 1 or len(x) < 2:
-        return x
+def _seen_median(pos: np.ndarray, seen: np.ndarray, n: int) -> np.ndarray:
+    """Each object's centre as a running median over the ``n`` frames it was seen in
+    around each frame (centred; the window shrinks at the ends), held through the frames
+    it is unseen.  pos: (frames, objects, 3); seen: (frames, objects)."""
+    out = pos.copy()
     h = n // 2
-    padded = np.concatenate([np.repeat(x[:1], h, 0), x, np.repeat(x[-1:], h, 0)])
-    win = np.lib.stride_tricks.sliding_window_view(padded, n, axis=0)
-    return np.median(win, axis=-1)
+    for i in range(pos.shape[1]):
+        idx = np.flatnonzero(seen[:, i])
+        if not len(idx):
+            continue
+        x = pos[idx, i]
+        sm = np.array([np.median(x[max(0, k - h):k + h + 1], axis=0) for k in range(len(x))])
+        at = np.clip(np.searchsorted(idx, np.arange(len(pos)), side="right") - 1, 0, None)
+        out[:, i] = sm[at]
+    return out
 
 
 def _longest_run(mask: np.ndarray) -> int:

@@ -176,6 +176,16 @@ class TemporalGrounder:
         step = GroundingStep(t, utterance.text, "imperative" if imperative else "declarative", "ok",
                              skipped=list(getattr(parsed, "skipped", []) or [])
                              + list(getattr(parsed, "dropped", []) or []))
+        unknown = R.unknown_modifiers(getattr(parsed, "dropped", []) or [], self.world)
+        if unknown:
+            # "the stacked block": a word that would narrow the reference, which the
+            # robot does not know and no object is called; dropping it could pick the
+            # wrong object
+            step.refuse("not-understood", f"I do not know the word {unknown[0]!r} "
+                        f"(it is not part of any object's name), so I cannot tell which "
+                        f"object is meant")
+            self.steps_.append(step)
+            return step
         for clause in clauses:
             if clause.mood == "declarative":
                 self._declarative(clause, t, step)
@@ -268,8 +278,11 @@ class TemporalGrounder:
         if et.did:
             # the answer is among the objects that did it: the tracker's distribution
             # over them, or (when it favours none of them) their evidence
+            # (a plural, "the cups I moved", is every object that did it: the tracker's
+            # one best track says nothing about the others)
             d = {o: out.dists.get(v, {}).get(o, 0.0) for o in et.did}
-            out.dists[v] = R.normalised(d) or {o: 1.0 / len(et.did) for o in et.did}
+            out.dists[v] = ({o: 1.0 / len(et.did) for o in et.did} if v in clause.plural
+                            else R.normalised(d) or {o: 1.0 / len(et.did) for o in et.did})
             top = max(out.dists[v], key=lambda o: out.dists[v][o])
             if out.evidence is None or top != max(res.distributions.get(v, {top: 1.0}).items(),
                                                   key=lambda kv: kv[1])[0]:
@@ -478,6 +491,59 @@ class TemporalGrounder:
         return S.singular_verdict(ref.dists.get(v, {}), self.objects, self.ambiguity_ratio,
                                   self._description(clause, v))
 
+    def _relations(self, clause: Clause, ref: R.Referents, t: float) -> S.Verdict | None:
+        """A command's target described by a static relation ("the can on the box")
+        must stand in it now, with some object its partner's description can denote:
+        the tracker ranks the candidates against each other, so when no can is on a
+        box it still ranks one first.  The candidates that do not are dropped; when
+        none is left, the verdict says why of the best-ranked one.  (An event
+        reference's relations are the tracker's, over the event.)"""
+        if len(clause.target or []) != 1 or any(p.name in EVENTS for p in clause.predicates):
+            return None
+        v = clause.target[0]
+        rels = R.relation_partners(clause, v)
+        d = ref.dists.get(v, {})
+        cands = sorted((o for o, x in d.items() if x > 0), key=lambda o: -d[o])
+        if not rels or not cands:
+            return None
+        now = self._now(t)
+        for p, other, fixed in rels:
+            if fixed is not None:
+                partners: list[Any] = [fixed]
+            else:
+                partners = [now[o] for o in self._allowed(other, [
+                    q for q in clause.predicates if q.args == (other,)], clause)]
+            fits, first = [], None
+            for o in cands:
+                a = now[o]
+                holds, best = max(((R.relation_holds(p.name, *((a, b) if p.args[0] == v
+                                                              else (b, a)),
+                                                     self.tracker.relation_scale), b)
+                                   for b in partners
+                                   if not (isinstance(b, WorldObject) and b.id == o)),
+                                  key=lambda x: x[0], default=(0.0, None))
+                verdict = S.relation_verdict(a, p.name, self._description(clause, other)
+                                             if fixed is None else fixed, holds, best,
+                                             self._description(clause, v))
+                if verdict is None:
+                    fits.append(o)
+                elif first is None:
+                    first = verdict
+            if not fits:
+                return first
+            cands = fits
+        for table in (ref.dists, ref.members):
+            if v in table:
+                table[v] = {o: (x if o in cands else 0.0) for o, x in table[v].items()}
+        ref.dists[v] = R.normalised(ref.dists[v])
+        return None
+
+    def _now(self, t: float) -> dict[str, WorldObject]:
+        """The world's objects where they are at ``t`` (followed through the frames)."""
+        f = ObjectFollower(self.world)
+        f.advance(self.frames, t)
+        return f.objects()
+
     @staticmethod
     def _singular_head(v: str, clause: Clause) -> bool:
         """A singular NP headed by a class noun ("my fruit"), not a fact noun ("my snack")."""
@@ -659,6 +725,10 @@ class TemporalGrounder:
         conj = R.conjunctions(clause.tree)
         set_vars = set_variables(clause) | set(conj)
         self._exclude(clause, ref)
+        verdict = self._relations(clause, ref, t)
+        if verdict is not None:
+            step.refuse(verdict.status, verdict.reason, verdict.question, verdict.evidence)
+            return
         for v in [k for tv in clause.target or [] for k in (*conj.get(tv, []), tv)]:
             verdict = self._check_reference(v, clause, ref, set_vars)
             if verdict is not None:

@@ -15,7 +15,11 @@ import numpy as np
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
 UNSEEN_FRAMES = 3    # unseen this many frames before a window -> the object starts it unseen
-MIN_FIT = 0.01       # P(class)·P(colour) below this: the detection is not the object (both
+REACH = 0.05         # a hand detection within this of an object's side (horizontally) and
+                     # not below it can hold it [m]
+REACH_ABOVE = 0.3    # ... and at most this far above its centre (holding it from above) [m]
+REACH_FRAMES = 3     # frames around going out of sight in which the hand may take it
+MIN_FIT = 0.02       # P(class)·P(colour) below this: the detection is not the object (both
                      # wrong: at the 0.05 floors, 0.0025), whatever the distance
 
 
@@ -47,24 +51,40 @@ class ObjectFollower:
     Each object starts at its known initial pose and is associated with the nearest
     unclaimed non-hand detection whose class and colour are compatible (greedy
     assignment on a distance divided by √(P(class) · P(colour)) of the detection
-    being the object as the world model describes it).  The gate widens by ``gate_growth``
-    for every frame the object went unseen (occluded by the hand, carried), so an
-    object put down elsewhere is picked up again.  The plan needs where the objects
-    are now, not where they started; a description of the present ties tracks to
-    symbols where the objects are now.  :meth:`advance` only reads frames it has not
-    seen, so following an accruing recording costs O(new frames).
+    being the object as the world model describes it).  An object that goes out of
+    sight with a hand at it (within ``reach`` of its side horizontally, not below it
+    and at most ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going) is in the
+    hand (``held_``): it comes back where the hand puts it, so it is looked for around
+    the hand's last position (the gate widening by ``gate_growth`` for every frame the
+    hand went unseen) and where it was taken from (within ``gate``), and no stray
+    detection elsewhere (a piece of another object, half hidden by the arm) takes its
+    place.  An object that goes out of sight with no hand at it is occluded (the arm,
+    or a carried object, between it and the camera), or moved by a hand not seen: its
+    gate widens by ``gate_growth`` for every frame it went unseen.  An
+    object in the hand at the recording's start (the world model puts it on nothing)
+    starts held.  The plan needs where the objects are now, not where they started;
+    a description of the present ties tracks to symbols where the objects are now.
+    :meth:`advance` only reads frames it has not seen, so following an accruing
+    recording costs O(new frames).
 
     pos_ : array, shape (n_objects, 3) — last seen centres [m], world frame.
     missed_ : array, shape (n_objects,) — frames unseen since.
+    held_ : array of bool, shape (n_objects,) — unseen and in the hand.
     t_ : time of the last frame read [s].
     """
 
     def __init__(self, world: list[WorldObject], *, gate: float = 0.08,
-                 gate_growth: float = 0.03, hand_radius: float = 0.12) -> None:
+                 gate_growth: float = 0.03, hand_radius: float = 0.12,
+                 reach: float = REACH) -> None:
         self.world = list(world)
         self.gate, self.gate_growth, self.hand_radius = gate, gate_growth, hand_radius
+        self.reach = reach
         self.pos_ = np.array([o.position for o in self.world], dtype=float).reshape(-1, 3)
+        self._size = np.full(len(self.world), 0.1)   # last seen horizontal extent [m]
         self.missed_ = np.zeros(len(self.world))
+        self.held_ = np.array([o.on is None for o in self.world], bool)
+        self._hand = np.full((len(self.world), 3), np.nan)   # the holding hand, last seen
+        self._hand_missed = np.zeros(len(self.world))        # frames since it was seen
         self.t_ = -np.inf
         self._n = 0            # frames of the last sequence read
 
@@ -74,23 +94,29 @@ class ObjectFollower:
             self._n == 0 or frames[self._n - 1].t == self.t_) else 0
         if start == 0 and self._n:
             self.__init__(self.world, gate=self.gate, gate_growth=self.gate_growth,
-                          hand_radius=self.hand_radius)
-        world, pos = self.world, self.pos_
+                          hand_radius=self.hand_radius, reach=self.reach)
         k = start
         for f in frames[start:]:
             if f.t > t:
                 break
             k += 1
             self.t_ = f.t
-            hands = [np.asarray(d.centre) for d in f.detections if d.cls.get("hand", 0.0) >= 0.5]
-            # a carried object merges with the hand into one detection: nothing within
-            # hand_radius of a hand is trusted as a resting object's pose
-            dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
-                    and all(np.linalg.norm(np.asarray(d.centre) - h) > self.hand_radius
-                            for h in hands)]
-            if not dets or not len(world):
-                self.missed_ += 1
-                continue
+            self._step(f)
+        self._n = k
+        return self
+
+    def _step(self, f: FrameDetections) -> None:
+        world, pos = self.world, self.pos_
+        hands = np.array([d.centre for d in f.detections if d.cls.get("hand", 0.0) >= 0.5],
+                         dtype=float).reshape(-1, 3)
+        self._follow_hands(hands)
+        # a carried object merges with the hand into one detection: nothing within
+        # hand_radius of a hand is trusted as a resting object's pose
+        dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
+                and all(np.linalg.norm(np.asarray(d.centre) - h) > self.hand_radius
+                        for h in hands)]
+        seen = np.zeros(len(world), bool)
+        if dets and len(world):
             c = np.array([d.centre for d in dets], dtype=float)
             # the world model's class and colour of each object against each detection's
             # (an unknown colour does not constrain)
@@ -99,18 +125,50 @@ class ObjectFollower:
                                if o.colour and d.colour and o.colour in d.colour else 1.0)
                             for d in dets] for o in world])
             dist = np.linalg.norm(pos[:, None, :] - c[None, :, :], axis=2)
+            # in the hand: it comes back under the hand, wherever that went, or where it
+            # was taken from; out of sight otherwise, the gate widens (it may have been
+            # moved by a hand not seen)
+            near_hand = np.linalg.norm(self._hand[:, None, :2] - c[None, :, :2], axis=2)
+            held = self.held_ & np.isfinite(self._hand[:, 0])
+            hand_limit = self.gate + self.gate_growth * self._hand_missed
+            use_hand = held[:, None] & (near_hand <= hand_limit[:, None])
+            dist = np.where(use_hand, np.minimum(dist, near_hand), dist)
+            limit = np.where(held, self.gate, self.gate + self.gate_growth * self.missed_)
             cost = dist / np.sqrt(pc)
-            limit = self.gate + self.gate_growth * self.missed_
-            seen = np.zeros(len(world), bool)
             used = np.zeros(len(dets), bool)
             for flat in np.argsort(cost, axis=None):
                 i, j = divmod(int(flat), len(dets))
-                if seen[i] or used[j] or dist[i, j] > limit[i] or pc[i, j] < MIN_FIT:
+                if seen[i] or used[j] or pc[i, j] < MIN_FIT or not (
+                        dist[i, j] <= limit[i] or use_hand[i, j]):
                     continue
                 pos[i], seen[i], used[j] = c[j], True, True
-            self.missed_ = np.where(seen, 0, self.missed_ + 1)
-        self._n = k
-        return self
+                self._size[i] = max(dets[j].extent[0], dets[j].extent[1])
+        self.missed_ = np.where(seen, 0, self.missed_ + 1)
+        # taken: out of sight with a hand at it, now or within REACH_FRAMES of going
+        if len(hands):
+            d = np.linalg.norm(pos[:, None, :2] - hands[None, :, :2], axis=2)
+            up = hands[None, :, 2] - pos[:, None, 2]
+            can = (d <= self.reach + 0.5 * self._size[:, None]) & (up >= -self.reach) & (
+                up <= REACH_ABOVE)
+            at = can.any(axis=1) & (self.missed_ >= 1) & (
+                self.missed_ <= REACH_FRAMES + 1) & ~self.held_
+            for i in np.flatnonzero(at):
+                self._hand[i] = hands[int(np.argmin(np.where(can[i], d[i], np.inf)))]
+                self._hand_missed[i] = 0
+            self.held_ |= at
+        self.held_ &= ~seen
+
+    def _follow_hands(self, hands: np.ndarray) -> None:
+        """The hand holding each held object: the nearest hand detection to where it
+        was (a hand unseen this frame keeps its last position)."""
+        self._hand_missed += 1
+        if not len(hands):
+            return
+        for i in np.flatnonzero(self.held_ & np.isfinite(self._hand[:, 0])):
+            d = np.linalg.norm(hands - self._hand[i], axis=1)
+            j = int(np.argmin(d))
+            if d[j] <= self.gate + self.gate_growth * self._hand_missed[i] + 0.1:
+                self._hand[i], self._hand_missed[i] = hands[j], 0
 
     def objects(self) -> dict[str, WorldObject]:
         return {o.id: dataclasses.replace(o, position=tuple(float(v) for v in self.pos_[k]))
@@ -118,5 +176,3 @@ class ObjectFollower:
 
     def missed(self) -> dict[str, int]:
         return {o.id: int(m) for o, m in zip(self.world, self.missed_, strict=True)}
-
-

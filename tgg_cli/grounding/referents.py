@@ -23,6 +23,7 @@ from tgg_cli.language.forms import (
     CLASSES,
     COLOURS,
     PROPERTIES,
+    RELATIONS,
     Clause,
     Phrase,
     Predicate,
@@ -31,7 +32,13 @@ from tgg_cli.language.forms import (
 from tgg_cli.language.lexicon import KIND_NOUN_CLASSES, lookup
 from tgg_cli.language.semantics import fact_name, singular
 from tgg_cli.recording.types import OBJECT_CLASSES, WorldObject
-from tgg_cli.tracker.predicates import CLASS_OF, SIZE_OF
+from tgg_cli.tracker.predicates import (
+    CLASS_OF,
+    FIXED_SYMBOLS,
+    SIZE_OF,
+    fixed_box,
+    relation_log_score,
+)
 
 NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
 STATIC = (CLASSES | PROPERTIES) - NON_OBJECT
@@ -214,6 +221,14 @@ def name_words(clause: Clause, world: Sequence[WorldObject]) -> dict[str, list[s
     return out
 
 
+def unknown_modifiers(dropped: Sequence[str], world: Sequence[WorldObject]) -> list[str]:
+    """Of the modifiers the parser dropped (words it does not know, participles before
+    a noun), those that are part of no object's name ("stacked" in "the stacked
+    block"; not "cracker" in "the cracker box" when the box is called that)."""
+    named = [o.name.lower().split() for o in world if o.name]
+    return [w for w in dropped if not any(w.lower() in n for n in named)]
+
+
 def name_mask(d: Mapping[str, float], words: Sequence[str],
               objects: Mapping[str, WorldObject]) -> dict[str, float]:
     """Zero the objects whose known name lacks one of ``words``; objects without a
@@ -275,3 +290,32 @@ def compatibility(d: Mapping[str, float]) -> dict[str, float]:
 def normalised(d: Mapping[str, float]) -> dict[str, float]:
     z = sum(d.values())
     return {o: p / z for o, p in d.items()} if z > 0 else {}
+
+
+# --- static relations, now ------------------------------------------------------------------
+def relation_holds(name: str, a: WorldObject | str, b: WorldObject | str, scale: float) -> float:
+    """P(name(a, b)) from where the two are now: each an object (its followed pose and
+    the world model's extent) or a fixed symbol ("table", "robot", "bin"); the
+    tracker's relation score (``tracker.predicates.relation_log_score``)."""
+    def box(x: WorldObject | str) -> dict[str, Any]:
+        if isinstance(x, str):
+            return fixed_box(x)
+        import numpy as np
+
+        return {"centre": np.asarray(x.position, float), "extent": np.asarray(x.extent, float)}
+
+    return float(math.exp(float(relation_log_score(name, box(a), box(b), scale))))
+
+
+def relation_partners(clause: Clause, v: str) -> list[tuple[Predicate, str, str | None]]:
+    """The static relations of ``v`` in a clause: (predicate, the other variable, its
+    fixed symbol or None), negated ones left out."""
+    fixed = {p.args[0]: FIXED_SYMBOLS[p.name] for p in clause.predicates
+             if p.name in FIXED_SYMBOLS and len(p.args) == 1}
+    out = []
+    for p in clause.predicates:
+        if p.name in RELATIONS and len(p.args) == 2 and v in p.args and not p.negated \
+                and p.args[0] != p.args[1]:
+            other = p.args[1] if p.args[0] == v else p.args[0]
+            out.append((p, other, fixed.get(other)))
+    return out

@@ -35,6 +35,11 @@ EVENT_WORDS = {"PickUp": ("picked up", "being picked up"),
                "Approach": ("approached", "being approached")}
 
 
+RELATION_WORDS = {"On": "on", "Under": "under", "Near": "near", "LeftOf": "left of",
+                  "RightOf": "right of", "InFrontOf": "in front of", "Behind": "behind"}
+RELATION_HOLDS = 0.5        # P(relation) of the chosen object below this: it does not hold
+
+
 @dataclass
 class Verdict:
     """A refusal: ``status`` (ambiguous | no-referent), ``reason``, optional question."""
@@ -144,3 +149,22 @@ def set_verdict(m: Mapping[str, float], objects: Mapping[str, WorldObject], memb
         if top[0][1] < 0.5:
             return Verdict("no-referent", f"no object is known to be {what}", None, ev)
     return None
+
+
+def relation_verdict(target: WorldObject, relation: str, other: str, holds: float,
+                     partner: WorldObject | str | None, description: str) -> Verdict | None:
+    """The chosen object must itself stand in the described relation ("the can on top
+    of the crate"): the tracker ranks the candidates against each other, so when no
+    can is on a crate it still ranks one first.  ``holds``: P(relation) of ``target``
+    with its best partner (``partner``), from where they are now; ``other``: how the
+    partner was described ("box", "table")."""
+    if holds >= RELATION_HOLDS:
+        return None
+    words = RELATION_WORDS.get(relation, relation)
+    near = (f"; {describe(target)} is not {words} "
+            + (f"the {partner}" if isinstance(partner, str) else describe(partner)
+               if partner is not None else f"any {other}"))
+    return Verdict("no-referent", f"I see no {description} {words} a {other}{near}",
+                   None, {"relation": relation, "object": target.id,
+                          "partner": partner if isinstance(partner, str) or partner is None
+                          else partner.id, "p_relation": round(holds, 3)})

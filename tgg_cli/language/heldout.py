@@ -224,7 +224,10 @@ def evaluate_calvin(rows: Iterable[CalvinRow], parse: Callable[[str], ParsedUtte
                     ) -> dict:
     """``calvin_understood`` (in-domain share read right) and
     ``calvin_out_of_domain_rejected`` (out-of-domain share refused as not understood),
-    with the rows that failed."""
+    with the rows that failed.  A parse that dropped a modifier ("remove the stacked
+    block") is refused as the grounding filter refuses it when no object is called by
+    that word (``grounding.referents.unknown_modifiers``; CALVIN's scenes name no
+    object)."""
     n_in = ok_in = n_out = ok_out = 0
     wrong: list[dict] = []
     for row in rows:
@@ -234,6 +237,8 @@ def evaluate_calvin(rows: Iterable[CalvinRow], parse: Callable[[str], ParsedUtte
             parsed, error = None, str(e)
         else:
             error = None
+            if parsed.dropped:
+                parsed, error = None, f"unknown word {parsed.dropped[0]!r}"
         if row.in_domain:
             n_in += 1
             ok = parsed is not None and calvin_understood(row, parsed)

@@ -6,6 +6,7 @@ multi-word tokens; some readings depend on the neighbouring words (its docstring
 
 from __future__ import annotations
 
+from tgg_cli.language.forms import EVENTS
 from tgg_cli.language.lexicon import (
     MAX_MULTI,
     MULTIWORD,
@@ -106,8 +107,21 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
             i += 1
             continue
         elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
+                out[-1][0] == "DET" and _before_noun(words, i + 1) and e.name in EVENTS:
+            # "the slid box" is a reduced relative, "the box that was slid": the
+            # adjectives and the noun first, then the passive clause
+            j = i + 1
+            while lookup(words[j]).category == "ADJ":
+                j += 1
+            out += tokenise(words[i + 1:j + 1])
+            out += [("THAT", "that", Entry("THAT")), ("BE", "was", Entry("BE", None, "past")),
+                    (cat, w, e)]
+            i = j + 1
+            continue
+        elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
                 out[-1][0] == "DET" and _before_noun(words, i + 1):
-            # "the grasped block": a modifier, dropped like an unknown one
+            # a participle of no person's event before a noun: a modifier, dropped
+            # like an unknown one
             cat, e = "UNK", Entry("UNK", None, "participle")
         elif w in NOUN_READINGS and out and out[-1][0] in ("DET", "ADJ"):
             cat = "NOUN"                    # "in the bin": the noun, not "to bin"
