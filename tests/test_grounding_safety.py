@@ -65,6 +65,24 @@ def test_a_relation_the_chosen_object_does_not_stand_in_is_no_referent():
     assert (s[0].status, s[0].targets) == ("ok", ["o4"])
 
 
+def test_a_statement_about_the_objects_on_the_table_leaves_out_one_on_a_box():
+    from tgg_cli.imperative.dcg import DCG
+
+    # the lime lies on the red box; the (scripted) tracker ranks it with the fruit on
+    # the table, as the sentence tracker does when a box is flat
+    world = _world()
+    world[4] = WorldObject("o6", "fruit", "green", "small", (0.8, 0.2, 0.105),
+                           (0.07, 0.07, 0.07), name="lime")
+    g = TemporalGrounder(world, scripted_frames(world, []), dcg=DCG.load(),
+                         tracker=ScriptedTracker([]), plan=False)
+    s = g.step(Utterance(5.0, "The fruit on the table is mine."))
+    assert s.status == "ok" and set(s.facts[0]["referent"]) == {"o7"}
+    s = g.step(Utterance(5.5, "Lift my fruit."))
+    assert (s.status, s.targets) == ("ok", ["o7"])
+    s = g.step(Utterance(6.0, "The fruit on the cup is mine."))
+    assert s.status == "no-referent" and "no fruit on a cup" in s.message and not s.facts
+
+
 def test_an_unknown_word_that_would_narrow_the_reference_is_not_understood():
     _, s = _run([(5.0, "Pick up the stacked box.")])
     assert s[0].status == "not-understood" and "'stacked'" in s[0].message

@@ -491,16 +491,17 @@ class TemporalGrounder:
         return S.singular_verdict(ref.dists.get(v, {}), self.objects, self.ambiguity_ratio,
                                   self._description(clause, v))
 
-    def _relations(self, clause: Clause, ref: R.Referents, t: float) -> S.Verdict | None:
-        """A command's target described by a static relation ("the can on the box")
-        must stand in it now, with some object its partner's description can denote:
-        the tracker ranks the candidates against each other, so when no can is on a
-        box it still ranks one first.  The candidates that do not are dropped; when
-        none is left, the verdict says why of the best-ranked one.  (An event
-        reference's relations are the tracker's, over the event.)"""
-        if len(clause.target or []) != 1 or any(p.name in EVENTS for p in clause.predicates):
+    def _relations(self, clause: Clause, ref: R.Referents, t: float, v: str
+                   ) -> S.Verdict | None:
+        """A referent described by a static relation ("the can on the box", a command's
+        target or a statement's subject) must stand in it now, with some object its
+        partner's description can denote: the tracker ranks the candidates against
+        each other, so when no can is on a box it still ranks one first.  The
+        candidates that do not are dropped; when none is left, the verdict says why of
+        the best-ranked one.  (An event reference's relations are the tracker's, over
+        the event.)"""
+        if any(p.name in EVENTS for p in clause.predicates):
             return None
-        v = clause.target[0]
         rels = R.relation_partners(clause, v)
         d = ref.dists.get(v, {})
         cands = sorted((o for o, x in d.items() if x > 0), key=lambda o: -d[o])
@@ -611,6 +612,11 @@ class TemporalGrounder:
                 step.refuse(verdict.status, verdict.reason, verdict.question, verdict.evidence)
                 return
         conj = R.conjunctions(clause.tree)
+        for v in subjects:
+            verdict = self._relations(clause, ref, t, v) if v not in conj else None
+            if verdict is not None:
+                step.refuse(verdict.status, verdict.reason, verdict.question, verdict.evidence)
+                return
         set_vars = set_variables(clause)
         # one measurement per asserted fact: "the box and the can are my snack" asserts
         # Snack of both conjuncts, fused (max) into one referent
@@ -725,7 +731,8 @@ class TemporalGrounder:
         conj = R.conjunctions(clause.tree)
         set_vars = set_variables(clause) | set(conj)
         self._exclude(clause, ref)
-        verdict = self._relations(clause, ref, t)
+        verdict = self._relations(clause, ref, t, clause.target[0]) \
+            if len(clause.target or []) == 1 else None
         if verdict is not None:
             step.refuse(verdict.status, verdict.reason, verdict.question, verdict.evidence)
             return
