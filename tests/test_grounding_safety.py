@@ -83,6 +83,28 @@ def test_a_statement_about_the_objects_on_the_table_leaves_out_one_on_a_box():
     assert s.status == "no-referent" and "no fruit on a cup" in s.message and not s.facts
 
 
+def test_coordinated_singular_subjects_are_distinct_objects():
+    from tgg_cli.imperative.dcg import DCG
+
+    class Peaked(ScriptedTracker):
+        """Prefers the green cup for every cup, as a tracker's one best track does."""
+
+        def ground(self, frames, predicates, world, window):
+            r = super().ground(frames, predicates, world, window)
+            for v, d in r.distributions.items():
+                w = {o: p * (100.0 if o == "o5" else 1.0) for o, p in d.items()}
+                r.distributions[v] = {o: p / sum(w.values()) for o, p in w.items()}
+            return r
+
+    world = _world()
+    g = TemporalGrounder(world, scripted_frames(world, []), dcg=DCG.load(),
+                         tracker=Peaked([]), plan=False)
+    s = g.step(Utterance(5.0, "The mug and the glass are fragile."))
+    assert {o for o, p in s.facts[0]["referent"].items() if p > 0.9} == {"o4", "o5"}
+    s = g.step(Utterance(5.5, "Put them away."))
+    assert (s.status, sorted(s.targets)) == ("ok", ["o4", "o5"])
+
+
 def test_an_unknown_word_that_would_narrow_the_reference_is_not_understood():
     _, s = _run([(5.0, "Pick up the stacked box.")])
     assert s[0].status == "not-understood" and "'stacked'" in s[0].message

@@ -336,6 +336,7 @@ class TemporalGrounder:
         conj = R.conjunctions(clause.tree)
         names = R.name_words(clause, self.world)
         out = R.Referents(evidence=ev, compat=per.compat, event=per.event)
+        singular_vars: set[str] = set()       # those whose members are their distribution
         for v in variables:
             preds = by_var.get(v, [])
             if any(p.name in R.NON_OBJECT for p in preds if len(p.args) == 1) or v in conj:
@@ -380,9 +381,23 @@ class TemporalGrounder:
             else:
                 out.dists[v] = d
                 out.members[v] = d
+                singular_vars.add(v)
         for v, kids in conj.items():   # "the box and the can": the union of the conjuncts
             m: dict[str, float] = {}
+            # singular conjuncts denote distinct objects ("the mug and the glass" with
+            # two cups: one each, not the likelier cup twice)
+            single = [k for k in kids if k in singular_vars and out.members.get(k)]
+            joint = R.distinct_marginals([out.members[k] for k in single]) \
+                if len(single) >= 2 else None
+            if joint is not None:
+                for k, dk in zip(single, joint, strict=True):
+                    out.dists[k] = out.members[k] = dk
+                for dk in joint:    # the conjuncts' referents are distinct: P's add
+                    for o, p in dk.items():
+                        m[o] = min(1.0, m.get(o, 0.0) + p)
             for k in kids:
+                if joint is not None and k in single:
+                    continue
                 km = out.members.get(k, {})
                 top = sorted(km.values(), reverse=True)
                 # a singular conjunct that singles out its object counts it fully; one
@@ -621,6 +636,18 @@ class TemporalGrounder:
         # one measurement per asserted fact: "the box and the can are my snack" asserts
         # Snack of both conjuncts, fused (max) into one referent
         grouped: dict[tuple[str, bool], dict[str, float]] = {}
+        # "the mug and the glass are fragile": singular subjects of one fact denote
+        # distinct objects (with two cups, one each, not the likelier cup twice); the
+        # marginals of their distinct joint add up
+        singles: dict[tuple[str, bool], list[str]] = {}
+        for a in clause.asserts:
+            v = a.args[0] if a.args else None
+            if v in members and v not in set_vars and v not in conj:
+                singles.setdefault((a.name, a.negated), []).append(v)
+        distinct: dict[str, dict[str, float]] = {}
+        for vs in singles.values():
+            joint = R.distinct_marginals([dists.get(v, {}) for v in vs]) if len(vs) > 1 else None
+            distinct.update(zip(vs, joint or [], strict=False))
         for a in clause.asserts:
             v = a.args[0] if a.args else None
             if v is None or v not in members:
@@ -630,15 +657,16 @@ class TemporalGrounder:
             elif v in ref.compat:
                 # a description of the present: every object that fits it about as well
                 # as the best one is measured as a referent (partial statements fuse)
-                r = R.compatibility(dists.get(v, {}))
+                r = R.compatibility(distinct.get(v) or dists.get(v, {}))
             else:
-                r = dict(dists.get(v, {}))
+                r = dict(distinct.get(v) or dists.get(v, {}))
             if not r or max(r.values()) <= 0.0:
                 step.refuse("no-referent", f"nothing matches the subject of {a}")
                 return
             g = grouped.setdefault((a.name, a.negated), {})
+            add = v in distinct and v not in ref.compat
             for o, p in r.items():
-                g[o] = max(g.get(o, 0.0), p)
+                g[o] = min(1.0, g.get(o, 0.0) + p) if add else max(g.get(o, 0.0), p)
         for (name, negated), r in grouped.items():
             self.state.update(name, {o: r.get(o, 0.0) for o in self.objects}, negated=negated)
             span = ref.evidence if ref.evidence is not None and \
@@ -658,6 +686,10 @@ class TemporalGrounder:
             if plural:
                 ante: dict[str, float] = {}
                 for v in subs:
+                    if v in distinct:       # one object each: their marginals add up
+                        for o, p in distinct[v].items():
+                            ante[o] = min(1.0, ante.get(o, 0.0) + p)
+                        continue
                     mx = max(members[v].values(), default=0.0)
                     for o, p in members[v].items():
                         rel = p / mx if mx > 0 and v not in set_vars else p

@@ -280,6 +280,39 @@ def tempered_distributions(scores: Mapping[str, Mapping[str, float]], n_frames: 
     return out
 
 
+def distinct_marginals(ds: Sequence[Mapping[str, float]], *, keep: int = 6,
+                       floor: float = 1e-4) -> list[dict[str, float]] | None:
+    """Each distribution conditioned on all of them denoting distinct objects.
+
+    ``ds``: the referent distributions of coordinated singular noun phrases ("the mug
+    and the glass").  The joint is P(o_1, …, o_n) ∝ Π d_k(o_k) over assignments of
+    distinct objects; the result is each conjunct's marginal of it.  Each conjunct's
+    candidates are its ``keep`` likeliest objects at least ``floor`` of its best.
+    None when no distinct assignment has weight (nothing to condition on)."""
+    import itertools
+
+    if len(ds) > 4:
+        return None
+    cands = []
+    for d in ds:
+        top = max(d.values(), default=0.0)
+        c = sorted((o for o, p in d.items() if top > 0 and p >= floor * top),
+                   key=lambda o: -d[o])[:keep]
+        cands.append(c)
+    out: list[dict[str, float]] = [dict.fromkeys(d, 0.0) for d in ds]
+    z = 0.0
+    for combo in itertools.product(*cands):
+        if len(set(combo)) < len(combo):
+            continue
+        w = math.prod(d[o] for d, o in zip(ds, combo, strict=True))
+        z += w
+        for k, o in enumerate(combo):
+            out[k][o] += w
+    if z <= 0:
+        return None
+    return [{o: p / z for o, p in m.items()} for m in out]
+
+
 def compatibility(d: Mapping[str, float]) -> dict[str, float]:
     """r(o) = min(1, d(o) / (COMPATIBLE · max d)): an object that fits a description at
     least COMPATIBLE times as well as the best one fits it fully."""
