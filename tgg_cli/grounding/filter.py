@@ -124,6 +124,7 @@ class TemporalGrounder:
         self.steps_: list[GroundingStep] = []
         self.discourse_ = Discourse()
         self._witness: EventWitness | None = None
+        self._now_follower: ObjectFollower | None = None
         self.fact_evidence_: dict[str, dict[str, Any]] = {}
 
     # -- factors, loaded when first needed -------------------------------------------------
@@ -555,10 +556,11 @@ class TemporalGrounder:
         return None
 
     def _now(self, t: float) -> dict[str, WorldObject]:
-        """The world's objects where they are at ``t`` (followed through the frames)."""
-        f = ObjectFollower(self.world)
-        f.advance(self.frames, t)
-        return f.objects()
+        """The world's objects where they are at ``t`` (followed through the frames,
+        incrementally: utterances come in time order)."""
+        if self._now_follower is None or self._now_follower.t_ > t:
+            self._now_follower = ObjectFollower(self.world)
+        return self._now_follower.advance(self.frames, t).objects()
 
     @staticmethod
     def _singular_head(v: str, clause: Clause) -> bool:
