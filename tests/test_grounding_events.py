@@ -133,3 +133,22 @@ def test_an_action_counts_within_the_margin_of_the_best():
     e = Explained("o1", (1.0, 3.0), {"PickUp": 100.0, "PutDown": 95.0, "Slide": 20.0})
     assert e.did("PickUp", 30.0, 12.0) and e.did("PutDown", 30.0, 12.0)
     assert not e.did("Slide", 30.0, 12.0)
+
+
+def test_a_hand_holding_one_object_does_not_take_another():
+    # the hand takes o1 at frame 10 and carries it over o2, which is hidden behind the
+    # carried cup (frames 30-45): o2 is occluded, not taken, and did not move
+    def hand(k):
+        return None if k < 8 else (0.7 + 0.1 * min(1.0, max(0, k - 10) / 20),
+                                   0.3 * min(1.0, max(0, k - 10) / 20), 0.05)
+
+    frames = []
+    for k in range(60):
+        dets = [] if 30 <= k <= 45 else [_det((0.8, 0.3, -0.1), "box")]
+        if k < 10:
+            dets.append(_det((0.7, 0.0, -0.1)))
+        if hand(k) is not None:
+            dets.append(_det(hand(k), "hand"))
+        frames.append(FrameDetections(k / FPS, dets))
+    m = motion_intervals(_world(), frames, 0.0, frames[-1].t)
+    assert m["o2"] == [] and len(m["o1"]) == 1

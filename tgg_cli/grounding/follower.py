@@ -109,7 +109,7 @@ class ObjectFollower:
         world, pos = self.world, self.pos_
         hands = np.array([d.centre for d in f.detections if d.cls.get("hand", 0.0) >= 0.5],
                          dtype=float).reshape(-1, 3)
-        self._follow_hands(hands)
+        busy = self._follow_hands(hands)
         # a carried object merges with the hand into one detection: nothing within
         # hand_radius of a hand is trusted as a resting object's pose
         dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
@@ -146,10 +146,11 @@ class ObjectFollower:
         self.missed_ = np.where(seen, 0, self.missed_ + 1)
         # taken: out of sight with a hand at it, now or within REACH_FRAMES of going
         if len(hands):
+            # (a hand already holding something takes nothing else: one object a hand)
             d = np.linalg.norm(pos[:, None, :2] - hands[None, :, :2], axis=2)
             up = hands[None, :, 2] - pos[:, None, 2]
             can = (d <= self.reach + 0.5 * self._size[:, None]) & (up >= -self.reach) & (
-                up <= REACH_ABOVE)
+                up <= REACH_ABOVE) & ~busy[None, :]
             at = can.any(axis=1) & (self.missed_ >= 1) & (
                 self.missed_ <= REACH_FRAMES + 1) & ~self.held_
             for i in np.flatnonzero(at):
@@ -158,17 +159,21 @@ class ObjectFollower:
             self.held_ |= at
         self.held_ &= ~seen
 
-    def _follow_hands(self, hands: np.ndarray) -> None:
+    def _follow_hands(self, hands: np.ndarray) -> np.ndarray:
         """The hand holding each held object: the nearest hand detection to where it
-        was (a hand unseen this frame keeps its last position)."""
+        was (a hand unseen this frame keeps its last position).  Returns which of
+        ``hands`` hold something."""
         self._hand_missed += 1
+        busy = np.zeros(len(hands), bool)
         if not len(hands):
-            return
+            return busy
         for i in np.flatnonzero(self.held_ & np.isfinite(self._hand[:, 0])):
             d = np.linalg.norm(hands - self._hand[i], axis=1)
             j = int(np.argmin(d))
             if d[j] <= self.gate + self.gate_growth * self._hand_missed[i] + 0.1:
                 self._hand[i], self._hand_missed[i] = hands[j], 0
+                busy[j] = True
+        return busy
 
     def objects(self) -> dict[str, WorldObject]:
         return {o.id: dataclasses.replace(o, position=tuple(float(v) for v in self.pos_[k]))
