@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def detections(corpus: Path, ep: dict, cache: Path) -> tuple[list, list]:
+    from tgg_cli.atomic import write_text_atomic
     from tgg_cli.recording import Recording
     from tgg_cli.recording.types import FrameDetections
 
@@ -43,10 +44,7 @@ def detections(corpus: Path, ep: dict, cache: Path) -> tuple[list, list]:
         from tgg_cli.perception import detect_recording
 
         dets = detect_recording(rec)
-    cache.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_suffix(".tmp")
-    tmp.write_text(json.dumps([d.to_json() for d in dets]))
-    tmp.replace(p)
+    write_text_atomic(p, json.dumps([d.to_json() for d in dets]))
     return world, dets
 
 

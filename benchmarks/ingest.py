@@ -49,6 +49,8 @@ def make_source(folder: Path, n_frames: int, n_files: int, width: int, height: i
     import cv2
     import numpy as np
 
+    from tgg_cli.atomic import atomic_path, write_text_atomic
+
     rng = np.random.default_rng(seed)
     (folder / "rgb").mkdir(parents=True, exist_ok=True)
     (folder / "depth").mkdir(parents=True, exist_ok=True)
@@ -73,9 +75,10 @@ def make_source(folder: Path, n_frames: int, n_files: int, width: int, height: i
         raw[:, :8] = 0
         params = [] if png_filter == "opencv" else [cv2.IMWRITE_PNG_FILTER,
                                                     cv2.IMWRITE_PNG_ALL_FILTERS]
-        cv2.imwrite(str(folder / f"rgb/{k:04d}.png"), cv2.cvtColor(color, cv2.COLOR_RGB2BGR),
-                    params)
-        cv2.imwrite(str(folder / f"depth/{k:04d}.png"), raw, params)
+        for name, img in ((f"rgb/{k:04d}.png", cv2.cvtColor(color, cv2.COLOR_RGB2BGR)),
+                          (f"depth/{k:04d}.png", raw)):
+            with atomic_path(folder / name) as tmp:
+                cv2.imwrite(str(tmp), img, params)
         sizes.append(((folder / f"rgb/{k:04d}.png").stat().st_size,
                       (folder / f"depth/{k:04d}.png").stat().st_size))
     t0 = 1305031102.0
@@ -83,8 +86,8 @@ def make_source(folder: Path, n_frames: int, n_files: int, width: int, height: i
                                       for i in range(n_frames)]
     dep = ["# timestamp filename"] + [f"{t0 + i / 30 + 0.004:.6f} depth/{i % n_files:04d}.png"
                                       for i in range(n_frames)]
-    (folder / "rgb.txt").write_text("\n".join(rgb) + "\n")
-    (folder / "depth.txt").write_text("\n".join(dep) + "\n")
+    write_text_atomic(folder / "rgb.txt", "\n".join(rgb) + "\n")
+    write_text_atomic(folder / "depth.txt", "\n".join(dep) + "\n")
     return {"color_png_kb": round(sum(s[0] for s in sizes) / len(sizes) / 1e3, 1),
             "depth_png_kb": round(sum(s[1] for s in sizes) / len(sizes) / 1e3, 1)}
 

@@ -100,6 +100,7 @@ def summarise(rows: list[dict], margin: float, threshold: float) -> dict:
 
 
 def main() -> None:
+    from tgg_cli.atomic import write_text_atomic
     from tgg_cli.grounding.safety import EVENT_THRESHOLD, RIVAL_EVENT_MARGIN
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -115,7 +116,7 @@ def main() -> None:
         sys.exit(2)
     rows = clip_rows(a.corpus, a.spec, 12 if a.quick else None)
     if a.dump:
-        a.dump.write_text(json.dumps(rows))
+        write_text_atomic(a.dump, json.dumps(rows))
     s = summarise(rows, RIVAL_EVENT_MARGIN, EVENT_THRESHOLD)
     if a.json:
         print(json.dumps(s, indent=1))

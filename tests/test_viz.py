@@ -289,11 +289,9 @@ def test_blueprint_store_is_saved(built):
 def test_save_is_atomic_and_final(tmp_path):
     log = RerunLog(blueprint=False)
     log.log_utterance(0.0, "person", "hello")
-    with pytest.raises(InputError):
-        log.save(tmp_path / "missing-dir" / "x.rrd")
-    out = log.save(tmp_path / "x.rrd")
-    assert out == tmp_path / "x.rrd" and out.stat().st_size > 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.rrd"]     # no temp left
+    out = log.save(tmp_path / "new-dir" / "x.rrd")        # missing folders are made
+    assert out == tmp_path / "new-dir" / "x.rrd" and out.stat().st_size > 0
+    assert sorted(p.name for p in out.parent.iterdir()) == ["x.rrd"]     # no temp left
     with pytest.raises(TggError):
         log.log_utterance(1.0, "person", "too late")
     with pytest.raises(TggError):

@@ -12,12 +12,12 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
+from tgg_cli.atomic import write_json_atomic, write_text_atomic
 from tgg_cli.corpus.labels import Labels
 from tgg_cli.corpus.spec import EpisodeSpec, episode_from_json, load_spec
 from tgg_cli.errors import InputError
@@ -73,8 +73,6 @@ def dry_run(**kw: Any) -> dict[str, Any]:
 def export_spec(path: str | Path, **kw: Any) -> Path:
     """Write what a build would render as a spec file (JSON, one recording a line)."""
     cl, eps = plan(**kw)
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
     lines = ['{"clips": [']
     lines += [json.dumps(c.to_json(), separators=(",", ":")) + ("," if i < len(cl) - 1 else "")
               for i, c in enumerate(cl)]
@@ -82,12 +80,7 @@ def export_spec(path: str | Path, **kw: Any) -> Path:
     lines += [json.dumps(e.to_json(), separators=(",", ":")) + ("," if i < len(eps) - 1 else "")
               for i, e in enumerate(eps)]
     lines += [']}']
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part", dir=p.parent)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write("\n".join(lines) + "\n")
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, p)
-    return p
+    return write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def _clip_summary(c: EpisodeSpec) -> dict[str, Any]:
@@ -272,8 +265,6 @@ def _episode_index(e: EpisodeSpec, r: dict[str, Any]) -> dict[str, Any]:
 
 
 def _write_json(path: Path, doc: Any) -> Path:
-    from tgg_cli.atomic import write_json_atomic
-
     return write_json_atomic(path, doc, indent=1)
 
 

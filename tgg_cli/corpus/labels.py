@@ -27,13 +27,12 @@ Segmentation ids: 0 background (floor, far walls), 1 table, 2 bin, 3 hand (skin)
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from tgg_cli.atomic import atomic_path
 from tgg_cli.errors import InputError
 
 SEG_BACKGROUND, SEG_TABLE, SEG_BIN, SEG_HAND, SEG_ARM, SEG_OBJECT0 = 0, 1, 2, 3, 4, 10
@@ -70,17 +69,13 @@ class Labels:
         return None
 
     def save(self, path: str | Path) -> Path:
-        """Write atomically (temp file + rename)."""
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
+        """Write atomically (:func:`tgg_cli.atomic.atomic_path`); returns the path."""
         ids = self.object_ids
         meta = {"object_ids": ids, "held": self.held, "support": self.support,
                 "clip_frames": [list(c) for c in self.clip_frames],
                 "seg_ids": {str(k): v for k, v in self.seg_ids.items()}}
         boxes = np.stack([self.boxes[i] for i in ids] + [self.boxes["hand"]], axis=1)
-        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part.npz", dir=p.parent)
-        os.close(fd)
-        try:
+        with atomic_path(path) as tmp:   # named .part.npz: savez adds no second suffix
             np.savez_compressed(
                 tmp, t=self.t.astype(np.float64),
                 positions=np.stack([self.positions[i] for i in ids]).astype(np.float32),
@@ -89,12 +84,7 @@ class Labels:
                 visible=np.stack([self.visible_fraction[i] for i in ids]).astype(np.float32),
                 boxes=boxes.astype(np.float32), seg_frames=self.seg_frames.astype(np.int32),
                 seg=self.seg.astype(np.uint8), meta=np.array(json.dumps(meta)))
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, p)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return p
+        return Path(path)
 
     @classmethod
     def load(cls, path: str | Path) -> Labels:

@@ -39,8 +39,6 @@ from __future__ import annotations
 import gc
 import json
 import math
-import os
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
@@ -49,6 +47,7 @@ from typing import Any
 
 import numpy as np
 
+from tgg_cli.atomic import atomic_path
 from tgg_cli.errors import InputError, ParseError
 from tgg_cli.knowledge import FactState
 from tgg_cli.language.forms import (
@@ -877,8 +876,6 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     import matplotlib.ticker
 
     path = Path(path)
-    if not path.parent.exists():
-        raise InputError(f"folder {path.parent} does not exist")
     labels = {"no_state": "no state keeping", "tgg": "TGG (facts only)",
               "full_state": "full state keeping"}
     colours = {"no_state": "tab:red", "tgg": "tab:blue", "full_state": "tab:green"}
@@ -941,15 +938,9 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     fig.suptitle(f"Table 2 measured: {result.config['n_objects']} objects, "
                  f"{result.config['frames']} frames at {result.config['fps']:g} Hz")
     fig.tight_layout()
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".png", dir=path.parent)
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=110, format="png")
     finally:
         plt.close(fig)
     return path

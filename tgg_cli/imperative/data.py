@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tgg_cli.atomic import write_text_atomic
 from tgg_cli.errors import InputError
 from tgg_cli.imperative.dcg import make_context, phrase_candidates, postorder, set_variables
 from tgg_cli.imperative.features import Features, factor_features
@@ -234,13 +235,9 @@ def generate_instructions(n: int, seed: int = 0) -> list[dict[str, Any]]:
 
 
 def write_instructions(path: Path, instructions: list[dict[str, Any]]) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    with tmp.open("w", encoding="utf-8") as f:
-        for d in instructions:
-            f.write(json.dumps(d, sort_keys=True) + "\n")
-    tmp.replace(path)
-    return path
+    """Write instructions as JSON lines, atomically; returns the path."""
+    return write_text_atomic(path, "".join(json.dumps(d, sort_keys=True) + "\n"
+                                           for d in instructions))
 
 
 def read_instructions(data_dir: Path, split: str | None = None) -> list[dict[str, Any]]:

@@ -153,13 +153,12 @@ class FactState:
 
     def save(self, path: str | Path) -> Path:
         """Write K as JSON atomically (temp file + os.replace); returns the path."""
-        path = Path(path)
-        if path.parent and not path.parent.exists():
-            raise InputError(f"folder {path.parent} does not exist")
         return write_json_atomic(path, self.to_json(), indent=2, sort_keys=True)
 
     @classmethod
     def from_json(cls, doc: Any, *, source: str = "fact state") -> FactState:
+        """K from :meth:`to_json`'s document; anything else is an InputError naming
+        ``source`` and what is wrong (version, missing ``facts``, a belief outside [0, 1])."""
         if not isinstance(doc, dict):
             raise InputError(f"{source}: not a fact state (expected a JSON object)")
         version = doc.get("schema_version")

@@ -16,13 +16,13 @@ from __future__ import annotations
 import json
 import logging
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import InputError, ModelError
 from tgg_cli.perception.features import RGB_NAMES, RGBD_NAMES
 from tgg_cli.perception.geometry import check_pose
@@ -178,20 +178,8 @@ class Detector:
         }
 
     def save(self, path: str | os.PathLike) -> Path:
-        """Write the model atomically (temp file + rename); returns the path."""
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=p.name, suffix=".tmp")
-        try:
-            os.chmod(tmp, 0o644)
-            with os.fdopen(fd, "w") as f:
-                json.dump(self.to_json(), f, indent=1)
-                f.write("\n")
-            os.replace(tmp, p)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return p
+        """Write the model atomically (:func:`tgg_cli.atomic.write_json_atomic`)."""
+        return write_json_atomic(path, self.to_json(), indent=1)
 
     # ------------------------------------------------------------------ detection
     def detect(self, color_rgb: np.ndarray, depth_mm: np.ndarray | None,

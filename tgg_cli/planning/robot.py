@@ -19,13 +19,13 @@ import functools
 import hashlib
 import os
 import sys
-import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 
 from tgg_cli import scene
+from tgg_cli.atomic import write_text_atomic
 from tgg_cli.errors import PlanningError
 
 ARMS = ("left", "right")
@@ -112,10 +112,7 @@ def write_cached(name: str, text: str) -> Path:
     stem, _, ext = name.rpartition(".")
     path = cache_dir() / f"{stem}-{digest}.{ext}"
     if not path.exists():
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
+        write_text_atomic(path, text)
     return path
 
 

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import functools
 import os
-import tempfile
 import time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -35,6 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from tgg_cli import scene
+from tgg_cli.atomic import atomic_path
 from tgg_cli.errors import InputError, TggError
 from tgg_cli.recording.types import WorldObject
 
@@ -281,8 +281,17 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     ``place`` — each target released and resting with its base within 3 cm of the
     destination; ``pack-up`` — each target released inside the bin; ``point`` — the
     gripper's axis passes within 3 cm of the target's centre.  For all: no robot–table
-    contact deeper than 2 mm and joint values within the URDF limits.
+    contact deeper than 2 mm and joint values within the URDF limits.  The ``video``
+    appears only when the simulation finished (:func:`tgg_cli.atomic.atomic_path`).
     """
+    if video is None:
+        return _simulate(plan, None, config, video_size)
+    with atomic_path(video) as tmp:
+        return _simulate(plan, tmp, config, video_size)
+
+
+def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
+              video_size: tuple[int, int]) -> SimResult:
     import mujoco
 
     cfg = config or SimConfig()
@@ -315,9 +324,9 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     lo = model.jnt_range[arm_cols, 0]
     hi = model.jnt_range[arm_cols, 1]
 
-    renderer, writer, tmp_video = None, None, None
+    renderer, writer = None, None
     if video is not None:
-        renderer, writer, tmp_video = _open_video(model, Path(video), video_size)
+        renderer, writer = _open_video(model, video, video_size)
     frame_dt = 1.0 / scene.CAMERA_FPS
     next_frame = 0.0
 
@@ -391,7 +400,6 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
     if writer is not None:
         writer.release()
         renderer.close()
-        os.replace(tmp_video, video)
 
     checks: dict[str, bool | float] = {}
     tip = data.xpos[grip_body[arms[0]]].copy()
@@ -497,19 +505,15 @@ def _open_video(model, path: Path, size: tuple[int, int]):
     except Exception as e:
         raise TggError(f"offscreen rendering is not available (MUJOCO_GL="
                        f"{os.environ.get('MUJOCO_GL')}): {e}") from None
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".mp4")
-    os.close(fd)
-    writer = cv2.VideoWriter(tmp, cv2.VideoWriter_fourcc(*"mp4v"), scene.CAMERA_FPS, size)
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), scene.CAMERA_FPS, size)
     if not writer.isOpened():
         renderer.close()
-        os.unlink(tmp)
-        raise TggError(f"cannot write video {path}")
+        raise TggError(f"cannot write video {path} (give it an .mp4 name)")
     cam = mujoco.MjvCamera()
     cam.lookat[:] = (0.55, 0.05, -0.05)   # from the front-right, across the table
     cam.distance, cam.azimuth, cam.elevation = 2.4, 150.0, -30.0
     renderer._tgg_camera = cam
-    return renderer, writer, tmp
+    return renderer, writer
 
 
 def _write_frame(renderer, writer, data) -> None:

@@ -20,13 +20,14 @@ from typing import Any
 
 import numpy as np
 
+from tgg_cli.atomic import check_output
 from tgg_cli.errors import InputError
 from tgg_cli.recording.calibration import parse_camera_pose, parse_intrinsics
 from tgg_cli.recording.reader import Recording
 from tgg_cli.recording.sources import BadFrameError, SourceFrame, detect_format, open_source
 from tgg_cli.recording.transcripts import parse_say, read_transcript
 from tgg_cli.recording.types import Utterance, WorldObject
-from tgg_cli.recording.writer import RecordingWriter, check_output_path
+from tgg_cli.recording.writer import RecordingWriter
 from tgg_cli.scene import camera_pose, default_intrinsics
 
 ProgressFn = Callable[[int, int | None], None]
@@ -115,7 +116,7 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
             warn(msg)
 
     t0 = time.perf_counter()
-    out = check_output_path(out, cfg.force)
+    out = check_output(out, force=cfg.force)
     source = Path(source) if source is not None else None
     if source is not None and out.exists() and source.resolve() == out.resolve():
         raise InputError(f"{out}: the output would overwrite the source")

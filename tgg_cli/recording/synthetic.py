@@ -13,6 +13,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from tgg_cli.atomic import atomic_path, write_text_atomic
+
 
 def synthetic_frame(i: int, width: int, height: int, n_frames: int,
                     rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
@@ -53,12 +55,12 @@ def make_tum_folder(folder, n_frames: int = 10, width: int = 64, height: int = 4
         tc = t0 + i / fps
         td = tc + depth_offset_s
         cname, dname = f"rgb/{tc:.6f}.png", f"depth/{td:.6f}.png"
-        cv2.imwrite(str(root / cname), cv2.cvtColor(color, cv2.COLOR_RGB2BGR),
-                    [cv2.IMWRITE_PNG_COMPRESSION, 1])
-        cv2.imwrite(str(root / dname), (depth_mm.astype(np.uint32) * 5).clip(0, 65535).astype(np.uint16),
-                    [cv2.IMWRITE_PNG_COMPRESSION, 1])
+        for name, img in ((cname, cv2.cvtColor(color, cv2.COLOR_RGB2BGR)),
+                          (dname, (depth_mm.astype(np.uint32) * 5).clip(0, 65535).astype(np.uint16))):
+            with atomic_path(root / name) as tmp:
+                cv2.imwrite(str(tmp), img, [cv2.IMWRITE_PNG_COMPRESSION, 1])
         rgb_lines.append(f"{tc:.6f} {cname}")
         depth_lines.append(f"{td:.6f} {dname}")
-    (root / "rgb.txt").write_text("\n".join(rgb_lines) + "\n")
-    (root / "depth.txt").write_text("\n".join(depth_lines) + "\n")
+    write_text_atomic(root / "rgb.txt", "\n".join(rgb_lines) + "\n")
+    write_text_atomic(root / "depth.txt", "\n".join(depth_lines) + "\n")
     return root

@@ -1,23 +1,22 @@
 """The streaming recording writer.
 
-The file appears only when complete: messages go to a temporary file beside the target
-(``.NAME.XXXX.part``), which ``close()`` renames over the target.  Any exception
-(KeyboardInterrupt included) inside a ``with RecordingWriter(...)`` block, or a writer
-dropped without ``close()``, removes the temporary file and leaves an existing target
-untouched.
+The file appears only when complete (:class:`tgg_cli.atomic.atomic_path`): messages go
+to a temporary file beside the target (``.NAME.XXXX.part.mcap``), which ``close()``
+renames over the target.  Any exception (KeyboardInterrupt and SIGTERM included) inside
+a ``with RecordingWriter(...)`` block, or a writer dropped without ``close()``, removes
+the temporary file and leaves an existing target untouched.
 """
 
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from tgg_cli.atomic import atomic_path, check_output
 from tgg_cli.errors import InputError
 from tgg_cli.recording import protobuf as pb
 from tgg_cli.recording import schemas as S
@@ -41,16 +40,6 @@ class EncodedColor:
     @property
     def shape(self) -> tuple[int, int, int]:
         return (self.height, self.width, 3)
-
-
-def check_output_path(path: str | os.PathLike, force: bool) -> Path:
-    """Refuse an existing output (unless ``force``) or a folder; returns the Path."""
-    p = Path(path)
-    if p.is_dir():
-        raise InputError(f"{p}: is a folder, expected an output file name")
-    if p.exists() and not force:
-        raise InputError(f"{p}: already exists (use --force to overwrite)")
-    return p
 
 
 class RecordingWriter:
@@ -77,7 +66,7 @@ class RecordingWriter:
             raise InputError(f"jpeg quality must be 1..100, got {jpeg_quality}")
         if int(start_ns) < 0:
             raise InputError(f"start_ns must be >= 0, got {start_ns}")
-        self.path = check_output_path(path, force)
+        self.path = check_output(path, force=force)
         self.force = force
         self.png = png
         self.jpeg_quality = int(jpeg_quality)
@@ -86,11 +75,8 @@ class RecordingWriter:
         self._channels: dict[str, int] = {}
         self._closed = False
         self.n_frames = 0
-        parent = self.path.parent
-        parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", suffix=".part", dir=parent)
-        self._tmp = Path(tmp)
-        self._file = os.fdopen(fd, "wb", buffering=1 << 20)
+        self._out = atomic_path(self.path, overwrite=force)
+        self._file = open(self._out.open(), "wb", buffering=1 << 20)  # noqa: SIM115
         self._mcap = McapStreamWriter(self._file, chunk_size=chunk_size, zstd_level=zstd_level,
                                       zstd_hash_log=zstd_hash_log, profile="", library="tgg")
         try:
@@ -124,6 +110,8 @@ class RecordingWriter:
         ns = self.start_ns + round(t * 1e9)
         if ns < 0:
             raise InputError(f"time {t} s is before the recording's epoch")
+        if ns >= 2**63:          # MCAP log times are 64-bit nanoseconds
+            raise InputError(f"time {t:g} s is too far after the recording's epoch")
         return ns
 
     def _channel(self, topic: str) -> int:
@@ -261,9 +249,7 @@ class RecordingWriter:
                 "start_ns": str(self.start_ns)})
             self._mcap.finish()
             self._file.close()
-            if self.path.exists() and not self.force:  # appeared while we were writing
-                raise InputError(f"{self.path}: already exists (use --force to overwrite)")
-            os.replace(self._tmp, self.path)
+            self._out.commit()   # refuses a file that appeared meanwhile, unless force
         except BaseException:
             self.abort()
             raise
@@ -277,7 +263,4 @@ class RecordingWriter:
             self._file.close()
         except Exception:
             pass
-        try:
-            self._tmp.unlink(missing_ok=True)
-        except OSError:
-            pass
+        self._out.discard()

@@ -22,8 +22,6 @@ from __future__ import annotations
 
 import copy
 import json
-import os
-import tempfile
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import GroundingError, InputError, ModelError
 from tgg_cli.language.forms import EVENTS, PERCEPTUAL, RELATIONS, SUPERLATIVES, Predicate
 from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, FrameDetections, WorldObject
@@ -248,17 +247,11 @@ class SentenceTracker:
                 "events": {n: m.to_json() for n, m in sorted(self.events.items())}}
 
     def save(self, path: str | Path, extra: dict[str, Any] | None = None) -> Path:
-        """Write the parameters atomically (temp file + rename)."""
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
+        """Write the parameters atomically (:func:`tgg_cli.atomic.write_json_atomic`)."""
         doc = self.to_json()
         if extra:
             doc.update(extra)
-        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=p.name, suffix=".tmp")
-        with os.fdopen(fd, "w") as f:
-            json.dump(doc, f, indent=1)
-        os.replace(tmp, p)
-        return p
+        return write_json_atomic(path, doc, indent=1)
 
     # ------------------------------------------------------------------ api
     def lattice(self, frames: Sequence[FrameDetections] | DetectionLattice) -> DetectionLattice:

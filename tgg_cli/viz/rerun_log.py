@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from tgg_cli.atomic import atomic_path
 from tgg_cli.errors import InputError, TggError
 from tgg_cli.recording.types import Detection, WorldObject
 from tgg_cli.scene import Intrinsics
@@ -478,20 +479,17 @@ class RerunLog:
 
     # --- output ------------------------------------------------------------
     def save(self, path: str | os.PathLike) -> Path:
-        """Write the recording (with the default blueprint) to ``path`` atomically;
-        the log is closed afterwards.  Returns the path."""
+        """Write the recording (with the default blueprint) to ``path`` atomically
+        (:func:`tgg_cli.atomic.atomic_path`); the log is closed afterwards.  Returns the
+        path."""
         self._check_open()
         path = Path(path)
-        if path.parent and not path.parent.exists():
-            raise InputError(f"folder does not exist: {path.parent}")
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
         try:
-            self.rec.save(tmp, default_blueprint=self._blueprint)
-            self.rec.flush()
-            self.rec.disconnect()
-            os.replace(tmp, path)
+            with atomic_path(path) as tmp:
+                self.rec.save(tmp, default_blueprint=self._blueprint)
+                self.rec.flush()
+                self.rec.disconnect()
         except Exception as e:
-            tmp.unlink(missing_ok=True)
             if isinstance(e, TggError):
                 raise
             raise InputError(f"could not write {path}: {e}") from e
