@@ -21,6 +21,7 @@ from tgg_cli.atomic import write_json_atomic, write_text_atomic
 from tgg_cli.corpus.labels import Labels
 from tgg_cli.corpus.spec import EpisodeSpec, episode_from_json, load_spec
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_json
 
 INDEX_VERSION = 1
 DEFAULT_DIR = Path("recordings/corpus")
@@ -305,12 +306,10 @@ def load_index(corpus_dir: str | Path = DEFAULT_DIR) -> dict[str, Any]:
     p = Path(corpus_dir) / "index.json"
     if not p.is_file():
         raise InputError(f"{corpus_dir}: no index.json (build it with `tgg corpus build`)")
-    try:
-        doc = json.loads(p.read_text("utf-8"))
-    except json.JSONDecodeError as e:
-        raise InputError(f"{p}: not valid JSON ({e})") from None
-    if doc.get("version") != INDEX_VERSION:
-        raise InputError(f"{p}: index version {doc.get('version')!r}, expected {INDEX_VERSION}")
+    doc = read_json(p, "corpus index")
+    if not isinstance(doc, dict) or doc.get("version") != INDEX_VERSION:
+        got = doc.get("version") if isinstance(doc, dict) else None
+        raise InputError(f"{p}: index version {got!r}, expected {INDEX_VERSION}")
     return doc
 
 

@@ -27,6 +27,8 @@ Segmentation ids: 0 background (floor, far walls), 1 table, 2 bin, 3 hand (skin)
 from __future__ import annotations
 
 import json
+import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -107,6 +109,7 @@ class Labels:
                 seg_ids={int(k): v for k, v in meta["seg_ids"].items()},
                 held=list(meta["held"]), support={k: list(v) for k, v in meta["support"].items()},
                 clip_frames=[tuple(c) for c in meta["clip_frames"]])
-        except (OSError, KeyError, ValueError) as e:
-            raise InputError(f"{p}: not a tgg labels file ({e})") from None
+        except (OSError, KeyError, ValueError, IndexError, TypeError, EOFError, zlib.error,
+                zipfile.BadZipFile) as e:
+            raise InputError(f"{p}: not a tgg labels file, truncated or damaged ({e})") from None
         return lab

@@ -17,6 +17,7 @@ from tgg_cli.corpus.agent import ACTIONS, CLIP_SECONDS
 from tgg_cli.corpus.catalogue import CATALOGUE
 from tgg_cli.corpus.truth import check_refer
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_text
 
 COMMAND_ACTIONS = ("pick-up", "point", "pack-up")
 LEAD_IN_S = 0.4      # still frames before the first clip [s]
@@ -273,7 +274,7 @@ def load_spec(path: str | Path) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
     p = Path(path)
     if not p.is_file():
         raise InputError(f"spec file not found: {p}")
-    text = p.read_text(encoding="utf-8")
+    text = read_text(p, "spec file (YAML or JSON)")
     try:
         if p.suffix.lower() == ".json":
             doc = json.loads(text)

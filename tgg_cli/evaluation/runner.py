@@ -12,7 +12,6 @@ each worker returns a plain dict so that any executor can carry it.
 
 from __future__ import annotations
 
-import json
 import os
 import time
 from collections import defaultdict
@@ -24,6 +23,7 @@ from typing import Any
 from tgg_cli.errors import InputError, TggError
 from tgg_cli.evaluation.diagnose import failure_stage
 from tgg_cli.evaluation.stats import CHANCE, PAPER, rate
+from tgg_cli.inputs import read_json
 
 EXECUTORS = frozenset({"process", "ray", "serial"})
 DEFAULT_CORPUS = Path("recordings/corpus")
@@ -230,10 +230,9 @@ def episode_index(corpus_dir: Path) -> list[tuple[Path, bool]]:
     if not index.exists():
         raise InputError(f"{corpus_dir}: no index.json — build the corpus first with "
                          f"`tgg corpus build -o {corpus_dir}`")
-    try:
-        doc = json.loads(index.read_text())
-    except (OSError, json.JSONDecodeError) as e:
-        raise InputError(f"{index}: unreadable index ({e})") from None
+    doc = read_json(index, "corpus index")
+    if not isinstance(doc, dict):
+        raise InputError(f"{index}: not a corpus index (expected a JSON object)")
     paths = []
     for ep in doc.get("episodes", []):
         rel = ep.get("path") or ep.get("recording") or f"episodes/{ep['id']}.mcap"

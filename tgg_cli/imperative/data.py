@@ -39,6 +39,7 @@ from tgg_cli.errors import InputError
 from tgg_cli.imperative.dcg import make_context, phrase_candidates, postorder, set_variables
 from tgg_cli.imperative.features import Features, factor_features
 from tgg_cli.imperative.symbols import ACTION_CONSTRAINTS, Symbol, world_symbols
+from tgg_cli.inputs import parse_json, read_text
 from tgg_cli.language.forms import Clause, Phrase, is_fact
 from tgg_cli.recording.types import COLOURS, OBJECT_CLASSES, WorldObject
 from tgg_cli.scene import TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
@@ -250,12 +251,9 @@ def read_instructions(data_dir: Path, split: str | None = None) -> list[dict[str
         raise InputError(f"no *.jsonl instruction files in {data_dir}")
     out = []
     for p in files:
-        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):
+        for n, line in enumerate(read_text(p, "DCG instructions").splitlines(), 1):
             if line.strip():
-                try:
-                    out.append(json.loads(line))
-                except json.JSONDecodeError as e:
-                    raise InputError(f"{p}:{n}: not JSON ({e.msg})") from None
+                out.append(parse_json(line, f"{p}:{n}", "instruction"))
     return out
 
 

@@ -32,7 +32,6 @@ updated fact towards ½ (a two-state Markov chain that flips with probability
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Iterable, Mapping
 from pathlib import Path
@@ -40,6 +39,7 @@ from typing import Any
 
 from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_json
 
 SCHEMA_VERSION = 1
 PRIOR = 0.5                       # prior of σ(o) before anything is known of σ
@@ -164,20 +164,24 @@ class FactState:
         version = doc.get("schema_version")
         if version != SCHEMA_VERSION:
             raise InputError(f"{source}: schema_version {version!r} is not {SCHEMA_VERSION}")
+        facts = doc.get("facts")
+        if not isinstance(facts, dict):
+            raise InputError(f"{source}: malformed fact state (needs \"facts\": {{FACT: "
+                             f"{{OBJECT: BELIEF}}}})")
         try:
-            k = cls(float(doc.get("reliability", 0.95)), float(doc.get("forgetting", 0.05)),
-                    float(doc.get("closed_world", CLOSED_WORLD)))
-            facts = doc.get("facts", {})
-            if not isinstance(facts, dict):
-                raise TypeError("facts")
+            k = cls(_number(doc.get("reliability", 0.95)), _number(doc.get("forgetting", 0.05)),
+                    _number(doc.get("closed_world", CLOSED_WORLD)))
             for fact, table in facts.items():
-                if not isinstance(table, dict):
-                    raise TypeError(fact)
-                beliefs = {str(o): float(b) for o, b in table.items()}
+                if not fact or not isinstance(table, dict):
+                    raise ValueError(f"fact {fact!r} needs a name and {{OBJECT: BELIEF}}")
+                beliefs = {str(o): _number(b) for o, b in table.items()}
                 if any(not (0.0 <= b <= 1.0) for b in beliefs.values()):
                     raise ValueError(f"belief of {fact} outside [0, 1]")
                 k.beliefs_[str(fact)] = {o: min(max(b, _EPS), 1 - _EPS) for o, b in beliefs.items()}
-            k.n_updates_ = int(doc.get("n_updates", 0))
+            n = doc.get("n_updates", 0)
+            if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+                raise ValueError(f"n_updates must be a count, got {n!r}")
+            k.n_updates_ = n
         except (TypeError, ValueError) as e:
             raise InputError(f"{source}: malformed fact state ({e})") from None
         return k
@@ -185,18 +189,14 @@ class FactState:
     @classmethod
     def load(cls, path: str | Path) -> FactState:
         """Read a file written by :meth:`save`; a missing or bad file is an InputError."""
-        path = Path(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            raise InputError(f"fact state {path} does not exist") from None
-        except (OSError, UnicodeDecodeError) as e:
-            raise InputError(f"cannot read fact state {path}: {e}") from None
-        try:
-            doc = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise InputError(f"fact state {path} is not JSON: {e.msg} at line {e.lineno}") from None
-        return cls.from_json(doc, source=str(path))
+        return cls.from_json(read_json(path, "fact state"), source=str(path))
 
     def __repr__(self) -> str:
         return f"FactState({len(self.beliefs_)} facts, {self.n_updates_} updates)"
+
+
+def _number(v: Any) -> float:
+    """A finite JSON number (not a bool, a string or NaN)."""
+    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+        raise ValueError(f"expected a number, got {v!r}")
+    return float(v)

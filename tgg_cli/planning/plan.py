@@ -36,6 +36,7 @@ from tgg_cli.recording.types import ROBOT_ACTIONS, WorldObject
 from . import robot as R
 
 ACTIONS = frozenset(ROBOT_ACTIONS)
+MAX_DURATION_S = 120.0    # a PLAN.json longer than this is refused (the longest pack-up: ~40 s)
 GRIPPER_OPEN = 0.020833   # finger joint value, fully open [m]
 GRIPPER_CLOSED = 0.0
 
@@ -146,11 +147,14 @@ class Plan:
                     on=base.on if base else "table"))
             dest = d.get("destination")
             destination = None if dest is None else tuple(float(v) for v in dest)
-            if destination is not None and len(destination) != 3:
-                raise ValueError("destination must be [x, y, z]")
+            if destination is not None and (len(destination) != 3
+                                            or not np.all(np.isfinite(destination))):
+                raise ValueError("destination must be 3 finite numbers [x, y, z]")
             for o in targets + objects:
-                if len(o.position) != 3 or len(o.extent) != 3 or min(o.extent) <= 0:
-                    raise ValueError(f"object {o.id}: position and size need 3 values, size > 0")
+                if len(o.position) != 3 or len(o.extent) != 3 or min(o.extent) <= 0 \
+                        or not np.all(np.isfinite((*o.position, *o.extent))):
+                    raise ValueError(f"object {o.id}: position and size need 3 values, finite, "
+                                     f"size > 0")
         except (KeyError, TypeError, ValueError, AttributeError) as e:
             raise InputError(f"bad plan: {e}") from None
         if not targets:
@@ -172,13 +176,40 @@ class Plan:
                     for n in (*R.arm_joint_names(a), R.finger_joint(a))]
             if names != want:
                 raise ValueError(f"joint_names must be {want}")
+            if not np.all(np.isfinite(times)) or times[0] < 0 or times[-1] > MAX_DURATION_S:
+                raise ValueError(f"times must run from >= 0 s to at most {MAX_DURATION_S:g} s, "
+                                 f"got {times[0]:g} to {times[-1]:g} s")
+            events = _events(d.get("events", []), arm, float(times[-1]))
+            waypoints = d.get("waypoints", [])
+            if not isinstance(waypoints, list) or not all(isinstance(w, dict) for w in waypoints):
+                raise ValueError("waypoints must be a list of objects")
+            ik_error = float(d.get("ik_error_m", 0.0))
         except (KeyError, TypeError, ValueError) as e:
             raise InputError(f"bad plan trajectory: {e}") from None
         return cls(action=action, targets=targets, objects=objects,
                    destination=destination,  # type: ignore[arg-type]
                    arm=arm, joint_names=names, times=times, q=q,
-                   waypoints=list(d.get("waypoints", [])), events=list(d.get("events", [])),
-                   ik_error_m=float(d.get("ik_error_m", 0.0)))
+                   waypoints=list(waypoints), events=events, ik_error_m=ik_error)
+
+
+def _events(events: Any, arm: str, duration: float) -> list[dict[str, Any]]:
+    """A PLAN.json's gripper events, checked: ``{"t", "gripper", "target", "arm"}``."""
+    if not isinstance(events, list):
+        raise ValueError("events must be a list")
+    arms = R.ARMS if arm == "both" else (arm,)
+    for k, e in enumerate(events):
+        if not isinstance(e, dict):
+            raise ValueError(f"event {k} must be an object {{t, gripper, target, arm}}")
+        t = e.get("t")
+        if isinstance(t, bool) or not isinstance(t, int | float) or not 0 <= t <= duration:
+            raise ValueError(f"event {k}: t must be a time within the plan (0 to "
+                             f"{duration:g} s), got {t!r}")
+        if e.get("gripper") not in ("open", "close"):
+            raise ValueError(f"event {k}: gripper must be 'open' or 'close', got "
+                             f"{e.get('gripper')!r}")
+        if not isinstance(e.get("target"), str) or e.get("arm", arms[0]) not in arms:
+            raise ValueError(f"event {k}: needs a target id and one of the arms {list(arms)}")
+    return [dict(e) for e in events]
 
 
 # --- geometry of the waypoints --------------------------------------------------------

@@ -3,12 +3,14 @@ for the TUM RGB-D cameras."""
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
 import numpy as np
 
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_yaml
 from tgg_cli.scene import Intrinsics
 
 # TUM RGB-D's published calibrations of the Kinects (colour camera; fx, fy, cx, cy, D).
@@ -41,26 +43,30 @@ def parse_intrinsics(value: str, width: int, height: int) -> tuple[Intrinsics, t
             fx, fy, cx, cy = (float(p) for p in parts)
         except ValueError:
             raise InputError(f"--intrinsics {value!r}: expected fx,fy,cx,cy numbers") from None
-        if fx <= 0 or fy <= 0:
-            raise InputError(f"--intrinsics {value!r}: focal lengths must be > 0")
-        return Intrinsics(fx, fy, cx, cy, width, height), (0.0, 0.0, 0.0, 0.0, 0.0)
+        k = Intrinsics(fx, fy, cx, cy, width, height)
+        check_intrinsics(k, f"--intrinsics {value!r}")
+        return k, (0.0, 0.0, 0.0, 0.0, 0.0)
     p = Path(value)
     if not p.exists():
         raise InputError(f"--intrinsics {value!r}: neither fx,fy,cx,cy nor an existing YAML file")
     return read_camera_info_yaml(p, width, height)
 
 
+def check_intrinsics(k: Intrinsics, where: str) -> Intrinsics:
+    """Refuse intrinsics that are not finite or whose focal lengths are not > 0."""
+    values = (k.fx, k.fy, k.cx, k.cy)
+    if not all(math.isfinite(v) for v in values):
+        raise InputError(f"{where}: intrinsics must be finite numbers, got fx {k.fx} fy {k.fy} "
+                         f"cx {k.cx} cy {k.cy}")
+    if k.fx <= 0 or k.fy <= 0:
+        raise InputError(f"{where}: focal lengths must be > 0, got fx {k.fx} fy {k.fy}")
+    return k
+
+
 def read_camera_info_yaml(path: Path, width: int, height: int) -> tuple[Intrinsics, tuple]:
     """A ROS camera_info YAML (camera_calibration_parsers' layout, or a dumped ROS 2
     CameraInfo with ``k``/``d``/``width``/``height``)."""
-    import yaml
-
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as e:
-        line = getattr(getattr(e, "problem_mark", None), "line", None)
-        where = f"{path}:{line + 1}" if line is not None else str(path)
-        raise InputError(f"{where}: not valid YAML") from None
+    doc = read_yaml(path, "camera_info file (--intrinsics)")
     if not isinstance(doc, dict):
         raise InputError(f"{path}: expected a camera_info mapping")
 
@@ -80,13 +86,19 @@ def read_camera_info_yaml(path: Path, width: int, height: int) -> tuple[Intrinsi
         raise InputError(f"{path}: camera_matrix / distortion must be lists of numbers") from None
     if K is None or K.size != 9:
         raise InputError(f"{path}: no 3x3 camera_matrix (or k) with 9 numbers")
-    w = int(doc.get("image_width", doc.get("width", width)) or width)
-    h = int(doc.get("image_height", doc.get("height", height)) or height)
+    try:
+        w = int(doc.get("image_width", doc.get("width", width)) or width)
+        h = int(doc.get("image_height", doc.get("height", height)) or height)
+    except (TypeError, ValueError):
+        raise InputError(f"{path}: image_width / image_height must be whole numbers") from None
     if (w, h) != (width, height):
         raise InputError(f"{path}: calibration is for {w}x{h} images, the frames are "
                          f"{width}x{height}")
     dist = tuple(float(v) for v in D) if D is not None and D.size else (0.0,) * 5
-    return Intrinsics(float(K[0]), float(K[4]), float(K[2]), float(K[5]), w, h), dist
+    if not all(math.isfinite(v) for v in dist):
+        raise InputError(f"{path}: distortion coefficients must be finite")
+    k = Intrinsics(float(K[0]), float(K[4]), float(K[2]), float(K[5]), w, h)
+    return check_intrinsics(k, str(path)), dist
 
 
 def parse_camera_pose(value: str) -> np.ndarray:
@@ -94,13 +106,11 @@ def parse_camera_pose(value: str) -> np.ndarray:
     JSON/YAML file holding a 4x4 list."""
     p = Path(value)
     if p.exists():
-        import yaml
-
+        data = read_yaml(p, "4x4 matrix (--camera-pose)")
         try:
-            data = yaml.safe_load(p.read_text())
             T = np.asarray(data.get("world_from_camera", data) if isinstance(data, dict) else data,  # noqa: N806
                            float)
-        except (yaml.YAMLError, TypeError, ValueError, UnicodeDecodeError):
+        except (TypeError, ValueError):
             raise InputError(f"{p}: expected a 4x4 matrix (world_from_camera)") from None
     else:
         try:

@@ -9,7 +9,7 @@ output appears only when the whole recording is written.
 
 from __future__ import annotations
 
-import json
+import math
 import time
 from collections import deque
 from collections.abc import Callable, Iterator
@@ -22,6 +22,7 @@ import numpy as np
 
 from tgg_cli.atomic import check_output
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_json
 from tgg_cli.recording.calibration import parse_camera_pose, parse_intrinsics
 from tgg_cli.recording.reader import Recording
 from tgg_cli.recording.sources import BadFrameError, SourceFrame, detect_format, open_source
@@ -59,10 +60,10 @@ class IngestConfig:
     workers: int = 1                    # threads decoding frames ahead of the writer
 
     def __post_init__(self) -> None:
-        if self.fps is not None and not self.fps > 0:
-            raise InputError(f"--fps must be > 0, got {self.fps}")
-        if self.depth_scale is not None and not self.depth_scale > 0:
-            raise InputError(f"--depth-scale must be > 0, got {self.depth_scale}")
+        if self.fps is not None and not 0 < self.fps < math.inf:
+            raise InputError(f"--fps must be a finite number > 0, got {self.fps}")
+        if self.depth_scale is not None and not 0 < self.depth_scale < math.inf:
+            raise InputError(f"--depth-scale must be a finite number > 0, got {self.depth_scale}")
         if self.workers < 1:
             raise InputError(f"--workers must be >= 1, got {self.workers}")
         if self.max_frames is not None and self.max_frames < 1:
@@ -73,14 +74,7 @@ def read_objects(path: Path) -> list[WorldObject]:
     """``--objects FILE``: a JSON list of objects (or ``{"objects": [...]}``), each with at
     least ``id`` and ``position`` (world frame, metres)."""
     p = Path(path)
-    if not p.exists():
-        raise InputError(f"{p}: no such file")
-    try:
-        doc = json.loads(p.read_text())
-    except json.JSONDecodeError as e:
-        raise InputError(f"{p}:{e.lineno}: not JSON ({e.msg})") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{p}: not UTF-8 text") from None
+    doc = read_json(p, "list of world objects (--objects)")
     items = doc.get("objects") if isinstance(doc, dict) else doc
     if not isinstance(items, list):
         raise InputError(f'{p}: expected a list of objects or {{"objects": [...]}}')
@@ -88,8 +82,6 @@ def read_objects(path: Path) -> list[WorldObject]:
     for k, d in enumerate(items):
         try:
             o = WorldObject.from_json(d)
-            if len(o.position) != 3 or len(o.extent) != 3:
-                raise ValueError("position and extent need 3 numbers")
         except (KeyError, TypeError, ValueError, AttributeError) as e:
             raise InputError(f"{p}: object {k}: {e!s} (needs id and position [x, y, z])") from None
         if o.id in ids:

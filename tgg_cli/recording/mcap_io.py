@@ -283,7 +283,12 @@ def read_message_index_times(stream: IO[bytes], chunk_indexes: list[ChunkIndex],
             body = stream.read(n)
             if len(body) < n:
                 raise ValueError(f"message index at byte {offset} is truncated")
-            out.append(np.frombuffer(body, dtype="<u8").reshape(-1, 2)[:, 0])
+            times = np.frombuffer(body, dtype="<u8").reshape(-1, 2)[:, 0]
+            if len(times) and (int(times.min()) < ci.message_start_time
+                               or int(times.max()) > ci.message_end_time):
+                raise ValueError(f"message index at byte {offset} has times outside its "
+                                 f"chunk's")
+            out.append(times)
     if not out:
         return np.zeros(0, dtype=np.int64)
     return np.concatenate(out).astype(np.int64)

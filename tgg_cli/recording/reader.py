@@ -94,6 +94,7 @@ class Recording:
         self.start_ns: int = self._read_start_ns()
         self.duration_s: float = max(0.0, (self._end_log - self.start_ns) / 1e9)
         self._frame_times_cache: np.ndarray | None = None
+        self._image_size: tuple[int, int] | None = None   # (width, height) every frame has
 
     def __repr__(self) -> str:
         return f"Recording({str(self.path)!r})"
@@ -193,7 +194,22 @@ class Recording:
         where = f"{self.path}: frame {index} (t={t:.3f} s)"
         color = decode_color(color_msg.data, where) if color_msg is not None else None
         depth = decode_depth(depth_msg.data, where) if depth_msg is not None else None
+        self._check_size(where, color, depth)
         return Frame(index, t, color, depth)
+
+    def _check_size(self, where: str, color: np.ndarray | None, depth: np.ndarray | None) -> None:
+        """Every image of a recording has one size: the calibration's (else the first
+        frame's); depth and colour of a frame agree."""
+        sizes = {name: (img.shape[1], img.shape[0]) for name, img in
+                 (("colour", color), ("depth", depth)) if img is not None}
+        if self._image_size is None:
+            k = self.calibration()
+            self._image_size = (k.width, k.height) if k is not None and k.width > 0 \
+                and k.height > 0 else next(iter(sizes.values()))
+        for name, (w, h) in sizes.items():
+            if (w, h) != self._image_size:
+                raise RecordingError(f"{where}: {name} image is {w}x{h}, the recording's "
+                                     f"frames are {self._image_size[0]}x{self._image_size[1]}")
 
     # --- small channels -------------------------------------------------------------------
     def utterances(self) -> list[Utterance]:
@@ -232,8 +248,11 @@ class Recording:
             raise RecordingError(f"{self.path}: calibration at t={self._t(msg.log_time):.3f} s "
                                  f"has no 3x3 K")
         K = c.K  # noqa: N806
-        return Intrinsics(float(K[0]), float(K[4]), float(K[2]), float(K[5]), int(c.width),
-                          int(c.height))
+        fx, fy, cx, cy = float(K[0]), float(K[4]), float(K[2]), float(K[5])
+        if not all(np.isfinite((fx, fy, cx, cy))) or fx <= 0 or fy <= 0:
+            raise RecordingError(f"{self.path}: calibration at t={self._t(msg.log_time):.3f} s "
+                                 f"is not usable (fx {fx}, fy {fy}, cx {cx}, cy {cy})")
+        return Intrinsics(fx, fy, cx, cy, int(c.width), int(c.height))
 
     def camera_pose(self, at: float | None = None) -> np.ndarray | None:
         """4x4 world_from_camera at time ``at`` (default: the first), or None."""
@@ -245,6 +264,9 @@ class Recording:
                 T = np.eye(4)
                 T[:3, :3] = S.quaternion_to_rotation(*tf.rotation)
                 T[:3, 3] = tf.translation
+                if not np.all(np.isfinite(T)):
+                    raise RecordingError(f"{self.path}: camera pose at "
+                                         f"t={self._t(msg.log_time):.3f} s is not finite")
                 return T
         return None
 
@@ -368,11 +390,16 @@ def decode_color(data: bytes, where: str) -> np.ndarray:
     except RecordingError as e:
         raise RecordingError(f"{where}: colour message cannot be decoded ({e})") from None
     buf = np.frombuffer(msg.data, np.uint8)
-    if _IMREAD_RGB is not None:
-        img = cv2.imdecode(buf, _IMREAD_RGB)
-    else:  # OpenCV < 4.10
-        img = cv2.imdecode(buf, cv2.IMREAD_COLOR)
-        img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB) if img is not None else None
+    try:
+        if not len(buf):
+            img = None
+        elif _IMREAD_RGB is not None:
+            img = cv2.imdecode(buf, _IMREAD_RGB)
+        else:  # OpenCV < 4.10
+            img = cv2.imdecode(buf, cv2.IMREAD_COLOR)
+            img = cv2.cvtColor(img, cv2.COLOR_BGR2RGB) if img is not None else None
+    except cv2.error:
+        img = None
     if img is None:
         raise RecordingError(f"{where}: colour image ({msg.format or 'unknown format'}) "
                              f"cannot be decoded")

@@ -15,15 +15,16 @@ plain  ``SECONDS TEXT`` a line; blank lines and ``#`` comments are skipped
 
 from __future__ import annotations
 
-import json
 import math
 import re
 from pathlib import Path
 
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import parse_json, read_text
 from tgg_cli.recording.types import Utterance
 
 FORMATS = frozenset({"srt", "vtt", "jsonl", "plain"})
+MAX_SECONDS = 1e6          # an utterance time beyond this (11.6 days) is refused
 
 _SUFFIXES = {".srt": "srt", ".vtt": "vtt", ".webvtt": "vtt", ".jsonl": "jsonl",
              ".ndjson": "jsonl", ".txt": "plain"}
@@ -58,14 +59,7 @@ def detect_format(path: Path, text: str) -> str:
 def read_transcript(path, fmt: str | None = None) -> list[Utterance]:
     """Read a transcript file; ``fmt`` in FORMATS or None to detect it.  Sorted by time."""
     p = Path(path)
-    if not p.exists():
-        raise InputError(f"{p}: no such file")
-    if p.is_dir():
-        raise InputError(f"{p}: is a folder, expected a transcript file")
-    try:
-        text = p.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError as e:
-        raise InputError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start})") from None
+    text = read_text(p, "transcript")
     fmt = fmt or detect_format(p, text)
     if fmt not in FORMATS:
         raise InputError(f"unknown transcript format {fmt!r}; expected one of {sorted(FORMATS)}")
@@ -75,9 +69,22 @@ def read_transcript(path, fmt: str | None = None) -> list[Utterance]:
 
 
 def _check_time(t: float, where: str) -> float:
-    if not math.isfinite(t) or t < 0:
-        raise InputError(f"{where}: time {t} must be a number of seconds >= 0")
+    if not math.isfinite(t) or not 0 <= t <= MAX_SECONDS:
+        raise InputError(f"{where}: time {t:g} must be a number of seconds from 0 to "
+                         f"{MAX_SECONDS:g} (the recording's start to {MAX_SECONDS / 86400:.0f} "
+                         f"days after it)")
     return t
+
+
+def _check_text(text: str, where: str) -> str:
+    """Refuse text that cannot be written as UTF-8 (a lone surrogate, e.g. ``\\ud800``)."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as e:
+        bad = text[e.start]
+        raise InputError(f"{where}: text holds {ascii(bad)}, a lone surrogate that is not a "
+                         f"character") from None
+    return text
 
 
 def _cue_blocks(text: str):
@@ -153,10 +160,7 @@ def parse_jsonl(text: str, name: str = "<jsonl>") -> list[Utterance]:
         if not line.strip():
             continue
         where = f"{name}:{i}"
-        try:
-            d = json.loads(line)
-        except json.JSONDecodeError as e:
-            raise InputError(f"{where}: not JSON ({e.msg})") from None
+        d = parse_json(line, where, "transcript line")
         if not isinstance(d, dict) or "t" not in d or "text" not in d:
             raise InputError(f'{where}: expected {{"t": SECONDS, "text": "...", "speaker": ...}}')
         try:
@@ -165,8 +169,8 @@ def parse_jsonl(text: str, name: str = "<jsonl>") -> list[Utterance]:
             raise InputError(f"{where}: t={d['t']!r} is not a number") from None
         if not isinstance(d["text"], str) or not d["text"].strip():
             raise InputError(f"{where}: text must be a non-empty string")
-        out.append(Utterance(_check_time(t, where), d["text"].strip(),
-                             str(d.get("speaker") or "person")))
+        out.append(Utterance(_check_time(t, where), _check_text(d["text"].strip(), where),
+                             _check_text(str(d.get("speaker") or "person"), where)))
     return out
 
 
@@ -196,4 +200,5 @@ def parse_say(value: str) -> Utterance:
         t = float("nan")
     if not sep or not text.strip() or not math.isfinite(t) or t < 0:
         raise InputError(f"--say {value!r}: expected SECONDS:TEXT, e.g. '12.5:pick up the cup'")
-    return Utterance(t, text.strip())
+    where = f"--say {ascii(value)}"
+    return Utterance(_check_time(t, where), _check_text(text.strip(), where))

@@ -9,6 +9,7 @@ unless a name ends in ``_ns``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -45,16 +46,39 @@ class WorldObject:
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> WorldObject:
+        """Read an object; ValueError when the id is empty, the position is not 3 finite
+        numbers [m] or the extent not 3 finite numbers > 0 [m]."""
+        if not isinstance(d, dict):
+            raise TypeError(f"an object is a JSON object, got {d!r}")
+        oid = str(d["id"]).strip()
+        if not oid:
+            raise ValueError("an object needs a non-empty id")
+        position = _vec3(d["position"], f"object {oid}: position")
+        extent = _vec3(d.get("extent", (0.06, 0.06, 0.06)), f"object {oid}: extent")
+        if min(extent) <= 0:
+            raise ValueError(f"object {oid}: extent must be > 0 along x, y and z, got "
+                             f"{list(extent)}")
         return cls(
-            id=str(d["id"]),
+            id=oid,
             cls=str(d.get("class", d.get("cls", "object"))),
             colour=d.get("colour"),
             size=d.get("size"),
-            position=tuple(float(v) for v in d["position"]),  # type: ignore[arg-type]
-            extent=tuple(float(v) for v in d.get("extent", (0.06, 0.06, 0.06))),  # type: ignore[arg-type]
+            position=position,
+            extent=extent,
             on=d.get("on", "table"),
             name=str(d["name"]) if d.get("name") else None,
         )
+
+
+def _vec3(v: Any, what: str) -> Vec3:
+    """Three finite numbers, or ValueError naming ``what``."""
+    try:
+        out = tuple(float(x) for x in v)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be 3 numbers [x, y, z], got {v!r}") from None
+    if len(out) != 3 or not all(math.isfinite(x) for x in out):
+        raise ValueError(f"{what} must be 3 finite numbers [x, y, z], got {v!r}")
+    return out  # type: ignore[return-value]
 
 
 @dataclass

@@ -37,8 +37,14 @@ def detect_format(source: Path | None, color_dir: Path | None = None) -> str:
     if not source.exists():
         raise InputError(f"{source}: no such file or folder")
     if source.is_dir():
-        if (source / "rgb.txt").exists() and (source / "depth.txt").exists():
+        lists = [n for n in ("rgb.txt", "depth.txt") if (source / n).exists()]
+        if len(lists) == 2:
             return "tum"
+        if lists or source.resolve().name.startswith("rgbd_dataset_"):
+            missing = " and ".join(n for n in ("rgb.txt", "depth.txt") if n not in lists)
+            raise InputError(f"{source}: looks like a TUM RGB-D folder but has no {missing}; "
+                             f"give --format images --depth-scale 5000 to read its image "
+                             f"folders without the lists")
         if color_dir is not None or _image_subfolders(source) is not None:
             return "images"
         raise InputError(f"{source}: folder of no known layout (expected a TUM RGB-D folder with "

@@ -108,10 +108,7 @@ def read_color_image(path: Path, keep_png: bool = False) -> np.ndarray | Encoded
     fast = decode_png(data)   # RGB order; None: not a PNG the fast decoder takes
     if fast is not None:
         return _png_to_rgb8(fast)
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
-    if img is None:
-        raise BadFrameError(f"{path}: unreadable or corrupt image")
-    return to_rgb8(img, path)
+    return to_rgb8(_imdecode(data, path), path)
 
 
 def _png_to_rgb8(img: np.ndarray) -> np.ndarray:
@@ -146,9 +143,7 @@ def read_depth_image(path: Path, units_per_metre: float = 1000.0) -> np.ndarray:
     data = _read_bytes(path)
     img = decode_png(data)
     if img is None or img.ndim != 2 or img.dtype != np.uint16:
-        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
-    if img is None:
-        raise BadFrameError(f"{path}: unreadable or corrupt image")
+        img = _imdecode(data, path)
     if img.ndim != 2 or img.dtype != np.uint16:
         raise BadFrameError(f"{path}: depth must be a 16-bit single-channel image, got "
                             f"{img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channels")
@@ -168,11 +163,31 @@ def depth_units_to_mm(raw: np.ndarray, units_per_metre: float) -> np.ndarray:
 
 def _read_bytes(path: Path) -> bytes:
     try:
-        return Path(path).read_bytes()
+        data = Path(path).read_bytes()
     except FileNotFoundError:
         raise BadFrameError(f"{path}: no such file") from None
     except OSError as e:
         raise BadFrameError(f"{path}: cannot be read ({e.strerror})") from None
+    if not data:
+        raise BadFrameError(f"{path}: empty file (0 bytes)")
+    return data
+
+
+def imdecode(data: bytes) -> np.ndarray | None:
+    """``cv2.imdecode(..., IMREAD_UNCHANGED)``; None for what it cannot decode (no bytes too)."""
+    if not data:
+        return None
+    try:
+        return cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    except cv2.error:
+        return None
+
+
+def _imdecode(data: bytes, path: Path) -> np.ndarray:
+    img = imdecode(data)
+    if img is None:
+        raise BadFrameError(f"{path}: unreadable or corrupt image")
+    return img
 
 
 def associate(a_ns: np.ndarray, b_ns: np.ndarray, max_diff_ns: int = 20_000_000) -> list[tuple[int, int]]:

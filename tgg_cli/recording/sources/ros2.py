@@ -12,7 +12,6 @@ from __future__ import annotations
 from collections.abc import Iterator
 from pathlib import Path
 
-import cv2
 import numpy as np
 from mcap.exceptions import McapError
 from mcap.reader import make_reader
@@ -20,7 +19,14 @@ from mcap.reader import make_reader
 from tgg_cli.errors import InputError
 from tgg_cli.recording.mcap_io import read_message_index_times
 from tgg_cli.recording.reader import raw_depth_to_mm
-from tgg_cli.recording.sources.base import BadFrameError, Source, SourceFrame, associate, to_rgb8
+from tgg_cli.recording.sources.base import (
+    BadFrameError,
+    Source,
+    SourceFrame,
+    associate,
+    imdecode,
+    to_rgb8,
+)
 from tgg_cli.scene import Intrinsics
 
 IMAGE = "sensor_msgs/msg/Image"
@@ -255,11 +261,11 @@ def _decode_compressed(m, name: str, depth: bool) -> np.ndarray:
             if "32fc1" in fmt:
                 raise BadFrameError(f"{name}: compressedDepth 32FC1 is not supported")
             data = data[12:]   # compressed_depth_image_transport's ConfigHeader
-        img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+        img = imdecode(data)
         if img is None or img.ndim != 2 or img.dtype != np.uint16:
             raise BadFrameError(f"{name}: compressed depth is not a 16-bit single-channel image")
         return img
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    img = imdecode(data)
     if img is None:
         raise BadFrameError(f"{name}: compressed image ({m.format}) cannot be decoded")
     return to_rgb8(img, name)
