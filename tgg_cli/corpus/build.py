@@ -150,8 +150,8 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     t_start = time.perf_counter()
     results: dict[str, dict[str, Any]] = {}
     first_build = None
-    if reuse and max_frames is None:
-        results = _reusable(out, jobs, width, height, jpeg_quality)
+    if reuse:
+        results = _reusable(out, jobs, width, height, jpeg_quality, max_frames)
         if results:   # keep the figures of the build that rendered most of it
             old = load_index(out).get("figures", {})
             first_build = old.get("first_build") or {k: old.get(k) for k in (
@@ -184,6 +184,7 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     index = {
         "version": INDEX_VERSION, "seed": seed, "spec": str(spec) if spec else None,
         "width": width, "height": height, "fps": scene.CAMERA_FPS, "jpeg_quality": jpeg_quality,
+        "max_frames": max_frames,
         "clips": [_clip_index(c, results[c.id]) for c in cl],
         "episodes": [_episode_index(e, results[e.id]) for e in eps],
     }
@@ -211,20 +212,23 @@ def _cpu_seconds() -> float:
 
 
 def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height: int,
-              jpeg_quality: int) -> dict[str, dict[str, Any]]:
-    """Records of an earlier build in ``out`` that this build would render identically."""
+              jpeg_quality: int, max_frames: int | None) -> dict[str, dict[str, Any]]:
+    """Records of an earlier build in ``out`` that this build would render identically:
+    same spec, same render settings, as many frames (``--max-frames`` cuts them)."""
     try:
         old = load_index(out)
     except InputError:
         return {}
-    if (old.get("width"), old.get("height"), old.get("jpeg_quality", 85)) != \
-            (width, height, jpeg_quality):
+    if (old.get("width"), old.get("height"), old.get("jpeg_quality", 85),
+            old.get("max_frames")) != (width, height, jpeg_quality, max_frames):
         return {}
     entries = {e["id"]: e for e in old.get("clips", []) + old.get("episodes", [])}
     keep: dict[str, dict[str, Any]] = {}
     for kind, s in jobs:
         e = entries.get(s.id)
         if e is None or not all((out / e.get(k, "")).is_file() for k in ("recording", "labels")):
+            continue
+        if e.get("n_frames") != s.n_frames(max_frames):   # cut short by an older build
             continue
         if kind == "clip":
             same = (e.get("spec") == s.to_json() if "spec" in e else

@@ -30,7 +30,7 @@ from tgg_cli.corpus.labels import (
 )
 from tgg_cli.corpus.render import RGBDCamera, SensorNoise
 from tgg_cli.corpus.sim import TabletopSim
-from tgg_cli.corpus.spec import HELD_LIFT, LEAD_IN_S, TAIL_S, EpisodeSpec
+from tgg_cli.corpus.spec import HELD_LIFT, LEAD_IN_S, EpisodeSpec
 from tgg_cli.corpus.world import PlacedObject
 from tgg_cli.errors import InputError
 from tgg_cli.recording.types import Annotation, WorldObject
@@ -242,10 +242,7 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     fps = scene.CAMERA_FPS
     n_lead = int(round(LEAD_IN_S * fps))
     n_clip = int(round(CLIP_SECONDS * fps))
-    n_tail = int(round(TAIL_S * fps)) if spec.command else 0
-    n_total = n_lead + n_clip * len(spec.actions) + n_tail
-    if max_frames is not None:
-        n_total = min(n_total, max_frames)
+    n_total = spec.n_frames(max_frames)
 
     utter = sorted(((spec.sentence_time(s), s.text, "person") for s in spec.sentences),
                    key=lambda u: u[0])

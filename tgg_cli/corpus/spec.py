@@ -98,6 +98,13 @@ class EpisodeSpec:
     def command_time(self) -> float:
         return self.duration - 1.0 / scene.CAMERA_FPS
 
+    def n_frames(self, max_frames: int | None = None) -> int:
+        """Frames of its recording: lead-in, the clips, the tail (at most ``max_frames``)."""
+        fps = scene.CAMERA_FPS
+        n = int(round(LEAD_IN_S * fps)) + int(round(CLIP_SECONDS * fps)) * len(self.actions) \
+            + (int(round(TAIL_S * fps)) if self.command else 0)
+        return n if max_frames is None else min(n, max_frames)
+
     def to_json(self) -> dict[str, Any]:
         d = _clean(asdict(self))
         if self.expected is not None:   # keep "targets: []" (an ill-posed command's answer)
