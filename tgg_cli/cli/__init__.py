@@ -11,11 +11,13 @@ import os
 import typer
 
 from tgg_cli import __version__
+from tgg_cli.cli._common import TggGroup
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 app = typer.Typer(
     name="tgg",
+    cls=TggGroup,
     help="Temporal Grounding Graphs: ground what a person says in what the robot has "
     "seen and been told (Paul et al., IJCAI 2017).",
     no_args_is_help=True,

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json
+from tgg_cli.cli._common import err_console, handle_errors, out_console, plain, print_json
 
 bench_app = typer.Typer(help="Benchmarks: the paper's Table 2 scaling.", no_args_is_help=True)
 
@@ -32,6 +32,7 @@ def scaling(
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
     plot: Path | None = typer.Option(None, "--plot", dir_okay=False,
                                      help="Write the figure (PNG) here."),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --plot file."),
     quick: bool = typer.Option(False, "--quick",
                                help="A smaller run (6 utterances, two passes) in well under a minute."),
 ) -> None:
@@ -41,6 +42,7 @@ def scaling(
     past utterances jointly), TGG (facts only, lazy perception) and full state
     keeping (every perceptual predicate over every object tuple, eagerly).
     """
+    from tgg_cli.atomic import check_output
     from tgg_cli.errors import InputError
     from tgg_cli.evaluation.scaling import plot_scaling, run_scaling
 
@@ -55,8 +57,10 @@ def scaling(
     if quick:
         kw.update(QUICK)
         kw["n_utterances"] = min(utterances, QUICK["n_utterances"])
-    if plot is not None and plot.suffix.lower() != ".png":
-        raise InputError(f"--plot writes a PNG; got {plot}")
+    if plot is not None:
+        if plot.suffix.lower() != ".png":
+            raise InputError(f"--plot writes a PNG; got {plot}")
+        check_output(plot, force=force)
     with err_console.status("running the three strategies ...") as status:
         result = run_scaling(n_objects=objects, seed=seed, joint_cap=joint_cap,
                              log=lambda m: status.update(m), **kw)
@@ -135,7 +139,7 @@ def _print_table(result) -> None:
     for n in result.notes:
         out_console.print(f"note: {n}", highlight=False)
     if result.plot:
-        out_console.print(f"plot: {result.plot}", highlight=False)
+        out_console.print(plain(f"plot: {result.plot}"), highlight=False)
 
 
 def register(app: typer.Typer) -> None:

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, print_json
+from tgg_cli.cli._common import handle_errors, note, print_json, printable, warn
+from tgg_cli.errors import InputError
 
 corpus_app = typer.Typer(help="The evaluation corpus: a simulated tabletop, rendered RGB-D "
                               "recordings with annotations (paper §4.2).", no_args_is_help=True)
@@ -36,19 +37,22 @@ def build(
                                     "recordings of an earlier build in the folder)."),
     write_spec: Path | None = typer.Option(None, "--write-spec",
                                            help="Write the plan as a spec file; render nothing."),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --write-spec file."),
     dry_run: bool = typer.Option(False, "--dry-run",
                                  help="Print what would be rendered; render nothing."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
 ) -> None:
     """Render the corpus: one MCAP per seed clip and per episode, labels, and index.json."""
     from tgg_cli import corpus
+    from tgg_cli.atomic import check_output, check_writable_folder
 
     if write_spec is not None:
+        check_output(write_spec, force=force)
         p = corpus.export_spec(write_spec, seed=seed, episodes=episodes, clips=clips, spec=spec)
         if json_out:
             print_json({"spec": str(p)})
         else:
-            err_console.print(f"wrote {p}")
+            note(f"wrote {p}")
         return
     if dry_run:
         doc = corpus.dry_run(seed=seed, episodes=episodes, clips=clips, spec=spec)
@@ -57,14 +61,17 @@ def build(
         else:
             for e in doc["episodes"]:
                 says = " / ".join(s["text"] for s in e["sentences"])
-                typer.echo(f"{e['id']:6s} {e['kind']:5s} {len(e['clips'])} clip(s)  "
-                           f"{says + ' / ' if says else ''}{e['command']['text']}  -> "
-                           f"{e['expected']['action'] if e['expected'] else '?'} "
-                           f"{e['expected']['targets'] if e['expected'] else ''}")
+                typer.echo(printable(f"{e['id']:6s} {e['kind']:5s} {len(e['clips'])} clip(s)  "
+                                     f"{says + ' / ' if says else ''}{e['command']['text']}  "
+                                     f"-> {e['expected']['action'] if e['expected'] else '?'} "
+                                     f"{e['expected']['targets'] if e['expected'] else ''}"))
             typer.echo(f"{len(doc['clips'])} seed clips, {len(doc['episodes'])} episodes")
         return
     if out is None:
         out = Path("recordings") / spec.stem if spec is not None else corpus.DEFAULT_DIR
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: is a file, expected a folder to build the corpus in")
+    check_writable_folder(out)
     index = corpus.build_corpus(out, seed=seed, episodes=episodes, clips=clips, spec=spec,
                                 workers=workers, progress=not json_out, max_frames=max_frames,
                                 reuse=not fresh)
@@ -73,14 +80,14 @@ def build(
     if json_out:
         print_json({"index": str(index), **fig})
         return
-    err_console.print(f"wrote {fig['recordings']} recordings ({fig['frames']} frames, "
-                      f"{fig['disk_mb']:.1f} MB) in {fig['build_minutes']:.2f} min -> {index}")
+    note(f"wrote {fig['recordings']} recordings ({fig['frames']} frames, "
+         f"{fig['disk_mb']:.1f} MB) in {fig['build_minutes']:.2f} min -> {index}")
     if fig["ill_posed"]:
-        err_console.print(f"[yellow]warning:[/] commands not picking out one object in the "
-                          f"simulation: {', '.join(fig['ill_posed'])}")
+        warn(f"commands not picking out one object in the simulation: "
+             f"{', '.join(fig['ill_posed'])}")
     if fig["disagree_with_spec"]:
-        err_console.print(f"[yellow]warning:[/] the simulation disagrees with the spec's "
-                          f"expected answer: {', '.join(fig['disagree_with_spec'])}")
+        warn(f"the simulation disagrees with the spec's expected answer: "
+             f"{', '.join(fig['disagree_with_spec'])}")
 
 
 @corpus_app.command("check")
@@ -98,7 +105,7 @@ def check(
         print_json(rep)
     else:
         for p in rep["problems"]:
-            typer.echo(f"problem: {p}")
+            typer.echo(printable(f"problem: {p}"))
         typer.echo(f"episodes {rep['episodes_ok']}/{rep['episodes']} confirmed, "
                    f"seed clips {rep['clips_ok']}/{rep['clips']} show their action")
     if not rep["ok"]:

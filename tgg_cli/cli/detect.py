@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, print_json, warn
+from tgg_cli.cli._common import handle_errors, note, print_json, warn
 
 
 class _WarnHandler(logging.Handler):
@@ -17,7 +17,7 @@ class _WarnHandler(logging.Handler):
         if record.levelno >= logging.WARNING:
             warn(record.getMessage())
         else:
-            err_console.print(record.getMessage(), highlight=False)
+            note(record.getMessage())
 
 
 @handle_errors
@@ -35,12 +35,17 @@ def detect(
                                "carries a detections cache."),
 ) -> None:
     """Detect the objects and the hand in every frame: class, colour, size, 3-D centre."""
+    from tgg_cli.atomic import check_output
     from tgg_cli.errors import InputError
     from tgg_cli.perception import Detector, detect_recording
     from tgg_cli.recording import Recording, copy_with_detections
 
     if out is not None and not cache:
         raise InputError("-o/--out only goes with --cache")
+    dst = None
+    if cache:
+        dst = check_output(out if out is not None else
+                           recording.with_name(recording.stem + ".detections.mcap"), force=force)
     rec = Recording(recording)
     det = Detector.load(model) if (model is not None or fresh or rec.detections() is None) \
         else None
@@ -56,8 +61,7 @@ def detect(
         logger.removeHandler(handler)
         logger.setLevel(old_level)
     written = None
-    if cache:
-        dst = out if out is not None else recording.with_name(recording.stem + ".detections.mcap")
+    if dst is not None:
         written = copy_with_detections(rec, dst, frames, force=force)
     if json_out:
         doc = {"frames": [f.to_json() for f in frames]}
@@ -66,7 +70,7 @@ def detect(
         print_json(doc)
         return
     n_det = sum(len(f.detections) for f in frames)
-    err_console.print(f"{len(frames)} frames, {n_det} detections", highlight=False)
+    note(f"{len(frames)} frames, {n_det} detections")
     for f in frames:
         parts = []
         for d in f.detections:
@@ -78,7 +82,7 @@ def detect(
             parts.append(f"{what} {d.score:.2f} @ ({x:.3f}, {y:.3f}, {z:.3f})")
         typer.echo(f"t={f.t:7.3f}  " + ("; ".join(parts) if parts else "-"))
     if written is not None:
-        err_console.print(f"wrote {written}", highlight=False)
+        note(f"wrote {written}")
 
 
 def register(app: typer.Typer) -> None:

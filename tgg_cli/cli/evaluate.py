@@ -8,7 +8,7 @@ from typing import Any
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json
+from tgg_cli.cli._common import err_console, handle_errors, note, out_console, plain, print_json
 
 eval_app = typer.Typer(help="Evaluate the pipeline on the corpus (paper §4.2).",
                        no_args_is_help=True)
@@ -36,7 +36,8 @@ def corpus(
     build: bool = typer.Option(True, "--build/--no-build",
                                help="Build the corpus first when DIR has none."),
     rrd: Path = typer.Option(None, "--rrd", help="Write a Rerun recording of the first "
-                             "failing episode (or the first episode) here."),
+                             "failing episode (or the first episode) here.", dir_okay=False),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --rrd file."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
     """Ground every corpus episode and compare action + targets with the annotation.
@@ -47,24 +48,25 @@ def corpus(
     """
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from tgg_cli.atomic import check_output, check_writable_folder
+    from tgg_cli.errors import InputError
     from tgg_cli.evaluation import evaluate_corpus
 
     corpus_dirs = list(corpus_dirs or [Path("recordings/corpus")])
     corpus_dir = corpus_dirs[0]
+    if rrd is not None:
+        check_output(rrd, force=force)
     for d in corpus_dirs[1:]:
         if not (d / "index.json").exists():
-            from tgg_cli.errors import InputError
-
             raise InputError(f"{d}: no corpus here; build it with "
                              f"`tgg corpus build --spec SPEC -o {d}`")
     if not (corpus_dir / "index.json").exists():
         if not build:
-            from tgg_cli.errors import InputError
-
             raise InputError(f"{corpus_dir}: no corpus here; build it with "
                              f"`tgg corpus build -o {corpus_dir}`")
-        err_console.print(f"no corpus at {corpus_dir}: building it first "
-                          f"(`tgg corpus build -o {corpus_dir}`)…")
+        check_writable_folder(corpus_dir)
+        note(f"no corpus at {corpus_dir}: building it first "
+             f"(`tgg corpus build -o {corpus_dir}`)…")
         from tgg_cli.corpus import build_corpus
 
         build_corpus(corpus_dir, workers=workers, progress=True)
@@ -98,7 +100,7 @@ def corpus(
 
             rep = ground_recording(pick["path"], plan=True)
             write_grounding_rrd(pick["path"], rep, rrd)
-            err_console.print(f"wrote {rrd} ({pick['episode']}); open it with `rerun {rrd}`")
+            note(f"wrote {rrd} ({pick['episode']}); open it with `rerun {rrd}`")
     if json_out:
         print_json(doc)
     else:
@@ -127,7 +129,7 @@ def print_report(doc: dict[str, Any]) -> None:
     for c in ("set", "episodes", "accuracy", "well-posed", "refused_right", "wrong_actions"):
         st.add_column(c, justify="left" if c == "set" else "right")
     for name, s in doc["sets"].items():
-        st.add_row(name or "corpus", str(s["episodes"]), f"{100 * s['accuracy']:.1f} %",
+        st.add_row(plain(name or "corpus"), str(s["episodes"]), f"{100 * s['accuracy']:.1f} %",
                    f"{100 * s['well_posed_accuracy']:.1f} % of {s['well_posed']}",
                    "—" if s["refused_right"] is None else
                    f"{100 * s['refused_right']:.1f} % of {s['ill_posed']}",
@@ -139,7 +141,7 @@ def print_report(doc: dict[str, Any]) -> None:
         tt.add_column("correct", justify="right")
         tt.add_column("accuracy", justify="right")
         for name, a in doc[key].items():
-            tt.add_row(name, f"{a['correct']}/{a['n']}", f"{100 * a['accuracy']:.1f} %")
+            tt.add_row(plain(name), f"{a['correct']}/{a['n']}", f"{100 * a['accuracy']:.1f} %")
         out_console.print(tt)
     if doc["failures"]:
         ft = Table(title=f"failures ({len(doc['failures'])})", title_justify="left")
@@ -150,10 +152,10 @@ def print_report(doc: dict[str, Any]) -> None:
                 if f.get("well_posed", True) else "refusal"
             got = f"{f['got']['action']} {','.join(f['got']['targets'])}" \
                 if f["got"] and f["status"] == "ok" else f["status"]
-            if f.get("wrong_action"):
-                got = f"[red]{got} (wrong action)[/]"
-            ft.add_row(f["episode"], str(f["stage"]), f["utterance"], exp, got,
-                       f["detail"] or f.get("message") or "")
+            got_cell = plain(f"{got} (wrong action)", "red") if f.get("wrong_action") \
+                else plain(got)
+            ft.add_row(plain(f["episode"]), plain(f["stage"]), plain(f["utterance"]), plain(exp),
+                       got_cell, plain(f["detail"] or f.get("message") or ""))
         out_console.print(ft)
     out_console.print(f"{doc['seconds']:.1f} s in all, {doc['seconds_per_episode']:.2f} s "
                       "per episode (worker time)")

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json
+from tgg_cli.cli._common import err_console, handle_errors, note, out_console, plain, print_json
 
 
 @handle_errors
@@ -25,26 +26,45 @@ def ground(
                                   "Baxter plan in MuJoCo (implies a plans folder)."),
     rrd: Path = typer.Option(None, "--rrd", help="Write a Rerun recording of the run here "
                              "(open it with `rerun OUT.rrd`).", dir_okay=False),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --rrd file and "
+                               "the PLAN files of an earlier run in --plans."),
 ) -> None:
-    """Ground every utterance in what was seen and said before it, in time order."""
+    """Ground every utterance in what was seen and said before it, in time order.
+
+    Two runs with the same --state take turns: the second waits, then starts from the
+    facts the first saved."""
+    from tgg_cli.atomic import check_output, check_writable_folder, locked
+    from tgg_cli.errors import InputError
     from tgg_cli.grounding import ground_recording
     from tgg_cli.knowledge import FactState
 
-    k = FactState.load(state) if state is not None and state.exists() else FactState()
-    k0 = k.copy()
-    report = ground_recording(recording, state=k, beam=beam,
-                              plan=plans is not None or simulate or rrd is not None)
+    if state is not None:
+        check_output(state, force=True)       # read if it exists, then replaced
+    if rrd is not None:
+        check_output(rrd, force=force)
+    if plans is not None:
+        check_writable_folder(plans)
+        earlier = sorted(plans.glob("PLAN_*.json")) if plans.is_dir() else []
+        if earlier and not force:
+            raise InputError(f"{plans}: holds the plans of an earlier run ({earlier[0].name}, "
+                             f"...); use --force to overwrite them")
+    with locked(state, on_wait=lambda: note(f"waiting for another run that uses {state}")) \
+            if state is not None else contextlib.nullcontext():
+        k = FactState.load(state) if state is not None and state.exists() else FactState()
+        k0 = k.copy()
+        report = ground_recording(recording, state=k, beam=beam,
+                                  plan=plans is not None or simulate or rrd is not None)
+        if state is not None:
+            k.save(state)
+            note(f"saved fact state to {state}")
     if plans is not None:
         report.write_plans(plans)
-    if state is not None:
-        k.save(state)
-        err_console.print(f"saved fact state to {state}")
     sims = simulate_steps(report) if simulate else {}
     if rrd is not None:
         from tgg_cli.viz.episode import write_grounding_rrd
 
         write_grounding_rrd(recording, report, rrd, sims=sims, initial_state=k0)
-        err_console.print(f"wrote {rrd} — open it with `rerun {rrd}`")
+        note(f"wrote {rrd} — open it with `rerun {rrd}`")
     if json_out:
         doc = report.to_json(graph=graph)
         for i, r in sims.items():
@@ -65,10 +85,11 @@ def simulate_steps(report) -> dict:
             res = run_sim(s.plan)
             out[i] = res
             style = "green" if res.success else "red"
-            err_console.print(f"simulated {s.action} {', '.join(s.targets)}: "
-                              f"[{style}]{res.message}[/]")
+            err_console.print(plain(f"simulated {s.action} {', '.join(s.targets)}: ")
+                              + plain(res.message, style), highlight=False)
         elif s.plan_error:
-            err_console.print(f"[red]no plan[/] for {s.utterance!r}: {s.plan_error}")
+            err_console.print(plain("no plan", "red") + plain(f" for {s.utterance!r}: "
+                                                              f"{s.plan_error}"), highlight=False)
     return out
 
 
@@ -76,7 +97,7 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
     """The readable form of a grounding report: an utterance a row, then the facts."""
     from rich.table import Table
 
-    table = Table(title=f"grounding {name}", show_lines=False)
+    table = Table(title=plain(f"grounding {name}"), show_lines=False)
     sims = sims or {}
     cols = ["t [s]", "utterance", "status", "grounding", "conf.", "evidence"]
     if sims:
@@ -105,11 +126,12 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
         ev = f"{s.evidence['t0']:.1f}-{s.evidence['t1']:.1f} {s.evidence['source']}" \
             if s.evidence and s.evidence.get("t0") is not None else ""
         style = {"ok": "green", "ambiguous": "yellow"}.get(s.status, "red")
-        row = [f"{s.t:.1f}", s.utterance, f"[{style}]{s.status}[/]", what, conf, ev]
+        row = [plain(f"{s.t:.1f}"), plain(s.utterance), plain(s.status, style), plain(what),
+               plain(conf), plain(ev)]
         if sims:
             r = sims.get(i)
-            row.append("" if r is None else ("[green]success[/]" if r.success else
-                                            f"[red]failed[/] {r.message}"))
+            row.append(plain("") if r is None else plain("success", "green") if r.success
+                       else plain("failed", "red") + plain(f" {r.message}"))
         table.add_row(*row)
     out_console.print(table)
     if report.facts:
@@ -117,8 +139,8 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
         facts.add_column("fact")
         facts.add_column("objects")
         for f, t in report.facts.items():
-            facts.add_row(f, ", ".join(f"{o} {b:.2f}" for o, b in
-                                       sorted(t.items(), key=lambda kv: -kv[1])))
+            facts.add_row(plain(f), plain(", ".join(f"{o} {b:.2f}" for o, b in
+                                                    sorted(t.items(), key=lambda kv: -kv[1]))))
         out_console.print(facts)
 
 

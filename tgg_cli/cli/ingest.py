@@ -8,7 +8,7 @@ from typing import Any
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json, warn
+from tgg_cli.cli._common import err_console, handle_errors, out_console, plain, print_json, warn
 
 
 class SourceFormat(StrEnum):
@@ -131,7 +131,7 @@ def render_summary(s: dict[str, Any], title: str) -> None:
     head = Table.grid(padding=(0, 2))
     head.add_column(style="bold")
     head.add_column()
-    head.add_row("recording", title)
+    head.add_row("recording", plain(title))
     head.add_row("duration", f"{s['duration_s']:.2f} s")
     frames = f"{s['frames']}"
     if size:
@@ -140,7 +140,7 @@ def render_summary(s: dict[str, Any], title: str) -> None:
         frames += f"  {s['fps']:.2f} fps"
     if s.get("color_format"):
         frames += f"  colour {s['color_format']}"
-    head.add_row("frames", frames)
+    head.add_row("frames", plain(frames))
     k = s.get("calibration")
     if k:
         head.add_row("intrinsics", f"fx {k['fx']:.1f}  fy {k['fy']:.1f}  cx {k['cx']:.1f}  "
@@ -157,7 +157,7 @@ def render_summary(s: dict[str, Any], title: str) -> None:
     ch.add_column("schema")
     ch.add_column("messages", justify="right")
     for topic, c in s["channels"].items():
-        ch.add_row(topic, c["schema"], str(c["count"]))
+        ch.add_row(plain(topic), plain(c["schema"]), str(c["count"]))
     out_console.print(ch)
 
     utts = s.get("utterances") or []
@@ -168,7 +168,7 @@ def render_summary(s: dict[str, Any], title: str) -> None:
         ut.add_column("text")
         shown = utts if len(utts) <= 12 else utts[:11]
         for u in shown:
-            ut.add_row(f"{u['t']:.2f}", u["speaker"], u["text"])
+            ut.add_row(f"{u['t']:.2f}", plain(u["speaker"]), plain(u["text"]))
         if len(shown) < len(utts):
             ut.add_row("…", "", f"{len(utts) - len(shown)} more")
         out_console.print(ut)
@@ -183,8 +183,8 @@ def render_summary(s: dict[str, Any], title: str) -> None:
         for o in objs[:12]:
             pos = ", ".join(f"{v:.2f}" for v in o["position"])
             row = [o["id"], o["class"], o.get("colour") or "-", o.get("size") or "-", pos,
-                   str(o.get("on") or "-")]
-            ot.add_row(*row, *([o.get("name") or "-"] if named else []))
+                   o.get("on") or "-"] + ([o.get("name") or "-"] if named else [])
+            ot.add_row(*(plain(v) for v in row))
         out_console.print(ot)
 
 

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors, out_console, print_json
+from tgg_cli.cli._common import handle_errors, note, out_console, plain, print_json
 
 
 class Action(StrEnum):
@@ -37,9 +36,12 @@ def simulate_command(
     rrd: Path | None = typer.Option(None, "--rrd", help="Write a Rerun recording of the "
                                     "simulation (open it with `rerun OUT.rrd`).",
                                     dir_okay=False),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --video and --rrd "
+                               "files."),
 ) -> None:
     """Plan and simulate a Baxter action: exit 0 when it succeeded, 1 when it ran and
     failed (or the target is out of reach), 2 for bad input."""
+    from tgg_cli.atomic import check_output, check_writable_folder
     from tgg_cli.errors import InputError, PlanningError
     from tgg_cli.planning import example_plan
 
@@ -50,12 +52,23 @@ def simulate_command(
         raise InputError("give PLAN.json or REC.mcap (or --example ACTION)")
     if not source.exists():
         raise InputError(f"{source}: no such file")
+    if video is not None:
+        if video.suffix.lower() != ".mp4":
+            raise InputError(f"--video writes an .mp4 file; got {video}")
+        check_writable_folder(video.parent)
+    if rrd is not None:
+        check_output(rrd, force=force)
     try:
         runs = _load(source)
     except PlanningError as e:
         _report([{"success": False, "checks": {}, "ik_error_m": None, "message": str(e)}],
                 as_json)
         raise typer.Exit(1) from None
+    videos = [video if video is None or len(runs) == 1 else
+              video.with_name(f"{video.stem}_{i}{video.suffix}") for i in range(len(runs))]
+    for v in videos:
+        if v is not None:
+            check_output(v, force=force)
     results = []
     simulated = []
     for i, (label, plan) in enumerate(runs):
@@ -65,12 +78,9 @@ def simulate_command(
             continue
         from tgg_cli.planning import simulate
 
-        vid = None
-        if video is not None:
-            vid = video if len(runs) == 1 else video.with_name(f"{video.stem}_{i}{video.suffix}")
-        err_console.print(f"simulating {plan.action} {', '.join(t.id for t in plan.targets)} "
-                          f"({plan.arm} arm, {plan.duration:.1f} s)", highlight=False)
-        res = simulate(plan, video=vid)
+        note(f"simulating {plan.action} {', '.join(t.id for t in plan.targets)} "
+             f"({plan.arm} arm, {plan.duration:.1f} s)")
+        res = simulate(plan, video=videos[i])
         simulated.append((plan, res))
         doc = res.to_json()
         if label is not None:
@@ -80,7 +90,7 @@ def simulate_command(
         from tgg_cli.viz.episode import write_simulation_rrd
 
         write_simulation_rrd(simulated, rrd)
-        err_console.print(f"wrote {rrd} — open it with `rerun {rrd}`")
+        note(f"wrote {rrd} — open it with `rerun {rrd}`")
     _report(results, as_json, recording=source.suffix.lower() == ".mcap")
     if not all(r["success"] for r in results):
         raise typer.Exit(1)
@@ -89,6 +99,7 @@ def simulate_command(
 def _load(source: Path) -> list[tuple[str | None, Any]]:
     """(label, Plan or PlanningError) for each command to simulate."""
     from tgg_cli.errors import InputError, PlanningError
+    from tgg_cli.inputs import read_json
     from tgg_cli.planning import Plan, make_plan
 
     if source.suffix.lower() == ".mcap":
@@ -112,11 +123,11 @@ def _load(source: Path) -> list[tuple[str | None, Any]]:
                 continue
             out.append((a.utterance, plan))
         return out
+    doc = read_json(source, "plan")
     try:
-        doc = json.loads(source.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise InputError(f"{source}: not a JSON plan ({e})") from None
-    return [(None, Plan.from_json(doc))]
+        return [(None, Plan.from_json(doc))]
+    except InputError as e:
+        raise InputError(f"{source}: {e}") from None
 
 
 def _report(results: list[dict], as_json: bool, recording: bool = False) -> None:
@@ -136,14 +147,15 @@ def _report(results: list[dict], as_json: bool, recording: bool = False) -> None
 
     for r in results:
         if r.get("command"):
-            out_console.print(f"[bold]{r['command']}[/]", highlight=False)
+            out_console.print(plain(r["command"], "bold"), highlight=False)
         if r["checks"]:
             table = Table(show_header=True, header_style="bold")
             table.add_column("check")
             table.add_column("value", justify="right")
             for k, v in r["checks"].items():
-                val = ("[green]yes[/]" if v else "[red]no[/]") if isinstance(v, bool) else f"{v:.4f}"
-                table.add_row(k, val)
+                val = (plain("yes", "green") if v else plain("no", "red")) \
+                    if isinstance(v, bool) else plain(f"{v:.4f}")
+                table.add_row(plain(k), val)
             out_console.print(table)
         colour = "green" if r["success"] else "red"
-        out_console.print(f"[{colour}]{r['message']}[/]", highlight=False)
+        out_console.print(plain(r["message"], colour), highlight=False)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tgg_cli.cli._common import err_console, handle_errors
+from tgg_cli.cli._common import handle_errors, note
 
 train_app = typer.Typer(help="Train the detector, the sentence tracker or the DCG; the "
                         "parameters are written into tgg_cli/models/.", no_args_is_help=True)
@@ -23,8 +23,10 @@ def detector(
                    "corpus/detector/cans.yaml if missing."),
     out: Path = typer.Option(None, "-o", "--out", help="Model file (default: the shipped one)."),
     seed: int = typer.Option(0, help="Random seed."),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
 ) -> None:
     """Train the colour-histogram SVM detector from the label frames of one or more corpora."""
+    from tgg_cli.perception.detector import DEFAULT_MODEL
     from tgg_cli.perception.training import (
         CANS_SPEC,
         DEFAULT_CORPUS_DIRS,
@@ -32,16 +34,17 @@ def detector(
         train_detector,
     )
 
+    _check_out(out, force, default=DEFAULT_MODEL)
     if not corpus_dirs:
         cans = DEFAULT_CORPUS_DIRS[1]
         if not (cans / "index.json").is_file():
-            err_console.print(f"{cans} is missing: building the detector's can scenes from "
-                              f"{CANS_SPEC} first (under a minute)")
+            note(f"{cans} is missing: building the detector's can scenes from {CANS_SPEC} "
+                 f"first (under a minute)")
             ensure_can_scenes(cans)
         corpus_dirs = list(DEFAULT_CORPUS_DIRS)
-    err_console.print("training the detector on " + ", ".join(map(str, corpus_dirs)))
+    note("training the detector on " + ", ".join(map(str, corpus_dirs)))
     path = train_detector(corpus_dirs, out=out, seed=seed)
-    err_console.print(f"wrote {path}")
+    note(f"wrote {path}")
 
 
 @train_app.command("tracker")
@@ -50,12 +53,15 @@ def tracker(
     corpus_dir: Path = typer.Argument(DEFAULT_CORPUS, help="A built corpus (tgg corpus build)."),
     out: Path = typer.Option(None, "-o", "--out", help="Parameter file (default: the shipped one)."),
     seed: int = typer.Option(0, help="Random seed."),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
 ) -> None:
     """Learn the predicate HMMs by EM from captioned seed clips (no track labels)."""
+    from tgg_cli.tracker.model import DEFAULT_PATH
     from tgg_cli.tracker.training import train_tracker
 
+    _check_out(out, force, default=DEFAULT_PATH)
     path = train_tracker(corpus_dir, out=out, seed=seed)
-    err_console.print(f"wrote {path}")
+    note(f"wrote {path}")
 
 
 @train_app.command("dcg")
@@ -64,12 +70,23 @@ def dcg(
     data_dir: Path = typer.Argument(Path("corpus/dcg"), help="DCG training instructions."),
     out: Path = typer.Option(None, "-o", "--out", help="Weight file (default: the shipped one)."),
     l2: float = typer.Option(1.0, help="L2 regularisation strength."),
+    force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
 ) -> None:
     """Fit the DCG's log-linear factors with L-BFGS."""
+    from tgg_cli.imperative.dcg import DEFAULT_PATH
     from tgg_cli.imperative.training import train_dcg
 
+    _check_out(out, force, default=DEFAULT_PATH)
     path = train_dcg(data_dir, out=out, l2=l2)
-    err_console.print(f"wrote {path}")
+    note(f"wrote {path}")
+
+
+def _check_out(out: Path | None, force: bool, default: Path) -> None:
+    """Before training: ``-o OUT`` follows the output rule; without it the shipped model
+    file ``default`` is the one replaced (that is what training is for)."""
+    from tgg_cli.atomic import check_output
+
+    check_output(out if out is not None else default, force=force or out is None)
 
 
 def register(app: typer.Typer) -> None:
