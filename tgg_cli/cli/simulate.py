@@ -55,7 +55,7 @@ def simulate_command(
     if video is not None:
         if video.suffix.lower() != ".mp4":
             raise InputError(f"--video writes an .mp4 file; got {video}")
-        check_writable_folder(video.parent)
+        check_writable_folder(video.parent, target=video)
     if rrd is not None:
         check_output(rrd, force=force)
     try:

@@ -94,21 +94,21 @@ class Labels:
         if not p.is_file():
             raise InputError(f"labels not found: {p}")
         try:
-            z = np.load(p, allow_pickle=False)
-            meta = json.loads(str(z["meta"]))
-            ids = list(meta["object_ids"])
-            boxes = z["boxes"]
-            lab = cls(
-                t=z["t"], object_ids=ids,
-                positions={i: z["positions"][k] for k, i in enumerate(ids)},
-                extents={i: z["extents"][k] for k, i in enumerate(ids)},
-                hand=z["hand"], hand_true=z["hand_true"],
-                visible_fraction={i: z["visible"][k] for k, i in enumerate(ids)},
-                boxes={**{i: boxes[:, k] for k, i in enumerate(ids)}, "hand": boxes[:, len(ids)]},
-                seg_frames=z["seg_frames"], seg=z["seg"],
-                seg_ids={int(k): v for k, v in meta["seg_ids"].items()},
-                held=list(meta["held"]), support={k: list(v) for k, v in meta["support"].items()},
-                clip_frames=[tuple(c) for c in meta["clip_frames"]])
+            with open(p, "rb") as f, np.load(f, allow_pickle=False) as z:
+                meta = json.loads(str(z["meta"]))
+                ids = list(meta["object_ids"])
+                boxes = z["boxes"]
+                lab = cls(
+                    t=z["t"], object_ids=ids,
+                    positions={i: z["positions"][k] for k, i in enumerate(ids)},
+                    extents={i: z["extents"][k] for k, i in enumerate(ids)},
+                    hand=z["hand"], hand_true=z["hand_true"],
+                    visible_fraction={i: z["visible"][k] for k, i in enumerate(ids)},
+                    boxes={**{i: boxes[:, k] for k, i in enumerate(ids)}, "hand": boxes[:, len(ids)]},
+                    seg_frames=z["seg_frames"], seg=z["seg"],
+                    seg_ids={int(k): v for k, v in meta["seg_ids"].items()},
+                    held=list(meta["held"]), support={k: list(v) for k, v in meta["support"].items()},
+                    clip_frames=[tuple(c) for c in meta["clip_frames"]])
         except (OSError, KeyError, ValueError, IndexError, TypeError, EOFError, zlib.error,
                 zipfile.BadZipFile) as e:
             raise InputError(f"{p}: not a tgg labels file, truncated or damaged ({e})") from None
