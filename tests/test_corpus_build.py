@@ -175,3 +175,23 @@ def test_cli_build_json(tmp_path, built):
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert doc["recordings"] == 2 and doc["frames"] == 16
+
+
+@pytest.mark.slow
+def test_reuse_only_when_the_frame_count_matches(tmp_path, built):
+    """A full build over a --max-frames build renders again; the same cut is reused."""
+    _, _, spec = built
+    out = tmp_path / "c"
+    build_corpus(out, spec=spec, progress=False, clips=0, max_frames=6)
+    build_corpus(out, spec=spec, progress=False, clips=0, max_frames=6)
+    assert load_index(out)["figures"]["reused"] == 1            # same settings: kept
+    build_corpus(out, spec=spec, progress=False, clips=0)
+    doc = load_index(out)
+    assert doc["figures"]["reused"] == 0 and doc["max_frames"] is None
+    assert doc["episodes"][0]["n_frames"] == Recording(out / "episodes" / "tiny.mcap").n_frames() > 6
+    # an index of an older build (no max_frames key) whose recording was cut short
+    doc["episodes"][0]["n_frames"] = 6
+    del doc["max_frames"]
+    (out / "index.json").write_text(json.dumps(doc))
+    build_corpus(out, spec=spec, progress=False, clips=0)
+    assert load_index(out)["figures"]["reused"] == 0
