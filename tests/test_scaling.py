@@ -176,8 +176,10 @@ def test_plot_written(tiny, tmp_path):
     out = plot_scaling(tiny, tmp_path / "s.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert [p.name for p in tmp_path.iterdir()] == ["s.png"]    # no temp file left
+    assert plot_scaling(tiny, tmp_path / "new" / "s.png").is_file()  # missing folders are made
+    (tmp_path / "f").write_text("a file")
     with pytest.raises(InputError):
-        plot_scaling(tiny, tmp_path / "missing" / "s.png")
+        plot_scaling(tiny, tmp_path / "f" / "s.png")
 
 
 def test_cli_json_and_bad_input(tmp_path):
