@@ -12,15 +12,16 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
 
+from tgg_cli.atomic import write_json_atomic, write_text_atomic
 from tgg_cli.corpus.labels import Labels
 from tgg_cli.corpus.spec import EpisodeSpec, episode_from_json, load_spec
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_json
 
 INDEX_VERSION = 1
 DEFAULT_DIR = Path("recordings/corpus")
@@ -73,8 +74,6 @@ def dry_run(**kw: Any) -> dict[str, Any]:
 def export_spec(path: str | Path, **kw: Any) -> Path:
     """Write what a build would render as a spec file (JSON, one recording a line)."""
     cl, eps = plan(**kw)
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
     lines = ['{"clips": [']
     lines += [json.dumps(c.to_json(), separators=(",", ":")) + ("," if i < len(cl) - 1 else "")
               for i, c in enumerate(cl)]
@@ -82,12 +81,7 @@ def export_spec(path: str | Path, **kw: Any) -> Path:
     lines += [json.dumps(e.to_json(), separators=(",", ":")) + ("," if i < len(eps) - 1 else "")
               for i, e in enumerate(eps)]
     lines += [']}']
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part", dir=p.parent)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write("\n".join(lines) + "\n")
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, p)
-    return p
+    return write_text_atomic(path, "\n".join(lines) + "\n")
 
 
 def _clip_summary(c: EpisodeSpec) -> dict[str, Any]:
@@ -156,8 +150,8 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     t_start = time.perf_counter()
     results: dict[str, dict[str, Any]] = {}
     first_build = None
-    if reuse and max_frames is None:
-        results = _reusable(out, jobs, width, height, jpeg_quality)
+    if reuse:
+        results = _reusable(out, jobs, width, height, jpeg_quality, max_frames)
         if results:   # keep the figures of the build that rendered most of it
             old = load_index(out).get("figures", {})
             first_build = old.get("first_build") or {k: old.get(k) for k in (
@@ -190,6 +184,7 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     index = {
         "version": INDEX_VERSION, "seed": seed, "spec": str(spec) if spec else None,
         "width": width, "height": height, "fps": scene.CAMERA_FPS, "jpeg_quality": jpeg_quality,
+        "max_frames": max_frames,
         "clips": [_clip_index(c, results[c.id]) for c in cl],
         "episodes": [_episode_index(e, results[e.id]) for e in eps],
     }
@@ -217,20 +212,23 @@ def _cpu_seconds() -> float:
 
 
 def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height: int,
-              jpeg_quality: int) -> dict[str, dict[str, Any]]:
-    """Records of an earlier build in ``out`` that this build would render identically."""
+              jpeg_quality: int, max_frames: int | None) -> dict[str, dict[str, Any]]:
+    """Records of an earlier build in ``out`` that this build would render identically:
+    same spec, same render settings, as many frames (``--max-frames`` cuts them)."""
     try:
         old = load_index(out)
     except InputError:
         return {}
-    if (old.get("width"), old.get("height"), old.get("jpeg_quality", 85)) != \
-            (width, height, jpeg_quality):
+    if (old.get("width"), old.get("height"), old.get("jpeg_quality", 85),
+            old.get("max_frames")) != (width, height, jpeg_quality, max_frames):
         return {}
     entries = {e["id"]: e for e in old.get("clips", []) + old.get("episodes", [])}
     keep: dict[str, dict[str, Any]] = {}
     for kind, s in jobs:
         e = entries.get(s.id)
         if e is None or not all((out / e.get(k, "")).is_file() for k in ("recording", "labels")):
+            continue
+        if e.get("n_frames") != s.n_frames(max_frames):   # cut short by an older build
             continue
         if kind == "clip":
             same = (e.get("spec") == s.to_json() if "spec" in e else
@@ -272,8 +270,6 @@ def _episode_index(e: EpisodeSpec, r: dict[str, Any]) -> dict[str, Any]:
 
 
 def _write_json(path: Path, doc: Any) -> Path:
-    from tgg_cli.atomic import write_json_atomic
-
     return write_json_atomic(path, doc, indent=1)
 
 
@@ -314,12 +310,10 @@ def load_index(corpus_dir: str | Path = DEFAULT_DIR) -> dict[str, Any]:
     p = Path(corpus_dir) / "index.json"
     if not p.is_file():
         raise InputError(f"{corpus_dir}: no index.json (build it with `tgg corpus build`)")
-    try:
-        doc = json.loads(p.read_text("utf-8"))
-    except json.JSONDecodeError as e:
-        raise InputError(f"{p}: not valid JSON ({e})") from None
-    if doc.get("version") != INDEX_VERSION:
-        raise InputError(f"{p}: index version {doc.get('version')!r}, expected {INDEX_VERSION}")
+    doc = read_json(p, "corpus index")
+    if not isinstance(doc, dict) or doc.get("version") != INDEX_VERSION:
+        got = doc.get("version") if isinstance(doc, dict) else None
+        raise InputError(f"{p}: index version {got!r}, expected {INDEX_VERSION}")
     return doc
 
 

@@ -27,13 +27,14 @@ Segmentation ids: 0 background (floor, far walls), 1 table, 2 bin, 3 hand (skin)
 from __future__ import annotations
 
 import json
-import os
-import tempfile
+import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from tgg_cli.atomic import atomic_path
 from tgg_cli.errors import InputError
 
 SEG_BACKGROUND, SEG_TABLE, SEG_BIN, SEG_HAND, SEG_ARM, SEG_OBJECT0 = 0, 1, 2, 3, 4, 10
@@ -70,17 +71,13 @@ class Labels:
         return None
 
     def save(self, path: str | Path) -> Path:
-        """Write atomically (temp file + rename)."""
-        p = Path(path)
-        p.parent.mkdir(parents=True, exist_ok=True)
+        """Write atomically (:func:`tgg_cli.atomic.atomic_path`); returns the path."""
         ids = self.object_ids
         meta = {"object_ids": ids, "held": self.held, "support": self.support,
                 "clip_frames": [list(c) for c in self.clip_frames],
                 "seg_ids": {str(k): v for k, v in self.seg_ids.items()}}
         boxes = np.stack([self.boxes[i] for i in ids] + [self.boxes["hand"]], axis=1)
-        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".part.npz", dir=p.parent)
-        os.close(fd)
-        try:
+        with atomic_path(path) as tmp:   # named .part.npz: savez adds no second suffix
             np.savez_compressed(
                 tmp, t=self.t.astype(np.float64),
                 positions=np.stack([self.positions[i] for i in ids]).astype(np.float32),
@@ -89,12 +86,7 @@ class Labels:
                 visible=np.stack([self.visible_fraction[i] for i in ids]).astype(np.float32),
                 boxes=boxes.astype(np.float32), seg_frames=self.seg_frames.astype(np.int32),
                 seg=self.seg.astype(np.uint8), meta=np.array(json.dumps(meta)))
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, p)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return p
+        return Path(path)
 
     @classmethod
     def load(cls, path: str | Path) -> Labels:
@@ -102,21 +94,22 @@ class Labels:
         if not p.is_file():
             raise InputError(f"labels not found: {p}")
         try:
-            z = np.load(p, allow_pickle=False)
-            meta = json.loads(str(z["meta"]))
-            ids = list(meta["object_ids"])
-            boxes = z["boxes"]
-            lab = cls(
-                t=z["t"], object_ids=ids,
-                positions={i: z["positions"][k] for k, i in enumerate(ids)},
-                extents={i: z["extents"][k] for k, i in enumerate(ids)},
-                hand=z["hand"], hand_true=z["hand_true"],
-                visible_fraction={i: z["visible"][k] for k, i in enumerate(ids)},
-                boxes={**{i: boxes[:, k] for k, i in enumerate(ids)}, "hand": boxes[:, len(ids)]},
-                seg_frames=z["seg_frames"], seg=z["seg"],
-                seg_ids={int(k): v for k, v in meta["seg_ids"].items()},
-                held=list(meta["held"]), support={k: list(v) for k, v in meta["support"].items()},
-                clip_frames=[tuple(c) for c in meta["clip_frames"]])
-        except (OSError, KeyError, ValueError) as e:
-            raise InputError(f"{p}: not a tgg labels file ({e})") from None
+            with open(p, "rb") as f, np.load(f, allow_pickle=False) as z:
+                meta = json.loads(str(z["meta"]))
+                ids = list(meta["object_ids"])
+                boxes = z["boxes"]
+                lab = cls(
+                    t=z["t"], object_ids=ids,
+                    positions={i: z["positions"][k] for k, i in enumerate(ids)},
+                    extents={i: z["extents"][k] for k, i in enumerate(ids)},
+                    hand=z["hand"], hand_true=z["hand_true"],
+                    visible_fraction={i: z["visible"][k] for k, i in enumerate(ids)},
+                    boxes={**{i: boxes[:, k] for k, i in enumerate(ids)}, "hand": boxes[:, len(ids)]},
+                    seg_frames=z["seg_frames"], seg=z["seg"],
+                    seg_ids={int(k): v for k, v in meta["seg_ids"].items()},
+                    held=list(meta["held"]), support={k: list(v) for k, v in meta["support"].items()},
+                    clip_frames=[tuple(c) for c in meta["clip_frames"]])
+        except (OSError, KeyError, ValueError, IndexError, TypeError, EOFError, zlib.error,
+                zipfile.BadZipFile) as e:
+            raise InputError(f"{p}: not a tgg labels file, truncated or damaged ({e})") from None
         return lab

@@ -17,6 +17,7 @@ from tgg_cli.corpus.agent import ACTIONS, CLIP_SECONDS
 from tgg_cli.corpus.catalogue import CATALOGUE
 from tgg_cli.corpus.truth import check_refer
 from tgg_cli.errors import InputError
+from tgg_cli.inputs import read_text
 
 COMMAND_ACTIONS = ("pick-up", "point", "pack-up")
 LEAD_IN_S = 0.4      # still frames before the first clip [s]
@@ -96,6 +97,13 @@ class EpisodeSpec:
     @property
     def command_time(self) -> float:
         return self.duration - 1.0 / scene.CAMERA_FPS
+
+    def n_frames(self, max_frames: int | None = None) -> int:
+        """Frames of its recording: lead-in, the clips, the tail (at most ``max_frames``)."""
+        fps = scene.CAMERA_FPS
+        n = int(round(LEAD_IN_S * fps)) + int(round(CLIP_SECONDS * fps)) * len(self.actions) \
+            + (int(round(TAIL_S * fps)) if self.command else 0)
+        return n if max_frames is None else min(n, max_frames)
 
     def to_json(self) -> dict[str, Any]:
         d = _clean(asdict(self))
@@ -273,7 +281,7 @@ def load_spec(path: str | Path) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
     p = Path(path)
     if not p.is_file():
         raise InputError(f"spec file not found: {p}")
-    text = p.read_text(encoding="utf-8")
+    text = read_text(p, "spec file (YAML or JSON)")
     try:
         if p.suffix.lower() == ".json":
             doc = json.loads(text)
