@@ -152,3 +152,22 @@ def test_a_hand_holding_one_object_does_not_take_another():
         frames.append(FrameDetections(k / FPS, dets))
     m = motion_intervals(_world(), frames, 0.0, frames[-1].t)
     assert m["o2"] == [] and len(m["o1"]) == 1
+
+
+def test_a_hand_passing_by_does_not_take_what_it_hides():
+    # the hand sweeps over o2 at 1.5 m/s (10 cm a frame) and hides it for two frames
+    # on the way to o1; o2 did not move
+    def hand(k):
+        return (0.8, 0.3 - 0.1 * (k - 20), 0.05) if 18 <= k <= 23 else None
+
+    frames = []
+    for k in range(40):
+        dets = [] if 20 <= k <= 23 else [_det((0.8, 0.3, -0.1), "box")]
+        dets.append(_det((0.7, 0.0, -0.1)))
+        if hand(k) is not None:
+            dets.append(_det(hand(k), "hand"))
+        frames.append(FrameDetections(k / FPS, dets))
+    from tgg_cli.grounding.follower import ObjectFollower
+
+    f = ObjectFollower(_world()).advance(frames, frames[22].t)
+    assert not f.held_[1]

@@ -19,6 +19,7 @@ REACH = 0.05         # a hand detection within this of an object's side (horizon
                      # not below it can hold it [m]
 REACH_ABOVE = 0.3    # ... and at most this far above its centre (holding it from above) [m]
 REACH_FRAMES = 3     # frames around going out of sight in which the hand may take it
+GRASP_SPEED = 0.5    # a hand faster than this is passing by, not grasping [m/s]
 MIN_FIT = 0.02       # P(class)·P(colour) below this: the detection is not the object (both
                      # wrong: at the 0.05 floors, 0.0025), whatever the distance
 
@@ -53,8 +54,8 @@ class ObjectFollower:
     assignment on a distance divided by √(P(class) · P(colour)) of the detection
     being the object as the world model describes it).  An object that goes out of
     sight with a hand at it (within ``reach`` of its side horizontally, not below it
-    and at most ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going) is in the
-    hand (``held_``): it comes back where the hand puts it, so it is looked for around
+    and at most ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going, slower than
+    ``GRASP_SPEED`` and holding nothing else) is in the hand (``held_``): it comes back where the hand puts it, so it is looked for around
     the hand's last position (the gate widening by ``gate_growth`` for every frame the
     hand went unseen) and where it was taken from (within ``gate``), and no stray
     detection elsewhere (a piece of another object, half hidden by the arm) takes its
@@ -80,7 +81,11 @@ class ObjectFollower:
         self.gate, self.gate_growth, self.hand_radius = gate, gate_growth, hand_radius
         self.reach = reach
         self.pos_ = np.array([o.position for o in self.world], dtype=float).reshape(-1, 3)
-        self._size = np.full(len(self.world), 0.1)   # last seen horizontal extent [m]
+        # horizontal size: the world model's (a detection's grows where the arm merges)
+        self._size = np.array([max(o.extent[0], o.extent[1]) for o in self.world],
+                              dtype=float).reshape(-1)
+        self._prev_hands = np.zeros((0, 3))
+        self._prev_t = -np.inf
         self.missed_ = np.zeros(len(self.world))
         self.held_ = np.array([o.on is None for o in self.world], bool)
         self._hand = np.full((len(self.world), 3), np.nan)   # the holding hand, last seen
@@ -110,6 +115,13 @@ class ObjectFollower:
         hands = np.array([d.centre for d in f.detections if d.cls.get("hand", 0.0) >= 0.5],
                          dtype=float).reshape(-1, 3)
         busy = self._follow_hands(hands)
+        # a hand that grasps stops at what it takes: one passing by does not take it
+        dt = max(f.t - self._prev_t, 1e-3)
+        if len(self._prev_hands) and len(hands):
+            speed = np.linalg.norm(hands[:, None] - self._prev_hands[None], axis=2).min(1) / dt
+        else:
+            speed = np.zeros(len(hands))
+        self._prev_hands, self._prev_t = hands, f.t
         # a carried object merges with the hand into one detection: nothing within
         # hand_radius of a hand is trusted as a resting object's pose
         dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
@@ -142,7 +154,6 @@ class ObjectFollower:
                         dist[i, j] <= limit[i] or use_hand[i, j]):
                     continue
                 pos[i], seen[i], used[j] = c[j], True, True
-                self._size[i] = max(dets[j].extent[0], dets[j].extent[1])
         self.missed_ = np.where(seen, 0, self.missed_ + 1)
         # taken: out of sight with a hand at it, now or within REACH_FRAMES of going
         if len(hands):
@@ -150,7 +161,7 @@ class ObjectFollower:
             d = np.linalg.norm(pos[:, None, :2] - hands[None, :, :2], axis=2)
             up = hands[None, :, 2] - pos[:, None, 2]
             can = (d <= self.reach + 0.5 * self._size[:, None]) & (up >= -self.reach) & (
-                up <= REACH_ABOVE) & ~busy[None, :]
+                up <= REACH_ABOVE) & ~busy[None, :] & (speed <= GRASP_SPEED)[None, :]
             at = can.any(axis=1) & (self.missed_ >= 1) & (
                 self.missed_ <= REACH_FRAMES + 1) & ~self.held_
             for i in np.flatnonzero(at):
