@@ -22,6 +22,8 @@ def copy_with_detections(src, dst, detections: list[FrameDetections], *,
     rec = src if isinstance(src, Recording) else Recording(src)
     dets = sorted(detections, key=lambda d: d.t)
     with RecordingWriter(dst, force=force, start_ns=rec.start_ns) as w:
+        for key, value in rec.scene_info().items():
+            w.set_info(key, value)
         schemas = rec._summary.schemas
         for _cid, ch in sorted(rec._summary.channels.items()):
             if ch.topic == S.DETECTIONS_TOPIC:

@@ -100,9 +100,8 @@ class Recording:
         return f"Recording({str(self.path)!r})"
 
     # --- low level ------------------------------------------------------------------------
-    def _read_start_ns(self) -> int:
-        """The writer's epoch (tgg metadata), else the smallest log_time."""
-        start = self._start_log
+    def _metadata(self) -> dict[str, str]:
+        """The tgg metadata record (``{}`` when absent or unreadable)."""
         for mi in self._summary.metadata_indexes if hasattr(self._summary, "metadata_indexes") else ():
             if mi.name != S.METADATA_NAME:
                 continue
@@ -110,12 +109,32 @@ class Recording:
                 with open(self.path, "rb") as f:
                     f.seek(mi.offset)
                     rec = next(StreamReader(f, skip_magic=True).records)
-                meta_start = int(rec.metadata.get("start_ns", start))
-            except (*_ERRORS, StopIteration, AttributeError):
+                return dict(rec.metadata)
+            except (*_ERRORS, StopIteration, AttributeError, TypeError):
                 continue
-            if meta_start <= start or not self._counts:
-                return meta_start
+        return {}
+
+    def _read_start_ns(self) -> int:
+        """The writer's epoch (tgg metadata), else the smallest log_time."""
+        start = self._start_log
+        self._meta = self._metadata()
+        try:
+            meta_start = int(self._meta.get("start_ns", start))
+        except ValueError:
+            return start
+        if "start_ns" in self._meta and (meta_start <= start or not self._counts):
+            return meta_start
         return start
+
+    def scene_info(self) -> dict[str, str]:
+        """What the writer recorded about the scene (docs/recording-format.md,
+        "Metadata"): ``frames`` ("camera" for a recording of a real camera made by
+        ``tgg ingest``), ``camera_pose`` ("given", "table": derived from the table, or
+        "default": the scene's default), ``table`` (the plane "nx,ny,nz,d" in the camera
+        frame) and ``robot_pose`` ("x,y,yaw_deg" of the robot base in the table frame);
+        keys the writer did not set are absent."""
+        return {k: v for k, v in self._meta.items()
+                if k not in ("format", "version", "start_ns")}
 
     def _ns(self, t: float) -> int:
         return self.start_ns + round(float(t) * 1e9)
@@ -374,6 +393,7 @@ class Recording:
             "objects": [o.to_json() for o in self.world_model()],
             "annotations": self.count(S.ANNOTATION_TOPIC),
             "detections": det,
+            "scene": self.scene_info(),
         }
 
 

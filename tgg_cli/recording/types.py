@@ -17,7 +17,15 @@ Vec3 = tuple[float, float, float]
 
 OBJECT_CLASSES = ("fruit", "cup", "box", "can")       # detector object classes
 DETECTOR_CLASSES = OBJECT_CLASSES + ("hand",)         # plus the person's hand
-COLOURS = ("red", "green", "yellow")
+OTHER_CLASS = "object"                                # anything else on a real table
+# every class a detection may carry: the real-camera detector adds OTHER_CLASS (a
+# bowl, a bottle); the corpus detector's are DETECTOR_CLASSES
+CLASS_NAMES = OBJECT_CLASSES + (OTHER_CLASS, "hand")
+COLOURS = ("red", "green", "yellow")                  # the corpus's colours
+# every colour a detection may name: the corpus's and the other basic colour terms
+# (the real-camera detector names all of them; the corpus detector only COLOURS)
+COLOUR_NAMES = COLOURS + ("white", "grey", "black", "blue", "orange", "brown", "pink",
+                          "purple")
 SIZES = ("small", "large")
 ROBOT_ACTIONS = ("pick-up", "point", "pack-up", "place")  # PLAN.json / annotation names
 
@@ -28,7 +36,7 @@ class WorldObject:
 
     id: str                 # unique symbol, e.g. "o3"
     cls: str                # one of OBJECT_CLASSES (or another class name for real data)
-    colour: str | None      # one of COLOURS, or None when unknown
+    colour: str | None      # one of COLOUR_NAMES, or None when unknown
     size: str | None        # one of SIZES, or None when unknown
     position: Vec3          # centre of the object's bounding box, world frame [m]
     extent: Vec3            # full bounding-box size along world x, y, z [m]
@@ -86,8 +94,9 @@ class Detection:
     """One detection in one frame (a sub-window with calibrated probabilities)."""
 
     box: tuple[float, float, float, float]   # image box x0, y0, x1, y1 [px]
-    cls: dict[str, float]                    # P(class) over DETECTOR_CLASSES, sums to 1
-    colour: dict[str, float]                 # P(colour) over COLOURS
+    cls: dict[str, float]                    # P(class) over DETECTOR_CLASSES (corpus
+                                             # detector) or CLASS_NAMES (real), sums to 1
+    colour: dict[str, float]                 # P(colour) over COLOURS or COLOUR_NAMES
     size: dict[str, float]                   # P(size) over SIZES
     centre: Vec3                             # 3-D centre, world frame [m]
     extent: Vec3                             # 3-D extent along world x, y, z [m]

@@ -74,6 +74,7 @@ class RecordingWriter:
         self._size: tuple[int, int] | None = None   # (height, width) of the first frame
         self._channels: dict[str, int] = {}
         self._closed = False
+        self._info: dict[str, str] = {}
         self.n_frames = 0
         self._out = atomic_path(self.path, overwrite=force)
         self._file = open(self._out.open(), "wb", buffering=1 << 20)  # noqa: SIM115
@@ -167,12 +168,14 @@ class RecordingWriter:
         self._put(S.TF_TOPIC, ns := self._ns(t), S.encode_transform(ns, T))
 
     def write_frame(self, t: float, color: np.ndarray | EncodedColor | None,
-                    depth_mm: np.ndarray | None) -> None:
+                    depth_mm: np.ndarray | None, depth_offset_ns: int = 0) -> None:
         """One camera frame.
 
         color : array, shape (H, W, 3), uint8, RGB — or an already encoded
                 :class:`EncodedColor` (stored as it is) — or None
         depth_mm : array, shape (H, W), uint16, millimetres, 0 = no reading — or None
+        depth_offset_ns : the depth's capture time minus the colour's (they were paired
+                nearest in time): kept in the depth message's own timestamp
         Both share one log_time, so the reader pairs them back.
         """
         if color is None and depth_mm is None:
@@ -216,7 +219,8 @@ class RecordingWriter:
         if depth_mm is not None:   # 16UC1, little-endian, rows packed (step = 2 * width)
             h, w = depth_mm.shape
             self._put(S.DEPTH_TOPIC, ns, pb.raw_image_parts(
-                ns, w, h, "16UC1", 2 * w, np.ascontiguousarray(depth_mm, dtype="<u2"),
+                max(0, ns + int(depth_offset_ns)), w, h, "16UC1", 2 * w,
+                np.ascontiguousarray(depth_mm, dtype="<u2"),
                 S.CAMERA_FRAME))
         if self._size is None:
             self._size = size
@@ -238,6 +242,13 @@ class RecordingWriter:
         """One frame's detections; log_time = ``frame.t``."""
         self._put(S.DETECTIONS_TOPIC, self._ns(frame.t), S.json_message(frame.to_json()))
 
+    def set_info(self, key: str, value: str) -> None:
+        """A scene fact for the tgg metadata record (``Recording.scene_info``), e.g.
+        ``frames = "camera"``; written at ``close()``."""
+        if key in ("format", "version", "start_ns"):
+            raise InputError(f"{key!r} is the writer's own metadata")
+        self._info[str(key)] = str(value)
+
     # --- end -------------------------------------------------------------------------------
     def close(self) -> Path:
         """Finish the file and move it into place; returns the path."""
@@ -245,7 +256,7 @@ class RecordingWriter:
             return self.path
         try:
             self._mcap.add_metadata(S.METADATA_NAME, {
-                "format": "tgg-recording", "version": S.FORMAT_VERSION,
+                **self._info, "format": "tgg-recording", "version": S.FORMAT_VERSION,
                 "start_ns": str(self.start_ns)})
             self._mcap.finish()
             self._file.close()
