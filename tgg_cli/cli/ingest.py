@@ -16,6 +16,7 @@ class SourceFormat(StrEnum):
     images = "images"
     video = "video"
     ros2 = "ros2"
+    rosbag = "rosbag"
 
 
 class TranscriptFormat(StrEnum):
@@ -26,8 +27,9 @@ class TranscriptFormat(StrEnum):
 
 
 def ingest_command(
-    source: Path = typer.Argument(None, help="TUM RGB-D folder, video file, ROS 2 .mcap bag, or "
-                                  "a folder with rgb/ (or color/) and depth/ image folders."),
+    source: Path = typer.Argument(None, help="TUM RGB-D folder, video file, ROS 1 .bag, ROS 2 "
+                                  "bag (.mcap file or folder), or a folder with rgb/ (or "
+                                  "color/) and depth/ image folders."),
     out: Path = typer.Option(..., "-o", "--out", help="The recording to write (.mcap)."),
     fmt: SourceFormat = typer.Option(None, "--format", help="Kind of SOURCE (default: detect)."),
     color: Path = typer.Option(None, "--color", help="Folder of colour images."),
@@ -36,8 +38,11 @@ def ingest_command(
                               "carry no times."),
     depth_scale: float = typer.Option(None, "--depth-scale", help="Depth image units per metre "
                                       "(default: 5000 for TUM, 1000 = millimetres otherwise)."),
-    color_topic: str = typer.Option(None, "--color-topic", help="ROS 2 colour image topic."),
-    depth_topic: str = typer.Option(None, "--depth-topic", help="ROS 2 depth image topic."),
+    color_topic: str = typer.Option(None, "--color-topic", help="ROS colour image topic."),
+    depth_topic: str = typer.Option(None, "--depth-topic", help="ROS depth image topic."),
+    sync_tolerance: float = typer.Option(None, "--sync-tolerance", help="Pair colour and "
+                                         "depth captured at most this many seconds apart "
+                                         "(default 0.05 for bags, 0.02 for image folders)."),
     utterances: Path = typer.Option(None, "--utterances", "-u", help="Transcript: SRT, WebVTT, "
                                     "JSONL ({\"t\", \"text\", \"speaker\"}) or 'SECONDS TEXT' lines."),
     transcript_format: TranscriptFormat = typer.Option(None, "--transcript-format",
@@ -45,9 +50,14 @@ def ingest_command(
     say: list[str] = typer.Option(None, "--say", help="An utterance 'SECONDS:TEXT' (repeatable)."),
     intrinsics: str = typer.Option(None, "--intrinsics", help="fx,fy,cx,cy or a ROS "
                                    "camera_info YAML file."),
-    camera_pose: str = typer.Option(None, "--camera-pose", help="world_from_camera as 16 "
-                                    "row-major numbers or a JSON/YAML 4x4 (default: the scene's "
-                                    "camera)."),
+    camera_pose: str = typer.Option(None, "--extrinsics", "--camera-pose", help="A known "
+                                    "camera pose: world_from_camera as 16 row-major numbers or "
+                                    "a JSON/YAML 4x4, in the robot's base frame (default: "
+                                    "derived from the table in the first frame's depth)."),
+    robot_pose: str = typer.Option(None, "--robot-pose", help="X,Y,YAW: the robot's base in "
+                                   "the frame derived from the table [m, m, deg] (default "
+                                   "-0.78,0,0: 0.78 m behind the middle of the table, facing "
+                                   "along the camera's view)."),
     objects: Path = typer.Option(None, "--objects", help="JSON list of world objects (id, class, "
                                  "position, ..., optional name) with their initial poses."),
     png: bool = typer.Option(False, "--png", help="Store colour losslessly (PNG, not JPEG)."),
@@ -60,7 +70,12 @@ def ingest_command(
                                 "ahead of the writer (same output for any number)."),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as one JSON document."),
 ) -> None:
-    """Turn RGB-D frames and a transcript into a tgg recording (MCAP)."""
+    """Turn RGB-D frames and a transcript into a tgg recording (MCAP).
+
+    Without --extrinsics, the camera pose is derived from the table in the first frame's
+    depth (z up along its normal, x along the camera's view on the table) with the robot
+    placed by --robot-pose; `tgg info` says which.
+    """
     from rich.progress import (
         BarColumn,
         MofNCompleteColumn,
@@ -69,6 +84,7 @@ def ingest_command(
         TimeRemainingColumn,
     )
 
+    from tgg_cli.perception.table import derived_camera_pose, parse_robot_pose
     from tgg_cli.recording.ingest import IngestConfig, ingest
 
     cfg = IngestConfig(
@@ -76,7 +92,9 @@ def ingest_command(
         depth_scale=depth_scale, color_topic=color_topic, depth_topic=depth_topic,
         utterances=utterances,
         transcript_format=transcript_format.value if transcript_format else None,
-        say=list(say or []), intrinsics=intrinsics, camera_pose=camera_pose, objects=objects,
+        say=list(say or []), intrinsics=intrinsics, camera_pose=camera_pose,
+        robot_pose=parse_robot_pose(robot_pose) if robot_pose is not None else None,
+        sync_tolerance=sync_tolerance, objects=objects,
         png=png, jpeg_quality=jpeg_quality, force=force, skip_bad=skip_bad,
         max_frames=max_frames, workers=workers)
     columns = (TextColumn("ingest"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"),
@@ -88,7 +106,8 @@ def ingest_command(
         def progress(done: int, total: int | None) -> None:
             bar.update(task, completed=done, total=total)
 
-        summary = ingest(source, out, cfg, progress=progress, warn=warn)
+        summary = ingest(source, out, cfg, progress=progress, warn=warn,
+                         pose_from_table=derived_camera_pose)
     if as_json:
         print_json(summary)
     else:
@@ -145,6 +164,20 @@ def render_summary(s: dict[str, Any], title: str) -> None:
     if k:
         head.add_row("intrinsics", f"fx {k['fx']:.1f}  fy {k['fy']:.1f}  cx {k['cx']:.1f}  "
                                    f"cy {k['cy']:.1f}")
+    scene = s.get("scene") or {}
+    pose_from = {"table": "derived from the table", "given": "given (--extrinsics)",
+                 "default": "the scene's default (no table found)"}.get(scene.get("camera_pose"))
+    if pose_from:
+        if scene.get("camera_pose") == "table":
+            pose_from += f"; robot base at {scene.get('robot_pose', '?')} (x, y, yaw) in its frame"
+        head.add_row("camera pose", pose_from)
+    if scene.get("frames"):
+        head.add_row("frames from", "a camera (real-camera detector)" if scene["frames"] ==
+                     "camera" else scene["frames"])
+    if s.get("depth_offset_ms"):
+        o = s["depth_offset_ms"]
+        head.add_row("depth paired", f"{o['frames']} frames, depth at most {o['max']:.0f} ms "
+                                     f"from colour (median {o['median']:.0f} ms)")
     if "elapsed_s" in s:
         rate = f"  ({s['ingest_fps']} frames/s)" if s.get("ingest_fps") else ""
         head.add_row("took", f"{s['elapsed_s']:.2f} s{rate}")

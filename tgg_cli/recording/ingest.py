@@ -33,6 +33,9 @@ from tgg_cli.scene import camera_pose, default_intrinsics
 
 ProgressFn = Callable[[int, int | None], None]
 WarnFn = Callable[[str], None]
+# (depth (H, W) uint16 mm, intrinsics, robot pose or None) -> (world_from_camera,
+# scene info) derived from the table, or None when the depth shows no table
+PoseFromTable = Callable[..., tuple[np.ndarray, dict[str, str]] | None]
 
 
 @dataclass
@@ -50,7 +53,11 @@ class IngestConfig:
     transcript_format: str | None = None
     say: list[str] = field(default_factory=list)   # "SECONDS:TEXT"
     intrinsics: str | None = None       # "fx,fy,cx,cy" or camera_info YAML
-    camera_pose: str | None = None      # 16 numbers / file; None = the scene's default pose
+    camera_pose: str | None = None      # 16 numbers / file (--extrinsics); None = derived
+                                        # from the table (``pose_from_table``) or the default
+    robot_pose: tuple[float, float, float] | None = None  # robot base in the table frame
+                                        # (x, y, yaw_deg) for a derived pose; None = default
+    sync_tolerance: float | None = None  # colour-depth pairing tolerance [s] (bags, folders)
     objects: Path | None = None         # JSON list of world objects with initial poses
     png: bool = False                   # lossless colour
     jpeg_quality: int = 90
@@ -68,6 +75,11 @@ class IngestConfig:
             raise InputError(f"--workers must be >= 1, got {self.workers}")
         if self.max_frames is not None and self.max_frames < 1:
             raise InputError(f"--max-frames must be >= 1, got {self.max_frames}")
+        if self.sync_tolerance is not None and not self.sync_tolerance > 0:
+            raise InputError(f"--sync-tolerance must be > 0, got {self.sync_tolerance}")
+        if self.robot_pose is not None and self.camera_pose is not None:
+            raise InputError("--robot-pose places the robot in the frame derived from the table; "
+                             "with --extrinsics the camera pose is already in the world frame")
 
 
 def read_objects(path: Path) -> list[WorldObject]:
@@ -92,8 +104,16 @@ def read_objects(path: Path) -> list[WorldObject]:
 
 
 def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *,
-           progress: ProgressFn | None = None, warn: WarnFn | None = None) -> dict[str, Any]:
+           progress: ProgressFn | None = None, warn: WarnFn | None = None,
+           pose_from_table: PoseFromTable | None = None) -> dict[str, Any]:
     """Ingest ``source`` into the recording ``out``; returns a summary dict.
+
+    The camera pose (``/tf``) is ``config.camera_pose`` when given; else, with
+    ``pose_from_table`` (``tgg ingest`` passes
+    :func:`tgg_cli.perception.table.derived_camera_pose`), the one derived from the
+    table in the first frame's depth; else the scene's default, with a warning.  The
+    recording's metadata says which (``Recording.scene_info``) and that its frames come
+    from a camera.
 
     The summary is :meth:`Recording.summary` of the new file plus ``source``,
     ``format``, ``skipped`` (frames left out with ``skip_bad``), ``warnings``,
@@ -115,7 +135,8 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
     fmt = cfg.fmt or detect_format(source, cfg.color_dir)
     src = open_source(fmt, source, color_dir=cfg.color_dir, depth_dir=cfg.depth_dir,
                       fps=cfg.fps, depth_scale=cfg.depth_scale, color_topic=cfg.color_topic,
-                      depth_topic=cfg.depth_topic, keep_png=cfg.png)
+                      depth_topic=cfg.depth_topic, keep_png=cfg.png,
+                      sync_tolerance=cfg.sync_tolerance)
     for w in src.warnings():
         _warn(w)
     utterances: list[Utterance] = []
@@ -124,11 +145,12 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
     utterances += [parse_say(s) for s in cfg.say]
     utterances.sort(key=lambda u: u.t)
     objects = read_objects(cfg.objects) if cfg.objects is not None else None
-    pose = parse_camera_pose(cfg.camera_pose) if cfg.camera_pose else camera_pose()
+    pose = parse_camera_pose(cfg.camera_pose) if cfg.camera_pose else None
 
     total = src.n_frames if cfg.max_frames is None else (
         min(src.n_frames, cfg.max_frames) if src.n_frames is not None else cfg.max_frames)
     skipped: list[str] = []
+    offsets: list[int] = []               # depth minus colour capture time per frame [ns]
     writer: RecordingWriter | None = None
     size: tuple[int, int] | None = None
     start_ns = 0
@@ -158,7 +180,8 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
                 writer = RecordingWriter(out, force=cfg.force, png=cfg.png,
                                          jpeg_quality=cfg.jpeg_quality, start_ns=max(0, start_ns))
                 start_ns = writer.start_ns
-                _write_header(writer, src, cfg, size, pose, objects, _warn)
+                _write_header(writer, src, cfg, size, depth, pose, objects, _warn,
+                              pose_from_table)
             elif shape != size:
                 raise InputError(f"{sf.name}: frame is {shape[1]}x{shape[0]}, the first frame "
                                  f"was {size[1]}x{size[0]}")
@@ -169,7 +192,9 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
                 u = utterances[next_utt]
                 writer.write_utterance(u.t, u.text, u.speaker)
                 next_utt += 1
-            writer.write_frame(t, color, depth)
+            writer.write_frame(t, color, depth, sf.depth_offset_ns)
+            if sf.depth_offset_ns:
+                offsets.append(sf.depth_offset_ns)
             last_t = t
             n += 1
             if progress:
@@ -200,6 +225,10 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
         "elapsed_s": round(elapsed, 3),
         "ingest_fps": round(n / elapsed, 1) if elapsed > 0 else None,
     })
+    if offsets:
+        a = np.abs(np.asarray(offsets, np.float64)) / 1e6
+        summary["depth_offset_ms"] = {"frames": len(offsets), "max": round(float(a.max()), 3),
+                                      "median": round(float(np.median(a)), 3)}
     return summary
 
 
@@ -249,8 +278,10 @@ def _frame_shape(color: np.ndarray | None, depth: np.ndarray | None, name: str) 
 
 
 def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[int, int],
-                  pose: np.ndarray, objects: list[WorldObject] | None, warn: WarnFn) -> None:
-    """Calibration, camera pose and world model at t = 0."""
+                  depth: np.ndarray | None, pose: np.ndarray | None,
+                  objects: list[WorldObject] | None, warn: WarnFn,
+                  pose_from_table: PoseFromTable | None) -> None:
+    """Calibration, camera pose and world model at t = 0; the scene metadata."""
     h, w = size
     if cfg.intrinsics:
         k, dist = parse_intrinsics(cfg.intrinsics, w, h)
@@ -263,6 +294,23 @@ def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[i
             warn(f"no intrinsics given; assuming a {w}x{h} pinhole with the scene's 60° "
                  f"horizontal field of view (use --intrinsics)")
     writer.write_calibration(0.0, k, dist)
+    writer.set_info("frames", "camera")
+    if pose is not None:
+        writer.set_info("camera_pose", "given")
+    else:
+        derived = None
+        if pose_from_table is not None and depth is not None:
+            derived = pose_from_table(depth, k, cfg.robot_pose)
+        if derived is not None:
+            pose, info = derived
+            for key, value in info.items():
+                writer.set_info(key, value)
+        else:
+            pose = camera_pose()
+            writer.set_info("camera_pose", "default")
+            why = "no depth" if depth is None else "no table plane in the first frame's depth"
+            if pose_from_table is not None:
+                warn(f"{why}: using the scene's default camera pose (give --extrinsics)")
     writer.write_transform(0.0, pose)
     if objects is not None:
         writer.write_world_model(0.0, objects)

@@ -7,6 +7,7 @@ only when asked (so a bad image can be skipped with ``--skip-bad``).  Sources:
 ``images``  a colour folder and an optional depth folder                 — :mod:`.images`
 ``video``   a video file read with OpenCV, optional depth folder         — :mod:`.video`
 ``ros2``    a ROS 2 MCAP bag (sensor_msgs Image / CompressedImage / CameraInfo) — :mod:`.ros2`
+``rosbag``  a ROS 1 ``.bag`` file or a ROS 2 bag folder (RealSense's layout too)  — :mod:`.rosbag`
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from tgg_cli.recording.sources.base import (
     read_depth_image,
 )
 
-SOURCE_FORMATS = frozenset({"tum", "images", "video", "ros2"})
+SOURCE_FORMATS = frozenset({"tum", "images", "video", "ros2", "rosbag"})
 VIDEO_SUFFIXES = frozenset({".mp4", ".avi", ".mkv", ".mov", ".webm", ".m4v", ".mpg", ".mpeg"})
 
 
@@ -37,6 +38,8 @@ def detect_format(source: Path | None, color_dir: Path | None = None) -> str:
     if not source.exists():
         raise InputError(f"{source}: no such file or folder")
     if source.is_dir():
+        if (source / "metadata.yaml").is_file():
+            return "rosbag"
         lists = [n for n in ("rgb.txt", "depth.txt") if (source / n).exists()]
         if len(lists) == 2:
             return "tum"
@@ -48,14 +51,17 @@ def detect_format(source: Path | None, color_dir: Path | None = None) -> str:
         if color_dir is not None or _image_subfolders(source) is not None:
             return "images"
         raise InputError(f"{source}: folder of no known layout (expected a TUM RGB-D folder with "
-                         f"rgb.txt and depth.txt, or rgb|color/ and depth/ image folders)")
+                         f"rgb.txt and depth.txt, rgb|color/ and depth/ image folders, or a "
+                         f"ROS 2 bag folder with metadata.yaml)")
     suffix = source.suffix.lower()
     if suffix == ".mcap":
         return "ros2"
+    if suffix == ".bag":
+        return "rosbag"
     if suffix in VIDEO_SUFFIXES:
         return "video"
     raise InputError(f"{source}: unknown kind of file (expected a video {sorted(VIDEO_SUFFIXES)}, "
-                     f"a ROS 2 .mcap bag, or a folder); use --format to say which")
+                     f"a ROS 1 .bag, a ROS 2 .mcap bag, or a folder); use --format to say which")
 
 
 def _image_subfolders(folder: Path) -> tuple[Path, Path | None] | None:
@@ -69,8 +75,13 @@ def _image_subfolders(folder: Path) -> tuple[Path, Path | None] | None:
 def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
                 depth_dir: Path | None = None, fps: float | None = None,
                 depth_scale: float | None = None, color_topic: str | None = None,
-                depth_topic: str | None = None, keep_png: bool = False) -> Source:
-    """Build the source of kind ``fmt`` (validates its layout; loads no image)."""
+                depth_topic: str | None = None, keep_png: bool = False,
+                sync_tolerance: float | None = None) -> Source:
+    """Build the source of kind ``fmt`` (validates its layout; loads no image).
+
+    sync_tolerance : largest colour-depth time difference that still pairs [s] (None:
+        the source's own default: 20 ms for image folders, as TUM's associate.py; 50 ms
+        for bags)."""
     if fmt not in SOURCE_FORMATS:
         raise InputError(f"unknown --format {fmt!r}; expected one of {sorted(SOURCE_FORMATS)}")
     if source is not None and not source.exists():
@@ -92,18 +103,27 @@ def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
         if color_dir is None:
             raise InputError("--color DIR is needed for an image-folder source")
         return ImageFolderSource(color_dir, depth_dir, fps=fps, depth_scale=depth_scale or 1000.0,
-                                 keep_png=keep_png)
+                                 keep_png=keep_png, max_diff_s=sync_tolerance or 0.02)
     if fmt == "video":
         from tgg_cli.recording.sources.video import VideoSource
 
         if source is None or source.is_dir():
             raise InputError(f"{source}: a video source must be a file")
         return VideoSource(source, depth_dir=depth_dir, fps=fps, depth_scale=depth_scale or 1000.0)
+    if fmt == "rosbag":
+        from tgg_cli.recording.sources.rosbag import RosbagSource, is_rosbag
+
+        if source is None or not is_rosbag(source):
+            raise InputError(f"{source}: a ROS bag source must be a ROS 1 .bag file or a ROS 2 "
+                             f"bag folder (with metadata.yaml)")
+        return RosbagSource(source, color_topic=color_topic, depth_topic=depth_topic,
+                            max_diff_s=sync_tolerance)
     from tgg_cli.recording.sources.ros2 import Ros2BagSource
 
     if source is None or source.is_dir():
         raise InputError(f"{source}: a ROS 2 source must be an .mcap file")
-    return Ros2BagSource(source, color_topic=color_topic, depth_topic=depth_topic)
+    return Ros2BagSource(source, color_topic=color_topic, depth_topic=depth_topic,
+                         max_diff_s=sync_tolerance)
 
 
 __all__ = [

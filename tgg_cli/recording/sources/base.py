@@ -32,11 +32,14 @@ class SourceFrame:
     name : where it comes from, for messages ("rgb/1305.2.png", "clip.mp4 frame 12")
     load : () -> (color RGB uint8 (H, W, 3) or None, depth uint16 mm (H, W) or None);
            raises BadFrameError
+    depth_offset_ns : the depth image's capture time minus the colour's [ns] (paired
+           nearest in time; 0 when stamped together)
     """
 
     t_ns: int
     name: str
     load: Callable[[], tuple[np.ndarray | None, np.ndarray | None]]
+    depth_offset_ns: int = 0
 
 
 class Source:

@@ -3,7 +3,8 @@
 Topics: ``--color-topic`` / ``--depth-topic``, else found by type and name (a topic
 with "depth" in its name is depth, another image topic is colour).  A CameraInfo in
 the colour topic's namespace (or the only one) gives the intrinsics.  Colour and depth
-pair by nearest log time within 20 ms.  Depth: ``16UC1``/``mono16`` millimetres
+pair by nearest log time within 50 ms
+(``--sync-tolerance``).  Depth: ``16UC1``/``mono16`` millimetres
 (REP 118), ``32FC1`` metres, or ``compressedDepth`` PNG (16UC1).
 """
 
@@ -60,9 +61,9 @@ class Ros2BagSource(Source):
     kind = "ros2"
 
     def __init__(self, path: Path, color_topic: str | None = None, depth_topic: str | None = None,
-                 max_diff_s: float = 0.02):
+                 max_diff_s: float | None = None):
         self.path = Path(path)
-        self.max_diff_s = max_diff_s
+        self.max_diff_s = 0.05 if max_diff_s is None else float(max_diff_s)
         f, reader, summary = _open(self.path)
         try:
             self._setup(f, summary, color_topic, depth_topic)
@@ -92,10 +93,10 @@ class Ros2BagSource(Source):
                                  f"(image topics: {', '.join(sorted(images))})")
         if depth_topic is None:
             depth = sorted(t for t in images if "depth" in t.lower() and t != color_topic)
-            depth_topic = _prefer(depth, ("aligned", "image_rect_raw", "image_raw"))
+            depth_topic = prefer_topic(depth, ("aligned", "image_rect_raw", "image_raw"))
         if color_topic is None:
             color = sorted(t for t in images if "depth" not in t.lower() and t != depth_topic)
-            color_topic = _prefer(color, ("color", "rgb", "image_raw"))
+            color_topic = prefer_topic(color, ("color", "rgb", "image_raw"))
         if color_topic is None and depth_topic is None:  # pragma: no cover - images non-empty
             raise InputError(f"{self.path}: no colour or depth image topic")
         self.color_topic, self.depth_topic = color_topic, depth_topic
@@ -213,7 +214,8 @@ class Ros2BagSource(Source):
         return None
 
 
-def _prefer(topics: list[str], words: tuple[str, ...]) -> str | None:
+def prefer_topic(topics: list[str], words: tuple[str, ...]) -> str | None:
+    """The first topic holding the first of ``words`` that any holds, else the first."""
     for w in words:
         for t in topics:
             if w in t.lower():
