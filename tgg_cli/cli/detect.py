@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+from enum import StrEnum
 from pathlib import Path
 
 import typer
@@ -20,6 +21,12 @@ class _WarnHandler(logging.Handler):
             note(record.getMessage())
 
 
+class DetectorPath(StrEnum):
+    auto = "auto"
+    real = "real"
+    corpus = "corpus"
+
+
 @handle_errors
 def detect(
     recording: Path = typer.Argument(..., exists=True, dir_okay=False, readable=True,
@@ -30,33 +37,63 @@ def detect(
     out: Path = typer.Option(None, "-o", "--out", help="With --cache: the new recording "
                              "(default: REC.detections.mcap beside REC)."),
     force: bool = typer.Option(False, "--force", help="With --cache: overwrite OUT."),
-    model: Path = typer.Option(None, "--model", help="Detector model (default: the shipped one)."),
+    model: Path = typer.Option(None, "--model", help="Corpus detector model (default: the "
+                               "shipped one); implies --detector corpus."),
+    path: DetectorPath = typer.Option(DetectorPath.auto, "--detector", help="Which detector: "
+                                      "'real' (geometry first, for real cameras), 'corpus' "
+                                      "(window search + SVMs trained on the rendered corpus) or "
+                                      "'auto': real for recordings made by `tgg ingest`, corpus "
+                                      "for rendered ones."),
     fresh: bool = typer.Option(False, "--fresh", help="Detect again even when REC already "
                                "carries a detections cache."),
 ) -> None:
-    """Detect the objects and the hand in every frame: class, colour, size, 3-D centre."""
+    """Detect the objects and the hand in every frame: class, colour, size, 3-D centre.
+
+    Two detectors behind one interface.  A recording made by `tgg ingest` (a real
+    camera; `tgg info` says "frames from a camera") gets the real-camera detector: the
+    table plane fitted to the depth, the points standing on it clustered into objects,
+    each classed by its shape (fruit, cup, box, can, or object) and named by its
+    white-balanced colour, the hand only where an arm reaches in over the table.  A
+    rendered recording (`tgg corpus build`, or any other) gets the corpus detector: the
+    paper's depth-filtered window search scored by SVMs trained on the corpus.
+    `--detector` overrides the choice; stderr says which one ran.
+    """
     from tgg_cli.atomic import check_output
     from tgg_cli.errors import InputError
-    from tgg_cli.perception import Detector, detect_recording
+    from tgg_cli.perception import Detector, RealDetector, detect_recording, detector_for
     from tgg_cli.recording import Recording, copy_with_detections
 
     if out is not None and not cache:
         raise InputError("-o/--out only goes with --cache")
+    if model is not None and path == DetectorPath.real:
+        raise InputError("--model is the corpus detector's; it does not go with --detector real")
     dst = None
     if cache:
         dst = check_output(out if out is not None else
                            recording.with_name(recording.stem + ".detections.mcap"), force=force)
     rec = Recording(recording)
-    det = Detector.load(model) if (model is not None or fresh or rec.detections() is None) \
-        else None
+    chosen = model is not None or path != DetectorPath.auto
+    det = None
+    if chosen or fresh or rec.detections() is None:
+        if model is not None or path == DetectorPath.corpus:
+            det = Detector.load(model)
+        elif path == DetectorPath.real:
+            det = RealDetector()
+        else:
+            det = detector_for(rec)
     logger = logging.getLogger("tgg.perception")
     handler = _WarnHandler()
     logger.addHandler(handler)
     old_level = logger.level
     logger.setLevel(logging.INFO)
     try:
+        if det is not None:
+            note("detector: " + ("real-camera (geometry first)" if isinstance(det, RealDetector)
+                                 else "corpus (window search + SVMs)"))
+        else:
+            note("detections: the recording's cache")
         frames = detect_recording(rec, det, progress=not json_out,
-                                  use_cache=not fresh and model is None)
+                                  use_cache=not fresh and not chosen)
     finally:
         logger.removeHandler(handler)
         logger.setLevel(old_level)

@@ -55,9 +55,10 @@ def ingest_command(
                                     "a JSON/YAML 4x4, in the robot's base frame (default: "
                                     "derived from the table in the first frame's depth)."),
     robot_pose: str = typer.Option(None, "--robot-pose", help="X,Y,YAW: the robot's base in "
-                                   "the frame derived from the table [m, m, deg] (default "
-                                   "-0.78,0,0: 0.78 m behind the middle of the table, facing "
-                                   "along the camera's view)."),
+                                   "the frame derived from the table (origin at the middle of "
+                                   "the visible table, x along the view) [m, m, deg]; default: "
+                                   "0.40 m behind the table's near edge, facing along the "
+                                   "view."),
     objects: Path = typer.Option(None, "--objects", help="JSON list of world objects (id, class, "
                                  "position, ..., optional name) with their initial poses."),
     png: bool = typer.Option(False, "--png", help="Store colour losslessly (PNG, not JPEG)."),

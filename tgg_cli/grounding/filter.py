@@ -813,7 +813,9 @@ def ground_recording(rec_path: str | Path, *, state: FactState | None = None, be
     """Run the filter over every utterance of a recording, in time order.
 
     Detections come from the ``/perception/detections`` cache when present, else
-    from the detector (``tgg_cli.perception.detect_recording``).  ``state`` (K) is
+    from the detector (``tgg_cli.perception.detect_recording``).  A recording without a
+    world model (a camera's) takes its symbols from the first frame's detections
+    (``tgg_cli.perception.world.world_model_from_detections``).  ``state`` (K) is
     updated in place; the caller saves it.  With ``plan`` each grounded command
     carries its Baxter plan (``GroundingStep.plan``).
     """
@@ -821,13 +823,18 @@ def ground_recording(rec_path: str | Path, *, state: FactState | None = None, be
 
     rec = Recording(rec_path)
     world = rec.world_model()
-    if not world:
-        raise InputError(f"{rec_path}: no world model (/world/objects); cannot ground")
     detections = rec.detections()
     if detections is None:
         from tgg_cli.perception import detect_recording
 
         detections = detect_recording(rec)
+    if not world:   # a camera's recording: the objects seen first are the world's symbols
+        from tgg_cli.perception.world import world_model_from_detections
+
+        world = world_model_from_detections(detections)
+    if not world:
+        raise InputError(f"{rec_path}: no world model (/world/objects) and no object "
+                         f"detected; cannot ground")
     grounder = TemporalGrounder(world, detections, state=state, beam=beam, plan=plan,
                                 **(grounder_kwargs or {}))
     for u in sorted(rec.utterances(), key=lambda u: u.t):

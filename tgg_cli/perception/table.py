@@ -27,10 +27,10 @@ A real camera's pose is seldom known, so the table is found without one:
 :func:`table_frame` then gives the world frame the issue asks for when a recording
 has no camera pose: z along the table's normal, origin at the middle of the visible
 table top, x along the camera's view projected on the table.  The robot's base is
-placed in it by :func:`world_from_table` (default: :data:`DEFAULT_ROBOT_POSE`, the
-corpus's geometry — 0.78 m behind the middle of the table along the view, the table
-top 0.15 m below the base), so that plans made in the world frame (Baxter's base
-frame, DESIGN §3) reach the table.
+placed in it by :func:`world_from_table` (default: :func:`default_robot_pose`, the
+corpus's geometry — facing along the view, ``NEAR_EDGE_TO_BASE`` = 0.40 m behind the
+near edge of the visible table, at its middle, the table top 0.15 m below the base), so
+that plans made in the world frame (Baxter's base frame, DESIGN §3) reach the table.
 """
 
 from __future__ import annotations
@@ -43,11 +43,11 @@ import numpy as np
 from tgg_cli.errors import InputError
 from tgg_cli.perception.geometry import depth_to_metres, pixel_rays
 from tgg_cli.perception.plane import TablePlane
-from tgg_cli.scene import CAMERA_LOOK_AT, TABLE_TOP_Z, Intrinsics
+from tgg_cli.scene import TABLE_CENTRE_XY, TABLE_SIZE_XY, TABLE_TOP_Z, Intrinsics
 
-# the robot's base in the table frame: x, y [m] and yaw [deg] (the corpus's geometry:
-# the middle of the table 0.78 m in front of the base, the base facing along the view)
-DEFAULT_ROBOT_POSE = (-float(CAMERA_LOOK_AT[0]), 0.0, 0.0)
+# the robot's base stands this far behind the near edge of the table, as in the corpus
+# scene (the table's near edge 0.40 m in front of Baxter's base) [m]
+NEAR_EDGE_TO_BASE = float(TABLE_CENTRE_XY[0] - TABLE_SIZE_XY[0] / 2)
 
 
 @dataclass(frozen=True)
@@ -308,7 +308,14 @@ def table_frame(table: Table) -> np.ndarray:
     return T
 
 
-def world_from_table(robot_pose: tuple[float, float, float] = DEFAULT_ROBOT_POSE) -> np.ndarray:
+def default_robot_pose(table: Table) -> tuple[float, float, float]:
+    """The robot's base in the table frame (x, y [m], yaw [deg]) by default: facing along
+    the camera's view, ``NEAR_EDGE_TO_BASE`` behind the near edge of the visible table,
+    at its middle across the view."""
+    return float(table.hull[:, 0].min() - NEAR_EDGE_TO_BASE), 0.0, 0.0
+
+
+def world_from_table(robot_pose: tuple[float, float, float]) -> np.ndarray:
     """4x4 ``world_from_table`` for the robot's base at ``robot_pose`` = (x, y, yaw_deg)
     in the table frame; the world frame is the base's (Baxter's: the table top at
     ``scene.TABLE_TOP_Z``)."""
@@ -320,9 +327,11 @@ def world_from_table(robot_pose: tuple[float, float, float] = DEFAULT_ROBOT_POSE
 
 
 def world_from_camera(table: Table,
-                      robot_pose: tuple[float, float, float] = DEFAULT_ROBOT_POSE) -> np.ndarray:
-    """The camera pose in the world (robot base) frame derived from the table."""
-    return world_from_table(robot_pose) @ table_frame(table)
+                      robot_pose: tuple[float, float, float] | None = None) -> np.ndarray:
+    """The camera pose in the world (robot base) frame derived from the table (the robot
+    at ``robot_pose``, default :func:`default_robot_pose`)."""
+    pose = default_robot_pose(table) if robot_pose is None else robot_pose
+    return world_from_table(pose) @ table_frame(table)
 
 
 def parse_robot_pose(value: str) -> tuple[float, float, float]:
@@ -345,12 +354,12 @@ def derived_camera_pose(depth_mm: np.ndarray, intrinsics: Intrinsics,
     The info (``Recording.scene_info``) names the table plane in the camera frame
     (``table``: "nx,ny,nz,d") and the robot base in the table frame (``robot_pose``).
     """
-    robot_pose = DEFAULT_ROBOT_POSE if robot_pose is None else robot_pose
     table = TableFinder().find(depth_mm, intrinsics)
     if table is None:
         return None
+    robot_pose = default_robot_pose(table) if robot_pose is None else robot_pose
     n, d = table.plane.normal, table.plane.offset
     info = {"camera_pose": "table",
             "table": ",".join(f"{v:.5f}" for v in (*n, d)),
-            "robot_pose": ",".join(f"{v:g}" for v in robot_pose)}
+            "robot_pose": ",".join(f"{v:.3f}" for v in robot_pose)}
     return world_from_camera(table, robot_pose), info
