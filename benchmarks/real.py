@@ -14,8 +14,9 @@ per source (the RealSense tabletop frames, the Kinect desk frames) and per split
 looked at only to measure (ucn_tabletop 000004-000005: other tables and objects; both
 TUM desk frames: another camera).
 
-Speed: frames per second of the detector alone at 640x480 (one core: OpenCV and BLAS
-limited to one thread), the fastest of 5 passes over the frames (3 with ``--quick``).
+Speed: frames per CPU second (``frames_per_s``) and per wall second of the detector
+alone at 640x480 (one core: OpenCV and BLAS limited to one thread), the fastest of 5
+passes over the frames (3 with ``--quick``), with the machine's load beside them.
 """
 
 from __future__ import annotations
@@ -103,19 +104,21 @@ def detect_frame(frame: RealFrame, work: Path):
     return frames[0].detections, _plane(det), rec, det
 
 
-def timed(items, repeats: int) -> float:
-    """Frames per second of the detectors on their frames (fastest pass)."""
-    best = float("inf")
+def timed(items, repeats: int) -> tuple[float, float]:
+    """Frames per CPU second and per wall second of the detectors on their frames (the
+    fastest pass of each; CPU time is the figure least moved by what else runs)."""
+    cpu = wall = float("inf")
     gc.disable()
     try:
         for _ in range(repeats):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             for det, args in items:
                 det.detect(*args)
-            best = min(best, time.perf_counter() - t0)
+            wall = min(wall, time.perf_counter() - t0)
+            cpu = min(cpu, time.process_time() - c0)
     finally:
         gc.enable()
-    return len(items) / best
+    return len(items) / cpu, len(items) / wall
 
 
 def run(data: Path, quick: bool = False) -> dict:
@@ -146,9 +149,11 @@ def run(data: Path, quick: bool = False) -> dict:
                               "plane_under_objects": None if under != under else round(under, 2),
                               "notes": sorted(set(notes.seen)), **one.figures()})
             items.append((det, (color, depth, rec.calibration(), rec.camera_pose())))
-    fps = timed(items, 3 if quick else 5)
+    fps_cpu, fps_wall = timed(items, 3 if quick else 5)
     doc = scores["all"].figures()
-    doc["frames_per_s"] = round(fps, 1)
+    doc["frames_per_s"] = round(fps_cpu, 1)
+    doc["frames_per_wall_s"] = round(fps_wall, 1)
+    doc["load_average"] = [round(v, 2) for v in os.getloadavg()]
     doc["frame_size"] = "640x480"
     doc["per_source"] = {k: s.figures() for k, s in scores.items() if k not in
                          ("all", "dev", "held_out")}
@@ -166,7 +171,9 @@ def print_table(doc: dict) -> None:
     cols = [("all", doc)] + list(doc["per_source"].items()) + list(doc["per_split"].items())
     names = [c for c, _ in cols]
     print(f"real RGB-D frames ({doc['data']}): {doc['frames']} frames, {doc['objects']} "
-          f"objects; detector {doc['frames_per_s']} frames/s at {doc['frame_size']}")
+          f"objects; detector {doc['frames_per_s']} frames per CPU second "
+          f"({doc['frames_per_wall_s']} per wall second, load {doc['load_average'][0]}) at "
+          f"{doc['frame_size']}")
     print(f"{'':24s}" + "".join(f"{n:>14s}" for n in names) + f"{'target':>10s}")
     for k in ("frames", "objects") + KEYS:
         row = f"{k:24s}"

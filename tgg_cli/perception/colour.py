@@ -14,7 +14,7 @@ exposure.
    h), a pixel of chroma under ``ACHROMATIC_CHROMA`` is white, grey or black by its
    lightness; otherwise its hue sector names it (the sectors' edges lie midway between
    the CIELAB hues of the colour terms' focal colours: red ~40°, orange ~56°, yellow
-   ~103°, green ~137°, blue ~300°, purple ~320°), with dark, dull orange and yellow
+   ~103°, green ~137°, blue ~300°-306°, purple ~320°), with dark, dull orange and yellow
    called brown and light red (and light purple) called pink.
 3. **Object colour** (:func:`colour_distribution`) — the share of an object's pixels
    each name gets, each pixel weighted by its chroma: a red can with a white label and
@@ -32,6 +32,7 @@ from tgg_cli.recording.types import COLOUR_NAMES
 
 ACHROMATIC_CHROMA = 11.0     # CIELAB chroma under which a pixel has no hue
 MIN_WEIGHT = 0.15            # the vote of a pixel of no chroma against a vivid one's
+FLOOR = 1e-3                 # every name keeps this much (the detector knows all of them)
 WHITE_L, BLACK_L = 72.0, 28.0  # lightness of white (above) and black (below)
 BRIGHT_L, NEAR_NEUTRAL, MAX_GAIN = 60.0, 20.0, 1.25  # white balance: reference pixels, cap
 ADAPTATION = 0.5             # share of the measured tint taken out (partial adaptation)
@@ -72,7 +73,7 @@ def white_balance(rgb: np.ndarray) -> np.ndarray:
 
 # hue sectors (CIELAB hue angle, degrees): (start, name), each up to the next start
 _SECTORS = ((15.0, "red"), (48.0, "orange"), (75.0, "yellow"), (118.0, "green"),
-            (205.0, "blue"), (300.0, "purple"), (335.0, "red"))
+            (205.0, "blue"), (313.0, "purple"), (335.0, "red"))
 
 
 def pixel_names(lab: np.ndarray) -> np.ndarray:
@@ -89,7 +90,7 @@ def pixel_names(lab: np.ndarray) -> np.ndarray:
     reddish = (out == idx["red"]) | (out == idx["pink"])
     out[reddish] = idx["red"]
     out[reddish & (L >= 65.0) & (C < 50.0)] = idx["pink"]
-    out[(h >= 300.0) & (h < 335.0) & (L >= 65.0)] = idx["pink"]
+    out[(h >= 313.0) & (h < 335.0) & (L >= 65.0)] = idx["pink"]
     warm = (out == idx["orange"]) | (out == idx["yellow"])
     out[warm & (L < 45.0) & (C < 60.0)] = idx["brown"]
     grey = C < ACHROMATIC_CHROMA + np.clip((35.0 - L) * 0.2, 0.0, 6.0)  # dark: less hue
@@ -112,6 +113,6 @@ def colour_distribution(lab: np.ndarray) -> dict[str, float]:
     names = pixel_names(lab)
     C = np.hypot(lab[:, 1], lab[:, 2])
     w = np.clip((C - 5.0) / 25.0, MIN_WEIGHT, 1.0)
-    votes = np.bincount(names, weights=w, minlength=len(COLOUR_NAMES))
-    votes = votes / votes.sum()
+    votes = np.bincount(names, weights=w, minlength=len(COLOUR_NAMES)) / w.sum()
+    votes = (votes + FLOOR) / (1.0 + FLOOR * len(COLOUR_NAMES))
     return {n: float(v) for n, v in zip(COLOUR_NAMES, votes, strict=True)}

@@ -69,20 +69,19 @@ class HandFinder:
                 & (C <= self.skin_chroma[1]) & (L >= self.skin_lightness))
 
     def find(self, points: np.ndarray, height: np.ndarray, lab: np.ndarray, table: Table,
-             fx: float, objects: np.ndarray | None = None) -> list[Hand]:
+             fx: float, feet: np.ndarray | None = None) -> list[Hand]:
         """The hands in one work image.
 
         points : array, shape (h, w, 3) camera frame; height : array, shape (h, w) [m];
         lab : array, shape (h, w, 3) white-balanced CIELAB; fx : the work image's focal
-        length [px]; objects : the object label image (a hand's pixels are taken out of
-        the objects it touches by the caller).
+        length [px]; feet : the points' :meth:`Table.plane_coords`, when computed.
         """
         with np.errstate(invalid="ignore"):
             raised = (height > self.min_height) & (height < self.max_height)
         raised &= np.isfinite(height)
         if not raised.any():
             return []
-        inside = table.on_table(points, margin=0.0)
+        inside = table.on_table(points, margin=0.0, feet=feet)
         n, lab_img, stats, _ = cv2.connectedComponentsWithStats(raised.view(np.uint8), 8)
         h, w = raised.shape
         skin = self.skin(lab)

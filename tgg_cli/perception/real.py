@@ -38,6 +38,7 @@ from tgg_cli.perception.search import check_images
 from tgg_cli.perception.segment import ObjectSegmenter, Segmentation
 from tgg_cli.perception.shape import class_scores, measure, surface_normals
 from tgg_cli.perception.table import Table, TableFinder
+from tgg_cli.perception.table import world_from_camera as derived_pose
 from tgg_cli.recording.types import CLASS_NAMES, COLOUR_NAMES, SIZES, Detection
 from tgg_cli.scene import Intrinsics
 
@@ -119,34 +120,38 @@ class RealDetector:
             return []
         self.last_table_ = table
         if T is None:
-            T = world_from_camera(table)
+            T = derived_pose(table)
         prep = self.segmenter.prepare(color, depth, K, table)
         gains = white_balance(prep.rgb[::2, ::2])
         lab = lab_of(prep.rgb, gains)
-        hands = self.hands.find(prep.points, prep.height, lab, table, prep.intrinsics.fx)
+        hands = self.hands.find(prep.points, prep.height, lab, table, prep.intrinsics.fx,
+                                prep.feet)
         exclude = None
         for h in hands:
             exclude = h.mask if exclude is None else exclude | h.mask
         seg = self.segmenter.objects(prep, table, exclude)
         normals = surface_normals(seg.points)
         out = []
-        for mask in seg.masks():
-            out.append(self._object(mask, seg, normals, lab, table, T, depth.shape))
+        for sl, mask in seg.crops():
+            out.append(self._object(sl, mask, seg, normals, lab, table, T, depth.shape))
         for h in hands:
             out.append(self._hand(h.mask, h.score, seg, table, T, depth.shape))
         return out
 
-    def _object(self, mask: np.ndarray, seg: Segmentation, normals: np.ndarray, lab: np.ndarray,
-                table: Table, T: np.ndarray, shape: tuple[int, int]) -> Detection:
-        s = measure(mask, seg.points, seg.height, normals, table)
+    def _object(self, sl: tuple[slice, slice], mask: np.ndarray, seg: Segmentation,
+                normals: np.ndarray, lab: np.ndarray, table: Table, T: np.ndarray,
+                shape: tuple[int, int]) -> Detection:
+        """One object's detection; ``mask`` its pixels inside the work-image slices ``sl``."""
+        pts = seg.points[sl]
+        s = measure(mask, pts, seg.height[sl], normals[sl], table)
         cls = class_scores(s)
         cls_dist = {c: float(cls.get(c, 0.0)) for c in CLASS_NAMES}
-        colour = colour_distribution(lab[mask])
+        colour = colour_distribution(lab[sl][mask])
         p_large = 1.0 / (1.0 + np.exp(-(max(s.height, s.length) - LARGE) / 0.02))
-        centre, extent = _world_box(mask, seg, table, T, s)
+        centre, extent = _world_box(pts[mask], table, T, s)
         score = float(1.0 / (1.0 + np.exp(-(s.height - 0.02) / 0.005)))
-        return Detection(box=seg.image_box(mask, shape), cls=cls_dist,
-                         colour={c: float(colour[c]) for c in COLOUR_NAMES},
+        return Detection(box=seg.image_box(mask, shape, (sl[0].start, sl[1].start)),
+                         cls=cls_dist, colour={c: float(colour[c]) for c in COLOUR_NAMES},
                          size=dict(zip(SIZES, (1.0 - p_large, p_large), strict=True)),
                          centre=centre, extent=extent, score=score)
 
@@ -165,11 +170,11 @@ class RealDetector:
                          extent=tuple((hi - lo).tolist()), score=score)
 
 
-def _world_box(mask: np.ndarray, seg: Segmentation, table: Table, T: np.ndarray, s
+def _world_box(pts: np.ndarray, table: Table, T: np.ndarray, s
                ) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-    """Centre and extent (world x, y, z) of an object: from the table to its top, over
-    its feet; a round object's depth along the view is at least its fitted diameter."""
-    pts = seg.points[mask]
+    """Centre and extent (world x, y, z) of an object from its camera-frame points
+    (n, 3): from the table to its top, over its feet; a round object's depth along the
+    view is at least its fitted diameter."""
     pts = pts[np.isfinite(pts).all(axis=1)].astype(np.float64)
     n = np.asarray(table.plane.normal, float)
     feet_cam = pts - np.outer(pts @ n + table.plane.offset, n)

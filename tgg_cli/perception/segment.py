@@ -21,7 +21,8 @@ integer factor; the result comes back in the image's pixels):
    is a plateau it stands on (a can standing on a tin: the
    :class:`~tgg_cli.perception.stacking.StackTest`).  Groups still unsupported join
    the nearest group within ``reach`` in 3-D (a plant's leaves, a mug's handle), or
-   are dropped: everything on a table stands on something.
+   are dropped unless low enough to stand on a foot they hide (a ball): everything on
+   a table stands on something.
 4. **Objects** — groups at least ``min_object_height`` tall and ``min_size`` wide.
 
 :func:`segment_objects` returns a :class:`Segmentation`: a label image and, per object,
@@ -34,6 +35,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from scipy.ndimage import find_objects
 
 from tgg_cli.perception.geometry import depth_to_metres, pixel_rays
 from tgg_cli.perception.stacking import StackTest
@@ -59,6 +61,8 @@ class Segmentation:
         (:func:`_lab`).
     rgb : array, shape (h, w, 3), uint8 — the work image.
     standing : array, shape (h, w), bool — the standing points (step 1).
+    feet : array, shape (h, w, 2), float32 — each point's foot in the table's plane
+        coordinates (:meth:`Table.plane_coords`) [m].
     """
 
     labels: np.ndarray
@@ -71,15 +75,26 @@ class Segmentation:
     lab: np.ndarray
     rgb: np.ndarray
     standing: np.ndarray
+    feet: np.ndarray
 
     def masks(self) -> list[np.ndarray]:
         """Each object's pixels, a bool mask (h, w) per object."""
         return [self.labels == k for k in range(1, self.n + 1)]
 
-    def image_box(self, mask: np.ndarray, image_shape: tuple[int, int]
-                  ) -> tuple[float, float, float, float]:
-        """The image box (x0, y0, x1, y1; exclusive) of a work-resolution mask."""
+    def crops(self) -> list[tuple[tuple[slice, slice], np.ndarray]]:
+        """Each object's bounding slices (rows, columns) and its mask inside them."""
+        out = []
+        for k, sl in enumerate(find_objects(self.labels, self.n), start=1):
+            if sl is not None:
+                out.append((sl, self.labels[sl] == k))
+        return out
+
+    def image_box(self, mask: np.ndarray, image_shape: tuple[int, int],
+                  origin: tuple[int, int] = (0, 0)) -> tuple[float, float, float, float]:
+        """The image box (x0, y0, x1, y1; exclusive) of a work-resolution mask (whose
+        top-left pixel is ``origin`` = (row, column) of the work image)."""
         ys, xs = np.nonzero(mask)
+        ys, xs = ys + origin[0], xs + origin[1]
         s = self.scale
         H, W = image_shape
         return (float(xs.min() * s), float(ys.min() * s), float(min(W, (xs.max() + 1) * s)),
@@ -110,6 +125,9 @@ class ObjectSegmenter:
     support_height, foot_share : a piece stands on the table when this share of its foot
         (its lowest pixel in each image column) is this close to the table
         (:meth:`_supported`).
+    round_foot : a group still unsupported after merging (nothing to rest on) is kept
+        when its lowest points (5 %) are within ``support_height + round_foot * top`` of
+        the table: a round object hides its own foot.
     reach : an unsupported or small group joins the nearest group within this.
     min_object_height : an object's top (95 % of its heights) at least this high.
     min_size : and both its image extents at least this wide [m] at its depth.
@@ -125,7 +143,7 @@ class ObjectSegmenter:
                  near_base: float = 0.012, near_slope: float = 0.01,
                  similar_colour: float = 10.0, similar_hue: float = 25.0,
                  chromatic: float = 12.0, support_height: float = 0.025,
-                 foot_share: float = 0.3,
+                 foot_share: float = 0.3, round_foot: float = 0.3,
                  reach: float = 0.04, min_object_height: float = 0.025,
                  min_size: float = 0.025, part_size: float = 0.04,
                  stack: StackTest | None = None):
@@ -144,6 +162,7 @@ class ObjectSegmenter:
         self.chromatic = chromatic
         self.support_height = support_height
         self.foot_share = foot_share
+        self.round_foot = round_foot
         self.reach = reach
         self.min_object_height = min_object_height
         self.min_size = min_size
@@ -176,10 +195,11 @@ class ObjectSegmenter:
             standing = ((height > self.min_height_base + self.min_height_quadratic * zf * zf)
                         & (height < self.max_height))
         standing &= np.isfinite(z)
-        standing &= table.on_table(P, margin=self.margin)
+        feet = table.plane_coords(P).astype(np.float32)
+        standing &= table.on_table(P, margin=self.margin, feet=feet)
         standing = cv2.morphologyEx(standing.view(np.uint8), cv2.MORPH_OPEN, _CROSS).astype(bool)
         return Segmentation(np.zeros((h, w), np.int32), 0, s, K, z, P, height, _lab(rgb), rgb,
-                            standing)
+                            standing, feet)
 
     def objects(self, prep: Segmentation, table: Table,
                 exclude: np.ndarray | None = None) -> Segmentation:
@@ -191,7 +211,7 @@ class ObjectSegmenter:
         labels, n_obj = self._merge(comps, pieces, prep.points, zf, prep.height, prep.lab,
                                     prep.intrinsics)
         return Segmentation(labels, n_obj, prep.scale, prep.intrinsics, prep.z, prep.points,
-                            prep.height, prep.lab, prep.rgb, standing)
+                            prep.height, prep.lab, prep.rgb, standing, prep.feet)
 
     # ---------------------------------------------------------------------------------
     def _pieces(self, standing: np.ndarray, zf: np.ndarray, lab: np.ndarray
@@ -289,11 +309,21 @@ class ObjectSegmenter:
         roots = groups.roots()
         loose = [g for g in roots if not groups.supported[g] or groups.extent(g) < self.part_size]
         if loose and len(roots) > 1:
-            samples = {g: _sample(P, groups.mask(lab_img, g)) for g in roots}
+            root_of = np.array([groups.find(k) for k in range(m + 1)])
+            g_img = root_of[lab_img]
+            samples = {g: _sample(P, (g_img == g) & (lab_img > 0)) for g in roots}
+            bounds = {g: (None if v is None else (v.min(axis=0), v.max(axis=0)))
+                      for g, v in samples.items()}
             for g in loose:
                 best, best_d = None, self.reach
+                if bounds[g] is None:
+                    continue
                 for other in roots:
-                    if other == g or samples[other] is None or samples[g] is None:
+                    if other == g or bounds[other] is None:
+                        continue
+                    lo = np.maximum(bounds[g][0], bounds[other][0])
+                    hi = np.minimum(bounds[g][1], bounds[other][1])
+                    if np.any(lo - hi > best_d):           # their boxes are too far apart
                         continue
                     d = _min_distance(samples[g], samples[other])
                     if d < best_d:
@@ -303,10 +333,13 @@ class ObjectSegmenter:
         out = np.zeros_like(lab_img)
         n_obj = 0
         for g in groups.roots():
-            if not groups.supported[g]:
-                continue
             mask = groups.mask(lab_img, g)
-            if np.percentile(height[mask], 95) < self.min_object_height:
+            base, top = np.percentile(height[mask], [5, 95])
+            if top < self.min_object_height:
+                continue
+            # a group resting on nothing it could hang from stands on the table with its
+            # foot hidden under it (a ball seen from above), unless it is far above it
+            if not groups.supported[g] and base > self.support_height + self.round_foot * top:
                 continue
             if groups.extent(g, smaller=True) < self.min_size:
                 continue
@@ -567,7 +600,7 @@ class _Groups:
         return (roots[labels] == g) & (labels > 0)
 
 
-def _sample(P: np.ndarray, mask: np.ndarray, n: int = 300) -> np.ndarray | None:
+def _sample(P: np.ndarray, mask: np.ndarray, n: int = 150) -> np.ndarray | None:
     """Up to ``n`` evenly spaced camera-frame points (k, 3) of a mask (None if empty)."""
     pts = P[mask]
     pts = pts[np.isfinite(pts).all(axis=1)]

@@ -17,7 +17,9 @@ label), in the table's frame (heights along its normal, feet in its plane):
   (looking into a cup or a bowl one sees its inside bottom; a can's lid or a box's
   top faces up at the top);
 * ``flat_top`` — the share of points on a surface facing up (normal within 25° of the
-  table's), near the top.
+  table's), near the top;
+* ``oblique`` — the share of points on surfaces tilted 25°..65° from level: a ball's
+  surface turns through every tilt, a cylinder's or a box's are upright or level.
 
 :func:`class_scores` turns these into P(class) over fruit, cup, box, can and
 ``object`` with a plain generative model: each class is a shape (sphere, open
@@ -50,6 +52,7 @@ class Shape:
     circle_residual: float  # RMS / radius, NaN likewise
     hollow: float           # 0..1
     flat_top: float         # 0..1
+    oblique: float          # 0..1: share of points on surfaces neither upright nor level
     n_points: int
 
 
@@ -86,7 +89,7 @@ def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: n
     n_pts = len(Q)
     if n_pts < 5:
         return Shape(float(np.max(hh)) if n_pts else 0.0, 0.0, 0.0, 0.0, 0.0, np.nan, np.nan,
-                     0.0, 0.0, n_pts)
+                     0.0, 0.0, 0.0, n_pts)
     top = float(np.percentile(hh, 95))
     feet = table.plane_coords(Q)                                     # (n, 2)
     length, width = _footprint(feet)
@@ -103,6 +106,8 @@ def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: n
         radius, residual = _circle(feet[side])
     facing_up = nvalid & (cos_up > np.cos(np.radians(25))) & (hh > top - 0.02)
     flat_top = float(facing_up.sum()) / n_pts
+    tilted = nvalid & (cos_up > np.cos(np.radians(65))) & (cos_up < np.cos(np.radians(25)))
+    oblique = float(tilted.sum()) / max(int(nvalid.sum()), 1)
     # hollow: of the points on surfaces facing up, the share well below the top (the
     # inside bottom of a cup or a bowl; a can's or a box's top faces up at the top)
     facing = nvalid & (cos_up > np.cos(np.radians(35)))
@@ -110,7 +115,7 @@ def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: n
     n_facing = int(facing.sum())
     hollow = float((facing & deep).sum()) / n_facing if n_facing >= 5 else 0.0
     return Shape(top, float(length), float(width), boxness, side_share, radius, residual,
-                 hollow, flat_top, n_pts)
+                 hollow, flat_top, oblique, n_pts)
 
 
 def _footprint(feet: np.ndarray) -> tuple[float, float]:
@@ -165,13 +170,15 @@ def class_scores(s: Shape) -> dict[str, float]:
     * box — flat faces at right angles (``boxness`` above 0.45), or a flat top over a
       footprint too wide for a can (a food box with rounded edges), 3..45 cm;
     * can — a cylinder (side normals that turn: ``boxness`` under 0.3, a circle that
-      fits the feet of the sides) of radius 2..7 cm, 4..25 cm tall, with a closed
+      fits the feet of the sides, few ``oblique`` surfaces: upright sides and a level
+      top) of radius 2..7 cm, 4..25 cm tall, with a closed
       top: its lid faces up at the top (``flat_top``), or it is tall for its width
       (a cup is seldom taller than 1.7 times its diameter);
     * cup — such a cylinder of radius 2.5..6.5 cm, 4..16 cm tall, open: looking into
       it shows its inside bottom (``hollow``), or only a rim faces up;
     * fruit — a small round thing (under 12 cm, about as tall as wide) that is no
-      box and no cylinder, has no flat top and no mostly vertical sides;
+      box and no cylinder: its surface turns through every tilt (``oblique``), its
+      sides are not mostly upright;
     * object — everything else, with the constant weight :data:`OBJECT_WEIGHT`.
     """
     H, L, W = s.height, s.length, s.width
@@ -179,7 +186,7 @@ def class_scores(s: Shape) -> dict[str, float]:
     res = s.circle_residual if np.isfinite(s.circle_residual) else 1.0
     boxy = _sig((s.boxness - 0.45) / 0.05)
     cylinder = (_sig((0.3 - s.boxness) / 0.05) * _sig((s.side_share - 0.3) / 0.05)
-                * _sig((0.3 - res) / 0.05))
+                * _sig((0.3 - res) / 0.05) * _sig((0.4 - s.oblique) / 0.05))
     aspect = H / max(2 * r, 1e-3)
     lid = _sig((s.flat_top - 0.08) / 0.03)
     inside = _sig((s.hollow - 0.07) / 0.02)
@@ -197,7 +204,7 @@ def class_scores(s: Shape) -> dict[str, float]:
         * opened,
         "fruit": _sig((0.12 - L) / 0.01) * _sig((0.12 - H) / 0.01)
         * _between(H / max(L, 1e-3), 0.6, 1.4, 0.1) * (1.0 - boxy) * (1.0 - cylinder)
-        * _sig((0.1 - s.flat_top) / 0.03) * _sig((0.55 - s.side_share) / 0.05),
+        * _sig((s.oblique - 0.35) / 0.05) * _sig((0.55 - s.side_share) / 0.05),
         "object": OBJECT_WEIGHT,
     }
     total = sum(score.values())

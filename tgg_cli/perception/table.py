@@ -91,20 +91,21 @@ class Table:
                                                               (2 * r + 1, 2 * r + 1)))
         return grid.astype(bool), lo
 
-    def on_table(self, points: np.ndarray, cell: float = 0.01, margin: float = 0.03
-                 ) -> np.ndarray:
+    def on_table(self, points: np.ndarray, cell: float = 0.01, margin: float = 0.03,
+                 feet: np.ndarray | None = None) -> np.ndarray:
         """Whether each camera-frame point (..., 3) stands over the table (within
-        ``margin`` of its visible hull); NaN points are not."""
+        ``margin`` of its visible hull); NaN points are not.  ``feet`` : their
+        :meth:`plane_coords` when already computed (``points`` is then not read)."""
         grid, lo = self.footprint_mask(cell, margin)
-        q = self.plane_coords(points)
-        ok = np.isfinite(q).all(axis=-1)
-        idx = np.zeros(q.shape, np.int64)
-        idx[ok] = np.floor((q[ok] - lo) / cell).astype(np.int64)
+        q = self.plane_coords(points) if feet is None else feet
         gh, gw = grid.shape
-        ok &= (idx[..., 0] >= 0) & (idx[..., 0] < gw) & (idx[..., 1] >= 0) & (idx[..., 1] < gh)
-        out = np.zeros(q.shape[:-1], bool)
-        out[ok] = grid[idx[ok][:, 1], idx[ok][:, 0]]
-        return out
+        with np.errstate(invalid="ignore"):
+            fx = (q[..., 0] - np.float32(lo[0])) * np.float32(1.0 / cell)
+            fy = (q[..., 1] - np.float32(lo[1])) * np.float32(1.0 / cell)
+            ok = (fx >= 0) & (fx < gw) & (fy >= 0) & (fy < gh)     # False for NaN
+        ix = np.where(ok, fx, 0).astype(np.int32)
+        iy = np.where(ok, fy, 0).astype(np.int32)
+        return grid.ravel()[iy * gw + ix] & ok
 
 
 class TableFinder:
@@ -124,7 +125,7 @@ class TableFinder:
     seed : the fit is deterministic for a given image.
     """
 
-    def __init__(self, stride: int = 4, n_iter: int = 160, neighbourhood: int = 10,
+    def __init__(self, stride: int = 4, n_iter: int = 120, neighbourhood: int = 10,
                  inlier_base: float = 0.006, inlier_quadratic: float = 0.003,
                  max_planes: int = 3, max_view_tilt_deg: float = 75.0,
                  max_tilt_deg: float = 20.0, parallel_deg: float = 15.0,
@@ -235,7 +236,7 @@ class TableFinder:
         N, d = N[good], d[good]
         pts = P[free]
         bnd = band[free]
-        k = min(len(pts), 3000)
+        k = min(len(pts), 2000)
         sub = rng.choice(len(pts), k, replace=False)
         counts = (np.abs(pts[sub] @ N.T + d) < bnd[sub, None]).sum(axis=0)
         best = int(np.argmax(counts))

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tgg_cli.errors import InputError
-from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES, FrameDetections
+from tgg_cli.recording.types import COLOUR_NAMES, DETECTOR_CLASSES, SIZES, FrameDetections
 from tgg_cli.scene import TABLE_TOP_Z
 
 HAND = DETECTOR_CLASSES.index("hand")
@@ -29,7 +29,8 @@ class DetectionLattice:
     valid : array, shape (T, D), bool
     centre, extent : arrays, shape (T, D, 3) — world frame [m]
     cls : array, shape (T, D, 5) — P(class) in DETECTOR_CLASSES order
-    colour : array, shape (T, D, 3) — P(colour) in COLOURS order
+    colour : array, shape (T, D, 11) — P(colour) in COLOUR_NAMES order (the corpus
+        detector names only the first three, COLOURS: the others are 0)
     size : array, shape (T, D, 2) — P(size) in SIZES order
     score : array, shape (T, D) — P(object or hand)
     velocity : array, shape (T, D, 3) — [m/s], central difference between the
@@ -119,13 +120,13 @@ class DetectionLattice:
             flat_c = np.array([d.centre for d in dets], float).reshape(n, 3)
             flat_e = np.array([d.extent for d in dets], float).reshape(n, 3)
             flat_cls = np.array([[d.cls.get(c, 0.0) for c in DETECTOR_CLASSES] for d in dets])
-            flat_col = np.array([[d.colour.get(c, 0.0) for c in COLOURS] for d in dets])
+            flat_col = np.array([[d.colour.get(c, 0.0) for c in COLOUR_NAMES] for d in dets])
             flat_size = np.array([[d.size.get(c, 0.0) for c in SIZES] for d in dets])
             flat_s = np.array([d.score for d in dets], float)
         else:
             flat_c, flat_e = np.zeros((0, 3)), np.zeros((0, 3))
             flat_cls = np.zeros((0, len(DETECTOR_CLASSES)))
-            flat_col, flat_size = np.zeros((0, len(COLOURS))), np.zeros((0, len(SIZES)))
+            flat_col, flat_size = np.zeros((0, len(COLOUR_NAMES))), np.zeros((0, len(SIZES)))
             flat_s = np.zeros(0)
         row = np.repeat(np.arange(T), counts)
         col = np.arange(n) - np.repeat(np.cumsum(counts) - counts, counts)

@@ -32,7 +32,7 @@ import numpy as np
 from tgg_cli.atomic import write_json_atomic
 from tgg_cli.errors import GroundingError, InputError, ModelError
 from tgg_cli.language.forms import EVENTS, PERCEPTUAL, RELATIONS, SUPERLATIVES, Predicate
-from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, FrameDetections, WorldObject
+from tgg_cli.recording.types import COLOUR_NAMES, DETECTOR_CLASSES, FrameDetections, WorldObject
 from tgg_cli.tracker.lattice import DetectionLattice
 from tgg_cli.tracker.predicates import (
     ACTIONS,
@@ -691,7 +691,7 @@ class SentenceTracker:
         out = np.zeros((lat.n_detections, len(world)))
         fl = np.log(self.appearance_floor)
         for probs, names, attr in ((lat.cls[0], DETECTOR_CLASSES, "cls"),
-                                   (lat.colour[0], COLOURS, "colour")):
+                                   (lat.colour[0], COLOUR_NAMES, "colour")):
             logp = np.log(np.clip(probs, self.appearance_floor, 1.0))          # (D, C)
             for j, o in enumerate(world):
                 val = getattr(o, attr, None)

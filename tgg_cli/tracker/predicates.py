@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from tgg_cli.errors import ModelError
-from tgg_cli.recording.types import COLOURS, DETECTOR_CLASSES, SIZES
+from tgg_cli.recording.types import COLOUR_NAMES, COLOURS, DETECTOR_CLASSES, SIZES
 from tgg_cli.scene import BIN_CENTRE, BIN_SIZE, TABLE_TOP_Z
 from tgg_cli.tracker.lattice import HAND, DetectionLattice
 
@@ -39,7 +39,7 @@ ACTIONS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
 
 CLASS_OF = {"Fruit": "fruit", "Cup": "cup", "Box": "box", "Block": "box", "Can": "can",
             "Human": "hand"}
-COLOUR_OF = {"Red": "red", "Green": "green", "Yellow": "yellow"}
+COLOUR_OF = {c.capitalize(): c for c in COLOUR_NAMES}    # "Red" -> "red", "Grey" -> "grey"
 SIZE_OF = {"Small": "small", "Large": "large"}
 FIXED_SYMBOLS = {"Table": "table", "Robot": "robot", "Bin": "bin"}
 P_FLOOR = 1e-3
@@ -284,11 +284,16 @@ def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
 
 def attribute_log_prob(lat: DetectionLattice, name: str, negated: bool = False) -> np.ndarray | None:
     """log P(attribute) of every detection, shape (T, D); None if ``name`` is not
-    a detector attribute (class, colour, size, "Object")."""
+    a detector attribute (class, colour, size, "Object") — or is a colour beyond the
+    corpus's three that no detection names (a detector that does not know a colour
+    does not constrain by it)."""
     if name in CLASS_OF:
         p = lat.cls[..., DETECTOR_CLASSES.index(CLASS_OF[name])]
     elif name in COLOUR_OF:
-        p = lat.colour[..., COLOURS.index(COLOUR_OF[name])]
+        k = COLOUR_NAMES.index(COLOUR_OF[name])
+        if COLOUR_OF[name] not in COLOURS and not lat.colour[..., k].any():
+            return None     # detections that never name this colour (the corpus detector's)
+        p = lat.colour[..., k]
     elif name in SIZE_OF:
         p = lat.size[..., SIZES.index(SIZE_OF[name])]
     elif name in ("Object", "Tray"):
