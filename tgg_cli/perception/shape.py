@@ -54,6 +54,7 @@ class Shape:
     flat_top: float         # 0..1
     oblique: float          # 0..1: share of points on surfaces neither upright nor level
     n_points: int
+    depth: float = 1.0      # median distance from the camera [m]
 
 
 def surface_normals(points: np.ndarray) -> np.ndarray:
@@ -115,7 +116,7 @@ def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: n
     n_facing = int(facing.sum())
     hollow = float((facing & deep).sum()) / n_facing if n_facing >= 5 else 0.0
     return Shape(top, float(length), float(width), boxness, side_share, radius, residual,
-                 hollow, flat_top, oblique, n_pts)
+                 hollow, flat_top, oblique, n_pts, float(np.median(Q[:, 2])))
 
 
 def _footprint(feet: np.ndarray) -> tuple[float, float]:
@@ -159,6 +160,7 @@ def _between(x: float, lo: float, hi: float, soft: float) -> float:
 # P(a shape of no class-like kind is still one of the classes' objects): the weight of
 # ``object`` against a class whose every test passes
 OBJECT_WEIGHT = 0.15
+DEPTH_NOISE = 0.003      # depth noise [m] at 1 m; it grows with the square of the distance
 
 
 def class_scores(s: Shape) -> dict[str, float]:
@@ -185,8 +187,11 @@ def class_scores(s: Shape) -> dict[str, float]:
     r = s.circle_radius if np.isfinite(s.circle_radius) else W / 2
     res = s.circle_residual if np.isfinite(s.circle_residual) else 1.0
     boxy = _sig((s.boxness - 0.45) / 0.05)
+    # a circle fits the feet of a cylinder's sides to the depth's noise, which grows with
+    # the square of the distance (about 3 mm at 1 m for structured light and stereo)
+    fit = 0.3 + DEPTH_NOISE * s.depth ** 2 / max(r, 0.01)
     cylinder = (_sig((0.3 - s.boxness) / 0.05) * _sig((s.side_share - 0.3) / 0.05)
-                * _sig((0.3 - res) / 0.05) * _sig((0.4 - s.oblique) / 0.05))
+                * _sig((fit - res) / 0.05) * _sig((0.4 - s.oblique) / 0.05))
     aspect = H / max(2 * r, 1e-3)
     lid = _sig((s.flat_top - 0.08) / 0.03)
     inside = _sig((s.hollow - 0.07) / 0.02)
