@@ -69,6 +69,7 @@ class RealDetector:
         self.last_note_: str | None = None
         self.last_table_: Table | None = None
         self._fixed: tuple[tuple, Table, float] | None = None   # (camera key, table, share)
+        self._moved = False      # a pose derived from the table has seen the table move
 
     @property
     def last_plane_(self):
@@ -76,19 +77,23 @@ class RealDetector:
         return None if self.last_table_ is None else self.last_table_.plane
 
     def table(self, depth_mm: np.ndarray, intrinsics: Intrinsics,
-              world_from_camera: np.ndarray | None, pose_known: bool) -> Table | None:
-        """The table of a frame (refitted only when the camera moved; module doc)."""
+              world_from_camera: np.ndarray | None, pose_known: bool
+              ) -> tuple[Table | None, bool]:
+        """The table of a frame (refitted only when the camera moved; module doc), and
+        whether it moved since the fit."""
         key = (intrinsics, depth_mm.shape,
                None if world_from_camera is None else tuple(np.round(world_from_camera, 3).ravel()))
+        moved = False
         if self._fixed is not None and self._fixed[0] == key:
             share = _on_plane_share(self._fixed[1], depth_mm, intrinsics, self.finder)
             if np.isnan(share) or share >= self.refit_share * self._fixed[2]:
-                return self._fixed[1]
+                return self._fixed[1], False
+            moved = True
         table = self.finder.find(depth_mm, intrinsics,
                                  world_from_camera if pose_known else None)
         if table is not None:
             self._fixed = (key, table, _on_plane_share(table, depth_mm, intrinsics, self.finder))
-        return table
+        return table, moved
 
     def detect(self, color_rgb: np.ndarray, depth_mm: np.ndarray | None, intrinsics: Intrinsics,
                world_from_camera: np.ndarray | None, pose_known: bool = False
@@ -114,11 +119,17 @@ class RealDetector:
             self.last_note_ = "no depth: the real-camera detector needs depth"
             return []
         K = scaled_intrinsics(intrinsics, color.shape[1], color.shape[0])
-        table = self.table(depth, K, T, pose_known)
+        table, moved = self.table(depth, K, T, pose_known)
+        # a fixed pose derived from the table (not measured) no longer fits a moved camera
+        self._moved |= moved and not pose_known and T is not None
         if table is None:
             self.last_note_ = "no table plane in the depth: no objects"
             return []
         self.last_table_ = table
+        if self._moved:
+            self.last_note_ = ("the camera moved: the world frame derived from the first "
+                               "frame's table does not hold for the later frames (a moving "
+                               "camera needs its poses in /tf)")
         if T is None:
             T = derived_pose(table)
         prep = self.segmenter.prepare(color, depth, K, table)
