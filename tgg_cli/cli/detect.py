@@ -87,11 +87,6 @@ def detect(
     old_level = logger.level
     logger.setLevel(logging.INFO)
     try:
-        if det is not None:
-            note("detector: " + ("real-camera (geometry first)" if isinstance(det, RealDetector)
-                                 else "corpus (window search + SVMs)"))
-        else:
-            note("detections: the recording's cache")
         frames = detect_recording(rec, det, progress=not json_out,
                                   use_cache=not fresh and not chosen)
     finally:
@@ -100,6 +95,9 @@ def detect(
     written = None
     if dst is not None:
         written = copy_with_detections(rec, dst, frames, force=force)
+    note("detector: " + ("the recording's detections cache" if det is None else
+                         "real-camera (geometry first)" if isinstance(det, RealDetector) else
+                         "corpus (window search + SVMs)"))
     if json_out:
         doc = {"frames": [f.to_json() for f in frames]}
         if written is not None:

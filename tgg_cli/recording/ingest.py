@@ -151,6 +151,7 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
         min(src.n_frames, cfg.max_frames) if src.n_frames is not None else cfg.max_frames)
     skipped: list[str] = []
     offsets: list[int] = []               # depth minus colour capture time per frame [ns]
+    pose_note: str | None = None          # why the default camera pose was written
     writer: RecordingWriter | None = None
     size: tuple[int, int] | None = None
     start_ns = 0
@@ -180,8 +181,8 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
                 writer = RecordingWriter(out, force=cfg.force, png=cfg.png,
                                          jpeg_quality=cfg.jpeg_quality, start_ns=max(0, start_ns))
                 start_ns = writer.start_ns
-                _write_header(writer, src, cfg, size, depth, pose, objects, _warn,
-                              pose_from_table)
+                pose_note = _write_header(writer, src, cfg, size, depth, pose, objects, _warn,
+                                          pose_from_table)
             elif shape != size:
                 raise InputError(f"{sf.name}: frame is {shape[1]}x{shape[0]}, the first frame "
                                  f"was {size[1]}x{size[0]}")
@@ -202,6 +203,8 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
         if writer is None:
             what = f"; {len(skipped)} skipped as unreadable" if skipped else ""
             raise InputError(f"{source or cfg.color_dir}: no frames could be read{what}")
+        if pose_note:
+            _warn(pose_note)
         late = utterances[next_utt:]
         for u in late:
             writer.write_utterance(u.t, u.text, u.speaker)
@@ -280,8 +283,9 @@ def _frame_shape(color: np.ndarray | None, depth: np.ndarray | None, name: str) 
 def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[int, int],
                   depth: np.ndarray | None, pose: np.ndarray | None,
                   objects: list[WorldObject] | None, warn: WarnFn,
-                  pose_from_table: PoseFromTable | None) -> None:
-    """Calibration, camera pose and world model at t = 0; the scene metadata."""
+                  pose_from_table: PoseFromTable | None) -> str | None:
+    """Calibration, camera pose and world model at t = 0; the scene metadata.  Returns
+    a warning for the end of the run when the default camera pose stands in."""
     h, w = size
     if cfg.intrinsics:
         k, dist = parse_intrinsics(cfg.intrinsics, w, h)
@@ -295,6 +299,7 @@ def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[i
                  f"horizontal field of view (use --intrinsics)")
     writer.write_calibration(0.0, k, dist)
     writer.set_info("frames", "camera")
+    note = None
     if pose is not None:
         writer.set_info("camera_pose", "given")
     else:
@@ -310,7 +315,8 @@ def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[i
             writer.set_info("camera_pose", "default")
             why = "no depth" if depth is None else "no table plane in the first frame's depth"
             if pose_from_table is not None:
-                warn(f"{why}: using the scene's default camera pose (give --extrinsics)")
+                note = f"{why}: using the scene's default camera pose (give --extrinsics)"
     writer.write_transform(0.0, pose)
     if objects is not None:
         writer.write_world_model(0.0, objects)
+    return note
