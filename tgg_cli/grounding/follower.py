@@ -51,21 +51,21 @@ class ObjectFollower:
 
     Each object starts at its known initial pose and is associated with the nearest
     unclaimed non-hand detection whose class and colour are compatible (greedy
-    assignment on a distance divided by √(P(class) · P(colour)) of the detection
-    being the object as the world model describes it).  An object that goes out of
-    sight with a hand at it (within ``reach`` of its side horizontally, not below it
-    and at most ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going, slower than
-    ``GRASP_SPEED`` and holding nothing else) is in the hand (``held_``): it comes back where the hand puts it, so it is looked for around
-    the hand's last position (the gate widening by ``gate_growth`` for every frame the
-    hand went unseen) and where it was taken from (within ``gate``), and no stray
-    detection elsewhere (a piece of another object, half hidden by the arm) takes its
-    place.  An object that goes out of sight with no hand at it is occluded (the arm,
-    or a carried object, between it and the camera), or moved by a hand not seen: its
-    gate widens by ``gate_growth`` for every frame it went unseen.  An
-    object in the hand at the recording's start (the world model puts it on nothing)
-    starts held.  The plan needs where the objects are now, not where they started;
-    a description of the present ties tracks to symbols where the objects are now.
-    :meth:`advance` only reads frames it has not seen, so following an accruing
+    assignment on a distance divided by √(P(class) · P(colour)) of the detection being
+    the object as the world model describes it). An object that goes out of sight with a
+    hand at it (within ``reach`` of its side horizontally, not below it and at most
+    ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going, slower than ``GRASP_SPEED``
+    and holding nothing else) is in the hand (``held_``): it comes back where the hand
+    puts it, so it is looked for around the hand's last position (the gate widening by
+    ``gate_growth`` for every frame the hand went unseen) and where it was taken from
+    (within ``gate``), and no stray detection elsewhere (a piece of another object, half
+    hidden by the arm) takes its place. An object that goes out of sight with no hand at
+    it is occluded (the arm, or a carried object, between it and the camera), or moved
+    by a hand not seen: its gate widens by ``gate_growth`` for every frame it went
+    unseen. An object in the hand at the recording's start (the world model puts it on
+    nothing) starts held. The plan needs where the objects are now, not where they
+    started; a description of the present ties tracks to symbols where the objects are
+    now. :meth:`advance` only reads frames it has not seen, so following an accruing
     recording costs O(new frames).
 
     pos_ : array, shape (n_objects, 3) — last seen centres [m], world frame.
