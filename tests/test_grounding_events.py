@@ -36,8 +36,14 @@ def _frames(o1_at, n=90, hidden=(), hand=None):
 
 
 def _hand_over_o1(first, last):
-    """A hand 10 cm above o1 from frame ``first`` to ``last`` (taking it, putting it down)."""
-    return lambda k: (0.7, 0.0, 0.0) if first <= k <= last else None
+    """A hand at o1 from frame ``first`` to ``last``: 10 cm above it when taking it and
+    putting it down, lifted 20 cm more in between (carrying it)."""
+    def at(k):
+        if not first <= k <= last:
+            return None
+        lift = min(k - first, last - k, 10) / 10 * 0.2
+        return (0.7, 0.0, lift)
+    return at
 
 
 def test_objects_at_rest_did_nothing():

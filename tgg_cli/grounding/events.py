@@ -71,9 +71,11 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     pos = np.empty((len(sel), len(world), 3))
     missed = np.zeros((len(sel), len(world)))
     held = np.zeros((len(sel), len(world)), bool)
+    hand_z = np.full((len(sel), len(world)), np.nan)
     for k, f in enumerate(sel):
         follower.advance(sel, f.t)
         pos[k], missed[k], held[k] = follower.pos_, follower.missed_, follower.held_
+        hand_z[k] = np.where(follower.held_, follower.hand_[:, 2], np.nan)
     seen = missed == 0
     # out of sight in the hand (an object out of sight with no hand at it is occluded:
     # the arm or a carried object between it and the camera; it did not move by it)
@@ -97,12 +99,13 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
         kept: list[tuple[float, float]] = []
         for a, b in runs:
             before, after = pos[max(a - 1, 0), i], pos[min(b + 1, len(sel) - 1), i]
-            carried = hidden[a:b + 1, i] | (pos[a:b + 1, i, 2] - before[2] > LIFTED)
+            carried = _lifted(hidden[a:b + 1, i], hand_z[a:b + 1, i]) | (
+                pos[a:b + 1, i, 2] - before[2] > LIFTED)
             longest = _longest_run(carried)
-            # moved: it ends elsewhere, or it was out of sight long enough to have been
-            # carried (a cup picked up and put back where it was; an arm passing in front
-            # of an object is the price: it becomes a candidate the actions explain)
-            if longest < HIDDEN_FRAMES and np.linalg.norm(after - before) < MOVE_NET:
+            # moved: it ends elsewhere, or it was in the hand long enough to have been
+            # carried (a cup picked up and put back where it was)
+            if _longest_run(hidden[a:b + 1, i]) < HIDDEN_FRAMES and longest < HIDDEN_FRAMES \
+                    and np.linalg.norm(after - before) < MOVE_NET:
                 continue
             cut = _carry_middle(carried, rested_before=bool(seen[max(0, a - 3):a, i].any()),
                                 rests_after=bool((seen[b + 1:b + 4, i] & (
@@ -131,6 +134,35 @@ def _seen_median(pos: np.ndarray, seen: np.ndarray, n: int) -> np.ndarray:
         sm = np.array([np.median(x[max(0, k - h):k + h + 1], axis=0) for k in range(len(x))])
         at = np.clip(np.searchsorted(idx, np.arange(len(pos)), side="right") - 1, 0, None)
         out[:, i] = sm[at]
+    return out
+
+
+def _lifted(hidden: np.ndarray, hand_z: np.ndarray) -> np.ndarray:
+    """Of the frames an object is in the hand, those it is carried in: the holding
+    hand ``LIFTED`` above its lowest point of the run (where it took the object or
+    put it down).  A hand that slides the object along the table hides it too, but
+    stays low.  Where the hand is not known, every frame in the hand counts."""
+    out = hidden.copy()
+    k, n = 0, len(hidden)
+    while k < n:
+        if not hidden[k]:
+            k += 1
+            continue
+        e = k
+        while e < n and hidden[e]:
+            e += 1
+        z = hand_z[k:e]
+        if np.isfinite(z).any():
+            base = np.nanmin(z)
+            up = np.nan_to_num(z - base, nan=0.0) > LIFTED
+            # from the first frame the hand is up to the last: the carry
+            if up.any():
+                first, last = np.flatnonzero(up)[[0, -1]]
+                out[k:e] = False
+                out[k + first:k + last + 1] = True
+            else:
+                out[k:e] = False
+        k = e
     return out
 
 

@@ -52,10 +52,11 @@ class ObjectFollower:
     Each object starts at its known initial pose and is associated with the nearest
     unclaimed non-hand detection whose class and colour are compatible (greedy
     assignment on a distance divided by √(P(class) · P(colour)) of the detection being
-    the object as the world model describes it). An object that goes out of sight with a
+    the object as the world model describes it; a second detection inside an object's
+    box is a piece of it, not another object). An object that goes out of sight with a
     hand at it (within ``reach`` of its side horizontally, not below it and at most
-    ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going, slower than ``GRASP_SPEED``
-    and holding nothing else) is in the hand (``held_``): it comes back where the hand
+    ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going, slower than ``GRASP_SPEED``,
+    holding nothing else, and nearer it than any other object) is in the hand (``held_``): it comes back where the hand
     puts it, so it is looked for around the hand's last position (the gate widening by
     ``gate_growth`` for every frame the hand went unseen) and where it was taken from
     (within ``gate``), and no stray detection elsewhere (a piece of another object, half
@@ -71,6 +72,8 @@ class ObjectFollower:
     pos_ : array, shape (n_objects, 3) — last seen centres [m], world frame.
     missed_ : array, shape (n_objects,) — frames unseen since.
     held_ : array of bool, shape (n_objects,) — unseen and in the hand.
+    hand_ : array, shape (n_objects, 3) — where the hand holding each held object was
+        last seen (NaN when not known).
     t_ : time of the last frame read [s].
     """
 
@@ -82,13 +85,13 @@ class ObjectFollower:
         self.reach = reach
         self.pos_ = np.array([o.position for o in self.world], dtype=float).reshape(-1, 3)
         # horizontal size: the world model's (a detection's grows where the arm merges)
-        self._size = np.array([max(o.extent[0], o.extent[1]) for o in self.world],
-                              dtype=float).reshape(-1)
+        self._ext = np.array([o.extent for o in self.world], dtype=float).reshape(-1, 3)
+        self._size = self._ext[:, :2].max(axis=1)
         self._prev_hands = np.zeros((0, 3))
         self._prev_t = -np.inf
         self.missed_ = np.zeros(len(self.world))
         self.held_ = np.array([o.on is None for o in self.world], bool)
-        self._hand = np.full((len(self.world), 3), np.nan)   # the holding hand, last seen
+        self.hand_ = np.full((len(self.world), 3), np.nan)   # the holding hand, last seen
         self._hand_missed = np.zeros(len(self.world))        # frames since it was seen
         self.t_ = -np.inf
         self._n = 0            # frames of the last sequence read
@@ -140,8 +143,8 @@ class ObjectFollower:
             # in the hand: it comes back under the hand, wherever that went, or where it
             # was taken from; out of sight otherwise, the gate widens (it may have been
             # moved by a hand not seen)
-            near_hand = np.linalg.norm(self._hand[:, None, :2] - c[None, :, :2], axis=2)
-            held = self.held_ & np.isfinite(self._hand[:, 0])
+            near_hand = np.linalg.norm(self.hand_[:, None, :2] - c[None, :, :2], axis=2)
+            held = self.held_ & np.isfinite(self.hand_[:, 0])
             hand_limit = self.gate + self.gate_growth * self._hand_missed
             use_hand = held[:, None] & (near_hand <= hand_limit[:, None])
             dist = np.where(use_hand, np.minimum(dist, near_hand), dist)
@@ -154,18 +157,25 @@ class ObjectFollower:
                         dist[i, j] <= limit[i] or use_hand[i, j]):
                     continue
                 pos[i], seen[i], used[j] = c[j], True, True
+                # another detection inside this object's box is a piece of it (objects
+                # do not interpenetrate), not a different object
+                used |= (np.abs(c - c[j]) <= 0.5 * self._ext[i]).all(axis=1)
         self.missed_ = np.where(seen, 0, self.missed_ + 1)
         # taken: out of sight with a hand at it, now or within REACH_FRAMES of going
         if len(hands):
             # (a hand already holding something takes nothing else: one object a hand)
             d = np.linalg.norm(pos[:, None, :2] - hands[None, :, :2], axis=2)
             up = hands[None, :, 2] - pos[:, None, 2]
-            can = (d <= self.reach + 0.5 * self._size[:, None]) & (up >= -self.reach) & (
-                up <= REACH_ABOVE) & ~busy[None, :] & (speed <= GRASP_SPEED)[None, :]
+            near = d / (self.reach + 0.5 * self._size[:, None])
+            can = (near <= 1.0) & (up >= -self.reach) & (up <= REACH_ABOVE) & (
+                ~busy & (speed <= GRASP_SPEED))[None, :]
+            # a hand reaches for one object: the one it is nearest to (relative to
+            # size), seen or not; one that the arm hides on the way is not it
+            can &= np.arange(len(pos))[:, None] == np.argmin(near, axis=0)[None, :]
             at = can.any(axis=1) & (self.missed_ >= 1) & (
                 self.missed_ <= REACH_FRAMES + 1) & ~self.held_
             for i in np.flatnonzero(at):
-                self._hand[i] = hands[int(np.argmin(np.where(can[i], d[i], np.inf)))]
+                self.hand_[i] = hands[int(np.argmin(np.where(can[i], d[i], np.inf)))]
                 self._hand_missed[i] = 0
             self.held_ |= at
         self.held_ &= ~seen
@@ -178,11 +188,19 @@ class ObjectFollower:
         busy = np.zeros(len(hands), bool)
         if not len(hands):
             return busy
-        for i in np.flatnonzero(self.held_ & np.isfinite(self._hand[:, 0])):
-            d = np.linalg.norm(hands - self._hand[i], axis=1)
-            j = int(np.argmin(d))
-            if d[j] <= self.gate + self.gate_growth * self._hand_missed[i] + 0.1:
-                self._hand[i], self._hand_missed[i] = hands[j], 0
+        for i in np.flatnonzero(self.held_):
+            if np.isfinite(self.hand_[i, 0]):
+                d = np.linalg.norm(hands - self.hand_[i], axis=1)
+                ok = d <= self.gate + self.gate_growth * self._hand_missed[i] + 0.1
+            else:
+                # in the hand from the start: the hand found at it
+                d = np.linalg.norm(hands[:, :2] - self.pos_[i, :2], axis=1)
+                up = hands[:, 2] - self.pos_[i, 2]
+                ok = (d <= self.reach + 0.5 * self._size[i]) & (up >= -self.reach) & (
+                    up <= REACH_ABOVE)
+            j = int(np.argmin(np.where(ok, d, np.inf)))
+            if ok[j]:
+                self.hand_[i], self._hand_missed[i] = hands[j], 0
                 busy[j] = True
         return busy
 
