@@ -70,7 +70,8 @@ class ScriptedTracker:
 def scripted_frames(world=None, events=(), t_end=10.0, fps=15.0):
     """Frames in which every object is detected where it is; during a scripted event
     its detection slides 10 cm along y (what an object the person acts on does, and
-    what the filter's motion test looks for)."""
+    what the filter's motion test looks for), lifted 10 cm off the table while it
+    happens for a pick-up or put-down (the object goes into or out of the hand)."""
     from tgg_cli.recording.types import Detection
 
     out = []
@@ -78,12 +79,14 @@ def scripted_frames(world=None, events=(), t_end=10.0, fps=15.0):
         t = i / fps
         dets = []
         for o in world or []:
-            dy = 0.0
-            for _, oid, t0, t1 in events:
+            dy = dz = 0.0
+            for name, oid, t0, t1 in events:
                 if oid == o.id and t >= t0:
                     dy += 0.1 * min(1.0, (t - t0) / max(t1 - t0, 1e-6))
+                if oid == o.id and name in ("PickUp", "PutDown") and t0 < t < t1:
+                    dz = 0.1
             x, y, z = o.position
             dets.append(Detection((0, 0, 1, 1), {o.cls: 1.0}, {o.colour: 1.0}, {o.size: 1.0},
-                                  (x, y + dy, z), o.extent, 1.0))
+                                  (x, y + dy, z + dz), o.extent, 1.0))
         out.append(FrameDetections(t, dets))
     return out

@@ -21,7 +21,7 @@ import bisect
 import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -32,6 +32,7 @@ from tgg_cli.language.forms import Predicate
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
 PERSON_EVENTS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
+IN_HAND_EVENTS = ("PickUp", "PutDown")   # the object goes into or out of the hand
 PAD = 0.7            # seconds around a motion interval given to the event HMMs (reach, release)
 
 
@@ -45,8 +46,23 @@ LIFTED = 0.05        # a centre this far above where the motion started is off t
 MERGE_GAP = 0.5      # motion intervals closer than this are one [s]
 
 
+class Motion(NamedTuple):
+    """One motion of an object: when, and whether it was in the hand or off the table
+    at some time in it (what picking up and putting down need)."""
+
+    start: float
+    end: float
+    in_hand: bool
+
+
 def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections],
                      t0: float, t1: float) -> dict[str, list[tuple[float, float]]]:
+    """When each object moved: :func:`motions` as (start, end) [s]."""
+    return {o: [(m.start, m.end) for m in ms] for o, ms in motions(world, frames, t0, t1).items()}
+
+
+def motions(world: list[WorldObject], frames: Sequence[FrameDetections],
+            t0: float, t1: float) -> dict[str, list[Motion]]:
     """When each object moved, as seen by following it (:class:`ObjectFollower`).
 
     Every action of the person (pick up, put down, slide, move toward or away)
@@ -61,7 +77,7 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     is two actions, taking it and putting it down: it is split in the middle of the
     carry.
 
-    Returns object id -> [(start, end)] [s] within [t0, t1].
+    Returns object id -> [Motion] within [t0, t1].
     """
     follower = ObjectFollower(world)
     sel = [f for f in frames if f.t <= t1]
@@ -88,7 +104,7 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
     lag = np.searchsorted(times, times - MOVE_LAG, side="left")
     step = np.linalg.norm(pos - pos[lag], axis=2)
     active = (step > MOVE_STEP) | hidden
-    out: dict[str, list[tuple[float, float]]] = {}
+    out: dict[str, list[Motion]] = {}
     for i, o in enumerate(world):
         runs: list[list[int]] = []
         for k in np.flatnonzero(active[:, i] & (times >= t0)):
@@ -96,7 +112,7 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
                 runs[-1][1] = int(k)
             else:
                 runs.append([int(k), int(k)])
-        kept: list[tuple[float, float]] = []
+        kept: list[Motion] = []
         for a, b in runs:
             before, after = pos[max(a - 1, 0), i], pos[min(b + 1, len(sel) - 1), i]
             carried = _lifted(hidden[a:b + 1, i], hand_z[a:b + 1, i]) | (
@@ -111,11 +127,12 @@ def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections]
                                 rests_after=bool((seen[b + 1:b + 4, i] & (
                                     pos[b + 1:b + 4, i, 2] - before[2] <= LIFTED)).any())) \
                 if longest >= HIDDEN_FRAMES else None
+            held = bool(hidden[a:b + 1, i].any() or (pos[a:b + 1, i, 2] - before[2] > LIFTED).any())
             if cut is not None:
-                kept += [(float(times[a]), float(times[a + cut])),
-                         (float(times[a + cut]), float(times[b]))]
+                kept += [Motion(float(times[a]), float(times[a + cut]), held),
+                         Motion(float(times[a + cut]), float(times[b]), held)]
             else:
-                kept.append((float(times[a]), float(times[b])))
+                kept.append(Motion(float(times[a]), float(times[b]), held))
         out[o.id] = kept
     return out
 
@@ -210,18 +227,30 @@ class Explained:
     object: str
     interval: tuple[float, float]
     llr: dict[str, float] = field(default_factory=dict)
+    in_hand: bool = True        # in the hand or off the table in it (Motion.in_hand)
+
+    def possible(self, event: str) -> bool:
+        """Picking up and putting down take the object into or out of the hand: a
+        motion it never left the table in (pushed, or only occluded) did neither."""
+        return self.in_hand or event not in IN_HAND_EVENTS
+
+    def best_possible(self) -> float:
+        return max((x for e, x in self.llr.items() if self.possible(e)), default=-np.inf)
 
     @property
     def best(self) -> str:
-        return max(self.llr, key=lambda e: self.llr[e])
+        """The action that explains the motion best, of those it can have been."""
+        return max(self.llr, key=lambda e: (self.possible(e), self.llr[e]))
 
     def did(self, event: str, threshold: float, margin: float) -> bool:
         x = self.llr.get(event, -np.inf)
-        return bool(x >= threshold and x >= self.llr[self.best] - margin)
+        return bool(self.possible(event) and x >= threshold
+                    and x >= self.best_possible() - margin)
 
     def to_json(self) -> dict[str, Any]:
         return {"object": self.object, "interval": [round(self.interval[0], 3),
                                                     round(self.interval[1], 3)],
+                "in_hand": self.in_hand,
                 "llr_nats": {e: round(float(x), 1) for e, x in self.llr.items()}}
 
 
@@ -281,7 +310,7 @@ def one_hand(done: list[Explained], explained: list[Explained], event: str,
             shorter = max(1e-6, min(a1 - a0, b1 - b0))
             if inter / shorter < overlap:
                 continue
-            if max(r.llr.values()) - mine > RIVAL_EVENT_MARGIN:
+            if r.best_possible() - mine > RIVAL_EVENT_MARGIN:
                 beaten = True
                 break
         if not beaten:
@@ -297,24 +326,25 @@ class EventWitness:
                  frames: Sequence[FrameDetections]) -> None:
         self.tracker, self.world, self.frames = tracker, list(world), list(frames)
         self.times = [f.t for f in self.frames]
-        self._motions: dict[tuple[float, float], dict[str, list[tuple[float, float]]]] = {}
+        self._motions: dict[tuple[float, float], dict[str, list[Motion]]] = {}
         self._explained: dict[tuple[str, tuple[float, float], str], Explained] = {}
         self._follower = ObjectFollower(self.world)   # advanced from one motion to the next
 
-    def motions(self, window: tuple[float, float]) -> dict[str, list[tuple[float, float]]]:
+    def motions(self, window: tuple[float, float]) -> dict[str, list[Motion]]:
         key = (round(window[0], 6), round(window[1], 6))
         if key not in self._motions:
-            self._motions[key] = motion_intervals(self.world, self.frames, *window)
+            self._motions[key] = motions(self.world, self.frames, *window)
         return self._motions[key]
 
-    def explained(self, oid: str, interval: tuple[float, float], tense: str) -> Explained:
-        key = (oid, interval, tense)
+    def explained(self, oid: str, motion: Motion, tense: str) -> Explained:
+        key = (oid, motion, tense)
         if key not in self._explained:
-            if self._follower.t_ >= interval[0] - PAD:     # only ever moves forward
+            if self._follower.t_ >= motion.start - PAD:     # only ever moves forward
                 self._follower = ObjectFollower(self.world)
-            self._explained[key] = classify_motion(self.tracker, self.frames, self.times,
-                                                   self.world, oid, interval, tense,
-                                                   follower=self._follower)
+            ex = classify_motion(self.tracker, self.frames, self.times, self.world, oid,
+                                 (motion.start, motion.end), tense, follower=self._follower)
+            ex.in_hand = motion.in_hand
+            self._explained[key] = ex
         return self._explained[key]
 
     def test(self, event: Predicate, v: str, allowed: Sequence[str],
