@@ -203,7 +203,7 @@ class TemporalGrounder:
         self._resolve_pending(t, final=True)
 
     def report(self) -> GroundingReport:
-        return GroundingReport(list(self.steps_), self.state.facts())
+        return GroundingReport(list(self.steps_), self.state.facts(), frames=self.frames)
 
     # -- perception over a window ----------------------------------------------------------
     def _window(self, clause: Clause, t: float, after: float | None = None) -> tuple[float, float]:
@@ -247,6 +247,7 @@ class TemporalGrounder:
                 out.compat = R.tempered_distributions(scores, n, self.objects,
                                                       per_frame=True)
                 out.evidence = {"t0": round(t0, 3), "t1": round(t1, 3), "source": "scene"}
+                out.tracks = track_samples(res)
         except (GroundingError, InputError):
             return no_event if has_event else world_model
         return out
@@ -263,7 +264,7 @@ class TemporalGrounder:
         ev_pred = next((p for p in preds if p.name in EVENTS and not p.negated
                         and p.name in PERSON_EVENTS), None)
         res = self.tracker.ground(self.frames, preds, self.world, window=window)
-        out = R.Referents()
+        out = R.Referents(tracks=track_samples(res))
         out.dists = {v: {o: float(p) for o, p in d.items() if o in self.objects}
                      for v, d in res.distributions.items()}
         span = res.event_span
@@ -336,7 +337,7 @@ class TemporalGrounder:
         by_var = R.unary_predicates(clause)
         conj = R.conjunctions(clause.tree)
         names = R.name_words(clause, self.world)
-        out = R.Referents(evidence=ev, compat=per.compat, event=per.event)
+        out = R.Referents(evidence=ev, compat=per.compat, event=per.event, tracks=per.tracks)
         singular_vars: set[str] = set()       # those whose members are their distribution
         for v in variables:
             preds = by_var.get(v, [])
@@ -623,6 +624,7 @@ class TemporalGrounder:
         step.referents.update({v: members[v] for v in subjects if v in members})
         if ref.evidence is not None:
             step.evidence = ref.evidence
+        step.tracks.update(ref.tracks)
         if clause.asserts:
             verdict = self._event_verdict(clause, ref)
             if verdict is not None and verdict.status == "no-referent":
@@ -758,6 +760,7 @@ class TemporalGrounder:
         step.referents = {v: {o: p for o, p in m.items() if p > 1e-4}
                           for v, m in ref.members.items()}
         step.evidence = ref.evidence
+        step.tracks.update(ref.tracks)
         verdict = self._event_verdict(clause, ref)
         if verdict is not None:
             step.refuse(verdict.status, verdict.reason, verdict.question, verdict.evidence)
@@ -805,6 +808,13 @@ class TemporalGrounder:
             step.plan = plan_command(self.world, self.frames, step.t, action, targets, dest)
         except (PlanningError, InputError) as e:
             step.plan_error = str(e)
+
+
+def track_samples(res: Any) -> dict[str, list[tuple[float, int | None]]]:
+    """A TrackerResult's tracks as variable -> [(frame time, detection index or None)]."""
+    times = list(getattr(res, "times", None) or [])
+    return {v: list(zip(times, dets, strict=False))
+            for v, dets in (getattr(res, "tracks", None) or {}).items()}
 
 
 def ground_recording(rec_path: str | Path, *, state: FactState | None = None, beam: int = 8,

@@ -57,6 +57,8 @@ class Referents:
         (how well o fits it in a typical frame), for set membership and partial statements
     event : the event test of the clause's event reference, if it has one
         (:class:`EventTest`)
+    tracks : variable -> [(t, detection index in that frame, or None when unseen)], the
+        sentence tracker's track over its window (for the viz)
     """
 
     dists: dict[str, dict[str, float]] = field(default_factory=dict)
@@ -64,6 +66,7 @@ class Referents:
     evidence: dict[str, Any] | None = None
     compat: dict[str, dict[str, float]] = field(default_factory=dict)
     event: EventTest | None = None
+    tracks: dict[str, list[tuple[float, int | None]]] = field(default_factory=dict)
 
 
 @dataclass

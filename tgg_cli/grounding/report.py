@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from tgg_cli.planning import Plan
+    from tgg_cli.recording.types import FrameDetections
 
 STATUSES = frozenset({"ok", "ambiguous", "no-referent", "not-understood"})
 REFUSALS = STATUSES - {"ok"}
@@ -44,6 +45,9 @@ class GroundingStep:
     plan_file: str | None = None           # where the CLI wrote it (PLAN.json), if it did
     plan_error: str | None = None
     graph: dict[str, Any] | None = None    # the DCG's grounding graph (for the viz)
+    # the sentence tracker's tracks (for the viz): variable -> [(t, detection index in
+    # that frame, or None when unseen)] over the window it read
+    tracks: dict[str, list[tuple[float, int | None]]] = field(default_factory=dict)
     skipped: list[str] = field(default_factory=list)  # words the parser dropped or skipped
 
     def refuse(self, status: str, message: str, question: str | None = None,
@@ -95,6 +99,9 @@ class GroundingReport:
 
     steps: list[GroundingStep]
     facts: dict[str, dict[str, float]]
+    # the detections Z_0:T the steps were grounded on, in time order (for the viz; not
+    # in --json): a step's ``tracks`` index into these frames' detections
+    frames: list[FrameDetections] = field(default_factory=list)
 
     def to_json(self, *, graph: bool = False) -> dict[str, Any]:
         return {"steps": [s.to_json(graph=graph) for s in self.steps],
