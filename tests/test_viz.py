@@ -18,7 +18,7 @@ from tgg_cli.scene import camera_pose, default_intrinsics
 from tgg_cli.viz import RerunLog, detection_label, layout_grounding_graph
 from tgg_cli.viz.collada import read_collada, simplify
 from tgg_cli.viz.grounding_graph import FALSE_COLOUR, TRUE_COLOUR
-from tgg_cli.viz.rerun_log import rrd_entity_paths
+from tgg_cli.viz.rerun_log import rrd_column, rrd_entity_paths
 
 SEED = 7
 
@@ -153,7 +153,7 @@ def test_saved_file_has_every_entity(built):
     expected = [
         "world/camera", "world/camera/image", "world/camera/image/detections",
         "world/camera/depth", "world/detections", "world/scene/table", "world/scene/bin",
-        "world/objects/o1", "world/objects/o2", "world/tracks/x", "world/tracks/x/now",
+        "world/objects/o1", "world/objects/o2", "world/tracks/x",
         "world/target", "utterances", "grounding/parse", "grounding/graph",
         "facts/snack/o1", "facts/snack/o2", "world/robot/link0", "world/robot/link1",
         "world/robot/link0/visual_0", "world/robot/link1/visual_0",
@@ -189,23 +189,7 @@ def test_archetypes_and_static_context(built):
 
 def _column(path, entity: str, column: str) -> list:
     """All (time, value) rows of one component column, from rerun's chunk reader."""
-    import pyarrow as pa
-    from rerun.chunk import RrdReader
-
-    rows = []
-    for chunk in RrdReader(str(path)).stream():
-        if chunk.entity_path.lstrip("/") != entity:
-            continue
-        rb = chunk.to_record_batch()
-        if column not in rb.schema.names:
-            continue
-        if "time" in rb.schema.names:      # durations in ns
-            times = [v / 1e9 for v in rb.column("time").cast(pa.int64()).to_pylist()]
-        else:
-            times = [None] * rb.num_rows
-        rows += list(zip(times, rb.column(column).to_pylist(), strict=True))
-    rows.sort(key=lambda r: (r[0] is not None, r[0]))
-    return rows
+    return rrd_column(path, entity, column)
 
 
 def _seconds(t) -> float:
@@ -280,9 +264,11 @@ def test_blueprint_store_is_saved(built):
             views.append(tuple(rb.column(f"ViewBlueprint:{c}").to_pylist()[0][0]
                                for c in ("class_identifier", "space_origin", "display_name")))
     assert sorted(views) == [
-        ("2D", "world/camera", "camera"), ("2D", "world/camera", "depth"),
+        ("2D", "world/camera", "camera"), ("2D", "world/camera", "depth [mm]"),
         ("3D", "world", "world"), ("Graph", "grounding/graph", "grounding graph"),
-        ("TextLog", "/", "utterances & parse"), ("TimeSeries", "facts", "fact beliefs P(σ(o))"),
+        ("StateTimeline", "evidence", "evidence"),
+        ("TextLog", "/", "utterances & grounding"),
+        ("TimeSeries", "facts", "fact beliefs P(σ(o))"),
     ]
 
 
@@ -354,8 +340,9 @@ def test_layout_keeps_true_candidates_and_tolerates_missing_keys():
     assert lay.true_nodes == ["p1:o0"]
     assert lay.labels[lay.node_ids.index("p1")] == "it"
     assert len(set(lay.node_ids)) == len(lay.node_ids)
-    ys = dict(zip(lay.node_ids, [p[1] for p in lay.positions], strict=True))
-    assert ys["p0"] < ys["p1"] < ys["p1:o0"]              # root on top, candidates below
+    xy = dict(zip(lay.node_ids, lay.positions, strict=True))
+    assert xy["p0"][1] < xy["p1"][1] == xy["p1:o0"][1]    # root on top, candidates on its row
+    assert xy["p0"][0] < xy["p1"][0] < xy["p1:o0"][0]     # children indented, candidates right
     assert layout_grounding_graph({}).node_ids == []
 
 

@@ -5,7 +5,13 @@ See docs/viz.md for the entity paths and the default layout.
 """
 
 from tgg_cli.viz.grounding_graph import GraphLayout, layout_grounding_graph
-from tgg_cli.viz.rerun_log import RerunLog, detection_label, object_label, rrd_entity_paths
+from tgg_cli.viz.rerun_log import (
+    RerunLog,
+    detection_label,
+    object_label,
+    rrd_column,
+    rrd_entity_paths,
+)
 
 __all__ = [
     "GraphLayout",
@@ -13,5 +19,6 @@ __all__ = [
     "detection_label",
     "layout_grounding_graph",
     "object_label",
+    "rrd_column",
     "rrd_entity_paths",
 ]

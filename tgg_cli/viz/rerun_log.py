@@ -12,25 +12,37 @@ context that never changes is logged ``static=True``)::
     world/camera                  Transform3D world <- camera + Pinhole
                                   (camera: X right, Y down, Z forward)
     world/camera/image            colour frame (JPEG-encoded unless jpeg_quality=None)
-    world/camera/image/detections Boxes2D, label "cup red 0.93"
-    world/camera/depth            DepthImage, meter=1000 (uint16 millimetres)
-    world/detections              Boxes3D of the same detections
+    world/camera/image/detections Boxes2D per frame, label "cup red 0.93"
+    world/camera/image/tracks/<u>/<var>  Boxes2D: the sentence tracker's track of a
+                                  variable for utterance <u>, per frame of its window;
+                                  .../trail its path so far (LineStrips2D)
+    world/camera/depth            DepthImage, meter=1000 (uint16 mm), Turbo colormap over
+                                  a fixed depth_range
+    world/cloud                   the depth inside the workspace only, subsampled: its own
+                                  Transform3D + Pinhole + DepthImage (the 3-D point cloud)
+    world/detections              Boxes3D of the same detections (wireframes, no labels)
+    world/hand                    Ellipsoids3D: the hand detection, per frame
     world/scene/table, world/scene/bin   the tabletop scene (log_scene)
-    world/objects/<id>            the world model's objects (initial poses)
-    world/tracks/<var>            a tracker's 3-D track (LineStrips3D), .../now its head
+    world/objects/<id>            static shape (sphere, cylinder, box) labelled with the id,
+                                  details as AnyValues; Transform3D per frame (its followed
+                                  pose); faded while it is unseen (in the hand)
+    world/tracks/<var>            a tracker's 3-D track (LineStrips3D)
     world/target                  the chosen target(s), bright boxes
     world/robot/<link>            Transform3D world <- link, per plan step
     world/robot/<link>/visual_<k> static mesh_to_link + Asset3D / Mesh3D / fallback box
     utterances                    TextLog "speaker: text"
     grounding/parse               TextLog, one entry per logical form
-    grounding/graph               GraphNodes + GraphEdges (true correspondences green)
-    facts/<fact>/<obj>            Scalars: belief P(fact(obj))
+    grounding/result              TextLog: what each utterance was grounded to, or why not
+    grounding/graph               GraphNodes + GraphEdges (see grounding_graph)
+    evidence/<u>                  StateChange: the interval utterance <u>'s evidence came from
+    facts/<fact>/<obj>            Scalars: belief P(fact(obj)), held between samples
 """
 
 from __future__ import annotations
 
 import os
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from datetime import timedelta
 from pathlib import Path
 from typing import Any
 
@@ -40,6 +52,7 @@ from tgg_cli.atomic import atomic_path
 from tgg_cli.errors import InputError, TggError
 from tgg_cli.recording.types import Detection, WorldObject
 from tgg_cli.scene import Intrinsics
+from tgg_cli.viz import playback
 
 # --- colours (RGBA) ----------------------------------------------------------
 COLOUR_RGBA = {
@@ -54,6 +67,13 @@ TRACK_RGBA = (0, 200, 255, 255)
 ROBOT_RGBA = (90, 90, 95, 255)           # robot links without a mesh colour
 TABLE_RGBA = (160, 120, 80, 120)
 BIN_RGBA = (60, 60, 200, 160)
+DETECTION_3D_RGBA = (200, 200, 200, 140)  # raw 3-D detections: thin grey wireframes
+UNSEEN_ALPHA = 70                         # an object unseen (in the hand) is drawn faded
+# one colour per track (utterance x variable), distinct from the object colours
+TRACK_PALETTE = ((0, 200, 255, 255), (255, 140, 0, 255), (190, 90, 255, 255),
+                 (0, 230, 160, 255), (255, 90, 160, 255), (120, 160, 255, 255))
+ROUND_CLASSES = frozenset({"fruit"})      # drawn as spheres (ellipsoids)
+CYLINDER_CLASSES = frozenset({"cup", "can"})  # drawn as upright cylinders
 
 # media types rr.Asset3D reads from a file's suffix
 ASSET3D_SUFFIXES = frozenset({".glb", ".gltf", ".obj", ".stl"})
@@ -86,8 +106,13 @@ def detection_colour(det: Detection) -> tuple[int, int, int, int]:
 
 
 def object_label(obj: WorldObject) -> str:
-    """``"o3 large red box"``."""
+    """``"o3 large red box"`` (the selection panel's description; the 3-D label is the id)."""
     return " ".join([obj.id] + [w for w in (obj.size, obj.colour, obj.cls) if w])
+
+
+def object_colour(obj: WorldObject, alpha: int = 255) -> tuple[int, int, int, int]:
+    r, g, b, _ = COLOUR_RGBA.get(obj.colour or "", UNKNOWN_RGBA)
+    return (r, g, b, alpha)
 
 
 def _as_pose(T: Any, what: str) -> np.ndarray:
@@ -112,12 +137,24 @@ class RerunLog:
     max_candidates : candidate groundings shown per phrase in the graph view
     mesh_cell : COLLADA robot meshes are simplified by vertex clustering on a grid of
         this many metres (0 keeps every triangle; Baxter: 332k -> 127k triangles at 4 mm)
-    blueprint : log the default layout (:func:`tgg_cli.viz.blueprint.default_blueprint`)
+    depth_range : (near, far) [mm] of the depth colormap; None: from the first depth
+        frame (:func:`tgg_cli.viz.playback.depth_range`), the same for every frame
+    cloud_step : the 3-D point cloud (``world/cloud``) keeps every this-many-th pixel
+        in each direction of the depth inside the workspace; 0 logs no cloud
+    blueprint : log the default layout (:func:`tgg_cli.viz.blueprint.default_blueprint`),
+        its 3-D eye on the workspace :meth:`log_recording` found
+
+    Attributes
+    ----------
+    depth_range_ : the depth colormap range in use [mm], once a depth frame is logged
+    workspace_ : (lo, hi) world-frame box of the objects (:func:`playback.workspace_bounds`),
+        once :meth:`log_recording` has seen the detections
     """
 
     def __init__(self, app_id: str = "tgg", recording_id: str | None = None, *,
                  jpeg_quality: int | None = 90, max_fps: float | None = None,
-                 plan_hz: float = 10.0, max_candidates: int = 6, mesh_cell: float = 0.004,
+                 plan_hz: float = 10.0, max_candidates: int = 5, mesh_cell: float = 0.004,
+                 depth_range: tuple[float, float] | None = None, cloud_step: int = 2,
                  blueprint: bool = True):
         if jpeg_quality is not None and not 1 <= int(jpeg_quality) <= 100:
             raise InputError(f"jpeg_quality must be in 1..100, got {jpeg_quality}")
@@ -125,6 +162,11 @@ class RerunLog:
             raise InputError(f"max_fps must be positive, got {max_fps}")
         if plan_hz <= 0:
             raise InputError(f"plan_hz must be positive, got {plan_hz}")
+        if depth_range is not None and not 0 <= depth_range[0] < depth_range[1]:
+            raise InputError(f"depth_range must be (near, far) with 0 <= near < far, got "
+                             f"{depth_range}")
+        if cloud_step < 0:
+            raise InputError(f"cloud_step must be >= 0, got {cloud_step}")
         import rerun as rr
 
         self.app_id = app_id
@@ -133,20 +175,31 @@ class RerunLog:
         self.plan_hz = float(plan_hz)
         self.max_candidates = int(max_candidates)
         self.mesh_cell = float(mesh_cell)
+        self.cloud_step = int(cloud_step)
         self._rr = rr
-        self.rec = rr.RecordingStream(app_id, recording_id=recording_id)
+        # chunks close by size only, never on a 200 ms tick: the file's chunk layout
+        # does not depend on how fast this machine logs
+        batcher = rr.ChunkBatcherConfig.DEFAULT()
+        batcher.flush_tick = timedelta(days=1)
+        self.rec = rr.RecordingStream(app_id, recording_id=recording_id, batcher_config=batcher)
         self.rec.set_log_time_enabled(False)     # one timeline only: "time"
         self.rec.set_log_tick_enabled(False)
-        self._blueprint = None
-        if blueprint:
-            from tgg_cli.viz.blueprint import default_blueprint
-
-            self._blueprint = default_blueprint()
+        self.blueprint = bool(blueprint)
+        self.depth_range_: tuple[float, float] | None = (
+            (float(depth_range[0]), float(depth_range[1])) if depth_range is not None else None)
+        self.workspace_: tuple[np.ndarray, np.ndarray] | None = None
         self._last_frame_t: float | None = None
+        self._t_max = 0.0                        # the latest time logged [s]
         self._robot_links_: set[str] = set()     # links whose visuals are logged
         self._series_named_: set[str] = set()    # fact series that got their name
+        self._shapes_: dict[str, Any] = {}       # object id -> its shape's archetype class
         self.fallback_meshes_: list[str] = []    # meshes shown as boxes (unsupported type)
         self.saved_path_: Path | None = None
+
+    @property
+    def t_end(self) -> float:
+        """The latest time logged so far [s] (0 before anything timed)."""
+        return self._t_max
 
     # --- helpers -----------------------------------------------------------
     def _check_open(self) -> None:
@@ -162,6 +215,7 @@ class RerunLog:
         if not np.isfinite(t):
             raise InputError(f"time must be finite, got {t}")
         self.rec.set_time("time", duration=t)
+        self._t_max = max(self._t_max, t)
         return False
 
     def _log(self, path: str, *archetypes: Any, static: bool = False) -> None:
@@ -224,8 +278,37 @@ class RerunLog:
             d = np.asarray(depth_mm)
             if d.ndim != 2 or d.dtype != np.uint16:
                 raise InputError(f"depth frame must be HxW uint16 [mm], got {d.shape} {d.dtype}")
-            self._log("world/camera/depth", rr.DepthImage(d, meter=1000.0))
+            if self.depth_range_ is None:
+                self.depth_range_ = playback.depth_range(d)
+            self._log("world/camera/depth",
+                      rr.DepthImage(d, meter=1000.0, colormap="turbo",
+                                    depth_range=self.depth_range_))
         return True
+
+    def log_cloud_camera(self, intrinsics: Intrinsics, world_from_camera: Any) -> None:
+        """The pinhole of the workspace cloud at ``world/cloud`` (static): the camera's
+        pose, the subsampled image's intrinsics, no image plane drawn."""
+        rr = self._rr
+        self._check_open()
+        T = _as_pose(world_from_camera, "world_from_camera")
+        self._log("world/cloud", rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
+                  rr.Pinhole(image_from_camera=intrinsics.K,
+                             resolution=[intrinsics.width, intrinsics.height],
+                             camera_xyz=rr.ViewCoordinates.RDF, image_plane_distance=0.01,
+                             line_width=0.0),
+                  static=True)
+
+    def log_cloud(self, t: float, depth_mm: np.ndarray) -> None:
+        """The workspace's depth at time t (``world/cloud``; 0 outside it), which the 3-D
+        view draws as a point cloud (:class:`tgg_cli.viz.playback.WorkspaceCrop`)."""
+        rr = self._rr
+        self._time(t)
+        d = np.asarray(depth_mm)
+        if d.ndim != 2 or d.dtype != np.uint16:
+            raise InputError(f"depth frame must be HxW uint16 [mm], got {d.shape} {d.dtype}")
+        self._log("world/cloud", rr.DepthImage(d, meter=1000.0, colormap="turbo",
+                                               depth_range=self.depth_range_,
+                                               point_fill_ratio=0.6))
 
     def log_detections(self, t: float, detections: Iterable[Detection]) -> None:
         """Detections of one frame: labelled image boxes and their 3-D boxes (an empty
@@ -242,7 +325,18 @@ class RerunLog:
         self._log("world/detections",
                   rr.Boxes3D(centers=np.array([d.centre for d in dets], float).reshape(-1, 3),
                              sizes=np.array([d.extent for d in dets], float).reshape(-1, 3),
-                             labels=labels, colors=colours))
+                             colors=[DETECTION_3D_RGBA], radii=[0.001]))
+
+    def log_hand(self, t: float, hand: Detection | None) -> None:
+        """The person's hand at ``world/hand`` (a sphere at its detection's centre);
+        None clears it (no hand in the frame)."""
+        rr = self._rr
+        self._time(t)
+        centres = [hand.centre] if hand is not None else []
+        self._log("world/hand", rr.Ellipsoids3D(
+            centers=np.array(centres, float).reshape(-1, 3),
+            half_sizes=np.full((len(centres), 3), 0.04), colors=[HAND_RGBA],
+            fill_mode="solid", labels=["hand"] if centres else [], show_labels=True))
 
     # --- world ------------------------------------------------------------
     def log_scene(self) -> None:
@@ -263,44 +357,135 @@ class RerunLog:
                              sizes=[list(scene.BIN_SIZE)], colors=[BIN_RGBA], labels=["bin"]),
                   static=True)
 
+    def _log_shape(self, obj: WorldObject) -> None:
+        """An object's shape at the origin of ``world/objects/<id>`` (static): a sphere for
+        fruit, an upright cylinder for cups and cans, a box otherwise; labelled with its
+        id, its class, colour, size and name as AnyValues (the selection panel)."""
+        rr = self._rr
+        path = f"world/objects/{self._part(obj.id)}"
+        ex = np.asarray(obj.extent, dtype=float)
+        colour, label = [object_colour(obj)], [obj.id]
+        if obj.cls in ROUND_CLASSES:
+            shape = rr.Ellipsoids3D(half_sizes=[ex / 2], colors=colour, labels=label,
+                                    fill_mode="solid")
+        elif obj.cls in CYLINDER_CLASSES:
+            shape = rr.Cylinders3D(lengths=[ex[2]], radii=[max(ex[0], ex[1]) / 2],
+                                   colors=colour, labels=label, fill_mode="solid")
+        else:
+            shape = rr.Boxes3D(sizes=[ex], colors=colour, labels=label, fill_mode="solid")
+        details = {k: v for k, v in (("class", obj.cls), ("colour", obj.colour),
+                                     ("size", obj.size), ("name", obj.name), ("on", obj.on),
+                                     ("description", object_label(obj))) if v}
+        self._log(path, shape, rr.AnyValues(**details), static=True)
+        self._shapes_[obj.id] = type(shape)
+
     def log_world(self, objects: Iterable[WorldObject], t: float | None = None) -> None:
-        """The world model's objects as labelled boxes at ``world/objects/<id>``
-        (static initial poses unless t is given)."""
+        """The objects at ``world/objects/<id>``: each one's shape (once, static) and its
+        pose (a Transform3D to ``obj.position``; static unless t is given)."""
         rr = self._rr
         static = self._time(t)
         for obj in objects:
+            if obj.id not in self._shapes_:
+                self._log_shape(obj)
             self._log(f"world/objects/{self._part(obj.id)}",
-                      rr.Boxes3D(centers=[obj.position], sizes=[obj.extent],
-                                 colors=[COLOUR_RGBA.get(obj.colour or "", UNKNOWN_RGBA)],
-                                 labels=[object_label(obj)], fill_mode="solid"),
-                      static=static)
+                      rr.Transform3D(translation=obj.position), static=static)
+
+    def log_object_poses(self, objects: Sequence[WorldObject], poses: playback.ObjectPoses
+                         ) -> None:
+        """Each object's followed pose at every frame (one Transform3D column per object),
+        its shape drawn faded while it is unseen (``poses.seen`` false)."""
+        rr = self._rr
+        self._check_open()
+        by_id = {o.id: o for o in objects}
+        if not len(poses.times):
+            return
+        times = rr.TimeColumn("time", duration=np.asarray(poses.times, dtype=np.float64))
+        for i, oid in enumerate(poses.ids):
+            obj = by_id.get(oid)
+            if obj is None:
+                continue
+            if oid not in self._shapes_:
+                self._log_shape(obj)
+            path = f"world/objects/{self._part(oid)}"
+            self.rec.send_columns(path, indexes=[times], columns=rr.Transform3D.columns(
+                translation=np.asarray(poses.positions[:, i], dtype=np.float64)))
+            seen = np.asarray(poses.seen[:, i], bool)
+            change = np.flatnonzero(np.r_[True, seen[1:] != seen[:-1]])
+            if len(change) > 1 or not seen[0]:
+                shape = self._shapes_[oid]
+                for k in change:
+                    self._time(float(poses.times[k]))
+                    alpha = 255 if seen[k] else UNSEEN_ALPHA
+                    self._log(path, shape.from_fields(colors=[object_colour(obj, alpha)]))
 
     def log_tracks(self, tracks: Mapping[str, Sequence[tuple[float, Sequence[float]]]],
-                   t: float | None = None) -> None:
-        """Tracker tracks, one 3-D line strip per variable at ``world/tracks/<var>``.
+                   t: float | None = None,
+                   colours: Mapping[str, Sequence[int]] | None = None,
+                   lane: str | None = None) -> None:
+        """Tracker tracks, one 3-D line strip per variable at ``world/tracks/<var>``
+        (``world/tracks/<lane>/<var>`` with a lane, e.g. the utterance).
 
         tracks : {var: [(time, (x, y, z)), ...]} in time order, world frame [m]
-        t : when the tracks became known (e.g. the utterance's time); None = static
-        The head of each track (``world/tracks/<var>/now``) moves with the time cursor.
+        t : when the tracks became known (e.g. the utterance's time); None = static.
+            Tracks of an earlier time are cleared first (the view shows the latest
+            utterance's tracks).
+        colours : {var: RGBA}; by default one of ``TRACK_PALETTE`` each
         """
         rr = self._rr
         static = self._time(t)
-        for var, samples in tracks.items():
+        if not static:
+            self._log("world/tracks", rr.Clear(recursive=True))
+        for k, (var, samples) in enumerate(tracks.items()):
             pts = np.array([p for _, p in samples], dtype=np.float64).reshape(-1, 3)
-            path = f"world/tracks/{self._part(var)}"
-            if not static:
-                self._time(t)
-            self._log(path, rr.LineStrips3D([pts], colors=[TRACK_RGBA], radii=[0.004],
-                                            labels=[str(var)]), static=static)
-            for ts, p in samples:
-                self._time(ts)
-                self._log(f"{path}/now", rr.Points3D([p], colors=[TRACK_RGBA], radii=[0.012]))
+            colour = (colours or {}).get(var, TRACK_PALETTE[k % len(TRACK_PALETTE)])
+            where = f"{self._part(lane)}/{self._part(var)}" if lane else self._part(var)
+            self._log(f"world/tracks/{where}",
+                      rr.LineStrips3D([pts], colors=[colour], radii=[0.003],
+                                      labels=[str(var)], show_labels=False), static=static)
+
+    def log_image_track(self, lane: str, var: str, window: Sequence[float],
+                        frames: Sequence[playback.TrackFrame], label: str,
+                        colour: Sequence[int] = TRACK_PALETTE[0],
+                        highlight: tuple[float, float] | None = None) -> None:
+        """A sentence-tracker track on the camera image, at
+        ``world/camera/image/tracks/<lane>/<var>``: at every frame time of its ``window`` the
+        box of the detection it follows (nothing while it is unseen), labelled; inside
+        ``highlight`` (t0, t1) — the frames the grounding used as evidence — the box is
+        drawn thicker.  ``…/trail`` is its
+        path so far.  Both are cleared after the window's last frame."""
+        rr = self._rr
+        self._check_open()
+        path = f"world/camera/image/tracks/{self._part(lane)}/{self._part(var)}"
+        by_t = {round(f.t, 6): f for f in frames}
+        trail: list[tuple[float, float]] = []
+        window = sorted(float(t) for t in window)
+        for t in window:
+            self._time(t)
+            f = by_t.get(round(t, 6))
+            if f is None:
+                self._log(path, rr.Boxes2D(array=np.zeros((0, 4)),
+                                           array_format=rr.Box2DFormat.XYXY))
+                continue
+            on = highlight is not None and highlight[0] - 1e-6 <= t <= highlight[1] + 1e-6
+            x0, y0, x1, y1 = f.box
+            trail.append(((x0 + x1) / 2, (y0 + y1) / 2))
+            self._log(path, rr.Boxes2D(array=[f.box], array_format=rr.Box2DFormat.XYXY,
+                                       colors=[colour], radii=[2.5 if on else 1.0],
+                                       labels=[label],
+                                       show_labels=True, draw_order=20.0))
+            self._log(f"{path}/trail", rr.LineStrips2D([trail], colors=[colour], radii=[0.8],
+                                                       draw_order=19.0))
+        if window:
+            step = (window[-1] - window[0]) / max(len(window) - 1, 1) or 1.0 / 15
+            self._time(window[-1] + step)
+            self._log(path, rr.Clear(recursive=True))
 
     def log_target(self, t: float, targets: Sequence[str],
                    objects: Iterable[WorldObject] | Mapping[str, WorldObject],
                    action: str | None = None) -> None:
         """Highlight the chosen target(s) at ``world/target`` (bright boxes a little
-        larger than the objects).  Raises InputError for an id not among objects."""
+        larger than the objects, where they are at t; the first one labelled with the
+        action).  Raises InputError for an id not among objects."""
         rr = self._rr
         self._time(t)
         by_id = dict(objects) if isinstance(objects, Mapping) else {o.id: o for o in objects}
@@ -308,12 +493,12 @@ class RerunLog:
         if missing:
             raise InputError(f"target(s) {', '.join(missing)} not among the world's objects")
         chosen = [by_id[x] for x in targets]
-        prefix = f"{action} " if action else "target "
+        word = action or "target"
         self._log("world/target",
                   rr.Boxes3D(centers=np.array([o.position for o in chosen], float).reshape(-1, 3),
                              sizes=np.array([o.extent for o in chosen], float).reshape(-1, 3) * 1.25,
                              colors=[TARGET_RGBA] * len(chosen), radii=[0.004],
-                             labels=[prefix + o.id for o in chosen]))
+                             labels=[f"{word} {', '.join(targets)}"] + [""] * (len(chosen) - 1)))
 
     # --- language and grounding ---------------------------------------------------
     def log_utterance(self, t: float, speaker: str, text: str, level: str = "INFO") -> None:
@@ -355,8 +540,40 @@ class RerunLog:
                 path = f"facts/{self._part(fact)}/{self._part(obj)}"
                 if path not in self._series_named_:
                     self._series_named_.add(path)
-                    self._log(path, rr.SeriesLines(names=f"{fact}({obj})"), static=True)
+                    self._log(path, rr.SeriesLines(names=f"{fact}({obj})",
+                                                   interpolation_mode="StepAfter"), static=True)
                 self._log(path, rr.Scalars(float(p)))
+
+    def log_beliefs(self, series: playback.BeliefSeries) -> None:
+        """K over the whole run: every fact's belief for every object at every sample
+        time of ``series`` (one per utterance, then the end), held between samples."""
+        for k, t in enumerate(series.times):
+            facts: dict[str, dict[str, float]] = {}
+            for (fact, obj), values in series.values.items():
+                facts.setdefault(fact, {})[obj] = values[k]
+            self.log_facts(t, facts)
+
+    def log_result(self, t: float, text: str, level: str = "INFO") -> None:
+        """What an utterance was grounded to (or why not), at ``grounding/result``."""
+        rr = self._rr
+        level = level.upper()
+        if level not in TEXT_LEVELS:
+            raise InputError(f"level must be one of {sorted(TEXT_LEVELS)}, got {level!r}")
+        self._time(t)
+        self._log("grounding/result", rr.TextLog(text, level=level))
+
+    def log_evidence(self, lane: str, t0: float, t1: float, state: str) -> None:
+        """An interval a grounding rests on, as a lane of the state timeline at
+        ``evidence/<lane>``: ``state`` from t0 until t1 (at least one frame long)."""
+        rr = self._rr
+        t0, t1 = float(t0), float(t1)
+        if t1 < t0:
+            raise InputError(f"evidence interval ends before it starts: {t0} > {t1}")
+        path = f"evidence/{self._part(lane)}"
+        self._time(t0)
+        self._log(path, rr.StateChange(state=[state]))
+        self._time(max(t1, t0 + 1.0 / 15))
+        self._log(path, rr.StateChange(state=[""]))
 
     # --- robot -------------------------------------------------------------
     def _log_link_visuals(self, meshes: Iterable[tuple[str, str | os.PathLike, Any]]) -> None:
@@ -449,32 +666,56 @@ class RerunLog:
     # --- a whole recording ------------------------------------------------------
     def log_recording(self, recording: Any, detections: Iterable[Any] | None = None,
                       start: float | None = None, end: float | None = None,
-                      scene: bool = True) -> int:
+                      scene: bool = True, poses: playback.ObjectPoses | None = None) -> int:
         """Everything a recording holds: calibration and camera pose, RGB-D frames
-        (``start <= t <= end``, subject to ``max_fps``), the world model, the utterances
-        and the detections (``detections`` — FrameDetections — or else the recording's
-        ``/perception/detections`` cache, if any).
+        (``start <= t <= end``, subject to ``max_fps``) with the workspace's point cloud,
+        the utterances, the detections of every frame (``detections`` — FrameDetections —
+        or else the recording's ``/perception/detections`` cache, if any) with the hand,
+        and the world model's objects where they are in each frame (followed through
+        the detections; at their initial poses without detections).
 
         recording : a :class:`tgg_cli.recording.Recording` (streams; frames are not kept)
         scene : also log the default table and bin (:meth:`log_scene`)
+        poses : the objects' poses over these frames, when the caller has them already
+            (:func:`tgg_cli.viz.playback.object_poses`)
+        Sets ``workspace_`` (the 3-D view's default eye looks at it).
         Returns the number of camera frames logged.
         """
         self._check_open()
         K = recording.calibration()
+        T = recording.camera_pose()
         if K is not None:
-            self.log_camera(K, recording.camera_pose())
+            self.log_camera(K, T)
         if scene:
             self.log_scene()
-        self.log_world(recording.world_model())
+        world = list(recording.world_model())
         for u in recording.utterances():
             self.log_utterance(u.t, u.speaker, u.text)
+        dets = recording.detections() if detections is None else detections
+        frames_d = sorted((fd for fd in dets or []
+                           if (start is None or fd.t >= start) and (end is None or fd.t <= end)),
+                          key=lambda fd: fd.t)
+        self.workspace_ = playback.workspace_bounds(world, frames_d)
+        crop = None
+        if K is not None and T is not None and self.workspace_ is not None \
+                and self.cloud_step > 0:
+            crop = playback.WorkspaceCrop(K, T, self.workspace_, self.cloud_step)
+            self.log_cloud_camera(crop.intrinsics_, T)
         n = 0
         for frame in recording.frames(start, end):
-            n += bool(self.log_frame(frame.t, frame.color, frame.depth_mm))
-        dets = recording.detections() if detections is None else detections
-        for fd in dets or []:
-            if (start is None or fd.t >= start) and (end is None or fd.t <= end):
-                self.log_detections(fd.t, fd.detections)
+            if not self.log_frame(frame.t, frame.color, frame.depth_mm):
+                continue
+            n += 1
+            if crop is not None and frame.depth_mm is not None:
+                self.log_cloud(frame.t, crop(frame.depth_mm))
+        for fd in frames_d:
+            self.log_detections(fd.t, fd.detections)
+            self.log_hand(fd.t, playback.hand_of(fd.detections))
+        if frames_d and world:
+            self.log_object_poses(world, poses if poses is not None
+                                  else playback.object_poses(world, frames_d))
+        else:
+            self.log_world(world)
         return n
 
     # --- output ------------------------------------------------------------
@@ -484,9 +725,14 @@ class RerunLog:
         path."""
         self._check_open()
         path = Path(path)
+        blueprint = None
+        if self.blueprint:
+            from tgg_cli.viz.blueprint import default_blueprint
+
+            blueprint = default_blueprint(self.workspace_, self.t_end)
         try:
             with atomic_path(path) as tmp:
-                self.rec.save(tmp, default_blueprint=self._blueprint)
+                self.rec.save(tmp, default_blueprint=blueprint)
                 self.rec.flush()
                 self.rec.disconnect()
         except Exception as e:
@@ -523,3 +769,35 @@ def rrd_entity_paths(path: str | os.PathLike) -> dict[str, dict[str, Any]]:
     except (OSError, ValueError, RuntimeError) as e:
         raise InputError(f"cannot read Rerun file {path}: {e}") from e
     return out
+
+
+def rrd_column(path: str | os.PathLike, entity: str, column: str) -> list[tuple[float | None, Any]]:
+    """Every row of one component column of one entity, read back with rerun's own
+    reader: ``[(time [s] or None for static, value)]``, static rows first, then by time.
+
+    entity : path without the leading slash, e.g. ``"world/camera/image/detections"``
+    column : ``"Archetype:field"``, e.g. ``"Boxes2D:half_sizes"``
+    Raises InputError for a file rerun cannot read.
+    """
+    import pyarrow as pa
+    from rerun.chunk import RrdReader
+
+    rows: list[tuple[float | None, Any]] = []
+    try:
+        for chunk in RrdReader(str(path)).stream():
+            if chunk.entity_path.lstrip("/") != entity:
+                continue
+            rb = chunk.to_record_batch()
+            if column not in rb.schema.names:
+                continue
+            if "time" in rb.schema.names:      # durations in ns
+                times: list[float | None] = [
+                    None if v is None else v / 1e9
+                    for v in rb.column("time").cast(pa.int64()).to_pylist()]
+            else:
+                times = [None] * rb.num_rows
+            rows += list(zip(times, rb.column(column).to_pylist(), strict=True))
+    except (OSError, ValueError, RuntimeError) as e:
+        raise InputError(f"cannot read Rerun file {path}: {e}") from e
+    rows.sort(key=lambda r: (r[0] is not None, r[0] or 0.0))
+    return rows
