@@ -77,12 +77,14 @@ def test_objects_move_frame_by_frame(grounded):
 def test_tracks_of_the_statement_on_the_image(grounded):
     ents = grounded["entities"]
     tracks = sorted(e for e in ents if e.startswith("world/camera/image/tracks/u1/")
-                    and not e.endswith("/trail"))
+                    and not e.endswith(("/trail", "/id")))
     assert len(tracks) >= 2               # the person's hand and the box
     ev = grounded["report"]["steps"][0]["evidence"]
     for e in tracks:
         assert "Boxes2D:half_sizes" in ents[e]["columns"]
         assert f"{e}/trail" in ents
+        labels = [v for _, v in rrd_column(grounded["rrd"], f"{e}/id", "Points2D:labels") if v]
+        assert labels and labels[0][0].startswith("u1 ")
         radii = rrd_column(grounded["rrd"], e, "Boxes2D:radii")
         thick = [t for t, r in radii if r and r[0] > 2.0]
         assert thick and min(thick) >= ev["t0"] - 1e-3 and max(thick) <= ev["t1"] + 1e-3

@@ -43,6 +43,7 @@ FALSE_COLOUR = (150, 150, 150, 160)      # other candidates
 REFUSED_COLOUR = (230, 60, 60, 255)      # the root phrase of a refused utterance
 
 MEMBER = 0.5             # a statement's referent at least this is drawn as grounded
+MIN_CANDIDATE = 0.01     # a statement's objects below this are not drawn (but the best)
 
 _ROW_DY = 60.0           # one row per phrase
 _INDENT = 40.0           # a child phrase is indented this much under its parent
@@ -242,8 +243,11 @@ def utterance_graph(step: Any, clauses: Sequence[Any]) -> dict[str, Any]:
             for n in nodes:
                 ref = (step.referents or {}).get(n.get("var") or "")
                 if ref and n["kind"] in ("NP", "PRO", "CONJ"):
+                    # the objects it may refer to (an object with no chance is no candidate)
+                    ranked = sorted(ref.items(), key=lambda kv: (-kv[1], kv[0]))
                     n["candidates"] = [{"symbol": f"object:{o}", "p": round(float(p), 3)}
-                                       for o, p in sorted(ref.items(), key=lambda kv: -kv[1])]
+                                       for k, (o, p) in enumerate(ranked)
+                                       if k == 0 or p >= MIN_CANDIDATE]
                     n["true"] = [f"object:{o}" for o, p in ref.items() if p >= MEMBER]
         preds = list(clause.predicates)
         for n in nodes:

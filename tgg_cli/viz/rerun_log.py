@@ -15,7 +15,7 @@ context that never changes is logged ``static=True``)::
     world/camera/image/detections Boxes2D per frame, label "cup red 0.93"
     world/camera/image/tracks/<u>/<var>  Boxes2D: the sentence tracker's track of a
                                   variable for utterance <u>, per frame of its window;
-                                  .../trail its path so far (LineStrips2D)
+                                  .../id its label (Points2D), .../trail its path so far
     world/camera/depth            DepthImage, meter=1000 (uint16 mm), Turbo colormap over
                                   a fixed depth_range
     world/cloud                   the depth inside the workspace only, subsampled: its own
@@ -26,7 +26,7 @@ context that never changes is logged ``static=True``)::
     world/objects/<id>            static shape (sphere, cylinder, box) labelled with the id,
                                   details as AnyValues; Transform3D per frame (its followed
                                   pose); faded while it is unseen (in the hand)
-    world/tracks/<var>            a tracker's 3-D track (LineStrips3D)
+    world/tracks/<u>/<var>        a tracker's 3-D track (LineStrips3D), until the next utterance
     world/target                  the chosen target(s), bright boxes
     world/robot/<link>            Transform3D world <- link, per plan step
     world/robot/<link>/visual_<k> static mesh_to_link + Asset3D / Mesh3D / fallback box
@@ -451,8 +451,8 @@ class RerunLog:
         ``world/camera/image/tracks/<lane>/<var>``: at every frame time of its ``window`` the
         box of the detection it follows (nothing while it is unseen), labelled; inside
         ``highlight`` (t0, t1) — the frames the grounding used as evidence — the box is
-        drawn thicker.  ``…/trail`` is its
-        path so far.  Both are cleared after the window's last frame."""
+        drawn thicker.  ``…/id`` carries the label (at the box's top-left corner),
+        ``…/trail`` is its path so far.  All are cleared after the window's last frame."""
         rr = self._rr
         self._check_open()
         path = f"world/camera/image/tracks/{self._part(lane)}/{self._part(var)}"
@@ -465,14 +465,18 @@ class RerunLog:
             if f is None:
                 self._log(path, rr.Boxes2D(array=np.zeros((0, 4)),
                                            array_format=rr.Box2DFormat.XYXY))
+                self._log(f"{path}/id", rr.Points2D(np.zeros((0, 2))))
                 continue
             on = highlight is not None and highlight[0] - 1e-6 <= t <= highlight[1] + 1e-6
             x0, y0, x1, y1 = f.box
             trail.append(((x0 + x1) / 2, (y0 + y1) / 2))
             self._log(path, rr.Boxes2D(array=[f.box], array_format=rr.Box2DFormat.XYXY,
                                        colors=[colour], radii=[2.5 if on else 1.0],
-                                       labels=[label],
-                                       show_labels=True, draw_order=20.0))
+                                       draw_order=20.0))
+            # the label at the box's top-left corner, away from the detection's label
+            self._log(f"{path}/id", rr.Points2D([(x0, y0)], colors=[colour], radii=[2.0],
+                                                labels=[label], show_labels=True,
+                                                draw_order=21.0))
             self._log(f"{path}/trail", rr.LineStrips2D([trail], colors=[colour], radii=[0.8],
                                                        draw_order=19.0))
         if window:
