@@ -72,6 +72,11 @@ def test_objects_move_frame_by_frame(grounded):
 
     assert travel("o2") > 0.03          # the box the person put down
     assert travel("o1") < 0.02          # the box nobody touched
+    # o2 starts in the hand (the spec holds it): it is drawn where the hand is
+    hand = rrd_column(grounded["rrd"], "world/hand", "Ellipsoids3D:centers")
+    o2 = rrd_column(grounded["rrd"], "world/objects/o2", "Transform3D:translation")
+    k = next(k for k, (_, c) in enumerate(hand) if c)
+    np.testing.assert_allclose(o2[k][1][0], hand[k][1][0], atol=1e-6)
 
 
 def test_tracks_of_the_statement_on_the_image(grounded):

@@ -76,6 +76,19 @@ def test_object_poses_follow_the_detections_and_mark_unseen():
     assert p.positions[-1, 0, 0] == pytest.approx(0.84)                   # last seen pose
     assert list(p.seen[:, 0]) == [True] * 7 + [False] * 2                 # after 3 misses
     assert p.at(0.25)["o1"][0] == pytest.approx(0.82)
+    assert not p.held.any() and np.array_equal(p.shown, p.positions)   # no hand: not carried
+
+
+def test_a_held_object_is_shown_with_the_hand():
+    # on nothing at the start: in the hand; the hand moves and the object with it
+    world = [WorldObject("o1", "box", "red", "small", (0.8, 0.0, 0.0), (0.06, 0.06, 0.06),
+                         on=None)]
+    frames = [FrameDetections(0.1 * k, [_det((0.8, 0.02 * k, 0.0), cls="hand")])
+              for k in range(4)]
+    p = playback.object_poses(world, frames)
+    assert p.held[:, 0].all()
+    np.testing.assert_allclose(p.shown[:, 0, 1], [0.0, 0.02, 0.04, 0.06])
+    np.testing.assert_allclose(p.positions[:, 0, 1], 0.0)       # the grounding's pose stays
 
 
 def test_hand_of_picks_the_most_confident_hand():

@@ -38,14 +38,21 @@ class ObjectPoses:
     times : array, shape (n_frames,) [s]
     ids : object ids, length n_objects
     positions : array, shape (n_frames, n_objects, 3) — last seen centre, world frame [m]
+        (where the grounding and the planner take it to be)
     seen : array, shape (n_frames, n_objects), bool — not unseen for ``UNSEEN_FRAMES``
         frames or more (in the hand, hidden)
+    held : array, shape (n_frames, n_objects), bool — the follower takes it to be in
+        the person's hand (``ObjectFollower.held_``)
+    shown : array, shape (n_frames, n_objects, 3) — where to draw it: at the hand's
+        detection while it is held and the hand is seen, else ``positions``
     """
 
     times: np.ndarray
     ids: list[str]
     positions: np.ndarray
     seen: np.ndarray
+    held: np.ndarray
+    shown: np.ndarray
 
     def at(self, t: float) -> dict[str, tuple[float, float, float]]:
         """Each object's centre at time t (the last frame at or before t; the first
@@ -63,11 +70,21 @@ def object_poses(world: Sequence[WorldObject], frames: Sequence[FrameDetections]
     times = np.array([f.t for f in frames], dtype=float)
     pos = np.empty((len(frames), n, 3))
     seen = np.ones((len(frames), n), bool)
+    held = np.zeros((len(frames), n), bool)
+    shown = np.empty((len(frames), n, 3))
     for k, f in enumerate(frames):
         follower.advance(frames, f.t)
         pos[k] = follower.pos_
         seen[k] = follower.missed_ < UNSEEN_FRAMES
-    return ObjectPoses(times, [o.id for o in world], pos, seen)
+        held[k] = follower.held_
+        shown[k] = pos[k]
+        hands = np.array([d.centre for d in f.detections if d.cls.get("hand", 0.0) >= HAND_MIN_P],
+                         dtype=float).reshape(-1, 3)
+        if len(hands):
+            prev = shown[k - 1] if k else pos[k]
+            for i in np.flatnonzero(held[k]):      # carried: with the hand nearest to it
+                shown[k, i] = hands[int(np.argmin(np.linalg.norm(hands - prev[i], axis=1)))]
+    return ObjectPoses(times, [o.id for o in world], pos, seen, held, shown)
 
 
 def hand_of(detections: Sequence[Detection]) -> Detection | None:

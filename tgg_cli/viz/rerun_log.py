@@ -63,7 +63,6 @@ COLOUR_RGBA = {
 HAND_RGBA = (240, 170, 130, 255)
 UNKNOWN_RGBA = (170, 170, 170, 255)
 TARGET_RGBA = (255, 0, 255, 255)         # chosen target(s): bright magenta
-TRACK_RGBA = (0, 200, 255, 255)
 ROBOT_RGBA = (90, 90, 95, 255)           # robot links without a mesh colour
 TABLE_RGBA = (160, 120, 80, 120)
 BIN_RGBA = (60, 60, 200, 160)
@@ -392,8 +391,9 @@ class RerunLog:
 
     def log_object_poses(self, objects: Sequence[WorldObject], poses: playback.ObjectPoses
                          ) -> None:
-        """Each object's followed pose at every frame (one Transform3D column per object),
-        its shape drawn faded while it is unseen (``poses.seen`` false)."""
+        """Each object's followed pose at every frame (one Transform3D column per object;
+        a carried object at the hand, ``poses.shown``), its shape drawn faded while it is
+        unseen (``poses.seen`` false)."""
         rr = self._rr
         self._check_open()
         by_id = {o.id: o for o in objects}
@@ -408,7 +408,7 @@ class RerunLog:
                 self._log_shape(obj)
             path = f"world/objects/{self._part(oid)}"
             self.rec.send_columns(path, indexes=[times], columns=rr.Transform3D.columns(
-                translation=np.asarray(poses.positions[:, i], dtype=np.float64)))
+                translation=np.asarray(poses.shown[:, i], dtype=np.float64)))
             seen = np.asarray(poses.seen[:, i], bool)
             change = np.flatnonzero(np.r_[True, seen[1:] != seen[:-1]])
             if len(change) > 1 or not seen[0]:
