@@ -56,7 +56,7 @@ class ObjectFollower:
     box is a piece of it, not another object). An object that goes out of sight with a
     hand at it (within ``reach`` of its side horizontally, not below it and at most
     ``REACH_ABOVE`` above, within ``REACH_FRAMES`` of going, slower than ``GRASP_SPEED``,
-    holding nothing else, and nearer it than any other object) is in the hand (``held_``): it comes back where the hand
+    holding nothing else, and nearer it than any other object, its centre to the hand) is in the hand (``held_``): it comes back where the hand
     puts it, so it is looked for around the hand's last position (the gate widening by
     ``gate_growth`` for every frame the hand went unseen) and where it was taken from
     (within ``gate``), and no stray detection elsewhere (a piece of another object, half
@@ -169,9 +169,10 @@ class ObjectFollower:
             near = d / (self.reach + 0.5 * self._size[:, None])
             can = (near <= 1.0) & (up >= -self.reach) & (up <= REACH_ABOVE) & (
                 ~busy & (speed <= GRASP_SPEED))[None, :]
-            # a hand reaches for one object: the one it is nearest to (relative to
-            # size), seen or not; one that the arm hides on the way is not it
-            can &= np.arange(len(pos))[:, None] == np.argmin(near, axis=0)[None, :]
+            # a hand reaches for one object: the one it is nearest to, seen or not (one
+            # the arm hides on the way is not it; of a stack, the top one)
+            d3 = np.linalg.norm(pos[:, None, :] - hands[None], axis=2)
+            can &= np.arange(len(pos))[:, None] == np.argmin(d3, axis=0)[None, :]
             at = can.any(axis=1) & (self.missed_ >= 1) & (
                 self.missed_ <= REACH_FRAMES + 1) & ~self.held_
             for i in np.flatnonzero(at):
