@@ -9,7 +9,7 @@ On every seed clip of a built corpus (one person action on one object, 3 s):
 * ``motion_recall``: the acted-on object has a motion interval;
   ``still_movers_per_clip``: motion intervals of objects nobody touched;
 * each motion interval is scored with the five actions' event HMMs against the
-  background; ``true_margin`` is, for the acted-on object, the true action's
+  background (picking up and putting down only where the object was in the hand); ``true_margin`` is, for the acted-on object, the true action's
   log-likelihood ratio minus the best other action's (> 0: the true one wins),
   ``wrong_gap`` the best action's minus each wrong action's;
 * ``margin`` is the threshold the filter uses (``safety.RIVAL_EVENT_MARGIN``): an
@@ -33,7 +33,7 @@ EVENT_OF = {"pick-up": "PickUp", "put-down": "PutDown", "slide": "Slide",
 
 
 def clip_rows(corpus: Path, spec: Path, limit: int | None) -> list[dict]:
-    from tgg_cli.grounding.events import classify_motion, motion_intervals
+    from tgg_cli.grounding.events import classify_motion, motions
     from tgg_cli.perception import detect_recording
     from tgg_cli.recording import Recording
     from tgg_cli.tracker import SentenceTracker
@@ -49,12 +49,13 @@ def clip_rows(corpus: Path, spec: Path, limit: int | None) -> list[dict]:
         frames = rec.detections() or detect_recording(rec, progress=False)
         times = [f.t for f in frames]
         truth = {a["object"]: EVENT_OF[a["action"]] for a in c["actions"]}
-        moved = motion_intervals(world, frames, frames[0].t, frames[-1].t)
-        for oid, ivs in moved.items():
-            for iv in ivs:
-                ex = classify_motion(st, frames, times, world, oid, iv)
+        moved = motions(world, frames, frames[0].t, frames[-1].t)
+        for oid, ms in moved.items():
+            for m in ms:
+                ex = classify_motion(st, frames, times, world, oid, (m.start, m.end))
                 rows.append({"clip": c["id"], "object": oid, "acted": oid in truth,
-                             "truth": truth.get(oid), "interval": list(iv), "llr": ex.llr})
+                             "truth": truth.get(oid), "interval": [m.start, m.end],
+                             "in_hand": m.in_hand, "llr": ex.llr})
         for oid in truth:
             if not moved.get(oid):
                 rows.append({"clip": c["id"], "object": oid, "acted": True,
@@ -65,6 +66,8 @@ def clip_rows(corpus: Path, spec: Path, limit: int | None) -> list[dict]:
 
 
 def summarise(rows: list[dict], margin: float, threshold: float) -> dict:
+    from tgg_cli.grounding.events import IN_HAND_EVENTS
+
     clips = {r["clip"] for r in rows}
     acted = [r for r in rows if r["acted"]]
     found = [r for r in acted if r["interval"] is not None]
@@ -72,7 +75,12 @@ def summarise(rows: list[dict], margin: float, threshold: float) -> dict:
     true_margin, wrong_gap, acc = [], [], 0
     accepted_wrong = rejected_true = 0
     for r in found:
-        llr = r["llr"]
+        # picking up and putting down are possible only for a motion in the hand
+        # (events.Explained.possible)
+        llr = {e: x for e, x in r["llr"].items()
+               if r.get("in_hand", True) or e not in IN_HAND_EVENTS}
+        if r["truth"] not in llr:
+            llr[r["truth"]] = -np.inf
         best = max(llr, key=llr.get)
         acc += best == r["truth"]
         others = [x for e, x in llr.items() if e != r["truth"]]
