@@ -368,6 +368,13 @@ def test_a_participle_before_the_noun_is_a_reduced_relative():
     assert u.dropped == []
 
 
+def test_partitives_and_warnings_carry_no_content():
+    (c,) = parse("Grab the piece of fruit that's mine.").clauses
+    assert c.logical_form == "Fruit(x) ∧ Mine(x)"
+    (c,) = parse("Careful, the box I'm about to slide is fragile.").clauses
+    assert [a.name for a in c.asserts] == ["Fragile"]
+
+
 def test_normalisation():
     base = parse("pick up the red cup").clauses[0].logical_form
     for variant in ("Pick up the RED cup!", "um, pick up the red cup, please",

@@ -328,7 +328,7 @@ here there""".split())
 # discourse markers and interjections: removed at the start of a clause ...
 DISCOURSE_START = frozenset("""okay ok alright well right yes yeah yep sure no nope oh
 hey hi hello anyway anyways next first firstly second secondly then also and but
-good great fine cool perfect excellent lastly""".split())
+good great fine cool perfect excellent lastly careful""".split())
 # ... and at its end ("put it down, okay?"); focus particles ("the lime is not mine
 # either", "the can is my snack too") add nothing a fact state can keep
 DISCOURSE_END = frozenset("okay ok alright then yes yeah no first please either too also"
@@ -375,7 +375,8 @@ over here, as well, in fact, of course, by the way, you know, real quick, for no
 for a moment, just now, a moment ago, a second ago, a minute ago, a while ago,
 a few seconds ago, just a moment ago, thank you, all by myself, a lot, thanks a lot,
 part of, a part of, at all, any more, anymore, your gripper, with your gripper,
-your arm, with your arm, your hand, with your hand, cheers, ta""")
+your arm, with your arm, your hand, with your hand, cheers, ta,
+piece of, a piece of, pieces of""")
 # requests for an object: "can I have the banana?" is "give me the banana"
 REQUEST_GIVE = _phrases("""
 can i have, could i have, may i have, can i get, could i get, may i get, i would like,
