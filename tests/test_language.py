@@ -373,6 +373,8 @@ def test_partitives_and_warnings_carry_no_content():
     assert c.logical_form == "Fruit(x) ∧ Mine(x)"
     (c,) = parse("Careful, the box I'm about to slide is fragile.").clauses
     assert [a.name for a in c.asserts] == ["Fragile"]
+    (c,) = parse("Wait, no, the lemon's not mine.").clauses
+    assert [(a.name, a.negated) for a in c.asserts] == [("Mine", True)]
 
 
 def test_normalisation():

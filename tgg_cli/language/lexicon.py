@@ -328,7 +328,7 @@ here there""".split())
 # discourse markers and interjections: removed at the start of a clause ...
 DISCOURSE_START = frozenset("""okay ok alright well right yes yeah yep sure no nope oh
 hey hi hello anyway anyways next first firstly second secondly then also and but
-good great fine cool perfect excellent lastly careful""".split())
+good great fine cool perfect excellent lastly careful wait""".split())
 # ... and at its end ("put it down, okay?"); focus particles ("the lime is not mine
 # either", "the can is my snack too") add nothing a fact state can keep
 DISCOURSE_END = frozenset("okay ok alright then yes yeah no first please either too also"
