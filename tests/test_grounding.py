@@ -15,7 +15,7 @@ import re
 import pytest
 from helpers.grounding import ScriptedTracker
 from helpers.grounding import scripted_frames as _frames
-from test_dcg import _np, _Vars, standin_parse
+from helpers.standin import _np, _Vars, standin_parse
 from typer.testing import CliRunner
 
 from tgg_cli.cli import app
