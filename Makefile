@@ -6,7 +6,7 @@ STAMP   := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 export PYTHONHASHSEED := 0
 
-.PHONY: setup test demo lint bench corpus clean docs
+.PHONY: setup test test-fast demo lint bench corpus clean docs
 
 setup: $(STAMP)
 
@@ -19,9 +19,13 @@ $(STAMP): pyproject.toml
 test: setup
 	$(BIN)/python -m pytest
 
+# the suite without the tests marked slow (each over ~2 s: corpus builds, pools, video)
+test-fast: setup
+	$(BIN)/python -m pytest -m "not slow"
+
 lint: setup
 	$(BIN)/ruff check .
-	$(BIN)/ruff format --check . || true
+	$(BIN)/ruff format --check .
 
 # The paper's example (c): "The box and the can are my snack." "Pack up my snack."
 demo: setup

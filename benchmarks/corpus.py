@@ -59,9 +59,14 @@ print(json.dumps({"render_fps": n / dc, "render_fps_wall": n / dt}))
 def render_fps(n: int) -> dict:
     """Frames per CPU-second (the process, llvmpipe in the calling thread), and per wall second."""
     env = dict(os.environ, LP_NUM_THREADS="0", MUJOCO_GL="egl")
-    out = subprocess.run([sys.executable, "-c", _RENDER.replace("n = N", f"n = {n}")], env=env,
-                         cwd=ROOT,
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", _RENDER.replace("n = N", f"n = {n}")],
+        env=env,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -88,18 +93,26 @@ def main() -> None:
     from tgg_cli.corpus import load_index, plan
 
     rf = render_fps(150 if args.quick else 600)
-    res: dict = {"render_fps": round(rf["render_fps"], 1),
-                 "render_fps_wall": round(rf["render_fps_wall"], 1)}
+    res: dict = {
+        "render_fps": round(rf["render_fps"], 1),
+        "render_fps_wall": round(rf["render_fps_wall"], 1),
+    }
     full_frames = _planned_frames(plan(seed=0))
     if args.corpus is not None:
         fig = load_index(args.corpus)["figures"]
-        if fig.get("reused") and fig.get("first_build"):   # report the build that rendered it
+        if fig.get("reused") and fig.get("first_build"):  # report the build that rendered it
             fig = {**fig["first_build"], "reused": 0}
-        res.update(build_minutes=fig["build_minutes"], disk_mb=fig["disk_mb"],
-                   cpu_minutes=fig.get("cpu_minutes"),
-                   idle_2core_minutes=round(fig["cpu_minutes"] / 2.0, 2)
-                   if fig.get("cpu_minutes") else None,
-                   frames=fig["frames"], recordings=fig["recordings"], source=str(args.corpus))
+        res.update(
+            build_minutes=fig["build_minutes"],
+            disk_mb=fig["disk_mb"],
+            cpu_minutes=fig.get("cpu_minutes"),
+            idle_2core_minutes=round(fig["cpu_minutes"] / 2.0, 2)
+            if fig.get("cpu_minutes")
+            else None,
+            frames=fig["frames"],
+            recordings=fig["recordings"],
+            source=str(args.corpus),
+        )
         if fig.get("reused"):
             res["note"] = f"{fig['reused']} recordings reused: build_minutes is not a full build"
     else:
@@ -107,16 +120,24 @@ def main() -> None:
             n_ep = 4 if args.quick else None
             fig = build(Path(tmp) / "c", episodes=n_ep, workers=args.workers)
         scale = full_frames / max(fig["frames"], 1)
-        res.update(build_minutes=round(fig["build_minutes"] * scale, 2),
-                   cpu_minutes=round(fig["cpu_minutes"] * scale, 2),
-                   idle_2core_minutes=round(fig["cpu_minutes"] * scale / 2.0, 2),
-                   disk_mb=round(fig["disk_mb"] * scale, 1), frames=full_frames,
-                   measured_frames=fig["frames"], measured_minutes=fig["build_minutes"],
-                   workers=args.workers, extrapolated=bool(args.quick))
+        res.update(
+            build_minutes=round(fig["build_minutes"] * scale, 2),
+            cpu_minutes=round(fig["cpu_minutes"] * scale, 2),
+            idle_2core_minutes=round(fig["cpu_minutes"] * scale / 2.0, 2),
+            disk_mb=round(fig["disk_mb"] * scale, 1),
+            frames=full_frames,
+            measured_frames=fig["frames"],
+            measured_minutes=fig["build_minutes"],
+            workers=args.workers,
+            extrapolated=bool(args.quick),
+        )
         res["pipeline_fps"] = round(fig["frames"] / (fig["build_minutes"] * 60.0) / args.workers, 1)
     res["cpu_load"] = round(os.getloadavg()[0], 2)
-    res["meets"] = {k: (res[k] >= v if k == "render_fps" else res[k] <= v)
-                    for k, v in TARGETS.items() if k in res}
+    res["meets"] = {
+        k: (res[k] >= v if k == "render_fps" else res[k] <= v)
+        for k, v in TARGETS.items()
+        if k in res
+    }
     if args.json:
         print(json.dumps(res, indent=2))
         return
@@ -124,10 +145,22 @@ def main() -> None:
     for k, v in TARGETS.items():
         if k in res:
             cmp = ">=" if k == "render_fps" else "<="
-            print(f"{k:<16}{res[k]:>12}{cmp + ' ' + str(v):>12}  {'yes' if res['meets'][k] else 'NO'}")
-    for k in ("render_fps_wall", "cpu_minutes", "idle_2core_minutes", "pipeline_fps", "frames", "measured_frames",
-              "measured_minutes", "workers",
-              "extrapolated", "cpu_load", "note"):
+            print(
+                f"{k:<16}{res[k]:>12}{cmp + ' ' + str(v):>12}  {'yes' if res['meets'][k] else 'NO'}"
+            )
+    for k in (
+        "render_fps_wall",
+        "cpu_minutes",
+        "idle_2core_minutes",
+        "pipeline_fps",
+        "frames",
+        "measured_frames",
+        "measured_minutes",
+        "workers",
+        "extrapolated",
+        "cpu_load",
+        "note",
+    ):
         if k in res:
             print(f"{k:<16}{res[k]!s:>12}")
 

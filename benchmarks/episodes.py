@@ -88,17 +88,32 @@ def run(corpus: Path, cache: Path, quick: bool, verbose: bool) -> dict:
         got = max(d, key=d.get) if d else None
         want = ep["intended"]["targets"]
         ok = got in want
-        rows.append({"id": ep["id"], "ok": ok, "got": got, "want": want,
-                     "text": ep["command"]["text"],
-                     "actions": [f"{a['action']} {a['object']}" for a in ep["actions"]],
-                     "p": round(d.get(got, 0.0), 3) if got else 0.0})
+        rows.append(
+            {
+                "id": ep["id"],
+                "ok": ok,
+                "got": got,
+                "want": want,
+                "text": ep["command"]["text"],
+                "actions": [f"{a['action']} {a['object']}" for a in ep["actions"]],
+                "p": round(d.get(got, 0.0), 3) if got else 0.0,
+            }
+        )
         if verbose:
-            print(f"{ep['id']} {'ok ' if ok else 'BAD'} got={got} want={want} "
-                  f"{rows[-1]['actions']} | {ep['command']['text']}", file=sys.stderr)
+            print(
+                f"{ep['id']} {'ok ' if ok else 'BAD'} got={got} want={want} "
+                f"{rows[-1]['actions']} | {ep['command']['text']}",
+                file=sys.stderr,
+            )
     n_ok = sum(r["ok"] for r in rows)
-    return {"episode_accuracy": n_ok / max(1, len(rows)), "n_episodes": len(rows),
-            "n_correct": n_ok, "cpu_s_per_episode": t_total / max(1, len(rows)),
-            "failures": [r["id"] for r in rows if not r["ok"]], "rows": rows}
+    return {
+        "episode_accuracy": n_ok / max(1, len(rows)),
+        "n_episodes": len(rows),
+        "n_correct": n_ok,
+        "cpu_s_per_episode": t_total / max(1, len(rows)),
+        "failures": [r["id"] for r in rows if not r["ok"]],
+        "rows": rows,
+    }
 
 
 def main() -> None:

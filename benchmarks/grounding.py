@@ -64,8 +64,9 @@ def latency(n_episodes: int, beam: int) -> dict:
         for action, oid, _, _ in ep.script:
             o = by_id[oid]
             same = {x for a, x, _, _ in ep.script if a == action and by_id[x].cls == o.cls}
-            commands.append((f"pick up the {o.cls} {EVENT_WORDS[action]}",
-                             oid if len(same) == 1 else None))
+            commands.append(
+                (f"pick up the {o.cls} {EVENT_WORDS[action]}", oid if len(same) == 1 else None)
+            )
             unique = sum(x.cls == o.cls and x.colour == o.colour for x in ep.world) == 1
             commands.append((f"point at the {o.colour} {o.cls}", oid if unique else None))
         for text, truth in commands:
@@ -76,12 +77,16 @@ def latency(n_episodes: int, beam: int) -> dict:
             if truth is not None:
                 checked += 1
                 correct += s.status == "ok" and s.targets == [truth]
-    return {"n_commands": len(times), "context_s": 10.0,
-            "latency_ms_median": statistics.median(times),
-            "latency_ms_p95": float(np.percentile(times, 95)),
-            "latency_ms_max": max(times), "statuses": statuses,
-            "synthetic_grounding_accuracy": correct / checked if checked else 0.0,
-            "synthetic_checked": checked}
+    return {
+        "n_commands": len(times),
+        "context_s": 10.0,
+        "latency_ms_median": statistics.median(times),
+        "latency_ms_p95": float(np.percentile(times, 95)),
+        "latency_ms_max": max(times),
+        "statuses": statuses,
+        "synthetic_grounding_accuracy": correct / checked if checked else 0.0,
+        "synthetic_checked": checked,
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -92,26 +97,39 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     acc = dcg_accuracy(args.beam, 60 if args.quick else None)
     lat = latency(3 if args.quick else 12, args.beam)
-    doc = {"dcg_accuracy": acc["accuracy"], "dcg_heldout_n": acc["n"],
-           "latency_ms_median": lat["latency_ms_median"], "latency_ms_p95": lat["latency_ms_p95"],
-           "latency_ms_max": lat["latency_ms_max"], "n_commands": lat["n_commands"],
-           "context_s": lat["context_s"], "beam": args.beam, "statuses": lat["statuses"],
-           "synthetic_grounding_accuracy": lat["synthetic_grounding_accuracy"],
-           "synthetic_checked": lat["synthetic_checked"],
-           "dcg_wrong": acc["wrong"][:10]}
+    doc = {
+        "dcg_accuracy": acc["accuracy"],
+        "dcg_heldout_n": acc["n"],
+        "latency_ms_median": lat["latency_ms_median"],
+        "latency_ms_p95": lat["latency_ms_p95"],
+        "latency_ms_max": lat["latency_ms_max"],
+        "n_commands": lat["n_commands"],
+        "context_s": lat["context_s"],
+        "beam": args.beam,
+        "statuses": lat["statuses"],
+        "synthetic_grounding_accuracy": lat["synthetic_grounding_accuracy"],
+        "synthetic_checked": lat["synthetic_checked"],
+        "dcg_wrong": acc["wrong"][:10],
+    }
     if args.json:
         sys.stdout.write(json.dumps(doc, indent=2) + "\n")
         return 0
     print(f"{'figure':<28}{'value':>12}{'target':>12}")
-    print(f"{'DCG exact (held out)':<28}{acc['accuracy'] * 100:>11.1f}%{'>= 95 %':>12}"
-          f"   ({acc['correct']}/{acc['n']})")
+    print(
+        f"{'DCG exact (held out)':<28}{acc['accuracy'] * 100:>11.1f}%{'>= 95 %':>12}"
+        f"   ({acc['correct']}/{acc['n']})"
+    )
     print(f"{'latency median [ms]':<28}{lat['latency_ms_median']:>12.1f}{'<= 50':>12}")
     print(f"{'latency p95 [ms]':<28}{lat['latency_ms_p95']:>12.1f}{'<= 200':>12}")
-    print(f"{'commands timed':<28}{lat['n_commands']:>12d}   over {lat['context_s']:.0f} s "
-          f"of context, beam {args.beam}")
-    print(f"{'grounded right (synthetic)':<28}{lat['synthetic_grounding_accuracy'] * 100:>11.1f}%"
-          f"{'':>12}   ({lat['synthetic_checked']} commands with a unique answer; "
-          f"tracker + DCG end to end)")
+    print(
+        f"{'commands timed':<28}{lat['n_commands']:>12d}   over {lat['context_s']:.0f} s "
+        f"of context, beam {args.beam}"
+    )
+    print(
+        f"{'grounded right (synthetic)':<28}{lat['synthetic_grounding_accuracy'] * 100:>11.1f}%"
+        f"{'':>12}   ({lat['synthetic_checked']} commands with a unique answer; "
+        f"tracker + DCG end to end)"
+    )
     for w in acc["wrong"][:10]:
         print("  wrong:", w)
     return 0

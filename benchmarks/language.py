@@ -46,36 +46,97 @@ CALVIN = ROOT / "tests" / "data" / "calvin" / "calvin.tsv"
 TARGETS = {"paraphrase_accuracy": 0.97, "unknown_as_fact": 0, "calvin_understood": 0.9}
 
 PAPER = [
-    "The fruit I placed on the table is my snack.", "Pack up my snack.",
+    "The fruit I placed on the table is my snack.",
+    "Pack up my snack.",
     "the cup on the tray is mine and the fruit on the right is fresh",
-    "the fruit and the box on the table are my snack", "Pick up the block on the table",
-    "the can that I put down is my snack", "lift the box that was placed by the person on "
-    "the table", "The person put down the block on the table",
-    "lift the farthest block on the right", "pick up the can and the box",
-    "pick up the block that the human put down", "the block on the table is mine",
-    "The cracker box on the table is my snack.", "Pick up my snack.",
-    "Lift the box that I put down.", "The box and the can are my snack.",
-    "The box I will put down is my snack.", "Pick it up.", "The fruit on the table is mine.",
-    "The green fruit is mine.", "Point at my fruit.",
-    "pick up the red object the person put down", "the green object is the oldest",
-    "the fruit on the table is the oldest", "point at the oldest object",
+    "the fruit and the box on the table are my snack",
+    "Pick up the block on the table",
+    "the can that I put down is my snack",
+    "lift the box that was placed by the person on the table",
+    "The person put down the block on the table",
+    "lift the farthest block on the right",
+    "pick up the can and the box",
+    "pick up the block that the human put down",
+    "the block on the table is mine",
+    "The cracker box on the table is my snack.",
+    "Pick up my snack.",
+    "Lift the box that I put down.",
+    "The box and the can are my snack.",
+    "The box I will put down is my snack.",
+    "Pick it up.",
+    "The fruit on the table is mine.",
+    "The green fruit is mine.",
+    "Point at my fruit.",
+    "pick up the red object the person put down",
+    "the green object is the oldest",
+    "the fruit on the table is the oldest",
+    "point at the oldest object",
     "The box I put down on the table is mine.",
 ]
-COMMANDS = ["pick up", "lift", "grab", "point at", "point to", "pack up", "put away",
-            "can you pick up", "please point at", "could you lift"]
-MODS = ["", "red ", "green ", "yellow ", "small ", "large ", "oldest ", "leftmost ",
-        "big red ", "fresh "]
+COMMANDS = [
+    "pick up",
+    "lift",
+    "grab",
+    "point at",
+    "point to",
+    "pack up",
+    "put away",
+    "can you pick up",
+    "please point at",
+    "could you lift",
+]
+MODS = [
+    "",
+    "red ",
+    "green ",
+    "yellow ",
+    "small ",
+    "large ",
+    "oldest ",
+    "leftmost ",
+    "big red ",
+    "fresh ",
+]
 HEADS = ["object", "cup", "mug", "box", "carton", "can", "fruit", "block", "one"]
 AGENTS = ["I", "the person", "the human", "he", "she", "you"]
-VERBS = ["put down", "picked up", "slid", "moved toward you", "moved away from the robot",
-         "placed on the table", "lifted", "pushed", "will put down", "am going to pick up",
-         "did not pick up"]
-PASSIVES = ["that was picked up", "that was slid", "that was placed on the table by the "
-            "person", "picked up by the human", "that was moved toward the robot"]
-FACTS = ["is mine", "is my snack", "is the oldest", "is fresh", "is not mine",
-         "belongs to me", "is my favourite"]
-PPS = ["", " on the table", " on the tray", " next to the cup", " to the left of the box",
-       " on the right", " behind the can"]
+VERBS = [
+    "put down",
+    "picked up",
+    "slid",
+    "moved toward you",
+    "moved away from the robot",
+    "placed on the table",
+    "lifted",
+    "pushed",
+    "will put down",
+    "am going to pick up",
+    "did not pick up",
+]
+PASSIVES = [
+    "that was picked up",
+    "that was slid",
+    "that was placed on the table by the person",
+    "picked up by the human",
+    "that was moved toward the robot",
+]
+FACTS = [
+    "is mine",
+    "is my snack",
+    "is the oldest",
+    "is fresh",
+    "is not mine",
+    "belongs to me",
+    "is my favourite",
+]
+PPS = [
+    "",
+    " on the table",
+    " on the tray",
+    " next to the cup",
+    " to the left of the box",
+    " on the right",
+    " behind the can",
+]
 
 
 def utterances(n: int, seed: int = 0) -> list[str]:
@@ -85,21 +146,30 @@ def utterances(n: int, seed: int = 0) -> list[str]:
     for f in sorted((ROOT / "corpus" / "dcg").glob("*.jsonl")):
         out += [json.loads(line)["text"] for line in f.read_text("utf-8").splitlines()]
     makers = [
-        lambda: f"{rng.choice(COMMANDS)} the {rng.choice(MODS)}{rng.choice(HEADS)}"
-                f"{rng.choice(PPS)}",
-        lambda: f"{rng.choice(COMMANDS)} the {rng.choice(MODS)}{rng.choice(HEADS)} "
-                f"{rng.choice(['', 'that '])}{rng.choice(AGENTS)} {rng.choice(VERBS)}",
+        lambda: (
+            f"{rng.choice(COMMANDS)} the {rng.choice(MODS)}{rng.choice(HEADS)}{rng.choice(PPS)}"
+        ),
+        lambda: (
+            f"{rng.choice(COMMANDS)} the {rng.choice(MODS)}{rng.choice(HEADS)} "
+            f"{rng.choice(['', 'that '])}{rng.choice(AGENTS)} {rng.choice(VERBS)}"
+        ),
         lambda: f"{rng.choice(COMMANDS)} the {rng.choice(HEADS)} {rng.choice(PASSIVES)}",
-        lambda: f"the {rng.choice(MODS)}{rng.choice(HEADS)}{rng.choice(PPS)} "
-                f"{rng.choice(FACTS)}",
-        lambda: f"the {rng.choice(HEADS)} {rng.choice(AGENTS)} {rng.choice(VERBS)} "
-                f"{rng.choice(FACTS)}. {rng.choice(['pick it up', 'point at it', 'pack it up'])}",
-        lambda: f"the {rng.choice(HEADS)} and the {rng.choice(MODS)}{rng.choice(HEADS)} are "
-                f"my snack",
-        lambda: f"um, {rng.choice(COMMANDS)} the {rng.choice(HEADS)} and the "
-                f"{rng.choice(HEADS)}, please",
-        lambda: f"put the {rng.choice(MODS)}{rng.choice(HEADS)} on the "
-                f"{rng.choice(['tray', 'table', 'box'])}",
+        lambda: f"the {rng.choice(MODS)}{rng.choice(HEADS)}{rng.choice(PPS)} {rng.choice(FACTS)}",
+        lambda: (
+            f"the {rng.choice(HEADS)} {rng.choice(AGENTS)} {rng.choice(VERBS)} "
+            f"{rng.choice(FACTS)}. {rng.choice(['pick it up', 'point at it', 'pack it up'])}"
+        ),
+        lambda: (
+            f"the {rng.choice(HEADS)} and the {rng.choice(MODS)}{rng.choice(HEADS)} are my snack"
+        ),
+        lambda: (
+            f"um, {rng.choice(COMMANDS)} the {rng.choice(HEADS)} and the "
+            f"{rng.choice(HEADS)}, please"
+        ),
+        lambda: (
+            f"put the {rng.choice(MODS)}{rng.choice(HEADS)} on the "
+            f"{rng.choice(['tray', 'table', 'box'])}"
+        ),
     ]
     for maker in itertools.cycle(makers):
         if len(out) >= n:
@@ -115,7 +185,7 @@ def run(n: int, repeat: int) -> dict:
     from tgg_cli.language import parser as parser_module
 
     texts = utterances(n)
-    parser_module.grammar()                     # build the parser outside the timing
+    parser_module.grammar()  # build the parser outside the timing
     failures = 0
     per: list[float] = []
     best_cold = best_cold_wall = float("inf")
@@ -188,26 +258,36 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'utterances':<28}{res['n_utterances']:>10d}")
     print(f"{'distinct category shapes':<28}{res['n_distinct_shapes']:>10d}")
     print(f"{'coverage':<28}{res['coverage']:>10.3f}")
-    print(f"{'utterances/s (no cache, CPU)':<28}{res['utterances_per_s']:>10.1f}   "
-          f"(target >= {TARGET:.0f})")
+    print(
+        f"{'utterances/s (no cache, CPU)':<28}{res['utterances_per_s']:>10.1f}   "
+        f"(target >= {TARGET:.0f})"
+    )
     print(f"{'utterances/s (no cache, wall)':<28}{res['utterances_per_s_wall']:>10.1f}")
     print(f"{'utterances/s (cached, CPU)':<28}{res['utterances_per_s_cached']:>10.1f}")
-    print(f"{'wall ms mean / p95 / max':<28}{res['mean_ms_wall']:>10.2f} / "
-          f"{res['p95_ms_wall']:.2f} / {res['max_ms_wall']:.2f}")
+    print(
+        f"{'wall ms mean / p95 / max':<28}{res['mean_ms_wall']:>10.2f} / "
+        f"{res['p95_ms_wall']:.2f} / {res['max_ms_wall']:.2f}"
+    )
     if "paraphrase_accuracy" in res:
-        print(f"{'paraphrase accuracy':<28}{res['paraphrase_accuracy']:>10.3f}   "
-              f"(target >= 0.97; {res['paraphrase_rows']} rows)")
+        print(
+            f"{'paraphrase accuracy':<28}{res['paraphrase_accuracy']:>10.3f}   "
+            f"(target >= 0.97; {res['paraphrase_rows']} rows)"
+        )
         for cat, acc in res["paraphrase_per_category"].items():
             print(f"{'  ' + cat:<28}{acc:>10.3f}")
         print(f"{'unknown word as a fact':<28}{res['unknown_as_fact']:>10d}   (target 0)")
         for w in res["paraphrase_failures"]:
             print(f"  wrong: {w['text']!r}\n    want {w['want']}\n    got  {w['got']}")
     if "calvin_understood" in res:
-        print(f"{'CALVIN understood':<28}{res['calvin_understood']:>10.3f}   "
-              f"(target >= 0.9; {res['calvin_in_domain']} in domain)")
-        print(f"{'CALVIN out of domain refused':<28}"
-              f"{res['calvin_out_of_domain_rejected']:>10.3f}   "
-              f"({res['calvin_out_of_domain']} out of domain)")
+        print(
+            f"{'CALVIN understood':<28}{res['calvin_understood']:>10.3f}   "
+            f"(target >= 0.9; {res['calvin_in_domain']} in domain)"
+        )
+        print(
+            f"{'CALVIN out of domain refused':<28}"
+            f"{res['calvin_out_of_domain_rejected']:>10.3f}   "
+            f"({res['calvin_out_of_domain']} out of domain)"
+        )
     return 0
 
 

@@ -28,8 +28,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-EVENT_OF = {"pick-up": "PickUp", "put-down": "PutDown", "slide": "Slide",
-            "move-toward": "MoveToward", "move-away-from": "MoveAwayFrom"}
+EVENT_OF = {
+    "pick-up": "PickUp",
+    "put-down": "PutDown",
+    "slide": "Slide",
+    "move-toward": "MoveToward",
+    "move-away-from": "MoveAwayFrom",
+}
 
 
 def clip_rows(corpus: Path, spec: Path, limit: int | None) -> list[dict]:
@@ -53,13 +58,29 @@ def clip_rows(corpus: Path, spec: Path, limit: int | None) -> list[dict]:
         for oid, ms in moved.items():
             for m in ms:
                 ex = classify_motion(st, frames, times, world, oid, (m.start, m.end))
-                rows.append({"clip": c["id"], "object": oid, "acted": oid in truth,
-                             "truth": truth.get(oid), "interval": [m.start, m.end],
-                             "in_hand": m.in_hand, "llr": ex.llr})
+                rows.append(
+                    {
+                        "clip": c["id"],
+                        "object": oid,
+                        "acted": oid in truth,
+                        "truth": truth.get(oid),
+                        "interval": [m.start, m.end],
+                        "in_hand": m.in_hand,
+                        "llr": ex.llr,
+                    }
+                )
         for oid in truth:
             if not moved.get(oid):
-                rows.append({"clip": c["id"], "object": oid, "acted": True,
-                             "truth": truth[oid], "interval": None, "llr": {}})
+                rows.append(
+                    {
+                        "clip": c["id"],
+                        "object": oid,
+                        "acted": True,
+                        "truth": truth[oid],
+                        "interval": None,
+                        "llr": {},
+                    }
+                )
         print(f"\r{i + 1}/{len(clips)} clips", end="", file=sys.stderr, flush=True)
     print(file=sys.stderr)
     return rows
@@ -77,8 +98,9 @@ def summarise(rows: list[dict], margin: float, threshold: float) -> dict:
     for r in found:
         # picking up and putting down are possible only for a motion in the hand
         # (events.Explained.possible)
-        llr = {e: x for e, x in r["llr"].items()
-               if r.get("in_hand", True) or e not in IN_HAND_EVENTS}
+        llr = {
+            e: x for e, x in r["llr"].items() if r.get("in_hand", True) or e not in IN_HAND_EVENTS
+        }
         if r["truth"] not in llr:
             llr[r["truth"]] = -np.inf
         best = max(llr, key=llr.get)
@@ -98,11 +120,16 @@ def summarise(rows: list[dict], margin: float, threshold: float) -> dict:
         "motion_recall": len(found) / max(1, len(acted)),
         "still_movers_per_clip": len(still) / max(1, len(clips)),
         "action_accuracy": acc / max(1, len(found)),
-        "true_margin": {"min": q(true_margin, 0), "p5": q(true_margin, 5),
-                        "median": q(true_margin, 50)},
+        "true_margin": {
+            "min": q(true_margin, 0),
+            "p5": q(true_margin, 5),
+            "median": q(true_margin, 50),
+        },
         "wrong_gap": {"min": q(wrong_gap, 0), "p5": q(wrong_gap, 5), "median": q(wrong_gap, 50)},
-        "margin": margin, "threshold": threshold,
-        "rejected_true": rejected_true, "accepted_wrong": accepted_wrong,
+        "margin": margin,
+        "threshold": threshold,
+        "rejected_true": rejected_true,
+        "accepted_wrong": accepted_wrong,
         "wrong_actions_scored": len(wrong_gap),
     }
 
@@ -113,8 +140,12 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=Path("recordings/corpus"))
-    ap.add_argument("--spec", type=Path, default=Path("corpus/builtin-seed0.json"),
-                    help="the clips' specs (their true actions)")
+    ap.add_argument(
+        "--spec",
+        type=Path,
+        default=Path("corpus/builtin-seed0.json"),
+        help="the clips' specs (their true actions)",
+    )
     ap.add_argument("--quick", action="store_true", help="the first 12 clips only")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--dump", type=Path, help="write every row here (JSON)")

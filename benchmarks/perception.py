@@ -51,9 +51,17 @@ from tgg_cli.perception.geometry import scaled_intrinsics  # noqa: E402
 from tgg_cli.perception.training import LabelledFrame, LabelledObject  # noqa: E402
 
 CAN_TARGETS = {"can_class_accuracy": 0.97, "can_recall": 0.97}
-TARGETS = {"recall": 0.97, "precision": 0.97, "class_accuracy": 0.97, "colour_accuracy": 0.98,
-           "size_accuracy": 0.95, "centre_error_cm": 1.5, "hand_recall": 0.95,
-           "fps_320x240": 200.0, "fps_640x480": 60.0}
+TARGETS = {
+    "recall": 0.97,
+    "precision": 0.97,
+    "class_accuracy": 0.97,
+    "colour_accuracy": 0.98,
+    "size_accuracy": 0.95,
+    "centre_error_cm": 1.5,
+    "hand_recall": 0.95,
+    "fps_320x240": 200.0,
+    "fps_640x480": 60.0,
+}
 
 
 def upsample(fr: LabelledFrame, factor: int = 2) -> LabelledFrame:
@@ -62,13 +70,26 @@ def upsample(fr: LabelledFrame, factor: int = 2) -> LabelledFrame:
     color = cv2.resize(fr.color, (w * factor, h * factor), interpolation=cv2.INTER_LINEAR)
     depth = cv2.resize(fr.depth_mm, (w * factor, h * factor), interpolation=cv2.INTER_NEAREST)
     K = scaled_intrinsics(fr.intrinsics, w * factor, h * factor)
-    objs = [LabelledObject(tuple(v * factor for v in o.box), o.cls, o.colour, o.size, o.centre,
-                           o.extent, o.visible, o.oid, o.on) for o in fr.objects]
+    objs = [
+        LabelledObject(
+            tuple(v * factor for v in o.box),
+            o.cls,
+            o.colour,
+            o.size,
+            o.centre,
+            o.extent,
+            o.visible,
+            o.oid,
+            o.on,
+        )
+        for o in fr.objects
+    ]
     return LabelledFrame(color, depth, K, fr.world_from_camera, objs, fr.episode, fr.t)
 
 
-def timed(det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame],
-          repeats: int = 5) -> dict[str, float]:
+def timed(
+    det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame], repeats: int = 5
+) -> dict[str, float]:
     """Frames per CPU second and per wall second of ``det`` at both resolutions.
 
     ``frames`` (320x240) and ``big`` (the same frames at 640x480) are timed in
@@ -80,7 +101,7 @@ def timed(det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame],
     collector is paused while timing: its pauses depend on the caller's heap (here
     ~1700 decoded frames), not on the detector.
     """
-    for fr in frames[:3] + big[:3]:                         # warm-up: caches, plane fit
+    for fr in frames[:3] + big[:3]:  # warm-up: caches, plane fit
         det.detect(fr.color, fr.depth_mm, fr.intrinsics, fr.world_from_camera)
     cpu: dict[str, list[float]] = {"small": [], "big": []}
     wall: dict[str, list[float]] = {"small": [], "big": []}
@@ -107,12 +128,17 @@ def timed(det: Detector, frames: list[LabelledFrame], big: list[LabelledFrame],
     def mean_rate(ts: list[float]) -> float:
         return n * len(ts) / max(sum(ts), 1e-9)
 
-    return {"fps_320x240": rate(cpu["small"]), "fps_640x480": rate(cpu["big"]),
-            "wall_fps_320x240": rate(wall["small"]), "wall_fps_640x480": rate(wall["big"]),
-            "fps_320x240_mean": mean_rate(cpu["small"]),
-            "fps_640x480_mean": mean_rate(cpu["big"]),
-            "fps_320x240_passes": [n / max(t, 1e-9) for t in cpu["small"]],
-            "speed_frames": n, "speed_repeats": repeats}
+    return {
+        "fps_320x240": rate(cpu["small"]),
+        "fps_640x480": rate(cpu["big"]),
+        "wall_fps_320x240": rate(wall["small"]),
+        "wall_fps_640x480": rate(wall["big"]),
+        "fps_320x240_mean": mean_rate(cpu["small"]),
+        "fps_640x480_mean": mean_rate(cpu["big"]),
+        "fps_320x240_passes": [n / max(t, 1e-9) for t in cpu["small"]],
+        "speed_frames": n,
+        "speed_repeats": repeats,
+    }
 
 
 def score_frames(det: Detector, frames: list[LabelledFrame]) -> DetectionScore:
@@ -125,26 +151,45 @@ def score_frames(det: Detector, frames: list[LabelledFrame]) -> DetectionScore:
 
 def can_figures(det: Detector, cans_dir: Path, quick: bool) -> dict:
     """Figures on the held-out can scenes (see the module doc)."""
-    frames = list(corpus_label_frames(cans_dir, split="test", seed=0,
-                                      frame_stride=6 if quick else 3))
+    frames = list(
+        corpus_label_frames(cans_dir, split="test", seed=0, frame_stride=6 if quick else 3)
+    )
     score = score_frames(det, frames)
     fig = score.figures()
     can, cup = score.class_figures("can"), score.class_figures("cup")
-    return {"can_class_accuracy": can["class_accuracy"], "can_recall": can["recall"],
-            "can_n_objects": can["n_objects"], "can_confusion": can["confusion"],
-            "cup_class_accuracy_can_scenes": cup["class_accuracy"],
-            "can_scenes": {k: fig[k] for k in ("recall", "precision", "class_accuracy",
-                                               "colour_accuracy", "size_accuracy",
-                                               "centre_error_cm", "hand_recall", "n_objects")}
-            | {"n_frames": len(frames)}}
+    return {
+        "can_class_accuracy": can["class_accuracy"],
+        "can_recall": can["recall"],
+        "can_n_objects": can["n_objects"],
+        "can_confusion": can["confusion"],
+        "cup_class_accuracy_can_scenes": cup["class_accuracy"],
+        "can_scenes": {
+            k: fig[k]
+            for k in (
+                "recall",
+                "precision",
+                "class_accuracy",
+                "colour_accuracy",
+                "size_accuracy",
+                "centre_error_cm",
+                "hand_recall",
+                "n_objects",
+            )
+        }
+        | {"n_frames": len(frames)},
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=Path("recordings/corpus"))
-    ap.add_argument("--cans", type=Path, default=Path("recordings/detector-cans"),
-                    help="the detector's can scenes (tgg corpus build --spec "
-                         "corpus/detector/cans.yaml -o DIR); '' to skip")
+    ap.add_argument(
+        "--cans",
+        type=Path,
+        default=Path("recordings/detector-cans"),
+        help="the detector's can scenes (tgg corpus build --spec "
+        "corpus/detector/cans.yaml -o DIR); '' to skip",
+    )
     ap.add_argument("--model", type=Path, default=None, help="default: the shipped model")
     ap.add_argument("--quick", action="store_true", help="fewer frames (under a minute)")
     ap.add_argument("--json", action="store_true", help="print one JSON document")
@@ -153,8 +198,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         det = Detector.load(args.model)
         stride, max_recs = (9, 25) if args.quick else (3, None)
-        frames = list(corpus_label_frames(args.corpus, split="test", seed=0,
-                                          frame_stride=stride, max_recordings=max_recs))
+        frames = list(
+            corpus_label_frames(
+                args.corpus, split="test", seed=0, frame_stride=stride, max_recordings=max_recs
+            )
+        )
     except TggError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -174,26 +222,35 @@ def main(argv: list[str] | None = None) -> int:
     fig = score.figures()
     stacked = score.stack_figures()
     doc = {
-        "recall": fig["recall"], "precision": fig["precision"],
-        "class_accuracy": fig["class_accuracy"], "colour_accuracy": fig["colour_accuracy"],
-        "size_accuracy": fig["size_accuracy"], "centre_error_cm": fig["centre_error_cm"],
+        "recall": fig["recall"],
+        "precision": fig["precision"],
+        "class_accuracy": fig["class_accuracy"],
+        "colour_accuracy": fig["colour_accuracy"],
+        "size_accuracy": fig["size_accuracy"],
+        "centre_error_cm": fig["centre_error_cm"],
         "hand_recall": fig["hand_recall"],
         **speed,
         "recall_640x480": score640.figures()["recall"],
-        "n_frames": len(frames), "n_objects": fig["n_objects"],
-        "n_hand_frames": fig["n_hand_frames"], "misses_by_class": score.per_class_misses,
+        "n_frames": len(frames),
+        "n_objects": fig["n_objects"],
+        "n_hand_frames": fig["n_hand_frames"],
+        "misses_by_class": score.per_class_misses,
         "false_cans_on_corpus": score.n_called.get("can", 0),
         "stacked": stacked,
         "stacked_upper_recall": stacked["upper"]["recall"],
         "stacked_support_recall": stacked["support"]["recall"],
         **cans,
-        "quick": args.quick, "model": str(args.model or "shipped"), "corpus": str(args.corpus),
+        "quick": args.quick,
+        "model": str(args.model or "shipped"),
+        "corpus": str(args.corpus),
     }
     if args.json:
         print(json.dumps(doc, indent=2))
         return 0
-    print(f"perception on {len(frames)} held-out corpus frames ({fig['n_objects']} objects "
-          f"at least half visible, {fig['n_hand_frames']} frames with the hand)")
+    print(
+        f"perception on {len(frames)} held-out corpus frames ({fig['n_objects']} objects "
+        f"at least half visible, {fig['n_hand_frames']} frames with the hand)"
+    )
     print(f"{'figure':<18}{'measured':>12}{'target':>10}  ok")
     for k, target in TARGETS.items():
         v = doc[k]
@@ -204,28 +261,36 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{k:<18}{v:>12.3f}{target:>10.3f}  {'yes' if v >= target else 'NO'}")
     if cans:
         cs = doc["can_scenes"]
-        print(f"can scenes ({cs['n_frames']} held-out frames, {doc['can_n_objects']} cans): "
-              f"cans called {doc['can_confusion']}; cup class accuracy "
-              f"{doc['cup_class_accuracy_can_scenes']:.3f}; recall {cs['recall']:.3f}, "
-              f"precision {cs['precision']:.3f}, class {cs['class_accuracy']:.3f}, colour "
-              f"{cs['colour_accuracy']:.3f}, size {cs['size_accuracy']:.3f}, centre "
-              f"{cs['centre_error_cm']:.2f} cm, hand {cs['hand_recall']:.3f}")
+        print(
+            f"can scenes ({cs['n_frames']} held-out frames, {doc['can_n_objects']} cans): "
+            f"cans called {doc['can_confusion']}; cup class accuracy "
+            f"{doc['cup_class_accuracy_can_scenes']:.3f}; recall {cs['recall']:.3f}, "
+            f"precision {cs['precision']:.3f}, class {cs['class_accuracy']:.3f}, colour "
+            f"{cs['colour_accuracy']:.3f}, size {cs['size_accuracy']:.3f}, centre "
+            f"{cs['centre_error_cm']:.2f} cm, hand {cs['hand_recall']:.3f}"
+        )
     up, sup = stacked["upper"], stacked["support"]
-    print(f"stacked objects ({up['n_objects']} on another object, "
-          f"{stacked['both']['n_stacks']} stacks): "
-          f"upper recall {up['recall']:.3f}, class {up['class_accuracy']:.3f}, colour "
-          f"{up['colour_accuracy']:.3f}, centre {up['centre_error_cm']:.2f} cm; support recall "
-          f"{sup['recall']:.3f}, class {sup['class_accuracy']:.3f}, colour "
-          f"{sup['colour_accuracy']:.3f}, centre {sup['centre_error_cm']:.2f} cm; both found "
-          f"{stacked['both']['recall']:.3f}")
-    print(f"detections called 'can' on the corpus's test frames (no cans there): "
-          f"{doc['false_cans_on_corpus']}")
-    print(f"(speed: fastest of {speed['speed_repeats']} passes over {speed['speed_frames']} "
-          f"frames; mean over passes {speed['fps_320x240_mean']:.0f} / "
-          f"{speed['fps_640x480_mean']:.0f} fps per CPU second; wall-clock "
-          f"{speed['wall_fps_320x240']:.0f} / {speed['wall_fps_640x480']:.0f}; "
-          f"recall at 640x480 {doc['recall_640x480']:.3f}; misses by class "
-          f"{score.per_class_misses})")
+    print(
+        f"stacked objects ({up['n_objects']} on another object, "
+        f"{stacked['both']['n_stacks']} stacks): "
+        f"upper recall {up['recall']:.3f}, class {up['class_accuracy']:.3f}, colour "
+        f"{up['colour_accuracy']:.3f}, centre {up['centre_error_cm']:.2f} cm; support recall "
+        f"{sup['recall']:.3f}, class {sup['class_accuracy']:.3f}, colour "
+        f"{sup['colour_accuracy']:.3f}, centre {sup['centre_error_cm']:.2f} cm; both found "
+        f"{stacked['both']['recall']:.3f}"
+    )
+    print(
+        f"detections called 'can' on the corpus's test frames (no cans there): "
+        f"{doc['false_cans_on_corpus']}"
+    )
+    print(
+        f"(speed: fastest of {speed['speed_repeats']} passes over {speed['speed_frames']} "
+        f"frames; mean over passes {speed['fps_320x240_mean']:.0f} / "
+        f"{speed['fps_640x480_mean']:.0f} fps per CPU second; wall-clock "
+        f"{speed['wall_fps_320x240']:.0f} / {speed['wall_fps_640x480']:.0f}; "
+        f"recall at 640x480 {doc['recall_640x480']:.3f}; misses by class "
+        f"{score.per_class_misses})"
+    )
     return 0
 
 

@@ -29,10 +29,12 @@ from tgg_cli.planning import make_plan, simulate
 from tgg_cli.planning import robot as R
 from tgg_cli.recording.types import WorldObject
 
-EXTENTS = {"fruit": [(0.06, 0.06, 0.06), (0.08, 0.08, 0.08)],
-           "cup": [(0.07, 0.07, 0.08), (0.09, 0.09, 0.11)],
-           "box": [(0.05, 0.08, 0.10), (0.07, 0.12, 0.16)],
-           "can": [(0.066, 0.066, 0.10), (0.07, 0.07, 0.12)]}
+EXTENTS = {
+    "fruit": [(0.06, 0.06, 0.06), (0.08, 0.08, 0.08)],
+    "cup": [(0.07, 0.07, 0.08), (0.09, 0.09, 0.11)],
+    "box": [(0.05, 0.08, 0.10), (0.07, 0.12, 0.16)],
+    "can": [(0.066, 0.066, 0.10), (0.07, 0.07, 0.12)],
+}
 COLOURS = ("red", "green", "yellow")
 
 
@@ -49,11 +51,20 @@ def random_scene(rng: np.random.Generator, n_objects: int) -> list[WorldObject]:
         ext = EXTENTS[cls][si]
         x = rng.uniform(*scene.WORKSPACE_X)
         y = rng.uniform(*scene.WORKSPACE_Y)
-        if any(np.hypot(x - o.position[0], y - o.position[1]) < 0.14 for o in objs) \
-                or not _clear_of_bin(x, y, max(ext[:2]) / 2 + 0.01):
+        if any(
+            np.hypot(x - o.position[0], y - o.position[1]) < 0.14 for o in objs
+        ) or not _clear_of_bin(x, y, max(ext[:2]) / 2 + 0.01):
             continue
-        objs.append(WorldObject(f"o{len(objs) + 1}", cls, str(rng.choice(COLOURS)),
-                                ("small", "large")[si], (x, y, scene.TABLE_TOP_Z + ext[2] / 2), ext))
+        objs.append(
+            WorldObject(
+                f"o{len(objs) + 1}",
+                cls,
+                str(rng.choice(COLOURS)),
+                ("small", "large")[si],
+                (x, y, scene.TABLE_TOP_Z + ext[2] / 2),
+                ext,
+            )
+        )
     return objs
 
 
@@ -61,16 +72,22 @@ def free_spot(rng: np.random.Generator, objs: list[WorldObject]) -> tuple[float,
     while True:
         x = rng.uniform(*scene.WORKSPACE_X)
         y = rng.uniform(*scene.WORKSPACE_Y)
-        if all(np.hypot(x - o.position[0], y - o.position[1]) > 0.16 for o in objs) \
-                and _clear_of_bin(x, y, 0.08):
+        if all(
+            np.hypot(x - o.position[0], y - o.position[1]) > 0.16 for o in objs
+        ) and _clear_of_bin(x, y, 0.08):
             return (x, y, scene.TABLE_TOP_Z)
 
 
 def run(n: int, seed: int, log=print) -> dict:
     rng = np.random.default_rng(seed)
     R.baxter()
-    out: dict = {"n_per_action": n, "seed": seed, "success_rate": {}, "reach_rate": {},
-                 "failures": {}}
+    out: dict = {
+        "n_per_action": n,
+        "seed": seed,
+        "success_rate": {},
+        "reach_rate": {},
+        "failures": {},
+    }
     ik_ms: list[float] = []
     ik_cpu: list[float] = []
     pick_wall: list[float] = []
@@ -111,11 +128,22 @@ def run(n: int, seed: int, log=print) -> dict:
         out["reach_rate"][action] = reached / n
         out["failures"][action] = fails
         log(f"{action:8s} success {ok}/{reached} reachable ({reached}/{n} placements)  {fails}")
-    out["ik_ms"] = {"mean": float(np.mean(ik_ms)), "p99": float(np.percentile(ik_ms, 99)),
-                    "max": float(np.max(ik_ms)), "cpu_mean": float(np.mean(ik_cpu)),
-                    "cpu_p99": float(np.percentile(ik_cpu, 99))}
-    out["plan_and_sim_s"] = {"median": float(np.median(pick_wall)), "max": float(np.max(pick_wall)),
-                             "cpu_median": float(np.median(pick_cpu))} if pick_wall else None
+    out["ik_ms"] = {
+        "mean": float(np.mean(ik_ms)),
+        "p99": float(np.percentile(ik_ms, 99)),
+        "max": float(np.max(ik_ms)),
+        "cpu_mean": float(np.mean(ik_cpu)),
+        "cpu_p99": float(np.percentile(ik_cpu, 99)),
+    }
+    out["plan_and_sim_s"] = (
+        {
+            "median": float(np.median(pick_wall)),
+            "max": float(np.max(pick_wall)),
+            "cpu_median": float(np.median(pick_cpu)),
+        }
+        if pick_wall
+        else None
+    )
     out["realtime_factor"] = {"wall": sim_s / wall_s, "cpu": sim_s / cpu_s} if wall_s else None
     out["load_average"] = os.getloadavg()[0]
     return out
@@ -138,10 +166,14 @@ def main(argv: list[str] | None = None) -> int:
         for a, v in res["success_rate"].items():
             print(f"{a:10s}{v:10.1%}{res['reach_rate'][a]:8.0%}")
         ik, ps, rt = res["ik_ms"], res["plan_and_sim_s"], res["realtime_factor"]
-        print(f"IK per waypoint: mean {ik['mean']:.2f} ms, p99 {ik['p99']:.2f} ms, max "
-              f"{ik['max']:.2f} ms wall; mean {ik['cpu_mean']:.2f} ms CPU")
-        print(f"plan + sim of one pick up: median {ps['median']:.2f} s, max {ps['max']:.2f} s "
-              f"wall; median {ps['cpu_median']:.2f} s CPU")
+        print(
+            f"IK per waypoint: mean {ik['mean']:.2f} ms, p99 {ik['p99']:.2f} ms, max "
+            f"{ik['max']:.2f} ms wall; mean {ik['cpu_mean']:.2f} ms CPU"
+        )
+        print(
+            f"plan + sim of one pick up: median {ps['median']:.2f} s, max {ps['max']:.2f} s "
+            f"wall; median {ps['cpu_median']:.2f} s CPU"
+        )
         print(f"simulation: {rt['wall']:.0f}x real time (wall), {rt['cpu']:.0f}x (CPU)")
         print(f"(1-minute load average {res['load_average']:.1f})")
     return 0

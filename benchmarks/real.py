@@ -50,16 +50,30 @@ from tgg_cli.recording.ingest import IngestConfig, ingest  # noqa: E402
 
 DEFAULT_DATA = Path(__file__).resolve().parent.parent.parent / "shared" / "realdata"
 DEV = frozenset({f"ucn_tabletop/00000{i}.png" for i in range(4)})
-TARGETS = {"table_found": 1.0, "object_recall": 0.90, "false_per_frame": 0.5,
-           "class_accuracy": 0.80, "colour_accuracy": 0.80, "false_hands_per_frame": 0.1}
-KEYS = ("table_found", "object_recall", "false_per_frame", "class_accuracy",
-        "colour_accuracy", "false_hands_per_frame", "other_accuracy", "other_colour_accuracy")
+TARGETS = {
+    "table_found": 1.0,
+    "object_recall": 0.90,
+    "false_per_frame": 0.5,
+    "class_accuracy": 0.80,
+    "colour_accuracy": 0.80,
+    "false_hands_per_frame": 0.1,
+}
+KEYS = (
+    "table_found",
+    "object_recall",
+    "false_per_frame",
+    "class_accuracy",
+    "colour_accuracy",
+    "false_hands_per_frame",
+    "other_accuracy",
+    "other_colour_accuracy",
+)
 
 
 def _detector_for(rec):
     try:
         from tgg_cli.perception import detector_for
-    except ImportError:                     # before the real-camera path existed
+    except ImportError:  # before the real-camera path existed
         from tgg_cli.perception import Detector
 
         return Detector.load()
@@ -69,7 +83,7 @@ def _detector_for(rec):
 def _plane(det):
     """The table plane the detector used for its last frame (None when it had none)."""
     plane = getattr(det, "last_plane_", None)
-    if plane is None and hasattr(det, "search"):        # the corpus detector's cache
+    if plane is None and hasattr(det, "search"):  # the corpus detector's cache
         if det.last_note_ and "no table plane" in det.last_note_:
             return None
         planes = list(det.search.planes.planes_.values())
@@ -95,9 +109,17 @@ def detect_frame(frame: RealFrame, work: Path):
     (folder / "depth" / "0.png").symlink_to(frame.depth_path.resolve())
     k = frame.intrinsics
     out = folder / "frame.mcap"
-    ingest(None, out, IngestConfig(color_dir=folder / "rgb", depth_dir=folder / "depth",
-                                   fps=1.0, png=True,
-                                   intrinsics=f"{k.fx},{k.fy},{k.cx},{k.cy}"))
+    ingest(
+        None,
+        out,
+        IngestConfig(
+            color_dir=folder / "rgb",
+            depth_dir=folder / "depth",
+            fps=1.0,
+            png=True,
+            intrinsics=f"{k.fx},{k.fy},{k.cx},{k.cy}",
+        ),
+    )
     rec = Recording(out)
     det = _detector_for(rec)
     frames = detect_recording(rec, det, use_cache=False)
@@ -145,9 +167,16 @@ def run(data: Path, quick: bool = False) -> dict:
                 scores[key].add(fr, dets, found)
             one = RealScore()
             one.add(fr, dets, found)
-            per_frame.append({"frame": fr.name, "split": split, "detections": len(dets),
-                              "plane_under_objects": None if under != under else round(under, 2),
-                              "notes": sorted(set(notes.seen)), **one.figures()})
+            per_frame.append(
+                {
+                    "frame": fr.name,
+                    "split": split,
+                    "detections": len(dets),
+                    "plane_under_objects": None if under != under else round(under, 2),
+                    "notes": sorted(set(notes.seen)),
+                    **one.figures(),
+                }
+            )
             items.append((det, (color, depth, rec.calibration(), rec.camera_pose())))
     fps_cpu, fps_wall = timed(items, 3 if quick else 5)
     doc = scores["all"].figures()
@@ -155,8 +184,9 @@ def run(data: Path, quick: bool = False) -> dict:
     doc["frames_per_wall_s"] = round(fps_wall, 1)
     doc["load_average"] = [round(v, 2) for v in os.getloadavg()]
     doc["frame_size"] = "640x480"
-    doc["per_source"] = {k: s.figures() for k, s in scores.items() if k not in
-                         ("all", "dev", "held_out")}
+    doc["per_source"] = {
+        k: s.figures() for k, s in scores.items() if k not in ("all", "dev", "held_out")
+    }
     doc["per_split"] = {k: scores[k].figures() for k in ("dev", "held_out")}
     doc["per_frame"] = per_frame
     doc["misses"] = scores["all"].misses
@@ -170,10 +200,12 @@ def run(data: Path, quick: bool = False) -> dict:
 def print_table(doc: dict) -> None:
     cols = [("all", doc)] + list(doc["per_source"].items()) + list(doc["per_split"].items())
     names = [c for c, _ in cols]
-    print(f"real RGB-D frames ({doc['data']}): {doc['frames']} frames, {doc['objects']} "
-          f"objects; detector {doc['frames_per_s']} frames per CPU second "
-          f"({doc['frames_per_wall_s']} per wall second, load {doc['load_average'][0]}) at "
-          f"{doc['frame_size']}")
+    print(
+        f"real RGB-D frames ({doc['data']}): {doc['frames']} frames, {doc['objects']} "
+        f"objects; detector {doc['frames_per_s']} frames per CPU second "
+        f"({doc['frames_per_wall_s']} per wall second, load {doc['load_average'][0]}) at "
+        f"{doc['frame_size']}"
+    )
     print(f"{'':24s}" + "".join(f"{n:>14s}" for n in names) + f"{'target':>10s}")
     for k in ("frames", "objects") + KEYS:
         row = f"{k:24s}"
@@ -192,8 +224,12 @@ def print_table(doc: dict) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--data", type=Path, default=DEFAULT_DATA,
-                    help="the realdata folder (labels.json); default ../shared/realdata")
+    ap.add_argument(
+        "--data",
+        type=Path,
+        default=DEFAULT_DATA,
+        help="the realdata folder (labels.json); default ../shared/realdata",
+    )
     ap.add_argument("--quick", action="store_true", help="fewer timing passes")
     ap.add_argument("--json", action="store_true", help="print one JSON document")
     args = ap.parse_args(argv)

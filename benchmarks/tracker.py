@@ -59,8 +59,11 @@ def accuracy(st: SentenceTracker, corpus: Path | None, quick: bool) -> dict:
             for a in ACTIONS:
                 clip = generate_clip(a, seed=seed)
                 tgt = next(o for o in clip.world if o.id == clip.script[0][1])
-                examples.append(Example(clip.frames, caption_form(a, tgt), clip.world,
-                                        f"s{seed}-{a}", tgt.id, a))
+                examples.append(
+                    Example(
+                        clip.frames, caption_form(a, tgt), clip.world, f"s{seed}-{a}", tgt.id, a
+                    )
+                )
     if quick:
         examples = examples[:20]
     obj_ok = act_ok = 0
@@ -76,8 +79,13 @@ def accuracy(st: SentenceTracker, corpus: Path | None, quick: bool) -> dict:
         confusion.setdefault(ex.action, {}).setdefault(best, 0)
         confusion[ex.action][best] += 1
     n = len(examples)
-    return {"data": data, "n_clips": n, "object_accuracy": obj_ok / n,
-            "action_accuracy": act_ok / n, "action_confusion": confusion}
+    return {
+        "data": data,
+        "n_clips": n,
+        "object_accuracy": obj_ok / n,
+        "action_accuracy": act_ok / n,
+        "action_confusion": confusion,
+    }
 
 
 # --------------------------------------------------------------------------- factorised vs naive
@@ -91,9 +99,14 @@ def factorised_vs_naive(quick: bool) -> dict:
     ev.min_duration = 1
     ev.__post_init__()
     st.events["Approach"] = ev
-    form = [Predicate("Human", ("x",)), Predicate("Approach", ("x", "y"), "past"),
-            Predicate("Object", ("y",)), Predicate("Near", ("y", "z")),
-            Predicate("LeftOf", ("y", "z")), Predicate("Object", ("z",))]
+    form = [
+        Predicate("Human", ("x",)),
+        Predicate("Approach", ("x", "y"), "past"),
+        Predicate("Object", ("y",)),
+        Predicate("Near", ("y", "z")),
+        Predicate("LeftOf", ("y", "z")),
+        Predicate("Object", ("z",)),
+    ]
     prob = st.build(st.lattice(frames), form, world)
     sizes = [c.n for c in prob.components]
     T = prob.lat.n_frames
@@ -104,11 +117,20 @@ def factorised_vs_naive(quick: bool) -> dict:
     t0 = time.perf_counter()
     na = naive_viterbi(prob.components, prob.factors, T)
     t_naive = time.perf_counter() - t0
-    return {"lattice": {"participants": 3, "predicates": 3, "detections_per_frame": n_det,
-                        "components": sizes, "joint_states": int(np.prod(sizes)), "frames": T},
-            "factorised_ms": 1e3 * t_fact, "naive_ms": 1e3 * t_naive,
-            "factorised_speedup": t_naive / t_fact,
-            "same_answer": bool(abs(fa.log_score - na.log_score) < 1e-6 * max(1, abs(na.log_score)))}
+    return {
+        "lattice": {
+            "participants": 3,
+            "predicates": 3,
+            "detections_per_frame": n_det,
+            "components": sizes,
+            "joint_states": int(np.prod(sizes)),
+            "frames": T,
+        },
+        "factorised_ms": 1e3 * t_fact,
+        "naive_ms": 1e3 * t_naive,
+        "factorised_speedup": t_naive / t_fact,
+        "same_answer": bool(abs(fa.log_score - na.log_score) < 1e-6 * max(1, abs(na.log_score))),
+    }
 
 
 # --------------------------------------------------------------------------- hmmlearn
@@ -140,8 +162,10 @@ def vs_hmmlearn(quick: bool) -> dict:
     t0 = time.perf_counter()
     ref_logp, ref_path = _hmmc.viterbi(joint_pi, joint_A, flat)
     t_ref = time.perf_counter() - t0
-    comps = [Component(n, np.log(m), np.log(p), np.zeros(n))
-             for n, m, p in zip(sizes, mats, starts, strict=True)]
+    comps = [
+        Component(n, np.log(m), np.log(p), np.zeros(n))
+        for n, m, p in zip(sizes, mats, starts, strict=True)
+    ]
     t0 = time.perf_counter()
     res = factorial_viterbi(comps, [Factor((0, 1, 2), lambda a, b: X[a:b])], T)
     t_ours = time.perf_counter() - t0
@@ -159,13 +183,26 @@ def vs_hmmlearn(quick: bool) -> dict:
     lp, _ = viterbi(ls, lt, Xs)
     t_ours_b = time.perf_counter() - t0
     same_b = bool(np.allclose(lp, [r[0] for r in refs]))
-    return {"joint_model": {"components": list(sizes), "joint_states": int(np.prod(sizes)),
-                            "frames": T},
-            "hmmlearn_s": t_ref, "ours_s": t_ours, "vs_hmmlearn": t_ref / t_ours,
-            "same_answer": same,
-            "plain_hmm": {"states": n, "sequences": n_seq, "frames": L,
-                          "hmmlearn_s": t_ref_b, "ours_s": t_ours_b,
-                          "ratio": t_ref_b / t_ours_b, "same_answer": same_b}}
+    return {
+        "joint_model": {
+            "components": list(sizes),
+            "joint_states": int(np.prod(sizes)),
+            "frames": T,
+        },
+        "hmmlearn_s": t_ref,
+        "ours_s": t_ours,
+        "vs_hmmlearn": t_ref / t_ours,
+        "same_answer": same,
+        "plain_hmm": {
+            "states": n,
+            "sequences": n_seq,
+            "frames": L,
+            "hmmlearn_s": t_ref_b,
+            "ours_s": t_ours_b,
+            "ratio": t_ref_b / t_ours_b,
+            "same_answer": same_b,
+        },
+    }
 
 
 # --------------------------------------------------------------------------- timing
@@ -174,9 +211,21 @@ def _tile(lat: DetectionLattice, n: int) -> DetectionLattice:
     reps = -(-n // lat.n_frames)
     dt = lat.t[-1] - lat.t[0] + (lat.t[1] - lat.t[0])
     t = np.concatenate([lat.t + i * dt for i in range(reps)])[:n]
-    fields = {f: np.concatenate([getattr(lat, f)] * reps)[:n] for f in (
-        "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity", "virtual",
-        "held")}
+    fields = {
+        f: np.concatenate([getattr(lat, f)] * reps)[:n]
+        for f in (
+            "valid",
+            "centre",
+            "extent",
+            "cls",
+            "colour",
+            "size",
+            "score",
+            "velocity",
+            "virtual",
+            "held",
+        )
+    }
     return DetectionLattice(t, **fields)
 
 
@@ -192,18 +241,21 @@ def timing(st: SentenceTracker, quick: bool) -> dict:
         runs_lat.append(time.perf_counter() - t0)
         cpu_lat.append(time.process_time() - c0)
     for _ in range(3 if quick else 10):
-        fresh = list(frames)                     # a new list: no lattice cache
+        fresh = list(frames)  # a new list: no lattice cache
         t0 = time.perf_counter()
         st.ground(fresh, form, world)
         runs_all.append(time.perf_counter() - t0)
-    out = {"ms_10s": 1e3 * float(np.median(runs_lat)),
-           "ms_10s_cpu": 1e3 * float(np.median(cpu_lat)),
-           "ms_10s_with_lattice_build": 1e3 * float(np.median(runs_all))}
+    out = {
+        "ms_10s": 1e3 * float(np.median(runs_lat)),
+        "ms_10s_cpu": 1e3 * float(np.median(cpu_lat)),
+        "ms_10s_with_lattice_build": 1e3 * float(np.median(runs_all)),
+    }
 
-    base_frames, _ = constant_frames(1350, 10, seed=2)   # 90 s of scene
+    base_frames, _ = constant_frames(1350, 10, seed=2)  # 90 s of scene
     t0 = time.process_time()
-    base = DetectionLattice.from_frames(base_frames, st.velocity_lag, st.coasting,
-                                        held=st.held_slots)
+    base = DetectionLattice.from_frames(
+        base_frames, st.velocity_lag, st.coasting, held=st.held_slots
+    )
     build_per_frame = (time.process_time() - t0) / len(base_frames)
     lengths = [1350, 5400, 13500] if quick else [5400, 18000, 54000]
     rows = []
@@ -217,13 +269,27 @@ def timing(st: SentenceTracker, quick: bool) -> dict:
         st.ground(big, form, world)
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        rows.append({"frames": n, "s": sec, "cpu_s": cpu, "us_per_frame": 1e6 * sec / n,
-                     "peak_mib": peak / 2 ** 20, "kib_per_frame": peak / 1024 / n})
+        rows.append(
+            {
+                "frames": n,
+                "s": sec,
+                "cpu_s": cpu,
+                "us_per_frame": 1e6 * sec / n,
+                "peak_mib": peak / 2**20,
+                "kib_per_frame": peak / 1024 / n,
+            }
+        )
         log(f"  {n} frames: {sec:.2f} s, peak {peak / 2**20:.0f} MiB")
     s_1h = rows[-1]["s"] * 54000 / rows[-1]["frames"]
-    out.update({"s_1h": s_1h, "s_1h_cpu": rows[-1]["cpu_s"] * 54000 / rows[-1]["frames"],
-                "s_1h_extrapolated": rows[-1]["frames"] != 54000,
-                "scaling": rows, "lattice_build_cpu_s_1h": build_per_frame * 54000})
+    out.update(
+        {
+            "s_1h": s_1h,
+            "s_1h_cpu": rows[-1]["cpu_s"] * 54000 / rows[-1]["frames"],
+            "s_1h_extrapolated": rows[-1]["frames"] != 54000,
+            "scaling": rows,
+            "lattice_build_cpu_s_1h": build_per_frame * 54000,
+        }
+    )
     return out
 
 
@@ -260,12 +326,14 @@ def main() -> None:
     if args.json:
         print(json.dumps(doc, indent=2))
         return
-    rows = [("object_accuracy", "right object, true caption"),
-            ("action_accuracy", "true action explains best"),
-            ("factorised_speedup", "naive / factorised Viterbi"),
-            ("vs_hmmlearn", "hmmlearn time / ours (batch)"),
-            ("ms_10s", "ms, 150 frames x 10 dets"),
-            ("s_1h", "s, 54,000 frames x 10 dets")]
+    rows = [
+        ("object_accuracy", "right object, true caption"),
+        ("action_accuracy", "true action explains best"),
+        ("factorised_speedup", "naive / factorised Viterbi"),
+        ("vs_hmmlearn", "hmmlearn time / ours (batch)"),
+        ("ms_10s", "ms, 150 frames x 10 dets"),
+        ("s_1h", "s, 54,000 frames x 10 dets"),
+    ]
     print(f"{'figure':<22}{'value':>12}  meaning")
     for k, meaning in rows:
         if k in doc:
@@ -274,10 +342,14 @@ def main() -> None:
     if "scaling" in doc:
         print("\nframes      s  cpu s   us/frame  peak MiB")
         for r in doc["scaling"]:
-            print(f"{r['frames']:>6} {r['s']:>6.2f} {r['cpu_s']:>6.2f} {r['us_per_frame']:>10.1f}"
-                  f" {r['peak_mib']:>9.1f}")
-        print(f"(wall times with load average {doc['load_average']:.1f} on {doc['cpus']} CPUs;"
-              f" ms_10s_cpu {doc['ms_10s_cpu']:.1f}, s_1h_cpu {doc['s_1h_cpu']:.2f})")
+            print(
+                f"{r['frames']:>6} {r['s']:>6.2f} {r['cpu_s']:>6.2f} {r['us_per_frame']:>10.1f}"
+                f" {r['peak_mib']:>9.1f}"
+            )
+        print(
+            f"(wall times with load average {doc['load_average']:.1f} on {doc['cpus']} CPUs;"
+            f" ms_10s_cpu {doc['ms_10s_cpu']:.1f}, s_1h_cpu {doc['s_1h_cpu']:.2f})"
+        )
 
 
 if __name__ == "__main__":

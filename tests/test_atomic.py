@@ -35,7 +35,7 @@ def test_the_file_appears_only_when_the_writer_is_done(tmp_path):
     out = tmp_path / "a.mcap"
     with atomic_path(out) as tmp:
         assert tmp.parent == tmp_path and tmp.name.startswith(f".a.mcap.{os.getpid()}.")
-        assert tmp.name.endswith(".part.mcap")          # libraries that go by the suffix
+        assert tmp.name.endswith(".part.mcap")  # libraries that go by the suffix
         tmp.write_text("new")
         assert not out.exists()
     assert out.read_text() == "new" and names(tmp_path) == ["a.mcap"]
@@ -79,11 +79,12 @@ def test_json_is_written_with_the_usual_file_mode(tmp_path):
 
 
 def test_a_dead_process_leftovers_go_with_the_next_write(tmp_path):
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
-                          capture_output=True, text=True).stdout.strip()
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True
+    ).stdout.strip()
     stale = tmp_path / f".a.txt.{dead}.abcd1234.part.txt"
-    live = tmp_path / f".a.txt.{os.getpid()}.efgh5678.part.txt"     # a writer still at it
-    other = tmp_path / f".b.txt.{dead}.abcd1234.part.txt"           # another target's
+    live = tmp_path / f".a.txt.{os.getpid()}.efgh5678.part.txt"  # a writer still at it
+    other = tmp_path / f".b.txt.{dead}.abcd1234.part.txt"  # another target's
     for p in (stale, live, other):
         p.write_text("half")
     write_text_atomic(tmp_path / "a.txt", "done")
@@ -99,16 +100,24 @@ def test_sigterm_leaves_no_temporary_file(tmp_path):
             os.kill(os.getpid(), signal.SIGTERM)
             raise SystemExit("not reached")
     """)
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=60)
+    p = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+        timeout=60,
+    )
     assert p.returncode == 128 + signal.SIGTERM, p.stderr
     assert names(tmp_path) == []
 
 
-@pytest.mark.parametrize("make, says", [
-    (lambda d: (d / "out.mcap").write_text("x"), "already exists"),
-    (lambda d: (d / "out.mcap").mkdir(), "is a folder"),
-])
+@pytest.mark.parametrize(
+    "make, says",
+    [
+        (lambda d: (d / "out.mcap").write_text("x"), "already exists"),
+        (lambda d: (d / "out.mcap").mkdir(), "is a folder"),
+    ],
+)
 def test_check_output_refuses(tmp_path, make, says):
     make(tmp_path)
     with pytest.raises(InputError, match=says):
@@ -119,7 +128,7 @@ def test_check_output_forced_and_missing_folders(tmp_path):
     (tmp_path / "out.mcap").write_text("x")
     assert check_output(tmp_path / "out.mcap", force=True) == tmp_path / "out.mcap"
     assert check_output(tmp_path / "new" / "dir" / "out.mcap") == tmp_path / "new/dir/out.mcap"
-    assert names(tmp_path) == ["out.mcap"]              # the check makes no folder
+    assert names(tmp_path) == ["out.mcap"]  # the check makes no folder
 
 
 def test_check_writable_folder_under_a_file_or_a_broken_link(tmp_path):
@@ -150,5 +159,5 @@ def test_lock_serialises_read_modify_write(tmp_path):
     for t in threads:
         t.join()
     assert json.loads(path.read_text())["n"] == 30
-    assert waited                                   # they did take turns
-    assert names(tmp_path) == ["K.json"]            # the lock file went with the lock
+    assert waited  # they did take turns
+    assert names(tmp_path) == ["K.json"]  # the lock file went with the lock

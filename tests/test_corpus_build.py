@@ -58,6 +58,7 @@ def built(tmp_path_factory):
     return out, index, spec
 
 
+@pytest.mark.slow
 def test_index_recording_and_annotation(built):
     out, index, _ = built
     doc = load_index(out)
@@ -91,7 +92,7 @@ def test_seed_clip_has_its_caption_and_action(built):
     assert u.speaker == "caption" and u.text == "the person slid the red fruit"
     lab = load_labels(out, "c1")
     d = lab.positions["o1"][-1] - lab.positions["o1"][0]
-    assert abs(d[1]) > 0.08 and abs(d[1]) > 2 * abs(d[0])      # a slide is lateral
+    assert abs(d[1]) > 0.08 and abs(d[1]) > 2 * abs(d[0])  # a slide is lateral
 
 
 def test_labels_shapes_and_content(built):
@@ -128,15 +129,15 @@ def test_camera_matches_the_pinhole_the_recording_carries(built):
     seg = lab.segmentation(f)
     box_id = next(k for k, v in lab.seg_ids.items() if v.get("object") == "o1")
     p = lab.positions["o1"][f]
-    top = p + [0.03, 0.05, lab.extents["o1"][2] / 2]      # a point on the box's top face
+    top = p + [0.03, 0.05, lab.extents["o1"][2] / 2]  # a point on the box's top face
     c = np.linalg.inv(T) @ np.append(top, 1.0)
     u, v = (K @ c[:3])[:2] / c[2]
     ui, vi = int(round(u)), int(round(v))
     assert seg[vi, ui] == box_id
     depth = next(iter(rec.frames())).depth_mm.astype(float) / 1000.0
-    win = depth[vi - 2:vi + 3, ui - 2:ui + 3]
+    win = depth[vi - 2 : vi + 3, ui - 2 : ui + 3]
     z = np.median(win[win > 0])
-    assert abs(z - c[2]) < 0.012          # disparity steps are ~3 mm here, noise a few mm
+    assert abs(z - c[2]) < 0.012  # disparity steps are ~3 mm here, noise a few mm
     back = T @ np.append(np.linalg.inv(K) @ [u, v, 1.0] * z, 1.0)
     np.testing.assert_allclose(back[:3], top, atol=0.015)
 
@@ -170,8 +171,20 @@ def test_same_seed_same_recording_and_reuse(built, tmp_path):
 
 def test_cli_build_json(tmp_path, built):
     _, _, spec = built
-    r = CliRunner().invoke(app, ["corpus", "build", "--spec", str(spec), "-o", str(tmp_path / "c"),
-                                 "--max-frames", "8", "--json"])
+    r = CliRunner().invoke(
+        app,
+        [
+            "corpus",
+            "build",
+            "--spec",
+            str(spec),
+            "-o",
+            str(tmp_path / "c"),
+            "--max-frames",
+            "8",
+            "--json",
+        ],
+    )
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert doc["recordings"] == 2 and doc["frames"] == 16
@@ -184,11 +197,13 @@ def test_reuse_only_when_the_frame_count_matches(tmp_path, built):
     out = tmp_path / "c"
     build_corpus(out, spec=spec, progress=False, clips=0, max_frames=6)
     build_corpus(out, spec=spec, progress=False, clips=0, max_frames=6)
-    assert load_index(out)["figures"]["reused"] == 1            # same settings: kept
+    assert load_index(out)["figures"]["reused"] == 1  # same settings: kept
     build_corpus(out, spec=spec, progress=False, clips=0)
     doc = load_index(out)
     assert doc["figures"]["reused"] == 0 and doc["max_frames"] is None
-    assert doc["episodes"][0]["n_frames"] == Recording(out / "episodes" / "tiny.mcap").n_frames() > 6
+    assert (
+        doc["episodes"][0]["n_frames"] == Recording(out / "episodes" / "tiny.mcap").n_frames() > 6
+    )
     # an index of an older build (no max_frames key) whose recording was cut short
     doc["episodes"][0]["n_frames"] = 6
     del doc["max_frames"]

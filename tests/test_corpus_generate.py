@@ -21,6 +21,7 @@ def _norm(s: str) -> str:
     return re.sub(r"[^a-z ]", "", s.lower()).strip()
 
 
+@pytest.mark.slow
 def test_counts_and_kinds(corpus):
     clips, eps = corpus
     assert len(clips) == 96
@@ -69,8 +70,14 @@ def test_commands_are_well_posed_and_depend_on_what_happened(corpus):
 
 def test_seed_clips_cover_every_pairing_and_move_the_right_way(corpus):
     clips, eps = corpus
-    covered = {(c.actions[0].action, next(o.kind for o in c.objects if o.id == c.actions[0].object),
-                c.layout) for c in clips}
+    covered = {
+        (
+            c.actions[0].action,
+            next(o.kind for o in c.objects if o.id == c.actions[0].object),
+            c.layout,
+        )
+        for c in clips
+    }
     assert set(clip_pairings()) <= covered
     for c in clips:
         a = c.actions[0]

@@ -21,9 +21,15 @@ def test_detect_events_from_positions_and_grasp():
     n = 10
     t = np.arange(2 * n) / 15.0
     still = np.tile([0.8, 0.0, -0.1], (2 * n, 1))
-    slid = np.vstack([_traj(n, [0.7, 0.2, -0.1], [0.7, 0.05, -0.1]), np.tile([0.7, 0.05, -0.1], (n, 1))])
-    toward = np.vstack([np.tile([0.9, -0.2, -0.1], (n, 1)), _traj(n, [0.9, -0.2, -0.1], [0.75, -0.2, -0.1], 0.03)])
-    picked = np.vstack([_traj(n, [0.8, 0.3, -0.1], [0.8, 0.3, 0.1]), np.tile([0.8, 0.3, 0.1], (n, 1))])
+    slid = np.vstack(
+        [_traj(n, [0.7, 0.2, -0.1], [0.7, 0.05, -0.1]), np.tile([0.7, 0.05, -0.1], (n, 1))]
+    )
+    toward = np.vstack(
+        [np.tile([0.9, -0.2, -0.1], (n, 1)), _traj(n, [0.9, -0.2, -0.1], [0.75, -0.2, -0.1], 0.03)]
+    )
+    picked = np.vstack(
+        [_traj(n, [0.8, 0.3, -0.1], [0.8, 0.3, 0.1]), np.tile([0.8, 0.3, 0.1], (n, 1))]
+    )
     # "p" is grasped during clip 0 and released during clip 1
     held = [None] + ["p"] * n + [None] * (n - 1)
     pos = {"still": still, "slid": slid, "toward": toward, "p": picked}
@@ -37,13 +43,26 @@ def test_detect_events_from_positions_and_grasp():
 
 
 def _gt():
-    kinds = {"o1": CATALOGUE["red-apple"], "o2": CATALOGUE["green-lime"],
-             "o3": CATALOGUE["red-cup"], "o4": CATALOGUE["red-box"], "o5": CATALOGUE["green-cup"]}
+    kinds = {
+        "o1": CATALOGUE["red-apple"],
+        "o2": CATALOGUE["green-lime"],
+        "o3": CATALOGUE["red-cup"],
+        "o4": CATALOGUE["red-box"],
+        "o5": CATALOGUE["green-cup"],
+    }
     t = np.array([0.0, 3.4, 6.4])
-    support = {"o1": ["table", "table", "table"], "o2": ["o4", "o4", "table"],
-               "o3": ["table", None, "table"], "o4": ["table"] * 3, "o5": ["table"] * 3}
-    events = [Event(0, "pick-up", "o3", 0.4, 3.4), Event(1, "put-down", "o3", 3.4, 6.4),
-              Event(1, "slide", "o5", 3.4, 6.4)]
+    support = {
+        "o1": ["table", "table", "table"],
+        "o2": ["o4", "o4", "table"],
+        "o3": ["table", None, "table"],
+        "o4": ["table"] * 3,
+        "o5": ["table"] * 3,
+    }
+    events = [
+        Event(0, "pick-up", "o3", 0.4, 3.4),
+        Event(1, "put-down", "o3", 3.4, 6.4),
+        Event(1, "slide", "o5", 3.4, 6.4),
+    ]
     return GroundTruth(kinds, t, support, events)
 
 
@@ -64,8 +83,8 @@ def test_resolve_attributes_events_relations():
 
 def test_facts_fuse_by_intersection_and_aggregate_by_union():
     gt = _gt()
-    gt.state("mine", {"class": "fruit", "on": "table"}, 6.5)         # apple, lime
-    gt.state("mine", {"class": "object", "colour": "green"}, 6.5)    # lime, green cup
+    gt.state("mine", {"class": "fruit", "on": "table"}, 6.5)  # apple, lime
+    gt.state("mine", {"class": "object", "colour": "green"}, 6.5)  # lime, green cup
     assert gt.command({"fact": "mine"}, 7.0) == {"o2"}
     gt.state("snack", {"and": [{"class": "box"}, {"class": "cup", "colour": "green"}]}, 6.5)
     assert gt.command({"fact": "snack"}, 7.0) == {"o4", "o5"}
@@ -76,20 +95,22 @@ def test_facts_fuse_by_intersection_and_aggregate_by_union():
 
 def test_negated_statement_removes_its_referents_from_the_fact():
     gt = _gt()
-    gt.state("mine", {"class": "cup", "on": "table"}, 6.5)                      # red cup, green cup
-    gt.state("mine", {"class": "cup", "colour": "red"}, 6.5, negated=True)      # not the red one
+    gt.state("mine", {"class": "cup", "on": "table"}, 6.5)  # red cup, green cup
+    gt.state("mine", {"class": "cup", "colour": "red"}, 6.5, negated=True)  # not the red one
     assert gt.command({"fact": "mine", "class": "cup"}, 7.0) == {"o5"}
-    gt.state("mine", {"class": "cup", "colour": "green"}, 6.5, negated=True)    # nor the green one
+    gt.state("mine", {"class": "cup", "colour": "green"}, 6.5, negated=True)  # nor the green one
     assert gt.command({"fact": "mine"}, 7.0) == set()
     # a denial said first still holds against a later affirmative statement
     gt2 = _gt()
     gt2.state("snack", {"class": "fruit"}, 6.5, negated=True)
-    gt2.state("snack", {"class": "object", "colour": "red"}, 6.5)               # apple, cup, box
+    gt2.state("snack", {"class": "object", "colour": "red"}, 6.5)  # apple, cup, box
     assert gt2.command({"fact": "snack"}, 7.0) == {"o3", "o4"}
 
 
-@pytest.mark.parametrize("bad", [{"colr": "red"}, {"event": "jump"}, {"tense": "later"},
-                                 {"and": [{"clas": "cup"}]}, "red"])
+@pytest.mark.parametrize(
+    "bad",
+    [{"colr": "red"}, {"event": "jump"}, {"tense": "later"}, {"and": [{"clas": "cup"}]}, "red"],
+)
 def test_check_refer_rejects_bad_references(bad):
     with pytest.raises(InputError):
         check_refer(bad, "episode 'x' command.refer")
@@ -100,20 +121,33 @@ def test_annotate_expected_empty_targets_agrees_with_an_ill_posed_command():
     from tgg_cli.corpus.spec import episode_from_json
 
     def spec(refer, targets):
-        return episode_from_json({
-            "id": "e", "objects": [{"id": "o1", "kind": "red-cup", "at": [0.7, 0.2]},
-                                   {"id": "o2", "kind": "green-cup", "at": [0.9, -0.2]}],
-            "actions": [{"action": "slide", "object": "o1"}, {"action": "slide", "object": "o2"}],
-            "command": {"text": "x", "action": "point", "refer": refer},
-            "expected": {"action": "point", "targets": targets}})
+        return episode_from_json(
+            {
+                "id": "e",
+                "objects": [
+                    {"id": "o1", "kind": "red-cup", "at": [0.7, 0.2]},
+                    {"id": "o2", "kind": "green-cup", "at": [0.9, -0.2]},
+                ],
+                "actions": [
+                    {"action": "slide", "object": "o1"},
+                    {"action": "slide", "object": "o2"},
+                ],
+                "command": {"text": "x", "action": "point", "refer": refer},
+                "expected": {"action": "point", "targets": targets},
+            }
+        )
 
     t = np.array([0.0, 3.4, 6.4])
     support = {"o1": ["table"] * 3, "o2": ["table"] * 3}
     events = [Event(0, "slide", "o1", 0.4, 3.4), Event(1, "slide", "o2", 3.4, 6.4)]
-    both = {"class": "cup", "event": "slide"}                       # two cups: ambiguous
-    none = {"class": "box", "event": "slide"}                       # no box: no referent
-    one = {"class": "cup", "colour": "green", "event": "slide"}     # well-posed
-    for refer, targets, agrees, ok in [(both, [], True, False), (none, [], True, False),
-                                       (one, [], False, True), (one, ["o2"], True, True)]:
+    both = {"class": "cup", "event": "slide"}  # two cups: ambiguous
+    none = {"class": "box", "event": "slide"}  # no box: no referent
+    one = {"class": "cup", "colour": "green", "event": "slide"}  # well-posed
+    for refer, targets, agrees, ok in [
+        (both, [], True, False),
+        (none, [], True, False),
+        (one, [], False, True),
+        (one, ["o2"], True, True),
+    ]:
         ann, info = annotate(spec(refer, targets), t, support, events)
         assert info == {"well_posed": ok, "agrees_with_spec": agrees}, refer

@@ -41,8 +41,10 @@ def test_kbest_matches_brute_force():
     got = kbest_assignments(logits, 16)
     brute = []
     for bits in itertools.product((0, 1), repeat=4):
-        lp = sum(-math.log1p(math.exp(-z)) if b else -math.log1p(math.exp(z))
-                 for z, b in zip(logits, bits, strict=True))
+        lp = sum(
+            -math.log1p(math.exp(-z)) if b else -math.log1p(math.exp(z))
+            for z, b in zip(logits, bits, strict=True)
+        )
         brute.append((lp, frozenset(j for j, b in enumerate(bits) if b)))
     brute.sort(key=lambda x: -x[0])
     assert [s for _, s in got] == [s for _, s in brute]
@@ -89,10 +91,12 @@ def test_training_fits_and_generalises(small_model):
 
 
 def _world():
-    return [WorldObject("o1", "cup", "red", "small", (0.8, 0.1, -0.1), (0.08, 0.08, 0.1)),
-            WorldObject("o2", "cup", "green", "small", (0.8, -0.1, -0.1), (0.08, 0.08, 0.1)),
-            WorldObject("o3", "box", "yellow", "large", (0.7, 0.2, -0.05), (0.16, 0.06, 0.22)),
-            WorldObject("o4", "can", "red", "small", (0.9, 0.0, -0.1), (0.07, 0.07, 0.12))]
+    return [
+        WorldObject("o1", "cup", "red", "small", (0.8, 0.1, -0.1), (0.08, 0.08, 0.1)),
+        WorldObject("o2", "cup", "green", "small", (0.8, -0.1, -0.1), (0.08, 0.08, 0.1)),
+        WorldObject("o3", "box", "yellow", "large", (0.7, 0.2, -0.05), (0.16, 0.06, 0.22)),
+        WorldObject("o4", "can", "red", "small", (0.9, 0.0, -0.1), (0.07, 0.07, 0.12)),
+    ]
 
 
 def test_declarative_grounding_disambiguates(small_model):
@@ -137,9 +141,14 @@ def test_new_verbs_reach_their_action(small_model):
     """The action comes from the parsed action and the verb's lexeme, not its word."""
     dcg, _ = small_model
     w = _world()
-    for text, action in (("give me the yellow box", "pick-up"), ("hand me the red can", "pick-up"),
-                         ("show me the green cup", "point"), ("indicate the yellow box", "point"),
-                         ("tidy away the red can", "pack-up"), ("put the red can in the bin", "pack-up")):
+    for text, action in (
+        ("give me the yellow box", "pick-up"),
+        ("hand me the red can", "pick-up"),
+        ("show me the green cup", "point"),
+        ("indicate the yellow box", "point"),
+        ("tidy away the red can", "pack-up"),
+        ("put the red can in the bin", "pack-up"),
+    ):
         g = dcg.ground(PARSE(text).clauses[0], w, {}, beam=8)
         assert g.action == action, text
 

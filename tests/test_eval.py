@@ -63,16 +63,19 @@ def corpus(tmp_path_factory):
 
 
 def _table(report):
-    return sorted((e["episode"], e["correct"], json.dumps(e["got"], sort_keys=True), e["stage"])
-                  for e in report.episodes)
+    return sorted(
+        (e["episode"], e["correct"], json.dumps(e["got"], sort_keys=True), e["stage"])
+        for e in report.episodes
+    )
 
 
 def test_wilson_interval_by_hand():
     lo, hi = wilson_interval(9, 10)
-    assert 0.59 < lo < 0.60 and 0.98 < hi < 0.99     # textbook values 0.596, 0.982
+    assert 0.59 < lo < 0.60 and 0.98 < hi < 0.99  # textbook values 0.596, 0.982
     assert wilson_interval(0, 0) == (0.0, 1.0)
 
 
+@pytest.mark.slow
 def test_process_pool_and_serial_agree(corpus):
     serial = evaluate_corpus(corpus, executor="serial", simulate=False)
     pool = evaluate_corpus(corpus, executor="process", workers=2, simulate=False)
@@ -87,6 +90,7 @@ def test_process_pool_and_serial_agree(corpus):
         assert f["stage"] in {"perception", "parse", "tracker", "DCG", "fact state", "recording"}
 
 
+@pytest.mark.slow
 def test_ray_executor_gives_the_same_table(corpus):
     pytest.importorskip("ray")
     serial = evaluate_corpus(corpus, executor="serial", simulate=False)
@@ -94,6 +98,7 @@ def test_ray_executor_gives_the_same_table(corpus):
     assert _table(ray_report) == _table(serial)
 
 
+@pytest.mark.slow
 def test_cli_json_with_simulation(corpus):
     r = runner.invoke(app, ["eval", "corpus", str(corpus), "--workers", "1", "--json"])
     assert r.exit_code == 0, r.output
@@ -115,18 +120,29 @@ def test_each_set_reports_refused_right_and_wrong_actions():
     from tgg_cli.evaluation.runner import EvalReport
 
     def ep(name, set_, well, status, correct, wrong):
-        return {"episode": name, "set": set_, "kind": "short" if set_ == "corpus" else "spec",
-                "construction": [], "expected": {"action": "pick-up", "targets": ["o1"]},
-                "well_posed": well, "status": status, "correct": correct,
-                "wrong_action": wrong, "stage": None, "seconds": 0.1}
+        return {
+            "episode": name,
+            "set": set_,
+            "kind": "short" if set_ == "corpus" else "spec",
+            "construction": [],
+            "expected": {"action": "pick-up", "targets": ["o1"]},
+            "well_posed": well,
+            "status": status,
+            "correct": correct,
+            "wrong_action": wrong,
+            "stage": None,
+            "seconds": 0.1,
+        }
 
-    eps = [ep("s1", "corpus", True, "ok", True, False),
-           ep("s2", "corpus", True, "ok", False, True),           # acted on the wrong object
-           ep("a1", "adversarial", False, "no-referent", True, False),
-           ep("a2", "adversarial", False, "ok", False, True),     # acted: should have refused
-           ep("a3", "adversarial", True, "ambiguous", False, False)]
+    eps = [
+        ep("s1", "corpus", True, "ok", True, False),
+        ep("s2", "corpus", True, "ok", False, True),  # acted on the wrong object
+        ep("a1", "adversarial", False, "no-referent", True, False),
+        ep("a2", "adversarial", False, "ok", False, True),  # acted: should have refused
+        ep("a3", "adversarial", True, "ambiguous", False, False),
+    ]
     doc = EvalReport(eps, 1.0, False, sets=["corpus", "adversarial"]).to_json()
-    assert doc["accuracy"]["all"] == 0.5 and doc["episodes"] == 2     # the first set's
+    assert doc["accuracy"]["all"] == 0.5 and doc["episodes"] == 2  # the first set's
     adv = doc["sets"]["adversarial"]
     assert adv["refused_right"] == 0.5 and adv["wrong_actions"] == 1
     assert adv["ill_posed"] == 2 and adv["well_posed_accuracy"] == 0.0

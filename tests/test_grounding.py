@@ -48,8 +48,9 @@ def standin_full_parse(text: str) -> ParsedUtterance:
         asserts = [Assertion(fact, (c.var,)) for c in np_.children]
     else:
         asserts = [Assertion(fact, (np_.var,))]
-    return ParsedUtterance(text, [Clause("declarative", preds, asserts, plural=plural,
-                                         tree=np_, text=text)])
+    return ParsedUtterance(
+        text, [Clause("declarative", preds, asserts, plural=plural, tree=np_, text=text)]
+    )
 
 
 def _real_parser():
@@ -67,15 +68,16 @@ parse = _real_parser() or standin_full_parse
 
 
 def _world():
-    return [WorldObject("o1", "box", "red", "large", (0.8, 0.2, -0.04), (0.16, 0.06, 0.22)),
-            WorldObject("o2", "box", "yellow", "large", (0.7, -0.2, -0.04), (0.16, 0.06, 0.22)),
-            WorldObject("o3", "can", "red", "small", (0.9, 0.0, -0.09), (0.07, 0.07, 0.12)),
-            WorldObject("o4", "cup", "red", "small", (0.75, 0.05, -0.1), (0.08, 0.08, 0.1)),
-            WorldObject("o5", "cup", "green", "small", (0.85, -0.1, -0.1), (0.08, 0.08, 0.1)),
-            WorldObject("o6", "fruit", "green", "small", (0.7, 0.3, -0.11), (0.07, 0.07, 0.07)),
-            WorldObject("o7", "fruit", "red", "small", (0.9, 0.3, -0.11), (0.07, 0.07, 0.07)),
-            WorldObject("o8", "fruit", "green", "small", (0.8, 0.0, 0.1), (0.07, 0.07, 0.07),
-                        on="o1")]
+    return [
+        WorldObject("o1", "box", "red", "large", (0.8, 0.2, -0.04), (0.16, 0.06, 0.22)),
+        WorldObject("o2", "box", "yellow", "large", (0.7, -0.2, -0.04), (0.16, 0.06, 0.22)),
+        WorldObject("o3", "can", "red", "small", (0.9, 0.0, -0.09), (0.07, 0.07, 0.12)),
+        WorldObject("o4", "cup", "red", "small", (0.75, 0.05, -0.1), (0.08, 0.08, 0.1)),
+        WorldObject("o5", "cup", "green", "small", (0.85, -0.1, -0.1), (0.08, 0.08, 0.1)),
+        WorldObject("o6", "fruit", "green", "small", (0.7, 0.3, -0.11), (0.07, 0.07, 0.07)),
+        WorldObject("o7", "fruit", "red", "small", (0.9, 0.3, -0.11), (0.07, 0.07, 0.07)),
+        WorldObject("o8", "fruit", "green", "small", (0.8, 0.0, 0.1), (0.07, 0.07, 0.07), on="o1"),
+    ]
 
 
 @pytest.fixture(scope="module")
@@ -93,8 +95,14 @@ def dcg(tmp_path_factory):
 
 def _run(dcg, lines, events=(), state=None, world=None):
     world = world or _world()
-    g = TemporalGrounder(world, _frames(world, events), state=state, dcg=dcg,
-                         tracker=ScriptedTracker(list(events)), parser=parse)
+    g = TemporalGrounder(
+        world,
+        _frames(world, events),
+        state=state,
+        dcg=dcg,
+        tracker=ScriptedTracker(list(events)),
+        parser=parse,
+    )
     steps = [g.step(Utterance(t, text)) for t, text in lines]
     g.finish()
     return g, steps
@@ -102,46 +110,56 @@ def _run(dcg, lines, events=(), state=None, world=None):
 
 # -- the paper's worked examples (Fig. 4 a-e) ----------------------------------------------
 def test_a_fact_then_command(dcg):
-    world = [o for o in _world() if o.id != "o2"]   # one box
-    g, s = _run(dcg, [(1.0, "The box on the table is my snack."), (3.0, "Pick up my snack.")],
-                world=world)
+    world = [o for o in _world() if o.id != "o2"]  # one box
+    g, s = _run(
+        dcg, [(1.0, "The box on the table is my snack."), (3.0, "Pick up my snack.")], world=world
+    )
     assert s[0].status == "ok" and s[0].facts[0]["fact"] == "Snack"
     assert (s[1].status, s[1].action, s[1].targets) == ("ok", "pick-up", ["o1"])
     assert g.state.belief("Snack")["o1"] > 0.8
 
 
 def test_b_past_event_disambiguates(dcg):
-    g, s = _run(dcg, [(5.0, "Lift the box that I put down.")],
-                events=[("PutDown", "o2", 1.0, 2.5)])
+    g, s = _run(dcg, [(5.0, "Lift the box that I put down.")], events=[("PutDown", "o2", 1.0, 2.5)])
     assert (s[0].status, s[0].action, s[0].targets) == ("ok", "pick-up", ["o2"])
     assert s[0].evidence == {"t0": 1.0, "t1": 2.5, "source": "event"}
-    assert g._tracker.calls[0] == (0.0, 5.0)       # the whole past, nothing after
+    assert g._tracker.calls[0] == (0.0, 5.0)  # the whole past, nothing after
 
 
 def test_c_aggregate_fact(dcg):
-    _, s = _run(dcg, [(1.0, "The yellow box and the can are my snack."),
-                      (3.0, "Pack up my snack.")])
+    _, s = _run(
+        dcg, [(1.0, "The yellow box and the can are my snack."), (3.0, "Pack up my snack.")]
+    )
     assert (s[1].status, s[1].action, s[1].targets) == ("ok", "pack-up", ["o2", "o3"])
 
 
 def test_d_future_statement_then_pronoun(dcg):
-    g, s = _run(dcg, [(1.0, "The box I will put down is my snack."), (6.0, "Pick it up.")],
-                events=[("PutDown", "o1", 2.0, 4.0)])
+    g, s = _run(
+        dcg,
+        [(1.0, "The box I will put down is my snack."), (6.0, "Pick it up.")],
+        events=[("PutDown", "o1", 2.0, 4.0)],
+    )
     assert s[0].pending is False and s[0].resolved_at == 6.0
     assert g.state.belief("Snack")["o1"] > 0.8
     assert (s[1].status, s[1].action, s[1].targets) == ("ok", "pick-up", ["o1"])
 
 
 def test_d_pronoun_before_the_event_is_not_a_guess(dcg):
-    _, s = _run(dcg, [(1.0, "The box I will put down is my snack."), (1.5, "Pick it up.")],
-                events=[("PutDown", "o1", 2.0, 4.0)])
+    _, s = _run(
+        dcg,
+        [(1.0, "The box I will put down is my snack."), (1.5, "Pick it up.")],
+        events=[("PutDown", "o1", 2.0, 4.0)],
+    )
     assert s[1].status == "no-referent" and not s[1].targets
-    assert s[0].resolved_at is not None        # resolved at the end of the recording
+    assert s[0].resolved_at is not None  # resolved at the end of the recording
 
 
 def test_e_partial_statements_fuse(dcg):
-    lines = [(1.0, "The fruit on the table is mine."), (2.0, "The green fruit is mine."),
-             (3.0, "Point at my fruit.")]
+    lines = [
+        (1.0, "The fruit on the table is mine."),
+        (2.0, "The green fruit is mine."),
+        (3.0, "Point at my fruit."),
+    ]
     _, s = _run(dcg, lines)
     assert (s[2].status, s[2].action, s[2].targets) == ("ok", "point", ["o6"])
 
@@ -149,16 +167,20 @@ def test_e_partial_statements_fuse(dcg):
 def test_e_one_partial_statement_is_ambiguous(dcg):
     _, s = _run(dcg, [(1.0, "The fruit on the table is mine."), (3.0, "Point at my fruit.")])
     assert s[1].status == "ambiguous" and not s[1].targets
-    assert s[1].question == "Which fruit: the green one or the red one?" or \
-        s[1].question == "Which fruit: the red one or the green one?"
+    assert (
+        s[1].question == "Which fruit: the green one or the red one?"
+        or s[1].question == "Which fruit: the red one or the green one?"
+    )
 
 
 # -- safety ------------------------------------------------------------------------------
 def test_ambiguous_reference_asks(dcg):
     _, s = _run(dcg, [(1.0, "Pick up the cup.")])
     assert s[0].status == "ambiguous" and s[0].plan is None
-    assert s[0].question in ("Which cup: the red one or the green one?",
-                             "Which cup: the green one or the red one?")
+    assert s[0].question in (
+        "Which cup: the red one or the green one?",
+        "Which cup: the green one or the red one?",
+    )
 
 
 def test_nothing_matches_is_no_referent(dcg):
@@ -166,7 +188,7 @@ def test_nothing_matches_is_no_referent(dcg):
     assert s[0].status == "no-referent"
     _, s = _run(dcg, [(4.0, "Lift the yellow can.")])
     assert s[0].status == "no-referent" and not s[0].targets
-    _, s = _run(dcg, [(4.0, "Lift the cup that I put down.")])     # no event seen
+    _, s = _run(dcg, [(4.0, "Lift the cup that I put down.")])  # no event seen
     assert s[0].status in ("ambiguous", "no-referent") and not s[0].targets
 
 
@@ -190,8 +212,17 @@ def test_step_json_shape(dcg):
     doc = g.report().to_json()
     json.dumps(doc)
     st = doc["steps"][0]
-    for key in ("t", "utterance", "mood", "status", "action", "targets", "confidence",
-                "runner_up", "evidence"):
+    for key in (
+        "t",
+        "utterance",
+        "mood",
+        "status",
+        "action",
+        "targets",
+        "confidence",
+        "runner_up",
+        "evidence",
+    ):
         assert key in st
     assert st["targets"] == ["o5"] and doc["steps"][1]["question"]
 
@@ -245,7 +276,9 @@ def test_cli_end_to_end_with_state_and_plans(tmp_path):
     k = FactState()
     k.update("Snack", {target.id: 1.0})
     k.save(tmp_path / "K.json")
-    r = CliRunner().invoke(app, ["ground", str(path), "--json", "--state", str(tmp_path / "K.json")])
+    r = CliRunner().invoke(
+        app, ["ground", str(path), "--json", "--state", str(tmp_path / "K.json")]
+    )
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert [s["status"] for s in doc["steps"]][1] == "ok"
@@ -264,13 +297,15 @@ def test_objects_at_follows_a_moved_object():
         p[cls] = 1.0
         return Detection((0, 0, 1, 1), p, {"red": 1.0}, {"small": 1.0}, c, (0.05,) * 3, 0.9)
 
-    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, -0.1), (0.06,) * 3),
-             WorldObject("o2", "box", "red", "large", (0.8, 0.2, -0.1), (0.1,) * 3)]
+    world = [
+        WorldObject("o1", "cup", "red", "small", (0.7, 0.0, -0.1), (0.06,) * 3),
+        WorldObject("o2", "box", "red", "large", (0.8, 0.2, -0.1), (0.1,) * 3),
+    ]
     frames = []
     for k in range(20):
-        y = 0.0 - 0.01 * k                      # o1 slides 19 cm to the right
+        y = 0.0 - 0.01 * k  # o1 slides 19 cm to the right
         dets = [det((0.7, y, -0.1)), det((0.8, 0.2, -0.1), "box")]
-        if 8 <= k < 12:                          # occluded by the hand for four frames
+        if 8 <= k < 12:  # occluded by the hand for four frames
             dets = [dets[1], det((0.7, y, 0.0), "hand")]
         frames.append(FrameDetections(k / 15, dets))
     now = objects_at(world, frames, t=10.0)
@@ -285,9 +320,14 @@ def test_narration_becomes_the_antecedent_of_it():
     from tgg_cli.language.forms import Clause, Predicate
 
     g = TemporalGrounder([], [])
-    clause = Clause("declarative", [Predicate("Human", ("x",)),
-                                    Predicate("PickUp", ("x", "y"), "past"),
-                                    Predicate("Fruit", ("y",))])
+    clause = Clause(
+        "declarative",
+        [
+            Predicate("Human", ("x",)),
+            Predicate("PickUp", ("x", "y"), "past"),
+            Predicate("Fruit", ("y",)),
+        ],
+    )
     assert g._subject_vars(clause) == ["y"]
     static = Clause("declarative", [Predicate("Red", ("x",)), Predicate("Cup", ("x",))])
     assert g._subject_vars(static) == ["x"]
@@ -305,7 +345,11 @@ def test_objects_at_ignores_what_rides_with_the_hand():
     world = [WorldObject("o1", "fruit", "red", "small", (0.7, 0.1, -0.11), (0.06,) * 3)]
     frames = [FrameDetections(0.0, [det((0.7, 0.1, -0.11), "fruit")])]
     # the hand carries a (merged) fruit-looking blob past o1's resting place
-    frames += [FrameDetections(0.1 * k, [det((0.7, 0.1 + 0.01 * k, 0.0), "fruit"),
-                                         det((0.7, 0.1 + 0.01 * k, 0.05), "hand")])
-               for k in range(1, 6)]
+    frames += [
+        FrameDetections(
+            0.1 * k,
+            [det((0.7, 0.1 + 0.01 * k, 0.0), "fruit"), det((0.7, 0.1 + 0.01 * k, 0.05), "hand")],
+        )
+        for k in range(1, 6)
+    ]
     assert objects_at(world, frames, t=1.0)["o1"].position == (0.7, 0.1, -0.11)

@@ -15,8 +15,10 @@ def _det(c, cls="cup"):
 
 
 def _world():
-    return [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, -0.1), (0.06,) * 3),
-            WorldObject("o2", "box", "red", "large", (0.8, 0.3, -0.1), (0.1,) * 3)]
+    return [
+        WorldObject("o1", "cup", "red", "small", (0.7, 0.0, -0.1), (0.06,) * 3),
+        WorldObject("o2", "box", "red", "large", (0.8, 0.3, -0.1), (0.1,) * 3),
+    ]
 
 
 def _frames(o1_at, n=90, hidden=(), hand=None):
@@ -38,11 +40,13 @@ def _frames(o1_at, n=90, hidden=(), hand=None):
 def _hand_over_o1(first, last):
     """A hand at o1 from frame ``first`` to ``last``: 10 cm above it when taking it and
     putting it down, lifted 20 cm more in between (carrying it)."""
+
     def at(k):
         if not first <= k <= last:
             return None
         lift = min(k - first, last - k, 10) / 10 * 0.2
         return (0.7, 0.0, lift)
+
     return at
 
 
@@ -103,20 +107,26 @@ def test_an_object_in_the_hand_comes_back_under_the_hand_not_at_a_stray_detectio
             dets.append(_det(hand(k), "hand"))
         frames.append(FrameDetections(k / FPS, dets))
     f = ObjectFollower(_world()).advance(frames, frames[30].t)
-    assert f.held_[0] and f.missed_[0] > 10         # not the stray detection
+    assert f.held_[0] and f.missed_[0] > 10  # not the stray detection
     f.advance(frames, frames[-1].t)
     assert not f.held_[0] and abs(f.pos_[0][1] - 0.3) < 0.01
 
 
 def test_held_from_the_start_then_put_down_is_one_motion():
-    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.0, 0.1), (0.06,) * 3, on=None),
-             _world()[1]]
+    world = [
+        WorldObject("o1", "cup", "red", "small", (0.7, 0.0, 0.1), (0.06,) * 3, on=None),
+        _world()[1],
+    ]
 
     def at(k):
         return (0.7, 0.1, -0.1)
 
-    m = motion_intervals(world, _frames(at, hidden=range(0, 30), hand=lambda k: (
-        (0.7, 0.1, 0.0) if k <= 32 else None)), 0.0, 89 / FPS)
+    m = motion_intervals(
+        world,
+        _frames(at, hidden=range(0, 30), hand=lambda k: (0.7, 0.1, 0.0) if k <= 32 else None),
+        0.0,
+        89 / FPS,
+    )
     assert len(m["o1"]) == 1 and m["o1"][0][0] < 0.2
 
 
@@ -132,7 +142,7 @@ def test_one_hand_drops_the_borrowed_motion():
     kept = one_hand([actor, nudged, later], [actor, nudged, later], "Slide")
     assert [c.object for c in kept] == ["o1", "o3"]
     close = Explained("o2", (1.2, 2.8), {"Slide": 85.0, "PickUp": 5.0})
-    assert len(one_hand([actor, close], [actor, close], "Slide")) == 2   # a question
+    assert len(one_hand([actor, close], [actor, close], "Slide")) == 2  # a question
 
 
 def test_an_action_counts_within_the_margin_of_the_best():
@@ -145,8 +155,15 @@ def test_a_hand_holding_one_object_does_not_take_another():
     # the hand takes o1 at frame 10 and carries it over o2, which is hidden behind the
     # carried cup (frames 30-45): o2 is occluded, not taken, and did not move
     def hand(k):
-        return None if k < 8 else (0.7 + 0.1 * min(1.0, max(0, k - 10) / 20),
-                                   0.3 * min(1.0, max(0, k - 10) / 20), 0.05)
+        return (
+            None
+            if k < 8
+            else (
+                0.7 + 0.1 * min(1.0, max(0, k - 10) / 20),
+                0.3 * min(1.0, max(0, k - 10) / 20),
+                0.05,
+            )
+        )
 
     frames = []
     for k in range(60):

@@ -15,14 +15,16 @@ import pytest
 from tgg_cli.errors import ModelError
 
 ROOT = Path(__file__).resolve().parent.parent
-SPECS = sorted((ROOT / "corpus" / "examples").glob("*.json")) + \
-    sorted((ROOT / "corpus" / "examples").glob("*.yaml"))
+SPECS = sorted((ROOT / "corpus" / "examples").glob("*.json")) + sorted(
+    (ROOT / "corpus" / "examples").glob("*.yaml")
+)
 
 
 _BUILT: dict[Path, list[Path]] = {}
 
 # Example (a) stands a box on the cracker box: the detector must see two boxes (the
 # stacked-object split, tgg_cli.perception.stacking), so "on the table" picks the lower.
+
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
@@ -65,8 +67,10 @@ def test_worked_example(spec, built):
         for ann in Recording(rec_path).annotations():
             step = by_t[round(ann.t, 2)]
             assert step.status == "ok", (ann.utterance, step.to_json())
-            assert (step.action, sorted(step.targets)) == (ann.action, sorted(ann.targets)), \
-                (ann.utterance, step.to_json())
+            assert (step.action, sorted(step.targets)) == (ann.action, sorted(ann.targets)), (
+                ann.utterance,
+                step.to_json(),
+            )
 
 
 def test_examples_exist_or_skip():
@@ -108,16 +112,29 @@ def _label_detections(rec, labels):
             if labels.visible_fraction[oid][k] < 0.3:
                 continue
             o = world[oid]
-            dets.append(Detection(
-                tuple(float(x) for x in np.nan_to_num(labels.boxes[oid][k])),
-                _soft(DETECTOR_CLASSES, o.cls), _soft(COLOURS, o.colour), _soft(SIZES, o.size),
-                tuple(float(x) for x in labels.positions[oid][k]),
-                tuple(float(x) for x in labels.extents[oid]), 0.9))
+            dets.append(
+                Detection(
+                    tuple(float(x) for x in np.nan_to_num(labels.boxes[oid][k])),
+                    _soft(DETECTOR_CLASSES, o.cls),
+                    _soft(COLOURS, o.colour),
+                    _soft(SIZES, o.size),
+                    tuple(float(x) for x in labels.positions[oid][k]),
+                    tuple(float(x) for x in labels.extents[oid]),
+                    0.9,
+                )
+            )
         if np.isfinite(labels.hand[k]).all():
-            dets.append(Detection(
-                tuple(float(x) for x in np.nan_to_num(labels.boxes["hand"][k])),
-                _soft(DETECTOR_CLASSES, "hand"), _soft(COLOURS, None), _soft(SIZES, None),
-                tuple(float(x) for x in labels.hand[k]), (0.09, 0.08, 0.05), 0.9))
+            dets.append(
+                Detection(
+                    tuple(float(x) for x in np.nan_to_num(labels.boxes["hand"][k])),
+                    _soft(DETECTOR_CLASSES, "hand"),
+                    _soft(COLOURS, None),
+                    _soft(SIZES, None),
+                    tuple(float(x) for x in labels.hand[k]),
+                    (0.09, 0.08, 0.05),
+                    0.9,
+                )
+            )
         frames.append(FrameDetections(float(t), dets))
     return frames
 
@@ -136,8 +153,9 @@ def test_worked_example_with_perfect_perception(spec, built, tmp_path):
     assert recs
     for rec_path in recs:
         rec = Recording(rec_path)
-        cached = copy_with_detections(rec, tmp_path / "cached.mcap",
-                                      _label_detections(rec, load_labels(out, rec_path.stem)))
+        cached = copy_with_detections(
+            rec, tmp_path / "cached.mcap", _label_detections(rec, load_labels(out, rec_path.stem))
+        )
         report = ground_recording(cached)
         by_t = {round(s.t, 2): s for s in report.steps}
         for ann in Recording(cached).annotations():

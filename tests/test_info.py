@@ -27,8 +27,10 @@ def make_recording(path: Path, n: int = 6, chunk_size: int = 4 << 20) -> Path:
     with RecordingWriter(path, chunk_size=chunk_size) as w:
         w.write_calibration(0.0, default_intrinsics(W, H))
         w.write_transform(0.0, camera_pose())
-        w.write_world_model(0.0, [WorldObject("o1", "fruit", "green", "small", (0.8, 0.1, -0.12),
-                                              (0.06, 0.06, 0.06))])
+        w.write_world_model(
+            0.0,
+            [WorldObject("o1", "fruit", "green", "small", (0.8, 0.1, -0.12), (0.06, 0.06, 0.06))],
+        )
         for i in range(n):
             c, d = synthetic_frame(i, W, H, n, rng)
             w.write_frame(i / 15.0, c, d)
@@ -44,11 +46,19 @@ def test_info_json_keys(tmp_path):
     doc = json.loads(r.stdout)
     assert doc["frames"] == 6
     assert doc["duration_s"] == pytest.approx(5 / 15.0, abs=1e-6)
-    assert doc["channels"]["/camera/color"] == {"schema": "foxglove.CompressedImage",
-                                                "encoding": "protobuf", "count": 6}
+    assert doc["channels"]["/camera/color"] == {
+        "schema": "foxglove.CompressedImage",
+        "encoding": "protobuf",
+        "count": 6,
+    }
     assert doc["channels"]["/utterances"]["count"] == 1
-    assert doc["utterances"] == [{"t": pytest.approx(1 / 15.0, abs=1e-6),
-                                  "text": "the green fruit is mine", "speaker": "alice"}]
+    assert doc["utterances"] == [
+        {
+            "t": pytest.approx(1 / 15.0, abs=1e-6),
+            "text": "the green fruit is mine",
+            "speaker": "alice",
+        }
+    ]
     assert doc["objects"][0]["id"] == "o1" and doc["objects"][0]["class"] == "fruit"
     assert doc["fps"] == pytest.approx(15.0)
 
@@ -57,8 +67,15 @@ def test_info_table(tmp_path):
     p = make_recording(tmp_path / "r.mcap")
     r = runner.invoke(app, ["info", str(p)])
     assert r.exit_code == 0
-    for text in ("/camera/depth", "foxglove.RawImage", "32x24", "15.00 fps",
-                 "the green fruit is mine", "o1", "fruit"):
+    for text in (
+        "/camera/depth",
+        "foxglove.RawImage",
+        "32x24",
+        "15.00 fps",
+        "the green fruit is mine",
+        "o1",
+        "fruit",
+    ):
         assert text in r.output
 
 
@@ -93,16 +110,23 @@ def _rerun_binary() -> str | None:
     return str(exe) if exe.exists() else shutil.which("rerun")
 
 
-@pytest.mark.skipif(_rerun_binary() is None, reason="the rerun command (rerun-sdk) is not installed")
+@pytest.mark.skipif(
+    _rerun_binary() is None, reason="the rerun command (rerun-sdk) is not installed"
+)
 def test_rerun_converts_images_depth_and_pinhole(tmp_path):
     p = make_recording(tmp_path / "r.mcap", n=4)
     rrd = tmp_path / "r.rrd"
     exe = _rerun_binary()
-    conv = subprocess.run([exe, "mcap", "convert", str(p), "-o", str(rrd)], capture_output=True,
-                          text=True, timeout=120)
+    conv = subprocess.run(
+        [exe, "mcap", "convert", str(p), "-o", str(rrd)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert conv.returncode == 0, conv.stderr
-    out = subprocess.run([exe, "rrd", "print", str(rrd)], capture_output=True, text=True,
-                         timeout=120)
+    out = subprocess.run(
+        [exe, "rrd", "print", str(rrd)], capture_output=True, text=True, timeout=120
+    )
     assert out.returncode == 0, out.stderr
     chunks = {}
     for line in out.stdout.splitlines():
@@ -111,8 +135,10 @@ def test_rerun_converts_images_depth_and_pinhole(tmp_path):
             chunks.setdefault(entity, []).append(line)
 
     def has(entity, column, rows=None):
-        return any(column in ln and (rows is None or f"with {rows} rows" in ln)
-                   for ln in chunks.get(entity, []))
+        return any(
+            column in ln and (rows is None or f"with {rows} rows" in ln)
+            for ln in chunks.get(entity, [])
+        )
 
     assert has("/camera/color", "EncodedImage:blob", rows=4), chunks.get("/camera/color")
     assert has("/camera/depth", "Image:buffer", rows=4), chunks.get("/camera/depth")

@@ -41,9 +41,9 @@ def test_aggregate_fact_holds_of_several_objects():
 
 
 def test_partial_statements_fuse_on_the_intersection():
-    k = FactState(closed_world=1.0)        # the paper's uniform prior
-    k.update("Mine", {"f1": 0.5, "f2": 0.5})      # the fruit on the table
-    k.update("Mine", {"f1": 0.5, "f3": 0.5})      # the green fruit
+    k = FactState(closed_world=1.0)  # the paper's uniform prior
+    k.update("Mine", {"f1": 0.5, "f2": 0.5})  # the fruit on the table
+    k.update("Mine", {"f1": 0.5, "f3": 0.5})  # the green fruit
     b = k.belief("Mine")
     assert b["f1"] > b["f2"] and b["f1"] > b["f3"]
     assert b["f1"] > 0.8 > b["f2"]
@@ -75,12 +75,19 @@ def test_save_load_roundtrip_and_schema(tmp_path):
     assert doc["schema_version"] == 1
     k2 = FactState.load(p)
     assert k2.facts() == k.facts()
-    assert list(tmp_path.iterdir()) == [p]        # no temp file left behind
+    assert list(tmp_path.iterdir()) == [p]  # no temp file left behind
 
 
-@pytest.mark.parametrize("text", ["not json", "[1, 2]", '{"schema_version": 99}',
-                                  '{"schema_version": 1, "facts": {"Mine": {"o1": "x"}}}',
-                                  '{"schema_version": 1, "facts": {"Mine": {"o1": 3}}}'])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "not json",
+        "[1, 2]",
+        '{"schema_version": 99}',
+        '{"schema_version": 1, "facts": {"Mine": {"o1": "x"}}}',
+        '{"schema_version": 1, "facts": {"Mine": {"o1": 3}}}',
+    ],
+)
 def test_bad_state_file_is_input_error(tmp_path, text):
     p = tmp_path / "K.json"
     p.write_text(text)

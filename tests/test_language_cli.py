@@ -41,7 +41,7 @@ def test_parse_readable():
 def test_parse_warns_on_dropped_modifier_on_stderr():
     r = runner.invoke(app, ["parse", "pick up the shiny cup", "--json"])
     assert r.exit_code == 0
-    json.loads(r.stdout)                 # stdout is only the JSON document
+    json.loads(r.stdout)  # stdout is only the JSON document
     assert "shiny" in r.stderr
 
 

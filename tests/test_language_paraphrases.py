@@ -28,15 +28,26 @@ DATA = Path(__file__).parent / "data"
 ROWS = read_table(DATA / "paraphrases.tsv")
 CALVIN = read_calvin(DATA / "calvin" / "calvin.tsv")
 # every 5th row of each category: a sample that covers them all (the table is ~600)
-SAMPLE = [r for cat in sorted({r.category for r in ROWS})
-          for r in [x for x in ROWS if x.category == cat][::5]]
+SAMPLE = [
+    r
+    for cat in sorted({r.category for r in ROWS})
+    for r in [x for x in ROWS if x.category == cat][::5]
+]
 
 
 def test_tables_are_there():
     assert len(ROWS) >= 500
-    assert {r.category for r in ROWS} >= {"robot-verbs", "requests", "person-events",
-                                          "noun-phrases", "statements", "negation",
-                                          "pronouns", "unknown", "fillers"}
+    assert {r.category for r in ROWS} >= {
+        "robot-verbs",
+        "requests",
+        "person-events",
+        "noun-phrases",
+        "statements",
+        "negation",
+        "pronouns",
+        "unknown",
+        "fillers",
+    }
     assert sum(r.in_domain for r in CALVIN) >= 100
 
 

@@ -22,10 +22,25 @@ VALID = [
     "pack up the box I moved toward you",
     "the cup that I didn't pick up isn't mine",
 ]
-VOCABULARY = sorted(LEXICON) + ["zorp", "crunchy", "snack", ",", ".", "?", "'s", "n't",
-                                "um", "please", "can you", "going to", "-", "!!"]
-SETTINGS = settings(max_examples=150, deadline=None, derandomize=True,
-                    suppress_health_check=[HealthCheck.too_slow])
+VOCABULARY = sorted(LEXICON) + [
+    "zorp",
+    "crunchy",
+    "snack",
+    ",",
+    ".",
+    "?",
+    "'s",
+    "n't",
+    "um",
+    "please",
+    "can you",
+    "going to",
+    "-",
+    "!!",
+]
+SETTINGS = settings(
+    max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+)
 
 
 def _parse_or_error(text: str) -> None:

@@ -30,16 +30,18 @@ SEED = 1234
 
 
 def _scene_objects():
-    return [standing("sphere", 0.70, 0.15, (0.08, 0.08, 0.08), "red"),
-            standing("cylinder", 0.80, -0.12, (0.08, 0.08, 0.13), "yellow"),
-            standing("box", 0.88, 0.12, (0.16, 0.21, 0.06), "green")]
+    return [
+        standing("sphere", 0.70, 0.15, (0.08, 0.08, 0.08), "red"),
+        standing("cylinder", 0.80, -0.12, (0.08, 0.08, 0.13), "yellow"),
+        standing("box", 0.88, 0.12, (0.16, 0.21, 0.06), "green"),
+    ]
 
 
 # ----------------------------------------------------------------------------- plane
 def test_ransac_recovers_the_table_plane_with_missing_depth():
     _, depth, _ = render(_scene_objects(), K, T, seed=SEED)
     rng = np.random.default_rng(SEED)
-    depth[rng.random(depth.shape) < 0.3] = 0          # 30 % of pixels without a reading
+    depth[rng.random(depth.shape) < 0.3] = 0  # 30 % of pixels without a reading
     plane = TablePlaneFitter(seed=0).fit(depth, K, T)
     truth = scene_plane(T)
     assert plane is not None
@@ -94,8 +96,9 @@ def test_proposals_cover_every_isolated_object_and_nothing_on_an_empty_table():
 def test_level_sets_separate_an_object_standing_on_a_same_colour_box():
     box = standing("box", 0.8, 0.0, (0.16, 0.21, 0.06), "green")
     lime = standing("sphere", 0.8, 0.0, (0.055, 0.055, 0.055), "green", base_z=TABLE_TOP_Z + 0.06)
-    fr = labelled_frame([(box, "box", "green", "large"), (lime, "fruit", "green", "small")],
-                        K, T, seed=SEED)
+    fr = labelled_frame(
+        [(box, "box", "green", "large"), (lime, "fruit", "green", "small")], K, T, seed=SEED
+    )
     fs = WindowSearch().run(fr.color, fr.depth_mm, K, T)
     lime_box = np.array([fr.objects[1].box])
     assert box_iou(fs.boxes, lime_box).max() > 0.6
@@ -128,8 +131,8 @@ def test_histogram_part_is_a_distribution_and_depth_cues_are_metric():
     X = fs.features.features(box)[0]
     names = list(RGBD_NAMES)
     hist = X[[i for i, n in enumerate(names) if n.startswith("hist")]]
-    assert abs((hist ** 2).sum() - 1.0) < 1e-6
-    assert hist.argmax() in (0, 1)                      # red hue bin
+    assert abs((hist**2).sum() - 1.0) < 1e-6
+    assert hist.argmax() in (0, 1)  # red hue bin
     assert 0.07 < X[names.index("top_h")] < 0.13
     assert 0.08 < X[names.index("width_m")] < 0.2
 
@@ -184,7 +187,7 @@ def test_visible_box_and_table_rule_give_the_bbox_centre():
     cbox = fs.crop_boxes(np.array([fr.objects[0].box], int))[0]
     vb = visible_box(cbox, fs.fg, fs.z_m, fs.plane, fs.intrinsics, T)
     centre, extent = CentreModel().apply(vb, "box")
-    assert abs(centre[2] - obj.centre[2]) < 0.01          # z = (top + table) / 2
+    assert abs(centre[2] - obj.centre[2]) < 0.01  # z = (top + table) / 2
     assert abs(extent[2] - 0.06) < 0.015
     assert np.hypot(centre[0] - obj.centre[0], centre[1] - obj.centre[1]) < 0.03
 
@@ -193,8 +196,12 @@ def test_visible_box_and_table_rule_give_the_bbox_centre():
 @pytest.fixture(scope="module")
 def trained(tmp_path_factory):
     rng = np.random.default_rng(SEED)
-    frames = [labelled_frame(random_scene(rng, int(rng.integers(2, 5))), K, T, seed=i,
-                             episode=f"e{i // 3}") for i in range(30)]
+    frames = [
+        labelled_frame(
+            random_scene(rng, int(rng.integers(2, 5))), K, T, seed=i, episode=f"e{i // 3}"
+        )
+        for i in range(30)
+    ]
     det = DetectorTrainer(seed=0).fit(frames)
     path = det.save(tmp_path_factory.mktemp("model") / "detector.json")
     return det, path
@@ -244,11 +251,11 @@ def test_detector_survives_images_unlike_its_training_data(trained):
         (np.zeros((1, 1, 3), np.uint8), np.zeros((1, 1), np.uint16)),
         (np.zeros((3, 2, 3), np.uint8), None),
         (rng.integers(0, 256, (900, 1200, 3), dtype=np.uint8), None),
-        (np.zeros((120, 160), np.uint8), None),                          # grey image
+        (np.zeros((120, 160), np.uint8), None),  # grey image
     ):
         dets = det.detect(color, depth, K, T)
         assert isinstance(dets, list)
-    assert det.last_note_ is not None                                     # the fallback
+    assert det.last_note_ is not None  # the fallback
     with pytest.raises(InputError):
         det.detect(np.zeros((4, 4, 5), np.uint8), None, K, T)
     with pytest.raises(InputError):
@@ -257,13 +264,17 @@ def test_detector_survives_images_unlike_its_training_data(trained):
 
 def test_no_depth_falls_back_to_image_windows_on_the_table(trained):
     det, _ = trained
-    fr = labelled_frame([(standing("box", 0.8, 0.0, (0.16, 0.21, 0.06), "red"), "box", "red",
-                          "large")], K, T, seed=SEED)
+    fr = labelled_frame(
+        [(standing("box", 0.8, 0.0, (0.16, 0.21, 0.06), "red"), "box", "red", "large")],
+        K,
+        T,
+        seed=SEED,
+    )
     dets = det.detect(fr.color, None, K, T)
     assert det.last_note_ and "no depth" in det.last_note_
     best = max(dets, key=lambda d: box_iou(np.array([d.box]), np.array([fr.objects[0].box]))[0, 0])
     assert box_iou(np.array([best.box]), np.array([fr.objects[0].box]))[0, 0] > 0.5
-    assert abs(best.centre[2] - TABLE_TOP_Z) < 0.15    # on the table, roughly
+    assert abs(best.centre[2] - TABLE_TOP_Z) < 0.15  # on the table, roughly
 
 
 def test_model_round_trip_and_bad_model_files(trained, tmp_path):
@@ -292,8 +303,12 @@ def test_model_round_trip_and_bad_model_files(trained, tmp_path):
 def test_training_is_deterministic(trained):
     det, _ = trained
     rng = np.random.default_rng(SEED)
-    frames = [labelled_frame(random_scene(rng, int(rng.integers(2, 5))), K, T, seed=i,
-                             episode=f"e{i // 3}") for i in range(30)]
+    frames = [
+        labelled_frame(
+            random_scene(rng, int(rng.integers(2, 5))), K, T, seed=i, episode=f"e{i // 3}"
+        )
+        for i in range(30)
+    ]
     again = DetectorTrainer(seed=0).fit(frames)
     assert np.array_equal(again.heads["rgbd"].W_, det.heads["rgbd"].W_)
 
@@ -329,7 +344,7 @@ def test_large_images_are_searched_at_the_working_resolution(trained):
     fs = det.search.run(fr.color, fr.depth_mm, K2, T)
     assert fs.scale == 2 and fs.fg.shape[1] <= 320
     gt = np.array([o.box for o in fr.objects])
-    assert box_iou(fs.boxes, gt).max(0).min() > 0.7          # boxes in full-size pixels
+    assert box_iou(fs.boxes, gt).max(0).min() > 0.7  # boxes in full-size pixels
     dets = det.detect(fr.color, fr.depth_mm, K2, T)
     assert len(dets) >= 2
     assert min(np.linalg.norm(np.subtract(d.centre, fr.objects[0].centre)) for d in dets) < 0.03
@@ -342,7 +357,7 @@ def _lid_window(lid_value: int):
 
     hsv = np.zeros((40, 40, 3), np.uint8)
     hsv[..., 0], hsv[..., 1], hsv[..., 2] = 0, 220, 120
-    hsv[5:15, 15:25, 2] = lid_value                 # window rows 5..35, cols 10..30
+    hsv[5:15, 15:25, 2] = lid_value  # window rows 5..35, cols 10..30
     fg = np.zeros((40, 40), bool)
     fg[5:35, 10:30] = True
     z = np.full((40, 40), 1.0, np.float32)
@@ -360,7 +375,7 @@ def test_lid_cues_tell_a_bright_closed_top_from_a_shaded_open_one():
     cup, _, _ = _lid_window(100)
     assert abs(can["lid_v"] - hsv[5:15, 15:25, 2].mean() / 255) < 0.01
     assert can["lid_v"] > 0.95 and cup["lid_v"] < 0.45
-    assert can["lid_side_v"] > 0.6 > 0.0 > cup["lid_side_v"]     # ratio to the side
+    assert can["lid_side_v"] > 0.6 > 0.0 > cup["lid_side_v"]  # ratio to the side
     assert abs(can["mean_v"] - hsv[fg][:, 2].mean() / 255) < 0.01
 
 
@@ -371,7 +386,7 @@ def test_lid_cues_from_integrals_match_direct_pixel_means():
 
     ox, oy = fs.origin
     h, w = fs.fg.shape
-    v = cv2.cvtColor(fr.color, cv2.COLOR_RGB2HSV)[oy:oy + h, ox:ox + w, 2] / 255.0
+    v = cv2.cvtColor(fr.color, cv2.COLOR_RGB2HSV)[oy : oy + h, ox : ox + w, 2] / 255.0
     names = list(RGBD_NAMES)
     crop = fs.crop_boxes(fs.boxes)
     assert len(crop) > 3

@@ -21,8 +21,10 @@ K = default_intrinsics(160, 120)
 @pytest.fixture(scope="module")
 def recording(tmp_path_factory):
     path = tmp_path_factory.mktemp("rec") / "tiny.mcap"
-    objs = [standing("sphere", 0.70, 0.15, (0.08, 0.08, 0.08), "red"),
-            standing("box", 0.88, -0.1, (0.16, 0.21, 0.06), "yellow")]
+    objs = [
+        standing("sphere", 0.70, 0.15, (0.08, 0.08, 0.08), "red"),
+        standing("box", 0.88, -0.1, (0.16, 0.21, 0.06), "yellow"),
+    ]
     with RecordingWriter(path, png=True) as w:
         w.write_calibration(0.0, K)
         w.write_transform(0.0, camera_pose())
@@ -55,8 +57,9 @@ def test_cache_writes_a_new_recording_that_later_runs_reuse(recording, tmp_path)
     fresh = detect_recording(Recording(recording))
     assert [f.to_json() for f in cached] == [f.to_json() for f in fresh]
     # the cache is read back, not recomputed (a detector is not even loaded)
-    assert [f.to_json() for f in detect_recording(rec, detector=object())] == \
-        [f.to_json() for f in cached]
+    assert [f.to_json() for f in detect_recording(rec, detector=object())] == [
+        f.to_json() for f in cached
+    ]
     again = runner.invoke(app, ["detect", str(recording), "--cache", "-o", str(out)])
     assert again.exit_code == 2 and "exists" in again.output
 
@@ -75,8 +78,9 @@ def test_bad_inputs_exit_2_without_traceback(tmp_path):
 
 def test_frames_without_depth_warn_once(tmp_path):
     path = tmp_path / "rgb_only.mcap"
-    color, _, _ = render([standing("box", 0.8, 0.0, (0.16, 0.21, 0.06), "red")], K,
-                         camera_pose(), seed=0)
+    color, _, _ = render(
+        [standing("box", 0.8, 0.0, (0.16, 0.21, 0.06), "red")], K, camera_pose(), seed=0
+    )
     with RecordingWriter(path, png=True) as w:
         w.write_calibration(0.0, K)
         w.write_transform(0.0, camera_pose())

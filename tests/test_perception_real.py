@@ -33,7 +33,7 @@ runner = CliRunner()
 DATA = Path(__file__).parent / "data" / "tum_desk"
 SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "realdata"
 TUM_K = "520.9,521.0,325.1,249.7"
-MUG_BOX = (442, 291, 488, 353)            # the white mug in the TUM frame (labels.json)
+MUG_BOX = (442, 291, 488, 353)  # the white mug in the TUM frame (labels.json)
 
 
 def _top(d: dict[str, float]) -> str:
@@ -45,8 +45,8 @@ def test_table_found_without_a_pose_and_the_floor_below_is_not_it():
     K = default_intrinsics(320, 240)
     T = camera_pose()
     _, depth, labels = render([], K, T, seed=0)
-    assert (labels == -2).any() and (labels == -1).any()      # the floor shows too
-    table = TableFinder().find(depth, K)                      # no pose given
+    assert (labels == -2).any() and (labels == -1).any()  # the floor shows too
+    table = TableFinder().find(depth, K)  # no pose given
     assert table is not None
     # the camera's height above the table: that of the scene's camera
     assert table.plane.offset == pytest.approx(T[2, 3] - TABLE_TOP_Z, abs=0.01)
@@ -69,17 +69,30 @@ def test_derived_frame_puts_the_table_at_the_scene_height_and_x_along_the_view()
     assert (T[:3, :3] @ np.asarray(table.plane.normal))[2] == pytest.approx(1.0, abs=1e-6)
     # the robot's base 0.40 m behind the table's near edge: the near edge is at x = 0.40
     x_base, y_base, yaw = default_robot_pose(table)
-    assert (x_base, y_base, yaw) == (pytest.approx(table.hull[:, 0].min() - NEAR_EDGE_TO_BASE),
-                                     0.0, 0.0)
+    assert (x_base, y_base, yaw) == (
+        pytest.approx(table.hull[:, 0].min() - NEAR_EDGE_TO_BASE),
+        0.0,
+        0.0,
+    )
 
 
 # --- colours --------------------------------------------------------------------------
-@pytest.mark.parametrize("rgb, name", [
-    ((200, 30, 30), "red"), ((30, 160, 40), "green"), ((235, 205, 30), "yellow"),
-    ((40, 60, 200), "blue"), ((240, 130, 20), "orange"), ((100, 55, 20), "brown"),
-    ((250, 160, 190), "pink"), ((120, 40, 150), "purple"), ((245, 245, 245), "white"),
-    ((128, 128, 128), "grey"), ((15, 15, 15), "black"),
-])
+@pytest.mark.parametrize(
+    "rgb, name",
+    [
+        ((200, 30, 30), "red"),
+        ((30, 160, 40), "green"),
+        ((235, 205, 30), "yellow"),
+        ((40, 60, 200), "blue"),
+        ((240, 130, 20), "orange"),
+        ((100, 55, 20), "brown"),
+        ((250, 160, 190), "pink"),
+        ((120, 40, 150), "purple"),
+        ((245, 245, 245), "white"),
+        ((128, 128, 128), "grey"),
+        ((15, 15, 15), "black"),
+    ],
+)
 def test_colour_names(rgb, name):
     patch = np.full((10, 10, 3), rgb, np.uint8)
     assert _top(colour_distribution(lab_of(patch).reshape(-1, 3))) == name
@@ -100,9 +113,11 @@ def test_a_tinted_white_is_white_after_white_balance():
 def test_real_detector_finds_each_standing_object_with_its_class_and_colour():
     K = default_intrinsics(640, 480)
     T = camera_pose()
-    objs = [standing("box", 0.75, 0.18, (0.16, 0.21, 0.06), "red"),
-            standing("cylinder", 0.85, -0.15, (0.08, 0.08, 0.13), "yellow"),
-            standing("sphere", 0.70, -0.05, (0.08, 0.08, 0.08), "green")]
+    objs = [
+        standing("box", 0.75, 0.18, (0.16, 0.21, 0.06), "red"),
+        standing("cylinder", 0.85, -0.15, (0.08, 0.08, 0.13), "yellow"),
+        standing("sphere", 0.70, -0.05, (0.08, 0.08, 0.08), "green"),
+    ]
     color, depth, _ = render(objs, K, T, seed=1)
     det = RealDetector()
     dets = det.detect(color, depth, K, T, pose_known=True)
@@ -122,7 +137,7 @@ def test_real_detector_finds_each_standing_object_with_its_class_and_colour():
 
 def test_no_table_no_objects_and_a_note():
     K = default_intrinsics(320, 240)
-    wall = np.full((240, 320), 1500, np.uint16)          # a wall straight ahead
+    wall = np.full((240, 320), 1500, np.uint16)  # a wall straight ahead
     color = np.full((240, 320, 3), 128, np.uint8)
     det = RealDetector()
     assert det.detect(color, wall, K, None) == []
@@ -134,8 +149,22 @@ def test_no_table_no_objects_and_a_note():
 @pytest.fixture(scope="module")
 def tum_recording(tmp_path_factory):
     out = tmp_path_factory.mktemp("tum") / "desk.mcap"
-    r = runner.invoke(app, ["ingest", str(DATA), "-o", str(out), "--fps", "1",
-                            "--intrinsics", TUM_K, "--say", "0:pick up the mug", "--json"])
+    r = runner.invoke(
+        app,
+        [
+            "ingest",
+            str(DATA),
+            "-o",
+            str(out),
+            "--fps",
+            "1",
+            "--intrinsics",
+            TUM_K,
+            "--say",
+            "0:pick up the mug",
+            "--json",
+        ],
+    )
     assert r.exit_code == 0, r.output
     return out
 
@@ -159,10 +188,10 @@ def test_detect_uses_the_real_camera_path_and_finds_the_desk_objects(tum_recordi
     assert "real-camera" in r.stderr
     dets = json.loads(r.stdout)["frames"][0]["detections"]
     assert 8 <= len(dets) <= 30
-    assert not [d for d in dets if _top(d["class"]) == "hand"]     # nobody at the desk
+    assert not [d for d in dets if _top(d["class"]) == "hand"]  # nobody at the desk
     boxes = np.array([d["box"] for d in dets], float)
     mug = int(np.argmax(box_iou(boxes, np.array([MUG_BOX], float))[:, 0]))
-    assert box_iou(boxes[mug:mug + 1], np.array([MUG_BOX], float))[0, 0] >= 0.5
+    assert box_iou(boxes[mug : mug + 1], np.array([MUG_BOX], float))[0, 0] >= 0.5
     assert _top(dets[mug]["class"]) == "cup" and _top(dets[mug]["colour"]) == "white"
 
 
@@ -177,8 +206,10 @@ def test_tum_desk_end_to_end_pick_up_the_mug(tum_recording):
     (target,) = step["targets"]
     # the target symbol is the detection on the mug
     frames = detect_recording(Recording(tum_recording))
-    objs = sorted((d for d in frames[0].detections if _top(d.cls) != "hand"),
-                  key=lambda d: (d.box[0] + d.box[2]) / 2)
+    objs = sorted(
+        (d for d in frames[0].detections if _top(d.cls) != "hand"),
+        key=lambda d: (d.box[0] + d.box[2]) / 2,
+    )
     box = np.array([objs[int(target[1:]) - 1].box], float)
     assert box_iou(box, np.array([MUG_BOX], float))[0, 0] >= 0.5
     assert step["simulation"]["success"], step["simulation"]
@@ -186,11 +217,25 @@ def test_tum_desk_end_to_end_pick_up_the_mug(tum_recording):
 
 def test_ingest_bad_robot_pose_is_one_line_exit_2(tmp_path):
     out = tmp_path / "x.mcap"
-    r = runner.invoke(app, ["ingest", str(DATA), "-o", str(out), "--fps", "1",
-                            "--robot-pose", "1,2"])
+    r = runner.invoke(
+        app, ["ingest", str(DATA), "-o", str(out), "--fps", "1", "--robot-pose", "1,2"]
+    )
     assert r.exit_code == 2 and "robot-pose" in r.output and "Traceback" not in r.output
-    r = runner.invoke(app, ["ingest", str(DATA), "-o", str(out), "--fps", "1",
-                            "--robot-pose", "0,0,0", "--extrinsics", ",".join(["0"] * 16)])
+    r = runner.invoke(
+        app,
+        [
+            "ingest",
+            str(DATA),
+            "-o",
+            str(out),
+            "--fps",
+            "1",
+            "--robot-pose",
+            "0,0,0",
+            "--extrinsics",
+            ",".join(["0"] * 16),
+        ],
+    )
     assert r.exit_code == 2 and not out.exists()
 
 
@@ -210,10 +255,19 @@ def _write_ros1_bag(path: Path, depth_offset_ns: int, depth_k=None) -> None:
         return Header(seq=0, stamp=Time(sec=ns // 10**9, nanosec=ns % 10**9), frame_id="cam")
 
     def info(ns, k):
-        return Info(header=header(ns), height=h, width=w, distortion_model="plumb_bob",
-                    D=np.zeros(5), K=np.array(k, float), R=np.eye(3).ravel(),
-                    P=np.zeros(12), binning_x=0, binning_y=0,
-                    roi=RoI(x_offset=0, y_offset=0, height=0, width=0, do_rectify=False))
+        return Info(
+            header=header(ns),
+            height=h,
+            width=w,
+            distortion_model="plumb_bob",
+            D=np.zeros(5),
+            K=np.array(k, float),
+            R=np.eye(3).ravel(),
+            P=np.zeros(12),
+            binning_x=0,
+            binning_y=0,
+            roi=RoI(x_offset=0, y_offset=0, height=0, width=0, do_rectify=False),
+        )
 
     k = [50.0, 0, 32.0, 0, 50.0, 24.0, 0, 0, 1]
     rgb = np.zeros((h, w, 3), np.uint8)
@@ -221,18 +275,31 @@ def _write_ros1_bag(path: Path, depth_offset_ns: int, depth_k=None) -> None:
     depth = np.full((h, w), 800, "<u2")
     with Writer(path) as bag:
         c_col = bag.add_connection("/camera/color/image_raw", Image.__msgtype__, typestore=ts)
-        c_dep = bag.add_connection("/camera/depth/image_rect_raw", Image.__msgtype__,
-                                   typestore=ts)
+        c_dep = bag.add_connection("/camera/depth/image_rect_raw", Image.__msgtype__, typestore=ts)
         c_ci = bag.add_connection("/camera/color/camera_info", Info.__msgtype__, typestore=ts)
         c_di = bag.add_connection("/camera/depth/camera_info", Info.__msgtype__, typestore=ts)
         bag.write(c_ci, t0, ts.serialize_ros1(info(t0, k), Info.__msgtype__))
         bag.write(c_di, t0, ts.serialize_ros1(info(t0, depth_k or k), Info.__msgtype__))
-        img = Image(header=header(t0), height=h, width=w, encoding="rgb8", is_bigendian=0,
-                    step=3 * w, data=rgb.ravel())
+        img = Image(
+            header=header(t0),
+            height=h,
+            width=w,
+            encoding="rgb8",
+            is_bigendian=0,
+            step=3 * w,
+            data=rgb.ravel(),
+        )
         bag.write(c_col, t0, ts.serialize_ros1(img, Image.__msgtype__))
         td = t0 + depth_offset_ns
-        dimg = Image(header=header(td), height=h, width=w, encoding="16UC1", is_bigendian=0,
-                     step=2 * w, data=depth.view(np.uint8).ravel())
+        dimg = Image(
+            header=header(td),
+            height=h,
+            width=w,
+            encoding="16UC1",
+            is_bigendian=0,
+            step=2 * w,
+            data=depth.view(np.uint8).ravel(),
+        )
         bag.write(c_dep, td, ts.serialize_ros1(dimg, Image.__msgtype__))
 
 
@@ -253,8 +320,9 @@ def test_ros1_bag_pairs_colour_and_depth_within_the_tolerance_and_keeps_the_offs
     _write_ros1_bag(bag, 80_000_000)
     r = runner.invoke(app, ["ingest", str(bag), "-o", str(out), "--force"])
     assert r.exit_code == 2 and "--sync-tolerance" in r.output
-    r = runner.invoke(app, ["ingest", str(bag), "-o", str(out), "--force",
-                            "--sync-tolerance", "0.1"])
+    r = runner.invoke(
+        app, ["ingest", str(bag), "-o", str(out), "--force", "--sync-tolerance", "0.1"]
+    )
     assert r.exit_code == 0, r.output
 
 
@@ -275,13 +343,14 @@ def test_the_realsense_bag_ingests(tmp_path):
     out = tmp_path / "rs.mcap"
     bag = SHARED / "bags" / "realsense_single_depth_color_640x480.bag"
     r = runner.invoke(app, ["ingest", str(bag), "-o", str(out), "--json"])
-    assert r.exit_code == 2 and "--sync-tolerance" in r.output      # stamped 102 ms apart
-    r = runner.invoke(app, ["ingest", str(bag), "-o", str(out), "--sync-tolerance", "0.2",
-                            "--json"])
+    assert r.exit_code == 2 and "--sync-tolerance" in r.output  # stamped 102 ms apart
+    r = runner.invoke(
+        app, ["ingest", str(bag), "-o", str(out), "--sync-tolerance", "0.2", "--json"]
+    )
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert doc["frames"] == 1 and doc["frame_size"] == [640, 480]
-    assert doc["scene"]["camera_pose"] == "default"     # a wall, no table
+    assert doc["scene"]["camera_pose"] == "default"  # a wall, no table
     assert (next(Recording(out).frames()).depth_mm > 0).mean() > 0.5
 
 

@@ -23,9 +23,13 @@ FRAMES = 6
 
 
 def _episode(eid: str, seed: int, objects: list[dict], refer: dict) -> dict:
-    return {"id": eid, "seed": seed, "objects": objects,
-            "actions": [{"action": "slide", "object": objects[-1]["id"]}],
-            "command": {"text": "Point at the box.", "action": "point", "refer": refer}}
+    return {
+        "id": eid,
+        "seed": seed,
+        "objects": objects,
+        "actions": [{"action": "slide", "object": objects[-1]["id"]}],
+        "command": {"text": "Point at the box.", "action": "point", "refer": refer},
+    }
 
 
 def _build(root, name: str, episodes: list[dict]):
@@ -41,24 +45,58 @@ def _build(root, name: str, episodes: list[dict]):
 @pytest.fixture(scope="module")
 def folders(tmp_path_factory):
     root = tmp_path_factory.mktemp("corpora")
-    cans = _build(root, "cans", [
-        _episode("cana", 1, [{"id": "o1", "kind": "red-can", "at": [0.72, 0.12]},
-                             {"id": "o2", "kind": "green-cup", "at": [0.70, -0.14]},
-                             {"id": "o3", "kind": "yellow-box", "at": [0.88, 0.05]}],
-                 {"class": "box"}),
-        _episode("canb", 2, [{"id": "o1", "kind": "yellow-can", "at": [0.84, -0.18]},
-                             {"id": "o2", "kind": "red-apple", "at": [0.68, 0.20]},
-                             {"id": "o3", "kind": "red-box", "at": [0.80, 0.16]}],
-                 {"class": "box"})])
-    plain = _build(root, "plain", [
-        _episode("cupa", 3, [{"id": "o1", "kind": "yellow-cup", "at": [0.72, 0.12]},
-                             {"id": "o2", "kind": "green-lime", "at": [0.70, -0.14]},
-                             {"id": "o3", "kind": "red-box", "at": [0.86, -0.02]}],
-                 {"class": "box"}),
-        _episode("cupb", 4, [{"id": "o1", "kind": "red-cup", "at": [0.84, -0.18]},
-                             {"id": "o2", "kind": "yellow-lemon", "at": [0.68, 0.20]},
-                             {"id": "o3", "kind": "green-box", "at": [0.80, 0.16]}],
-                 {"class": "box"})])
+    cans = _build(
+        root,
+        "cans",
+        [
+            _episode(
+                "cana",
+                1,
+                [
+                    {"id": "o1", "kind": "red-can", "at": [0.72, 0.12]},
+                    {"id": "o2", "kind": "green-cup", "at": [0.70, -0.14]},
+                    {"id": "o3", "kind": "yellow-box", "at": [0.88, 0.05]},
+                ],
+                {"class": "box"},
+            ),
+            _episode(
+                "canb",
+                2,
+                [
+                    {"id": "o1", "kind": "yellow-can", "at": [0.84, -0.18]},
+                    {"id": "o2", "kind": "red-apple", "at": [0.68, 0.20]},
+                    {"id": "o3", "kind": "red-box", "at": [0.80, 0.16]},
+                ],
+                {"class": "box"},
+            ),
+        ],
+    )
+    plain = _build(
+        root,
+        "plain",
+        [
+            _episode(
+                "cupa",
+                3,
+                [
+                    {"id": "o1", "kind": "yellow-cup", "at": [0.72, 0.12]},
+                    {"id": "o2", "kind": "green-lime", "at": [0.70, -0.14]},
+                    {"id": "o3", "kind": "red-box", "at": [0.86, -0.02]},
+                ],
+                {"class": "box"},
+            ),
+            _episode(
+                "cupb",
+                4,
+                [
+                    {"id": "o1", "kind": "red-cup", "at": [0.84, -0.18]},
+                    {"id": "o2", "kind": "yellow-lemon", "at": [0.68, 0.20]},
+                    {"id": "o3", "kind": "green-box", "at": [0.80, 0.16]},
+                ],
+                {"class": "box"},
+            ),
+        ],
+    )
     assert all(split_of(i) == "train" for i in ("cana", "canb", "cupa", "cupb"))
     return cans, plain
 
@@ -80,7 +118,7 @@ def test_several_folders_teach_the_can_class(folders, tmp_path):
     assert info["frames"] == 4 * FRAMES // 2
     assert "class:can" not in info["untrained_heads"]["rgbd"]
     assert "object:can" not in info["untrained_heads"]["rgbd"]
-    Detector.load(both)                                  # the model format is unchanged
+    Detector.load(both)  # the model format is unchanged
 
     only_plain = _info(train_detector(str(plain), out=tmp_path / "plain.json", seed=0))
     assert only_plain["corpus"] == [str(plain)]
@@ -109,12 +147,14 @@ def test_bad_folder_lists_are_refused(folders, tmp_path):
 
 def test_cli_takes_several_folders_and_rejects_bad_ones(folders, tmp_path):
     cans, plain = folders
-    r = CliRunner().invoke(app, ["train", "detector", str(plain), str(cans),
-                                 "-o", str(tmp_path / "m.json")])
+    r = CliRunner().invoke(
+        app, ["train", "detector", str(plain), str(cans), "-o", str(tmp_path / "m.json")]
+    )
     assert r.exit_code == 0, r.output
     assert _info(tmp_path / "m.json")["corpus"] == [str(plain), str(cans)]
-    r = CliRunner().invoke(app, ["train", "detector", str(tmp_path / "missing"),
-                                 "-o", str(tmp_path / "n.json")])
+    r = CliRunner().invoke(
+        app, ["train", "detector", str(tmp_path / "missing"), "-o", str(tmp_path / "n.json")]
+    )
     assert r.exit_code == 2
     assert "Traceback" not in r.output
     assert not (tmp_path / "n.json").exists()
@@ -176,7 +216,7 @@ def test_svm_sample_weight_zero_drops_a_window_and_class_weights_balance():
 
     rng = np.random.default_rng(7)
     X = np.vstack([rng.normal(-1, 1, (40, 3)), rng.normal(1, 1, (40, 3)), [[5.0, 5.0, 5.0]]])
-    y = np.r_[np.zeros(40, bool), np.ones(40, bool), False]     # one wild negative
+    y = np.r_[np.zeros(40, bool), np.ones(40, bool), False]  # one wild negative
     w = np.r_[np.ones(80), 0.0]
     a = LinearSVM().fit(X, y, sample_weight=w)
     b = LinearSVM().fit(X[:80], y[:80])
@@ -186,8 +226,10 @@ def test_svm_sample_weight_zero_drops_a_window_and_class_weights_balance():
     with pytest.raises(InputError):
         LinearSVM().fit(X, y, sample_weight=-w)
     cw = _class_weights(np.array(["cup"] * 30 + ["can"] * 3 + ["box"] * 7, object))
-    totals = {k: cw[np.array(["cup"] * 30 + ["can"] * 3 + ["box"] * 7) == k].sum()
-              for k in ("cup", "can", "box")}
+    totals = {
+        k: cw[np.array(["cup"] * 30 + ["can"] * 3 + ["box"] * 7) == k].sum()
+        for k in ("cup", "can", "box")
+    }
     np.testing.assert_allclose(list(totals.values()), [40 / 3] * 3)
 
 

@@ -39,11 +39,13 @@ def pick_result(pick_plan):
 
 
 def _can(x, y, oid="c1"):
-    return WorldObject(oid, "can", "green", "small", (x, y, scene.TABLE_TOP_Z + 0.05),
-                       (0.066, 0.066, 0.10))
+    return WorldObject(
+        oid, "can", "green", "small", (x, y, scene.TABLE_TOP_Z + 0.05), (0.066, 0.066, 0.10)
+    )
 
 
 # --- robot model --------------------------------------------------------------------
+
 
 def test_urdf_is_found_and_ros_package_path_points_at_share():
     import os
@@ -56,7 +58,7 @@ def test_urdf_is_found_and_ros_package_path_points_at_share():
 def test_rest_posture_mirrors_between_arms():
     left, right = R.rest_posture("left"), R.rest_posture("right")
     assert left.shape == (7,)
-    np.testing.assert_allclose(left[[1, 3, 5]], right[[1, 3, 5]])   # s1, e1, w1 equal
+    np.testing.assert_allclose(left[[1, 3, 5]], right[[1, 3, 5]])  # s1, e1, w1 equal
     np.testing.assert_allclose(left[[0, 2, 4, 6]], -right[[0, 2, 4, 6]])
 
 
@@ -65,9 +67,9 @@ def test_link_poses_follow_the_joints():
     q = R.rest_posture("left")
     a = link_poses(q, names)
     q2 = q.copy()
-    q2[0] += 0.3                                  # turn the left shoulder
+    q2[0] += 0.3  # turn the left shoulder
     b = link_poses(q2, names)
-    assert np.allclose(a["right_wrist"], b["right_wrist"])          # other arm still
+    assert np.allclose(a["right_wrist"], b["right_wrist"])  # other arm still
     assert not np.allclose(a["left_wrist"][:3, 3], b["left_wrist"][:3, 3])
     for T in a.values():
         assert T.shape == (4, 4)
@@ -107,6 +109,7 @@ def test_approach_axis_tilts_away_from_the_shoulder():
 
 # --- plans --------------------------------------------------------------------------
 
+
 def test_pick_up_plan_waypoints_and_velocity_limits(pick_plan):
     p = pick_plan
     assert p.joint_names[:7] == R.arm_joint_names(p.arm)
@@ -116,7 +119,7 @@ def test_pick_up_plan_waypoints_and_velocity_limits(pick_plan):
     target = np.asarray(p.targets[0].position)
     grasp = np.asarray(p.waypoints[1]["position"])
     lift = np.asarray(p.waypoints[2]["position"])
-    assert grasp[2] < target[2] + p.targets[0].extent[2] / 2     # inside the object's top
+    assert grasp[2] < target[2] + p.targets[0].extent[2] / 2  # inside the object's top
     assert lift[2] - grasp[2] == pytest.approx(0.15)
     # the joint speed stays within the URDF velocity limits
     lim = R.urdf_joint_limits()
@@ -131,8 +134,17 @@ def test_pick_up_plan_waypoints_and_velocity_limits(pick_plan):
 
 def test_plan_json_round_trip(pick_plan):
     d = json.loads(json.dumps(pick_plan.to_json()))
-    assert {"action", "targets", "destination", "objects", "arm", "times", "joint_names",
-            "q", "waypoints"} <= set(d)
+    assert {
+        "action",
+        "targets",
+        "destination",
+        "objects",
+        "arm",
+        "times",
+        "joint_names",
+        "q",
+        "waypoints",
+    } <= set(d)
     assert set(d["targets"][0]) >= {"id", "position", "size"}
     back = Plan.from_json(d)
     assert back.action == "pick-up" and back.arm == pick_plan.arm
@@ -140,23 +152,37 @@ def test_plan_json_round_trip(pick_plan):
     assert [o.id for o in back.objects] == [o.id for o in pick_plan.objects]
 
 
-@pytest.mark.parametrize("doc, match", [
-    ([], "JSON object"),
-    ({"action": "fly", "targets": [{"id": "a", "position": [0.7, 0, -0.1]}]}, "action"),
-    ({"action": "pick-up", "targets": []}, "target"),
-    ({"action": "pick-up", "targets": [{"id": "a", "position": [0.7, 0]}]}, "3 values"),
-    ({"action": "pick-up", "targets": [{"id": "a", "position": [0.7, 0, -0.1]}],
-      "q": [[0.0]], "times": [0.0], "joint_names": ["x"]}, "trajectory"),
-])
+@pytest.mark.parametrize(
+    "doc, match",
+    [
+        ([], "JSON object"),
+        ({"action": "fly", "targets": [{"id": "a", "position": [0.7, 0, -0.1]}]}, "action"),
+        ({"action": "pick-up", "targets": []}, "target"),
+        ({"action": "pick-up", "targets": [{"id": "a", "position": [0.7, 0]}]}, "3 values"),
+        (
+            {
+                "action": "pick-up",
+                "targets": [{"id": "a", "position": [0.7, 0, -0.1]}],
+                "q": [[0.0]],
+                "times": [0.0],
+                "joint_names": ["x"],
+            },
+            "trajectory",
+        ),
+    ],
+)
 def test_bad_plan_json_is_an_input_error(doc, match):
     with pytest.raises(InputError, match=match):
         Plan.from_json(doc)
 
 
 def test_plan_json_without_trajectory_is_planned():
-    d = {"action": "point", "targets": [{"id": "c1", "position": [0.7, -0.1, -0.1],
-                                         "size": [0.06, 0.06, 0.1]}],
-         "destination": None, "objects": []}
+    d = {
+        "action": "point",
+        "targets": [{"id": "c1", "position": [0.7, -0.1, -0.1], "size": [0.06, 0.06, 0.1]}],
+        "destination": None,
+        "objects": [],
+    }
     p = Plan.from_json(d)
     assert p.action == "point" and p.arm == "right" and len(p.times) > 10
 
@@ -178,6 +204,7 @@ def test_arm_is_chosen_by_side():
 
 # --- simulation ---------------------------------------------------------------------
 
+
 def test_pick_up_succeeds_in_simulation(pick_result, pick_plan):
     r = pick_result
     assert r.success, r.message
@@ -196,10 +223,18 @@ def test_pick_up_succeeds_in_simulation(pick_result, pick_plan):
 
 def test_a_plan_that_misses_the_object_fails():
     plan = example_plan("pick-up")
-    moved = [WorldObject(o.id, o.cls, o.colour, o.size,
-                         (o.position[0], o.position[1] - 0.2, o.position[2]) if o.id == "o1"
-                         else o.position, o.extent) for o in plan.objects]
-    plan.objects = moved          # the object is elsewhere than the plan believed
+    moved = [
+        WorldObject(
+            o.id,
+            o.cls,
+            o.colour,
+            o.size,
+            (o.position[0], o.position[1] - 0.2, o.position[2]) if o.id == "o1" else o.position,
+            o.extent,
+        )
+        for o in plan.objects
+    ]
+    plan.objects = moved  # the object is elsewhere than the plan believed
     r = simulate(plan)
     assert not r.success
     assert r.checks["o1_grasped"] is False and r.checks["o1_lifted"] is False
@@ -236,6 +271,7 @@ def test_axis_distance():
 
 # --- command line -------------------------------------------------------------------
 
+
 def test_cli_example_then_simulate_json(tmp_path):
     res = runner.invoke(app, ["simulate", "--example", "point"])
     assert res.exit_code == 0, res.output
@@ -250,9 +286,15 @@ def test_cli_example_then_simulate_json(tmp_path):
 
 def test_cli_unreachable_exits_1(tmp_path):
     p = tmp_path / "far.json"
-    p.write_text(json.dumps({"action": "pick-up", "objects": [],
-                             "targets": [{"id": "a", "position": [1.9, 0.0, -0.1],
-                                          "size": [0.06, 0.06, 0.1]}]}))
+    p.write_text(
+        json.dumps(
+            {
+                "action": "pick-up",
+                "objects": [],
+                "targets": [{"id": "a", "position": [1.9, 0.0, -0.1], "size": [0.06, 0.06, 0.1]}],
+            }
+        )
+    )
     res = runner.invoke(app, ["simulate", str(p), "--json"])
     assert res.exit_code == 1
     doc = json.loads(res.stdout)
@@ -286,6 +328,7 @@ def test_cli_recording_annotation(tmp_path):
     assert doc["commands"][0]["command"] == "point at the fruit"
 
 
+@pytest.mark.slow
 def test_video_is_written_atomically(tmp_path):
     import cv2
 
@@ -294,7 +337,7 @@ def test_video_is_written_atomically(tmp_path):
     out = tmp_path / "sim.mp4"
     try:
         r = simulate(example_plan("point"), video=out, video_size=(96, 72))
-    except TggError as e:                 # no offscreen GL on this machine
+    except TggError as e:  # no offscreen GL on this machine
         pytest.skip(str(e))
     assert r.success
     cap = cv2.VideoCapture(str(out))
@@ -303,21 +346,22 @@ def test_video_is_written_atomically(tmp_path):
     cap.release()
     assert ok and frame.shape == (72, 96, 3)
     assert n >= int(r.sim_time * 15 * 0.8)
-    assert [p.name for p in tmp_path.iterdir()] == ["sim.mp4"]      # no temp file left
+    assert [p.name for p in tmp_path.iterdir()] == ["sim.mp4"]  # no temp file left
 
 
 def test_pack_up_from_the_far_right_relays_between_the_arms():
     """No single arm takes this can from the far right corner to the bin (on the
     left): one arm puts it down mid-table, the other packs it from there."""
-    can = WorldObject("c1", "can", "green", "large", (0.90, -0.38, scene.TABLE_TOP_Z + 0.06),
-                      (0.07, 0.07, 0.12))
+    can = WorldObject(
+        "c1", "can", "green", "large", (0.90, -0.38, scene.TABLE_TOP_Z + 0.06), (0.07, 0.07, 0.12)
+    )
     plan = make_plan("pack-up", [can], [can])
     assert plan.arm == "both" and len(plan.joint_names) == 16
     ev = [(e["arm"], e["gripper"]) for e in plan.events]
     assert [g for _, g in ev] == ["close", "open", "close", "open"]
     assert ev[0][0] == ev[1][0] != ev[2][0] == ev[3][0]
     put_down = plan.waypoints[[w["name"] for w in plan.waypoints].index("lower c1")]["position"]
-    assert abs(put_down[1]) < 0.3                 # put down mid-table, not in the bin
+    assert abs(put_down[1]) < 0.3  # put down mid-table, not in the bin
     d = Plan.from_json(json.loads(json.dumps(plan.to_json())))
     assert d.arm == "both" and d.q.shape == plan.q.shape
     r = simulate(plan)
@@ -327,12 +371,20 @@ def test_pack_up_from_the_far_right_relays_between_the_arms():
 
 def test_robot_table_contact_is_detected(monkeypatch):
     """Raise the table under a finished plan: the gripper now digs into it."""
-    plan = example_plan("pick-up")        # grasp point 9 cm above the table
+    plan = example_plan("pick-up")  # grasp point 9 cm above the table
     target = plan.targets[0]
     monkeypatch.setattr(scene, "TABLE_TOP_Z", scene.TABLE_TOP_Z + 0.12)
-    plan.objects = [WorldObject(o.id, o.cls, o.colour, o.size,
-                                (o.position[0], o.position[1], o.position[2] + 0.12), o.extent)
-                    for o in plan.objects]
+    plan.objects = [
+        WorldObject(
+            o.id,
+            o.cls,
+            o.colour,
+            o.size,
+            (o.position[0], o.position[1], o.position[2] + 0.12),
+            o.extent,
+        )
+        for o in plan.objects
+    ]
     plan.targets = [o for o in plan.objects if o.id == target.id]
     r = simulate(plan)
     assert r.checks["no_table_collision"] is False

@@ -48,15 +48,17 @@ def _write(path, n=6, fps=10.0, **kw):
     with RecordingWriter(path, **kw) as w:
         w.write_calibration(0.0, default_intrinsics(W, H), distortion=(0.1, -0.02, 0, 0, 0.001))
         w.write_transform(0.0, camera_pose())
-        w.write_world_model(0.0, [WorldObject("o1", "cup", "red", "small", (0.7, 0.1, -0.1),
-                                              (0.06, 0.06, 0.1))])
+        w.write_world_model(
+            0.0, [WorldObject("o1", "cup", "red", "small", (0.7, 0.1, -0.1), (0.06, 0.06, 0.1))]
+        )
         for i, (c, d) in enumerate(frames):
             w.write_frame(i / fps, c, d)
             if i == 2:
                 w.write_utterance(i / fps, "pick up the cup", "alice")
         w.write_utterance(0.45, "it is mine")
-        w.write_annotation(0.5, Annotation(0.5, "pick up the cup", "pick-up", ["o1"],
-                                           episode="e1", kind="short"))
+        w.write_annotation(
+            0.5, Annotation(0.5, "pick up the cup", "pick-up", ["o1"], episode="e1", kind="short")
+        )
     return frames
 
 
@@ -69,10 +71,10 @@ def test_round_trip_frames_and_channels(tmp_path):
     assert rec.duration_s == pytest.approx(0.5)
     got = list(rec.frames())
     assert [f.index for f in got] == list(range(6))
-    assert [f.t for f in got] == [i / 10.0 for i in range(6)]   # exact: start_ns = 0
+    assert [f.t for f in got] == [i / 10.0 for i in range(6)]  # exact: start_ns = 0
     for f, (c, d) in zip(got, frames, strict=True):
-        np.testing.assert_array_equal(f.color, c)       # PNG is lossless, RGB order kept
-        np.testing.assert_array_equal(f.depth_mm, d)    # 16UC1 exact
+        np.testing.assert_array_equal(f.color, c)  # PNG is lossless, RGB order kept
+        np.testing.assert_array_equal(f.depth_mm, d)  # 16UC1 exact
         assert f.depth_mm.dtype == np.uint16 and f.color.dtype == np.uint8
     k = rec.calibration()
     assert k == Intrinsics(*(float(v) for v in (k.fx, k.fy, k.cx, k.cy)), W, H)
@@ -81,7 +83,9 @@ def test_round_trip_frames_and_channels(tmp_path):
     np.testing.assert_allclose(rec.camera_pose(), camera_pose(), atol=1e-12)
     utts = rec.utterances()
     assert [(u.t, u.text, u.speaker) for u in utts] == [
-        (0.2, "pick up the cup", "alice"), (0.45, "it is mine", "person")]
+        (0.2, "pick up the cup", "alice"),
+        (0.45, "it is mine", "person"),
+    ]
     assert rec.world_model()[0].position == (0.7, 0.1, -0.1)
     assert rec.annotations()[0].targets == ["o1"]
     assert rec.detections() is None
@@ -104,7 +108,7 @@ def test_frames_window_and_index(tmp_path):
     _write(p, n=10)
     rec = Recording(p)
     window = list(rec.frames(0.3, 0.6))
-    assert [f.index for f in window] == [3, 4, 5, 6]     # both ends inclusive
+    assert [f.index for f in window] == [3, 4, 5, 6]  # both ends inclusive
     assert [f.t for f in rec.frames(start=0.85)] == [0.9]
 
 
@@ -137,7 +141,7 @@ def test_error_inside_writer_leaves_nothing(tmp_path):
         w.write_frame(0.0, None, np.ones((4, 4), np.uint16))
         raise KeyboardInterrupt
     assert p.read_bytes() == b"old"
-    assert sorted(x.name for x in tmp_path.iterdir()) == ["r.mcap"]   # no temp file left
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["r.mcap"]  # no temp file left
 
 
 def test_bad_frames_rejected(tmp_path):
@@ -155,8 +159,15 @@ def test_bad_frames_rejected(tmp_path):
 def test_copy_with_detections_replaces_channel(tmp_path):
     src = tmp_path / "a.mcap"
     _write(src, n=4)
-    det = Detection((1, 2, 3, 4), {"cup": 0.9, "hand": 0.1}, {"red": 1.0}, {"small": 1.0},
-                    (0.7, 0.0, -0.1), (0.05, 0.05, 0.1), 0.8)
+    det = Detection(
+        (1, 2, 3, 4),
+        {"cup": 0.9, "hand": 0.1},
+        {"red": 1.0},
+        {"small": 1.0},
+        (0.7, 0.0, -0.1),
+        (0.05, 0.05, 0.1),
+        0.8,
+    )
     dets = [FrameDetections(0.1, [det]), FrameDetections(0.0, [])]
     dst = copy_with_detections(src, tmp_path / "b.mcap", dets)
     rec = Recording(dst)
@@ -169,7 +180,9 @@ def test_copy_with_detections_replaces_channel(tmp_path):
     rec = Recording(dst)
     assert [d.t for d in rec.detections()] == [0.2]
     assert rec.count(DETECTIONS_TOPIC) == 1
-    np.testing.assert_array_equal(next(rec.frames()).depth_mm, next(Recording(src).frames()).depth_mm)
+    np.testing.assert_array_equal(
+        next(rec.frames()).depth_mm, next(Recording(src).frames()).depth_mm
+    )
 
 
 def test_summary_keys(tmp_path):
@@ -179,8 +192,11 @@ def test_summary_keys(tmp_path):
     json.dumps(s)
     assert s["frames"] == 6 and s["fps"] == pytest.approx(10.0)
     assert s["frame_size"] == [W, H]
-    assert s["channels"][COLOR_TOPIC] == {"schema": "foxglove.CompressedImage",
-                                          "encoding": "protobuf", "count": 6}
+    assert s["channels"][COLOR_TOPIC] == {
+        "schema": "foxglove.CompressedImage",
+        "encoding": "protobuf",
+        "count": 6,
+    }
     assert s["channels"][DEPTH_TOPIC]["schema"] == "foxglove.RawImage"
     assert s["channels"]["/world/objects"]["schema"] == "tgg.WorldModel"
     assert s["utterances"][0] == {"t": 0.2, "text": "pick up the cup", "speaker": "alice"}
@@ -198,7 +214,7 @@ def test_missing_and_not_mcap(tmp_path):
 
 def test_truncated_file_is_reported_and_salvaged(tmp_path):
     p = tmp_path / "r.mcap"
-    _write(p, n=10, chunk_size=8000)      # several chunks, so some survive the cut
+    _write(p, n=10, chunk_size=8000)  # several chunks, so some survive the cut
     data = p.read_bytes()
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(data[: len(data) * 2 // 3])
@@ -214,8 +230,8 @@ def test_corrupt_chunk_names_the_file(tmp_path):
     p = tmp_path / "r.mcap"
     _write(p, n=3)
     data = bytearray(p.read_bytes())
-    i = data.find(b"zstd") + 20          # inside the first chunk's compressed data
-    data[i:i + 64] = bytes(64)
+    i = data.find(b"zstd") + 20  # inside the first chunk's compressed data
+    data[i : i + 64] = bytes(64)
     p.write_bytes(bytes(data))
     with pytest.raises(RecordingError, match="r.mcap"):
         list(Recording(p).frames())
@@ -224,11 +240,25 @@ def test_corrupt_chunk_names_the_file(tmp_path):
 def test_protobuf_field_numbers_match_foxglove():
     from foxglove.messages import Log, LogLevel, RawImage, Timestamp
 
-    raw = RawImage(timestamp=Timestamp(sec=3, nsec=7), frame_id="cam", width=2, height=1,
-                   encoding="16UC1", step=4, data=b"\x01\x00\x02\x00").encode()
+    raw = RawImage(
+        timestamp=Timestamp(sec=3, nsec=7),
+        frame_id="cam",
+        width=2,
+        height=1,
+        encoding="16UC1",
+        step=4,
+        data=b"\x01\x00\x02\x00",
+    ).encode()
     m = pb.decode_raw_image(raw)
     assert (m.timestamp_ns, m.frame_id, m.width, m.height, m.encoding, m.step, bytes(m.data)) == (
-        3_000_000_007, "cam", 2, 1, "16UC1", 4, b"\x01\x00\x02\x00")
+        3_000_000_007,
+        "cam",
+        2,
+        1,
+        "16UC1",
+        4,
+        b"\x01\x00\x02\x00",
+    )
     log = pb.decode_log(Log(level=LogLevel.Info, message="hi", name="bob").encode())
     assert (log.level, log.message, log.name) == (2, "hi", "bob")
 
@@ -238,7 +268,9 @@ def test_quaternion_round_trip(seed):
     rng = np.random.default_rng(seed)
     q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     R = q * np.sign(np.linalg.det(q))  # noqa: N806
-    np.testing.assert_allclose(S.quaternion_to_rotation(*S.rotation_to_quaternion(R)), R, atol=1e-12)
+    np.testing.assert_allclose(
+        S.quaternion_to_rotation(*S.rotation_to_quaternion(R)), R, atol=1e-12
+    )
 
 
 def test_writer_dropped_without_close_leaves_nothing(tmp_path):
@@ -246,7 +278,7 @@ def test_writer_dropped_without_close_leaves_nothing(tmp_path):
 
     w = RecordingWriter(tmp_path / "r.mcap")
     w.write_frame(0.0, None, np.ones((4, 4), np.uint16))
-    assert len(list(tmp_path.iterdir())) == 1          # only the temporary file
+    assert len(list(tmp_path.iterdir())) == 1  # only the temporary file
     del w
     gc.collect()
     assert list(tmp_path.iterdir()) == []

@@ -29,9 +29,12 @@ from tgg_cli.recording.synthetic import make_tum_folder
 needs_isal = pytest.mark.skipif(not png.available(), reason="isal not installed")
 
 FILTERS = {
-    "none": cv2.IMWRITE_PNG_FILTER_NONE, "sub": cv2.IMWRITE_PNG_FILTER_SUB,
-    "up": cv2.IMWRITE_PNG_FILTER_UP, "avg": cv2.IMWRITE_PNG_FILTER_AVG,
-    "paeth": cv2.IMWRITE_PNG_FILTER_PAETH, "fast": cv2.IMWRITE_PNG_FAST_FILTERS,
+    "none": cv2.IMWRITE_PNG_FILTER_NONE,
+    "sub": cv2.IMWRITE_PNG_FILTER_SUB,
+    "up": cv2.IMWRITE_PNG_FILTER_UP,
+    "avg": cv2.IMWRITE_PNG_FILTER_AVG,
+    "paeth": cv2.IMWRITE_PNG_FILTER_PAETH,
+    "fast": cv2.IMWRITE_PNG_FAST_FILTERS,
     "all": cv2.IMWRITE_PNG_ALL_FILTERS,
 }
 
@@ -56,7 +59,7 @@ def _filter_types(data: bytes) -> set[int]:
         if kind == b"IHDR":
             ihdr = struct.unpack_from(">IIBB", data, i + 8)
         elif kind == b"IDAT":
-            idat.append(data[i + 8:i + 8 + n])
+            idat.append(data[i + 8 : i + 8 + n])
         elif kind == b"IEND":
             break
         i += 12 + n
@@ -70,8 +73,9 @@ def _chunk(kind: bytes, body: bytes) -> bytes:
     return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
 
 
-def _hand_png(img: np.ndarray, filters: np.ndarray, interlace: int = 0,
-              idat_parts: int = 1) -> bytes:
+def _hand_png(
+    img: np.ndarray, filters: np.ndarray, interlace: int = 0, idat_parts: int = 1
+) -> bytes:
     """A PNG of ``img`` (H, W, 3) uint8 with row filters None/Sub/Up chosen per row."""
     h, w, _ = img.shape
     rows = img.reshape(h, w * 3).astype(np.int16)
@@ -88,20 +92,32 @@ def _hand_png(img: np.ndarray, filters: np.ndarray, interlace: int = 0,
         out[r, 1:] = (d % 256).astype(np.uint8)
     z = zlib.compress(out.tobytes(), 6)
     cut = np.linspace(0, len(z), idat_parts + 1).astype(int)
-    return (png.SIGNATURE + _chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, interlace))
-            + _chunk(b"tEXt", b"Software\x00test")
-            + b"".join(_chunk(b"IDAT", z[a:b]) for a, b in zip(cut[:-1], cut[1:], strict=True))
-            + _chunk(b"IEND", b""))
+    return (
+        png.SIGNATURE
+        + _chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, interlace))
+        + _chunk(b"tEXt", b"Software\x00test")
+        + b"".join(_chunk(b"IDAT", z[a:b]) for a, b in zip(cut[:-1], cut[1:], strict=True))
+        + _chunk(b"IEND", b"")
+    )
 
 
 @needs_isal
-@pytest.mark.parametrize("shape,dtype", [((19, 23, 3), np.uint8), ((19, 23), np.uint16),
-                                         ((19, 23), np.uint8), ((19, 23, 4), np.uint8),
-                                         ((19, 23, 3), np.uint16)])
+@pytest.mark.parametrize(
+    "shape,dtype",
+    [
+        ((19, 23, 3), np.uint8),
+        ((19, 23), np.uint16),
+        ((19, 23), np.uint8),
+        ((19, 23, 4), np.uint8),
+        ((19, 23, 3), np.uint16),
+    ],
+)
 @pytest.mark.parametrize("name", sorted(FILTERS))
 def test_matches_opencv_for_every_filter(shape, dtype, name):
     rng = np.random.default_rng(len(shape) * 7 + FILTERS[name])
-    ok, buf = cv2.imencode(".png", _image(shape, dtype, rng), [cv2.IMWRITE_PNG_FILTER, FILTERS[name]])
+    ok, buf = cv2.imencode(
+        ".png", _image(shape, dtype, rng), [cv2.IMWRITE_PNG_FILTER, FILTERS[name]]
+    )
     data = buf.tobytes()
     got, want = png.decode_png(data), _opencv(data)
     assert got is not None
@@ -117,10 +133,17 @@ def test_the_files_take_the_paths_they_are_meant_to():
     rng = np.random.default_rng(1)
     img = _image((40, 50, 3), np.uint8, rng)
     assert _filter_types(cv2.imencode(".png", img)[1].tobytes()) == {1}
-    assert _filter_types(cv2.imencode(".png", img, [cv2.IMWRITE_PNG_FILTER, FILTERS["all"]])[1]
-                         .tobytes()) & {3, 4}
-    assert len(_filter_types(cv2.imencode(".png", img, [cv2.IMWRITE_PNG_FILTER,
-                                                        FILTERS["fast"]])[1].tobytes())) >= 2
+    assert _filter_types(
+        cv2.imencode(".png", img, [cv2.IMWRITE_PNG_FILTER, FILTERS["all"]])[1].tobytes()
+    ) & {3, 4}
+    assert (
+        len(
+            _filter_types(
+                cv2.imencode(".png", img, [cv2.IMWRITE_PNG_FILTER, FILTERS["fast"]])[1].tobytes()
+            )
+        )
+        >= 2
+    )
 
 
 @needs_isal
@@ -130,7 +153,7 @@ def test_hand_filtered_runs_and_split_idat():
     filters = np.array([2, 0, 0, 1, 1, 1, 2, 2, 1, 0, 2] + [1] * 5 + [2] * 7 + [0, 1] * 3 + [2])
     data = _hand_png(img, filters, idat_parts=4)
     np.testing.assert_array_equal(png.decode_png(data), img)
-    np.testing.assert_array_equal(_opencv(data), img)   # the test's own encoder is right
+    np.testing.assert_array_equal(_opencv(data), img)  # the test's own encoder is right
 
 
 @needs_isal
@@ -139,21 +162,22 @@ def test_refuses_what_it_does_not_decode():
     img = rng.integers(0, 256, (8, 9, 3)).astype(np.uint8)
     good = _hand_png(img, np.ones(8, int))
     assert png.decode_png(good) is not None
-    assert png.decode_png(b"GIF89a" + good[6:]) is None                      # not a PNG
+    assert png.decode_png(b"GIF89a" + good[6:]) is None  # not a PNG
     assert png.decode_png(_hand_png(img, np.ones(8, int), interlace=1)) is None
     damaged = bytearray(good)
-    damaged[-20] ^= 0x40                                                     # inside IDAT
-    assert png.decode_png(bytes(damaged)) is None                            # CRC fails
-    assert png.decode_png(good[:-12]) is None                                # no IEND
-    assert png.decode_png(good[:60]) is None                                 # cut short
+    damaged[-20] ^= 0x40  # inside IDAT
+    assert png.decode_png(bytes(damaged)) is None  # CRC fails
+    assert png.decode_png(good[:-12]) is None  # no IEND
+    assert png.decode_png(good[:60]) is None  # cut short
     bilevel = cv2.imencode(".png", img[..., 0], [cv2.IMWRITE_PNG_BILEVEL, 1])[1].tobytes()
-    assert bilevel[24] == 1 and png.decode_png(bilevel) is None              # 1 bit per sample
+    assert bilevel[24] == 1 and png.decode_png(bilevel) is None  # 1 bit per sample
     i = good.index(b"tEXt") - 4
     with_trns = good[:i] + _chunk(b"tRNS", b"\x00\x01\x00\x02\x00\x03") + good[i:]
-    assert png.decode_png(with_trns) is None                                 # transparency
-    huge = good.replace(good[8:33], _chunk(b"IHDR", struct.pack(">IIBBBBB", 100_000, 100_000,
-                                                               8, 2, 0, 0, 0)))
-    assert png.decode_png(huge) is None                                      # left to OpenCV
+    assert png.decode_png(with_trns) is None  # transparency
+    huge = good.replace(
+        good[8:33], _chunk(b"IHDR", struct.pack(">IIBBBBB", 100_000, 100_000, 8, 2, 0, 0, 0))
+    )
+    assert png.decode_png(huge) is None  # left to OpenCV
 
 
 def test_without_isal_returns_none(monkeypatch):
@@ -171,8 +195,9 @@ def test_stored_zlib_round_trips(n):
 
 def test_tum_depth_scale_is_exact_for_every_value():
     raw = np.arange(65536, dtype=np.uint16).reshape(256, 256)
-    np.testing.assert_array_equal(depth_units_to_mm(raw, 5000.0),
-                                  ((raw.astype(np.uint32) + 2) // 5).astype(np.uint16))
+    np.testing.assert_array_equal(
+        depth_units_to_mm(raw, 5000.0), ((raw.astype(np.uint32) + 2) // 5).astype(np.uint16)
+    )
 
 
 def _readers_agree(tmp_path: Path, monkeypatch):
@@ -182,11 +207,15 @@ def _readers_agree(tmp_path: Path, monkeypatch):
     for k, flt in enumerate(("sub", "all")):
         cv2.imwrite(str(tmp_path / f"c{k}.png"), color, [cv2.IMWRITE_PNG_FILTER, FILTERS[flt]])
         cv2.imwrite(str(tmp_path / f"d{k}.png"), depth, [cv2.IMWRITE_PNG_FILTER, FILTERS[flt]])
-    fast = [(read_color_image(tmp_path / f"c{k}.png"), read_depth_image(tmp_path / f"d{k}.png", 5000.0))
-            for k in range(2)]
+    fast = [
+        (read_color_image(tmp_path / f"c{k}.png"), read_depth_image(tmp_path / f"d{k}.png", 5000.0))
+        for k in range(2)
+    ]
     monkeypatch.setattr(png, "_isal", None)
-    slow = [(read_color_image(tmp_path / f"c{k}.png"), read_depth_image(tmp_path / f"d{k}.png", 5000.0))
-            for k in range(2)]
+    slow = [
+        (read_color_image(tmp_path / f"c{k}.png"), read_depth_image(tmp_path / f"d{k}.png", 5000.0))
+        for k in range(2)
+    ]
     return fast, slow
 
 
@@ -230,7 +259,9 @@ def test_compressed_image_parts_are_foxglove_bytes(ns, n):
     data = np.random.default_rng(n).integers(0, 256, n).astype(np.uint8)
     for fmt in ("jpeg", "png"):
         parts = pb.compressed_image_parts(ns, data, fmt, S.CAMERA_FRAME)
-        assert b"".join(bytes(p) for p in parts) == S.encode_compressed_image(ns, data.tobytes(), fmt)
+        assert b"".join(bytes(p) for p in parts) == S.encode_compressed_image(
+            ns, data.tobytes(), fmt
+        )
 
 
 @pytest.mark.parametrize("ns", [0, 7, 1305031102175304000])
@@ -257,12 +288,12 @@ def test_chunk_buffer_copies_parts_grows_and_validates(tmp_path):
         cid = w.register_channel("/x", "json", sid)
         arr = np.empty(0, np.uint16)
         for k in range(40):
-            n = int(rng.integers(0, 20_000)) if k != 17 else 400_000   # one oversized
+            n = int(rng.integers(0, 20_000)) if k != 17 else 400_000  # one oversized
             arr = rng.integers(0, 65536, n).astype(np.uint16)
             head = bytes([k])
             w.add_message(cid, 1000 + k, (head, arr, b"end"))
             sent.append(head + arr.tobytes() + b"end")
-            arr[:] = 0                                                   # reused by caller
+            arr[:] = 0  # reused by caller
         w.add_message(cid, 2000, b"plain bytes")
         sent.append(b"plain bytes")
         w.finish()

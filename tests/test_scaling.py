@@ -31,8 +31,9 @@ SEED = 0
 @pytest.fixture(scope="module")
 def tiny():
     """Four utterances over four objects: statements, a fact lookup, an event command."""
-    return run_scaling(4, n_objects=4, seed=SEED, repeats=1, tuple_objects=(2, 3, 5),
-                       tuple_utterances=1)
+    return run_scaling(
+        4, n_objects=4, seed=SEED, repeats=1, tuple_objects=(2, 3, 5), tuple_utterances=1
+    )
 
 
 def test_scenario_parses_and_cycles():
@@ -68,6 +69,7 @@ def test_scenario_rejects_bad_sizes():
         build_scenario(3, n_objects=1)
 
 
+@pytest.mark.slow
 def test_strategies_agree_with_each_other_and_the_truth(tiny):
     print("seed", SEED, tiny.utterances)
     for s in STRATEGIES:
@@ -76,7 +78,7 @@ def test_strategies_agree_with_each_other_and_the_truth(tiny):
 
 def test_state_sizes_order_as_table_2(tiny):
     ns, tgg, full = (tiny.state_bytes[s] for s in STRATEGIES)
-    assert ns == [0] * len(tiny.t)                                  # nothing carried
+    assert ns == [0] * len(tiny.t)  # nothing carried
     assert all(f > g > 0 for f, g in zip(full, tgg, strict=True))
     assert all(b > a for a, b in zip(full, full[1:], strict=False))  # grows every step
     assert all(b >= a for a, b in zip(tgg, tgg[1:], strict=False))
@@ -94,14 +96,15 @@ def test_state_sizes_order_as_table_2(tiny):
 def test_full_state_storage_grows_with_tuples(tiny):
     tu = tiny.tuples
     assert tu["tuples"] == [o + o * (o - 1) + 3 * o + o for o in tu["objects"]]
-    assert all(b > a for a, b in zip(tu["full_state_bytes"], tu["full_state_bytes"][1:],
-                                     strict=False))
+    assert all(
+        b > a for a, b in zip(tu["full_state_bytes"], tu["full_state_bytes"][1:], strict=False)
+    )
     assert 0.7 < tiny.slopes["full_state_bytes_vs_tuples"] < 1.3
 
 
 def test_no_state_enumerates_the_whole_joint(tiny):
-    assert tiny.joint_size == [4 ** t for t in tiny.t]
-    assert tiny.joint_enumerated == tiny.joint_size             # under the cap
+    assert tiny.joint_size == [4**t for t in tiny.t]
+    assert tiny.joint_enumerated == tiny.joint_size  # under the cap
     doc = tiny.to_json()
     assert set(doc) >= {"t", "no_state", "tgg", "full_state", "slopes", "plot"}
     for s in STRATEGIES:
@@ -112,8 +115,9 @@ def test_no_state_enumerates_the_whole_joint(tiny):
 
 def _queries():
     """Statement: Snack of v0 (perception favours o1); command: "my snack" (uniform)."""
-    stmt = Query("declarative", "y", [Predicate("Box", ("y",))], [],
-                 [Assertion("Snack", ("y",))], False)
+    stmt = Query(
+        "declarative", "y", [Predicate("Box", ("y",))], [], [Assertion("Snack", ("y",))], False
+    )
     cmd = Query("imperative", "x", [], [Predicate("Snack", ("x",))], [], False)
     return stmt, cmd
 
@@ -126,8 +130,13 @@ def test_joint_map_follows_the_asserted_fact():
     # the fact pulls a weak statement referent toward the command's own evidence
     logp = [np.log([0.45, 0.55, 1e-6]), np.log([0.9, 0.05, 0.05])]
     a = ns.joint_map(logp, [stmt, cmd])
-    score = {(i, j): np.log([0.45, 0.55, 1e-6][i]) + np.log([0.9, 0.05, 0.05][j])
-             + (np.log(0.95) if i == j else np.log(0.5)) for i in range(3) for j in range(3)}
+    score = {
+        (i, j): np.log([0.45, 0.55, 1e-6][i])
+        + np.log([0.9, 0.05, 0.05][j])
+        + (np.log(0.95) if i == j else np.log(0.5))
+        for i in range(3)
+        for j in range(3)
+    }
     assert tuple(a) == max(score, key=score.get) == (0, 0)
     assert ns.last_enumerated_ == ns.last_joint_size_ == 9
 
@@ -165,29 +174,46 @@ def test_full_state_lookup_finds_the_event_without_frames():
 
 def test_loglog_slope():
     t = np.arange(1, 9)
-    assert loglog_slope(t, 3 * t ** 2) == pytest.approx(2.0)
+    assert loglog_slope(t, 3 * t**2) == pytest.approx(2.0)
     assert loglog_slope(t, 5 + 0 * t) == pytest.approx(0.0, abs=1e-9)
     assert np.isnan(loglog_slope([1], [1]))
 
 
+@pytest.mark.slow
 def test_plot_written(tiny, tmp_path):
     from tgg_cli.evaluation.scaling import plot_scaling
 
     out = plot_scaling(tiny, tmp_path / "s.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert [p.name for p in tmp_path.iterdir()] == ["s.png"]    # no temp file left
+    assert [p.name for p in tmp_path.iterdir()] == ["s.png"]  # no temp file left
     assert plot_scaling(tiny, tmp_path / "new" / "s.png").is_file()  # missing folders are made
     (tmp_path / "f").write_text("a file")
     with pytest.raises(InputError):
         plot_scaling(tiny, tmp_path / "f" / "s.png")
 
 
+@pytest.mark.slow
 def test_cli_json_and_bad_input(tmp_path):
     runner = CliRunner()
     png = tmp_path / "scaling.png"
-    r = runner.invoke(app, ["bench", "scaling", "--utterances", "2", "--objects", "3",
-                            "--repeats", "1", "--tuple-objects", "2,3", "--json",
-                            "--plot", str(png)])
+    r = runner.invoke(
+        app,
+        [
+            "bench",
+            "scaling",
+            "--utterances",
+            "2",
+            "--objects",
+            "3",
+            "--repeats",
+            "1",
+            "--tuple-objects",
+            "2,3",
+            "--json",
+            "--plot",
+            str(png),
+        ],
+    )
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert doc["t"] == [1, 2] and doc["plot"] == str(png) and png.exists()

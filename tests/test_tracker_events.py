@@ -15,12 +15,14 @@ from tgg_cli.tracker.training import EventPrior, fit_events, synthetic_examples
 
 def _base_scores(model: EventHMM, patient, pair, agent, hidden=None, agent_hidden=None):
     """Log-ratio per base state for one (agent, patient) pair at one frame."""
-    ll = model.log_emission(np.asarray(patient, float)[None, None, :],
-                            np.asarray(pair, float)[None, None, None, :],
-                            np.asarray(agent, float)[None, None, :],
-                            None if hidden is None else np.array([[hidden]]),
-                            None if agent_hidden is None else np.array([[agent_hidden]]))
-    ll = ll[0, 0, 0]                                        # (n_states,)
+    ll = model.log_emission(
+        np.asarray(patient, float)[None, None, :],
+        np.asarray(pair, float)[None, None, None, :],
+        np.asarray(agent, float)[None, None, :],
+        None if hidden is None else np.array([[hidden]]),
+        None if agent_hidden is None else np.array([[agent_hidden]]),
+    )
+    ll = ll[0, 0, 0]  # (n_states,)
     return np.array([ll[model.loop_state[q]] for q in range(model.n_base)])
 
 
@@ -28,7 +30,7 @@ def test_feature_layout():
     assert N_PATIENT + N_PAIR + N_AGENT == len(EVENT_FEATURES)
     for m in prior_events().values():
         assert m.means_.shape[1] == len(EVENT_FEATURES)
-        assert np.array_equal(m.means_[0], m.means_[-1])    # after = before = background
+        assert np.array_equal(m.means_[0], m.means_[-1])  # after = before = background
 
 
 def test_hand_motion_tells_pickup_from_putdown():
@@ -60,8 +62,10 @@ def test_hidden_patient_is_evidence_for_holding_and_unseen_hand_against_acting()
     reach = m.state_names.index("reach")
     s_hidden = _base_scores(m, nan5, nan2, [0.27, 0.0, 0.0, 0.0], hidden=True)
     s_seen = _base_scores(m, nan5, nan2, [0.27, 0.0, 0.0, 0.0], hidden=False)
-    assert s_hidden[held] == pytest.approx(np.log(m.hidden_[held] / m.hidden_[0]) + (
-        s_seen[held] - np.log1p(-m.hidden_[held]) + np.log1p(-m.hidden_[0])))
+    assert s_hidden[held] == pytest.approx(
+        np.log(m.hidden_[held] / m.hidden_[0])
+        + (s_seen[held] - np.log1p(-m.hidden_[held]) + np.log1p(-m.hidden_[0]))
+    )
     assert s_hidden[held] > s_seen[held]
     # nothing observed at all: the core states cost, so an event cannot happen unseen
     blind = _base_scores(m, nan5, nan2, nan4, hidden=False, agent_hidden=True)
@@ -76,7 +80,7 @@ def test_event_json_roundtrip_keeps_visibility():
     old = m.to_json()
     old.pop("hidden")
     old.pop("agent_hidden")
-    legacy = EventHMM.from_json("Slide", old)                # files without them: no effect
+    legacy = EventHMM.from_json("Slide", old)  # files without them: no effect
     assert np.allclose(legacy.hidden_, legacy.hidden_[0])
 
 
@@ -99,13 +103,15 @@ def test_em_keeps_background_and_spreads():
     prior = prior_events()
     for name, m in st.events.items():
         p = prior[name]
-        assert m.self_loop_[0] == pytest.approx(p.self_loop_[0])      # background loop
-        assert np.allclose(m.stds_, p.stds_)                          # spreads fixed
+        assert m.self_loop_[0] == pytest.approx(p.self_loop_[0])  # background loop
+        assert np.allclose(m.stds_, p.stds_)  # spreads fixed
         assert np.allclose(m.hidden_, p.hidden_)
         assert np.allclose(m.means_[0], p.means_[0])
-    moved = any(not np.allclose(st.events[n].means_, prior[n].means_)
-                or not np.allclose(st.events[n].self_loop_, prior[n].self_loop_)
-                for n in st.events)
+    moved = any(
+        not np.allclose(st.events[n].means_, prior[n].means_)
+        or not np.allclose(st.events[n].self_loop_, prior[n].self_loop_)
+        for n in st.events
+    )
     assert moved
     assert EventPrior(prior["PickUp"]).mask[0].sum() == 0
 
@@ -115,14 +121,23 @@ def test_dropping_a_detection_that_goes_on_costs_more_than_losing_one():
     from tgg_cli.recording.types import Detection, FrameDetections
 
     def det(x, y):
-        return Detection((0, 0, 1, 1), {"cup": 1.0}, {"red": 1.0}, {"small": 1.0},
-                         (x, y, -0.1), (0.06, 0.06, 0.08), 0.99)
+        return Detection(
+            (0, 0, 1, 1),
+            {"cup": 1.0},
+            {"red": 1.0},
+            {"small": 1.0},
+            (x, y, -0.1),
+            (0.06, 0.06, 0.08),
+            0.99,
+        )
 
-    frames = [FrameDetections(0.0, [det(0.7, 0.0), det(0.9, 0.3)]),
-              FrameDetections(1 / 15, [det(0.7, 0.0)])]
+    frames = [
+        FrameDetections(0.0, [det(0.7, 0.0), det(0.9, 0.3)]),
+        FrameDetections(1 / 15, [det(0.7, 0.0)]),
+    ]
     st = SentenceTracker(coasting=0)
     lat = st.lattice(frames)
-    A = st._transitions(lat, st.max_speed)(1, 2)[0]          # (D+1, D+1), D = 2 slots
+    A = st._transitions(lat, st.max_speed)(1, 2)[0]  # (D+1, D+1), D = 2 slots
     D = lat.n_detections
     assert A[0, D] == pytest.approx(np.log(st.p_leave))
     assert A[1, D] == pytest.approx(np.log(st.p_miss))
@@ -144,5 +159,5 @@ def test_event_under_way_when_the_window_opens():
         hits += max(d, key=d.get) == tgt.id
         assert res.event_span is not None and 0.4 - 1e-6 <= res.event_span[0] <= 2.2 + 1e-6
         held = res.event_states["PutDown(x,y)"]
-        assert held[0] in (0, 1)                    # before, or the first core state (held)
+        assert held[0] in (0, 1)  # before, or the first core state (held)
     assert hits >= 3

@@ -35,9 +35,12 @@ def test_objective_never_decreases(fitted):
 def test_training_moves_parameters_and_keeps_the_prior_support(fitted):
     st, _ = fitted
     prior = prior_events()
-    changed = [n for n in ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
-               if not np.allclose(st.events[n].stds_, prior[n].stds_)
-               or not np.allclose(st.events[n].self_loop_, prior[n].self_loop_)]
+    changed = [
+        n
+        for n in ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
+        if not np.allclose(st.events[n].stds_, prior[n].stds_)
+        or not np.allclose(st.events[n].self_loop_, prior[n].self_loop_)
+    ]
     assert len(changed) == 5
     # the background (before/after) state is never trained
     for n, m in st.events.items():
@@ -49,8 +52,9 @@ def test_training_moves_parameters_and_keeps_the_prior_support(fitted):
 
 def test_gaussian_map_is_the_maximum():
     rng = np.random.default_rng(0)
-    g = GaussianPrior(np.array([0.0, 1.0]), np.array([0.04, 0.09]), mean_radius=10.0,
-                      std_range=(0.01, 100.0))
+    g = GaussianPrior(
+        np.array([0.0, 1.0]), np.array([0.04, 0.09]), mean_radius=10.0, std_range=(0.01, 100.0)
+    )
     X = rng.normal([0.3, 0.5], [0.1, 0.4], size=(40, 2))
     X[::7, 1] = np.nan
 
@@ -81,13 +85,20 @@ def test_no_examples_is_an_input_error():
 def test_detections_from_labels():
     T = 5
     labels = SimpleNamespace(
-        t=np.arange(T) / 15.0, object_ids=["o1", "o2"],
-        positions={"o1": np.tile([0.7, 0.1, -0.1], (T, 1)), "o2": np.tile([0.8, -0.2, -0.1], (T, 1))},
+        t=np.arange(T) / 15.0,
+        object_ids=["o1", "o2"],
+        positions={
+            "o1": np.tile([0.7, 0.1, -0.1], (T, 1)),
+            "o2": np.tile([0.8, -0.2, -0.1], (T, 1)),
+        },
         extents={"o1": np.array([0.06, 0.06, 0.08]), "o2": np.array([0.08, 0.08, 0.1])},
         hand=np.vstack([np.full((2, 3), np.nan), np.tile([1.0, 0.0, 0.1], (3, 1))]),
-        visible_fraction={"o1": np.ones(T), "o2": np.array([1, 1, 0.1, 1, 1.0])})
-    world = [WorldObject("o1", "cup", "red", "small", (0.7, 0.1, -0.1), (0.06, 0.06, 0.08)),
-             WorldObject("o2", "box", "green", "large", (0.8, -0.2, -0.1), (0.08, 0.08, 0.1))]
+        visible_fraction={"o1": np.ones(T), "o2": np.array([1, 1, 0.1, 1, 1.0])},
+    )
+    world = [
+        WorldObject("o1", "cup", "red", "small", (0.7, 0.1, -0.1), (0.06, 0.06, 0.08)),
+        WorldObject("o2", "box", "green", "large", (0.8, -0.2, -0.1), (0.08, 0.08, 0.1)),
+    ]
     frames = detections_from_labels(labels, world, seed=1, miss_rate=0.0)
     assert [len(f.detections) for f in frames] == [2, 2, 2, 3, 3]
     cups = [d for f in frames for d in f.detections if abs(d.centre[1] - 0.1) < 0.05]
@@ -95,12 +106,14 @@ def test_detections_from_labels():
 
 
 def test_caption_form_and_split():
-    form = caption_predicates("the person picked up the red cup",
-                              {"action": "pick-up", "class": "cup", "colour": "red"})
+    form = caption_predicates(
+        "the person picked up the red cup", {"action": "pick-up", "class": "cup", "colour": "red"}
+    )
     names = {p.name for p in form}
     assert {"Human", "PickUp", "Cup", "Red"} <= names
-    fallback = caption_predicates("", {"action": "slide", "class": "box", "colour": "green",
-                                       "size": "large"})
+    fallback = caption_predicates(
+        "", {"action": "slide", "class": "box", "colour": "green", "size": "large"}
+    )
     assert {p.name for p in fallback} == {"Human", "Slide", "Box", "Green", "Large"}
     ids = [f"c{i:03d}" for i in range(1, 97)]
     n_test = sum(split_of(i) == "test" for i in ids)

@@ -31,13 +31,17 @@ def test_matches_hmmlearn_decode():
     model.n_features = m
     X = rng.integers(0, m, size=(T, 1))
     ref_logp, ref_states = model.decode(X, algorithm="viterbi")
-    logp, states = viterbi(np.log(model.startprob_), np.log(model.transmat_),
-                           np.log(model.emissionprob_[:, X[:, 0]].T))
+    logp, states = viterbi(
+        np.log(model.startprob_), np.log(model.transmat_), np.log(model.emissionprob_[:, X[:, 0]].T)
+    )
     assert logp == pytest.approx(ref_logp)
     assert list(states) == list(ref_states)
     # batched: the same sequence twice gives the same answer twice
-    logp2, states2 = viterbi(np.log(model.startprob_), np.log(model.transmat_),
-                             np.repeat(np.log(model.emissionprob_[:, X[:, 0]].T)[None], 2, 0))
+    logp2, states2 = viterbi(
+        np.log(model.startprob_),
+        np.log(model.transmat_),
+        np.repeat(np.log(model.emissionprob_[:, X[:, 0]].T)[None], 2, 0),
+    )
     assert np.allclose(logp2, ref_logp) and (states2 == ref_states).all()
 
 
@@ -58,7 +62,7 @@ def _random_lattice(rng, sizes, T, banded):
             comps.append(Component(n, A, init, final))
         else:
             At = np.log(rng.dirichlet(np.ones(n), size=(T, n)))
-            At[:, :, 0] = -np.inf if k == 0 else At[:, :, 0]     # some impossible moves
+            At[:, :, 0] = -np.inf if k == 0 else At[:, :, 0]  # some impossible moves
             comps.append(Component(n, lambda t0, t1, At=At: At[t0:t1], init, np.zeros(n)))
     factors = []
     axes_list = [(0,), (0, 1)] + ([(1, 2)] if len(sizes) > 2 else [])
@@ -70,8 +74,10 @@ def _random_lattice(rng, sizes, T, banded):
 
 def _path_score(comps, factors, path):
     T = path.shape[0]
-    s = sum(float(np.asarray(c.log_init)[path[0, k]]) + float(np.asarray(c.log_final)[path[-1, k]])
-            for k, c in enumerate(comps))
+    s = sum(
+        float(np.asarray(c.log_init)[path[0, k]]) + float(np.asarray(c.log_final)[path[-1, k]])
+        for k, c in enumerate(comps)
+    )
     for t in range(T):
         for f in factors:
             s += float(f.fn(t, t + 1)[0][tuple(path[t, a] for a in f.axes)])

@@ -47,7 +47,7 @@ def _umask() -> int:
     return mask
 
 
-_FILE_MODE = 0o666 & ~_umask()    # what open() would give a new file (mkstemp gives 0600)
+_FILE_MODE = 0o666 & ~_umask()  # what open() would give a new file (mkstemp gives 0600)
 
 
 def _remove_live() -> None:
@@ -97,8 +97,9 @@ def check_output(path: str | os.PathLike, *, force: bool = False) -> Path:
     return p
 
 
-def check_writable_folder(folder: str | os.PathLike, *,
-                          target: str | os.PathLike | None = None) -> Path:
+def check_writable_folder(
+    folder: str | os.PathLike, *, target: str | os.PathLike | None = None
+) -> Path:
     """Refuse a folder that cannot be made or written in; returns the Path.
 
     A folder that does not exist yet is fine when its nearest existing parent can be
@@ -162,8 +163,11 @@ class atomic_path:  # noqa: N801 - used like a function: ``with atomic_path(p) a
         try:
             self._made = _make_folders(parent)
             _remove_stale(self.path)
-            fd, tmp = tempfile.mkstemp(prefix=f".{self.path.name}.{os.getpid()}.",
-                                       suffix=".part" + self.path.suffix, dir=parent)
+            fd, tmp = tempfile.mkstemp(
+                prefix=f".{self.path.name}.{os.getpid()}.",
+                suffix=".part" + self.path.suffix,
+                dir=parent,
+            )
         except OSError as e:
             self.discard()
             raise InputError(f"{self.path}: cannot write there ({e.strerror or e})") from None
@@ -215,7 +219,7 @@ def _remove_stale(path: Path) -> None:
     """Remove temporary files of ``path`` whose writing process is gone."""
     head = f".{path.name}."
     for p in path.parent.glob(glob.escape(head) + "*.part*"):
-        pid = p.name[len(head):].split(".", 1)[0]
+        pid = p.name[len(head) :].split(".", 1)[0]
         if pid.isdigit() and not _running(int(pid)):
             try:
                 p.unlink()
@@ -228,7 +232,7 @@ def _running(pid: int) -> bool:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    except PermissionError:       # someone else's process
+    except PermissionError:  # someone else's process
         return True
     return True
 
@@ -259,7 +263,7 @@ def _move_new(tmp: Path, path: Path) -> None:
     except OSError as e:
         if e.errno not in (errno.EPERM, errno.ENOTSUP, errno.EXDEV, errno.EMLINK):
             raise
-        if path.exists():      # a file system without hard links: check, then rename
+        if path.exists():  # a file system without hard links: check, then rename
             raise InputError(f"{path}: already exists (use --force to overwrite)") from None
         os.replace(tmp, path)
         return
@@ -273,8 +277,9 @@ def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
     return Path(path)
 
 
-def write_json_atomic(path: str | os.PathLike, doc: Any, *, indent: int | None = 2,
-                      sort_keys: bool = False) -> Path:
+def write_json_atomic(
+    path: str | os.PathLike, doc: Any, *, indent: int | None = 2, sort_keys: bool = False
+) -> Path:
     """Write ``doc`` as JSON to ``path`` atomically; on any error nothing is left behind."""
     with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8") as f:
         json.dump(doc, f, indent=indent, sort_keys=sort_keys)
@@ -311,7 +316,7 @@ def locked(path: str | os.PathLike, *, on_wait=None) -> Iterator[None]:
             same = False
         if same:
             break
-        os.close(fd)      # the holder removed the file as we waited on it: take a new one
+        os.close(fd)  # the holder removed the file as we waited on it: take a new one
     _LIVE[str(lock)] = os.getpid()
     _install_signal_cleanup()
     try:
@@ -323,7 +328,7 @@ def locked(path: str | os.PathLike, *, on_wait=None) -> Iterator[None]:
         except OSError:
             pass
         os.close(fd)
-        for folder in reversed(made):     # folders made for a file that was never written
+        for folder in reversed(made):  # folders made for a file that was never written
             try:
                 folder.rmdir()
             except OSError:

@@ -35,8 +35,10 @@ def read_text(path: str | os.PathLike, what: str = "file") -> str:
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as e:
-        raise InputError(f"{path}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset "
-                         f"{e.start}), so not a {what}") from None
+        raise InputError(
+            f"{path}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset "
+            f"{e.start}), so not a {what}"
+        ) from None
 
 
 def parse_json(text: str, where: str, what: str = "document") -> Any:

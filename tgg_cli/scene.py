@@ -17,10 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 # --- table -------------------------------------------------------------------
-TABLE_TOP_Z = -0.15            # table surface height in the world frame [m]
+TABLE_TOP_Z = -0.15  # table surface height in the world frame [m]
 TABLE_CENTRE_XY = (0.80, 0.0)  # centre of the table top [m]
-TABLE_SIZE_XY = (0.80, 1.40)   # full extent along x and y [m]
-TABLE_THICKNESS = 0.04         # [m]
+TABLE_SIZE_XY = (0.80, 1.40)  # full extent along x and y [m]
+TABLE_THICKNESS = 0.04  # [m]
 
 # region of the table where corpus objects are placed (x range, y range) [m]
 WORKSPACE_X = (0.60, 0.95)
@@ -28,15 +28,15 @@ WORKSPACE_Y = (-0.38, 0.38)
 
 # --- bin (destination of "pack up") -------------------------------------------
 BIN_CENTRE = (0.62, 0.55, TABLE_TOP_Z)  # centre of the bin's floor, on the table [m]
-BIN_SIZE = (0.24, 0.24, 0.10)           # outer x, y extent and wall height [m]
-BIN_WALL = 0.01                         # wall thickness [m]
+BIN_SIZE = (0.24, 0.24, 0.10)  # outer x, y extent and wall height [m]
+BIN_WALL = 0.01  # wall thickness [m]
 
 # --- camera (where Baxter's head camera would be) -----------------------------
-CAMERA_POSITION = (0.15, 0.0, 0.75)             # optical centre in world [m]
-CAMERA_LOOK_AT = (0.78, 0.0, TABLE_TOP_Z)       # point on the table it looks at [m]
-CAMERA_WIDTH, CAMERA_HEIGHT = 320, 240          # default render size [px]
-CAMERA_HFOV_DEG = 60.0                          # horizontal field of view
-CAMERA_FPS = 15.0                               # frames per second
+CAMERA_POSITION = (0.15, 0.0, 0.75)  # optical centre in world [m]
+CAMERA_LOOK_AT = (0.78, 0.0, TABLE_TOP_Z)  # point on the table it looks at [m]
+CAMERA_WIDTH, CAMERA_HEIGHT = 320, 240  # default render size [px]
+CAMERA_HFOV_DEG = 60.0  # horizontal field of view
+CAMERA_FPS = 15.0  # frames per second
 
 
 @dataclass(frozen=True)
@@ -69,9 +69,9 @@ def camera_pose(position=CAMERA_POSITION, look_at=CAMERA_LOOK_AT) -> np.ndarray:
     z = np.asarray(look_at, float) - p
     z /= np.linalg.norm(z)
     up = np.array([0.0, 0.0, 1.0])
-    x = np.cross(z, up)          # image right = robot's right (-y) for a camera looking along +x
+    x = np.cross(z, up)  # image right = robot's right (-y) for a camera looking along +x
     x /= np.linalg.norm(x)
-    y = np.cross(z, x)           # image down
+    y = np.cross(z, x)  # image down
     T = np.eye(4)
     T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3] = x, y, z, p
     return T

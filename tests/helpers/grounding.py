@@ -16,7 +16,7 @@ class ScriptedTracker:
 
     events: list[tuple[str, str, float, float]] = field(default_factory=list)
     calls: list[tuple[float, float]] = field(default_factory=list)
-    relation_scale: float = 0.015     # [m], as the shipped tracker's
+    relation_scale: float = 0.015  # [m], as the shipped tracker's
 
     def ground_present(self, frames, predicates, world, unseen=()):
         return self.ground(frames, predicates, world, (frames[0].t, frames[-1].t))
@@ -44,8 +44,11 @@ class ScriptedTracker:
                     if p.name == "On" and p.args[0] == v:
                         good &= o.on == "table"
                     if p.name in EVENTS and p.args[-1] == v:
-                        hits = [e for e in self.events if e[0] == p.name and e[1] == o.id
-                                and e[2] >= t0 and e[3] <= t1]
+                        hits = [
+                            e
+                            for e in self.events
+                            if e[0] == p.name and e[1] == o.id and e[2] >= t0 and e[3] <= t1
+                        ]
                         good &= bool(hits)
                         if hits:
                             span = hits[0][2:]
@@ -61,10 +64,17 @@ class ScriptedTracker:
         scripted event of that name on an allowed object in the window, else -10."""
         ids = {o.id for o in world} if allowed is None else set(allowed)
         t0, t1 = window
-        return {e: (50.0 if any(s[0] == e and s[1] in ids and s[2] >= t0 - 1e-6
-                                and s[3] <= t1 + 1e-6 for s in self.events) else -10.0)
-                for e in events}
-
+        return {
+            e: (
+                50.0
+                if any(
+                    s[0] == e and s[1] in ids and s[2] >= t0 - 1e-6 and s[3] <= t1 + 1e-6
+                    for s in self.events
+                )
+                else -10.0
+            )
+            for e in events
+        }
 
 
 def scripted_frames(world=None, events=(), t_end=10.0, fps=15.0):
@@ -86,7 +96,16 @@ def scripted_frames(world=None, events=(), t_end=10.0, fps=15.0):
                 if oid == o.id and name in ("PickUp", "PutDown") and t0 < t < t1:
                     dz = 0.1
             x, y, z = o.position
-            dets.append(Detection((0, 0, 1, 1), {o.cls: 1.0}, {o.colour: 1.0}, {o.size: 1.0},
-                                  (x, y + dy, z + dz), o.extent, 1.0))
+            dets.append(
+                Detection(
+                    (0, 0, 1, 1),
+                    {o.cls: 1.0},
+                    {o.colour: 1.0},
+                    {o.size: 1.0},
+                    (x, y + dy, z + dz),
+                    o.extent,
+                    1.0,
+                )
+            )
         out.append(FrameDetections(t, dets))
     return out

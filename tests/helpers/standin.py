@@ -8,12 +8,36 @@ import re
 from tgg_cli.errors import ParseError
 from tgg_cli.language.forms import Clause, ParsedUtterance, Phrase, Predicate
 
-_VERBS = [("pick up", "PickUp"), ("lift", "PickUp"), ("grab", "PickUp"), ("point at", "Point"),
-          ("point to", "Point"), ("pack up", "PackUp"), ("put", "Place"), ("place", "Place")]
-_CLS = {"fruit": "Fruit", "cup": "Cup", "box": "Box", "can": "Can", "table": "Table",
-        "bin": "Bin", "fruits": "Fruit", "cups": "Cup", "boxes": "Box", "cans": "Can"}
-_ADJ = {"red": "Red", "green": "Green", "yellow": "Yellow", "small": "Small", "big": "Large",
-        "large": "Large"}
+_VERBS = [
+    ("pick up", "PickUp"),
+    ("lift", "PickUp"),
+    ("grab", "PickUp"),
+    ("point at", "Point"),
+    ("point to", "Point"),
+    ("pack up", "PackUp"),
+    ("put", "Place"),
+    ("place", "Place"),
+]
+_CLS = {
+    "fruit": "Fruit",
+    "cup": "Cup",
+    "box": "Box",
+    "can": "Can",
+    "table": "Table",
+    "bin": "Bin",
+    "fruits": "Fruit",
+    "cups": "Cup",
+    "boxes": "Box",
+    "cans": "Can",
+}
+_ADJ = {
+    "red": "Red",
+    "green": "Green",
+    "yellow": "Yellow",
+    "small": "Small",
+    "big": "Large",
+    "large": "Large",
+}
 _EVENTS = {"put down": "PutDown", "picked up": "PickUp", "slid": "Slide"}
 
 
@@ -63,7 +87,7 @@ def _np(text: str, vs: _Vars, preds: list[Predicate], plural: list[str]) -> Phra
         if words[i] in ("fruits", "cups", "boxes", "cans"):
             plural.append(v)
     head.append(words[i])
-    rest = " ".join(words[i + 1:])
+    rest = " ".join(words[i + 1 :])
     kids: list[Phrase] = []
     if rest.startswith("on "):
         sub = _np(rest[3:], vs, preds, plural)
@@ -83,10 +107,10 @@ def standin_parse(text: str) -> ParsedUtterance:
     t = text.lower().strip().rstrip(".")
     for verb, action in _VERBS:  # noqa: B007 (used after the break)
         if t.startswith(verb + " "):
-            rest = t[len(verb) + 1:]
+            rest = t[len(verb) + 1 :]
             break
         if verb.endswith(" up") and t.startswith(verb.split()[0] + " ") and t.endswith(" up"):
-            rest = t[len(verb.split()[0]) + 1:-3]
+            rest = t[len(verb.split()[0]) + 1 : -3]
             break
     else:
         raise ParseError(text)
@@ -100,7 +124,14 @@ def standin_parse(text: str) -> ParsedUtterance:
     target = _np(rest, vs, preds, plural)
     kids = [target] + ([Phrase("PP", ("on",), [dest_np])] if dest_np else [])
     tree = Phrase("VP", tuple(verb.split()), kids)
-    clause = Clause("imperative", preds, action=action, target=[target.var or ""],
-                    destination=dest_np.var if dest_np else None, plural=plural, tree=tree,
-                    text=text)
+    clause = Clause(
+        "imperative",
+        preds,
+        action=action,
+        target=[target.var or ""],
+        destination=dest_np.var if dest_np else None,
+        plural=plural,
+        tree=tree,
+        text=text,
+    )
     return ParsedUtterance(text, [clause])

@@ -36,8 +36,7 @@ out_console = Console()
 
 # C0 and C1 controls (tab and newline too: a message is one line), line and paragraph
 # separators, bidirectional overrides, and lone surrogates (not encodable)
-_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069"
-                          "\ud800-\udfff]")
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069\ud800-\udfff]")
 
 
 def printable(text: object) -> str:
@@ -52,14 +51,16 @@ def plain(text: object, style: str = "") -> Text:
 
 def error(msg: object) -> None:
     """``error: MSG`` on stderr, one line."""
-    err_console.print(Text.assemble(("error:", "bold red"), " ", printable(msg)),
-                      highlight=False, soft_wrap=True)
+    err_console.print(
+        Text.assemble(("error:", "bold red"), " ", printable(msg)), highlight=False, soft_wrap=True
+    )
 
 
 def warn(msg: object) -> None:
     """``warning: MSG`` on stderr, one line."""
-    err_console.print(Text.assemble(("warning:", "yellow"), " ", printable(msg)),
-                      highlight=False, soft_wrap=True)
+    err_console.print(
+        Text.assemble(("warning:", "yellow"), " ", printable(msg)), highlight=False, soft_wrap=True
+    )
 
 
 def note(msg: object) -> None:
@@ -101,7 +102,7 @@ def handle_errors(fn: F) -> F:
             note("interrupted")
             raise typer.Exit(130) from None
         except BaseException:
-            if native:           # a bug: show what the libraries said before the traceback
+            if native:  # a bug: show what the libraries said before the traceback
                 sys.stderr.write("\n".join(native) + "\n")
             raise
 
@@ -124,9 +125,13 @@ def native_stderr_folded(lines: list[str]) -> Iterator[None]:
     with tempfile.TemporaryFile() as caught:
         try:
             if python_stderr.fileno() == 2:
-                sys.stderr = open(os.dup(saved), "w", buffering=1,  # noqa: SIM115
-                                  encoding=getattr(python_stderr, "encoding", None) or "utf-8",
-                                  errors="backslashreplace")
+                sys.stderr = open(
+                    os.dup(saved),
+                    "w",
+                    buffering=1,  # noqa: SIM115
+                    encoding=getattr(python_stderr, "encoding", None) or "utf-8",
+                    errors="backslashreplace",
+                )
                 swapped = True
         except (OSError, ValueError, AttributeError):
             pass
@@ -147,15 +152,20 @@ def native_stderr_folded(lines: list[str]) -> Iterator[None]:
 class TggGroup(TyperGroup):
     """The root command: typer's usage errors as one line (not a boxed panel)."""
 
-    def main(self, args: Sequence[str] | None = None, prog_name: str | None = None,
-             complete_var: str | None = None, standalone_mode: bool = True,
-             **extra: Any) -> Any:
+    def main(
+        self,
+        args: Sequence[str] | None = None,
+        prog_name: str | None = None,
+        complete_var: str | None = None,
+        standalone_mode: bool = True,
+        **extra: Any,
+    ) -> Any:
         if not standalone_mode:
             return super().main(args, prog_name, complete_var, False, **extra)
         try:
             code = super().main(args, prog_name, complete_var, False, **extra)
         except ClickException as e:
-            if type(e).__name__ == "NoArgsIsHelpError":   # the help is the answer
+            if type(e).__name__ == "NoArgsIsHelpError":  # the help is the answer
                 e.show()
             else:
                 ctx = getattr(e, "ctx", None)
@@ -176,7 +186,7 @@ def print_json(doc: Any) -> None:
     text = json.dumps(doc, indent=2, ensure_ascii=not utf8, default=_default) + "\n"
     if hasattr(out, "buffer"):
         out.flush()
-        out.buffer.write(text.encode("utf-8", "backslashreplace"))   # lone surrogate: \udcff
+        out.buffer.write(text.encode("utf-8", "backslashreplace"))  # lone surrogate: \udcff
         out.buffer.flush()
     else:
         out.write(text)

@@ -29,23 +29,39 @@ class DetectorPath(StrEnum):
 
 @handle_errors
 def detect(
-    recording: Path = typer.Argument(..., exists=True, dir_okay=False, readable=True,
-                                     help="A tgg recording (.mcap)."),
+    recording: Path = typer.Argument(
+        ..., exists=True, dir_okay=False, readable=True, help="A tgg recording (.mcap)."
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
-    cache: bool = typer.Option(False, "--cache", help="Write the detections into a "
-                               "/perception/detections channel of a new recording."),
-    out: Path = typer.Option(None, "-o", "--out", help="With --cache: the new recording "
-                             "(default: REC.detections.mcap beside REC)."),
+    cache: bool = typer.Option(
+        False,
+        "--cache",
+        help="Write the detections into a /perception/detections channel of a new recording.",
+    ),
+    out: Path = typer.Option(
+        None,
+        "-o",
+        "--out",
+        help="With --cache: the new recording (default: REC.detections.mcap beside REC).",
+    ),
     force: bool = typer.Option(False, "--force", help="With --cache: overwrite OUT."),
-    model: Path = typer.Option(None, "--model", help="Corpus detector model (default: the "
-                               "shipped one); implies --detector corpus."),
-    path: DetectorPath = typer.Option(DetectorPath.auto, "--detector", help="Which detector: "
-                                      "'real' (geometry first, for real cameras), 'corpus' "
-                                      "(window search + SVMs trained on the rendered corpus) or "
-                                      "'auto': real for recordings made by `tgg ingest`, corpus "
-                                      "for rendered ones."),
-    fresh: bool = typer.Option(False, "--fresh", help="Detect again even when REC already "
-                               "carries a detections cache."),
+    model: Path = typer.Option(
+        None,
+        "--model",
+        help="Corpus detector model (default: the shipped one); implies --detector corpus.",
+    ),
+    path: DetectorPath = typer.Option(
+        DetectorPath.auto,
+        "--detector",
+        help="Which detector: "
+        "'real' (geometry first, for real cameras), 'corpus' "
+        "(window search + SVMs trained on the rendered corpus) or "
+        "'auto': real for recordings made by `tgg ingest`, corpus "
+        "for rendered ones.",
+    ),
+    fresh: bool = typer.Option(
+        False, "--fresh", help="Detect again even when REC already carries a detections cache."
+    ),
 ) -> None:
     """Detect the objects and the hand in every frame: class, colour, size, 3-D centre.
 
@@ -69,8 +85,10 @@ def detect(
         raise InputError("--model is the corpus detector's; it does not go with --detector real")
     dst = None
     if cache:
-        dst = check_output(out if out is not None else
-                           recording.with_name(recording.stem + ".detections.mcap"), force=force)
+        dst = check_output(
+            out if out is not None else recording.with_name(recording.stem + ".detections.mcap"),
+            force=force,
+        )
     rec = Recording(recording)
     chosen = model is not None or path != DetectorPath.auto
     det = None
@@ -87,17 +105,25 @@ def detect(
     old_level = logger.level
     logger.setLevel(logging.INFO)
     try:
-        frames = detect_recording(rec, det, progress=not json_out,
-                                  use_cache=not fresh and not chosen)
+        frames = detect_recording(
+            rec, det, progress=not json_out, use_cache=not fresh and not chosen
+        )
     finally:
         logger.removeHandler(handler)
         logger.setLevel(old_level)
     written = None
     if dst is not None:
         written = copy_with_detections(rec, dst, frames, force=force)
-    note("detector: " + ("the recording's detections cache" if det is None else
-                         "real-camera (geometry first)" if isinstance(det, RealDetector) else
-                         "corpus (window search + SVMs)"))
+    note(
+        "detector: "
+        + (
+            "the recording's detections cache"
+            if det is None
+            else "real-camera (geometry first)"
+            if isinstance(det, RealDetector)
+            else "corpus (window search + SVMs)"
+        )
+    )
     if json_out:
         doc = {"frames": [f.to_json() for f in frames]}
         if written is not None:

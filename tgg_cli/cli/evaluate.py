@@ -10,8 +10,9 @@ import typer
 
 from tgg_cli.cli._common import err_console, handle_errors, note, out_console, plain, print_json
 
-eval_app = typer.Typer(help="Evaluate the pipeline on the corpus (paper §4.2).",
-                       no_args_is_help=True)
+eval_app = typer.Typer(
+    help="Evaluate the pipeline on the corpus (paper §4.2).", no_args_is_help=True
+)
 
 
 class Executor(StrEnum):
@@ -24,19 +25,27 @@ class Executor(StrEnum):
 @handle_errors
 def corpus(
     corpus_dirs: list[Path] = typer.Argument(
-        None, help="Built corpus folders, each an evaluation set reported on its own line "
+        None,
+        help="Built corpus folders, each an evaluation set reported on its own line "
         "(default recordings/corpus/; e.g. also recordings/adversarial/, built with "
-        "`tgg corpus build --spec corpus/sets/adversarial.yaml -o recordings/adversarial`)."),
+        "`tgg corpus build --spec corpus/sets/adversarial.yaml -o recordings/adversarial`).",
+    ),
     workers: int = typer.Option(2, "--workers", "-j", min=1, help="Worker processes."),
     executor: Executor = typer.Option(Executor.process, help="Where episodes run."),
     address: str = typer.Option(None, help="Ray cluster HOST:PORT (with --executor ray)."),
-    simulate: bool = typer.Option(True, "--simulate/--no-simulate",
-                                  help="Simulate the plans of correctly grounded commands."),
+    simulate: bool = typer.Option(
+        True, "--simulate/--no-simulate", help="Simulate the plans of correctly grounded commands."
+    ),
     limit: int = typer.Option(None, min=1, help="Only the first N episodes."),
-    build: bool = typer.Option(True, "--build/--no-build",
-                               help="Build the corpus first when DIR has none."),
-    rrd: Path = typer.Option(None, "--rrd", help="Write a Rerun recording of the first "
-                             "failing episode (or the first episode) here.", dir_okay=False),
+    build: bool = typer.Option(
+        True, "--build/--no-build", help="Build the corpus first when DIR has none."
+    ),
+    rrd: Path = typer.Option(
+        None,
+        "--rrd",
+        help="Write a Rerun recording of the first failing episode (or the first episode) here.",
+        dir_okay=False,
+    ),
     force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --rrd file."),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document."),
 ) -> None:
@@ -58,22 +67,29 @@ def corpus(
         check_output(rrd, force=force)
     for d in corpus_dirs[1:]:
         if not (d / "index.json").exists():
-            raise InputError(f"{d}: no corpus here; build it with "
-                             f"`tgg corpus build --spec SPEC -o {d}`")
+            raise InputError(
+                f"{d}: no corpus here; build it with `tgg corpus build --spec SPEC -o {d}`"
+            )
     if not (corpus_dir / "index.json").exists():
         if not build:
-            raise InputError(f"{corpus_dir}: no corpus here; build it with "
-                             f"`tgg corpus build -o {corpus_dir}`")
+            raise InputError(
+                f"{corpus_dir}: no corpus here; build it with `tgg corpus build -o {corpus_dir}`"
+            )
         check_writable_folder(corpus_dir)
-        note(f"no corpus at {corpus_dir}: building it first "
-             f"(`tgg corpus build -o {corpus_dir}`)…")
+        note(f"no corpus at {corpus_dir}: building it first (`tgg corpus build -o {corpus_dir}`)…")
         from tgg_cli.corpus import build_corpus
 
         build_corpus(corpus_dir, workers=workers, progress=True)
 
-    with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(),
-                  TextColumn("{task.fields[acc]}"), TimeElapsedColumn(),
-                  console=err_console, transient=True) as bar:
+    with Progress(
+        TextColumn("[bold]eval"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[acc]}"),
+        TimeElapsedColumn(),
+        console=err_console,
+        transient=True,
+    ) as bar:
         task = bar.add_task("eval", total=None, acc="")
         seen = {"n": 0, "ok": 0}
 
@@ -86,9 +102,15 @@ def corpus(
 
         n = sum(min(len(episode_paths(d)), limit or 10**9) for d in corpus_dirs)
         bar.update(task, total=n)
-        report = evaluate_corpus(corpus_dirs, workers=workers, executor=executor.value,
-                                 address=address, simulate=simulate, limit=limit,
-                                 on_result=on_result)
+        report = evaluate_corpus(
+            corpus_dirs,
+            workers=workers,
+            executor=executor.value,
+            address=address,
+            simulate=simulate,
+            limit=limit,
+            on_result=on_result,
+        )
     doc = report.to_json()
     if rrd is not None:
         from tgg_cli.grounding import ground_recording
@@ -116,24 +138,38 @@ def print_report(doc: dict[str, Any]) -> None:
         t.add_column(c, justify="right" if c else "left")
     for k, label in (("all", "overall"), ("short", "short"), ("long", "long")):
         a = acc[k]
-        t.add_row(label, f"{a['correct']}/{a['n']}", f"{100 * a['accuracy']:.1f} %",
-                  f"{100 * a['ci95'][0]:.1f}–{100 * a['ci95'][1]:.1f} %",
-                  f"{100 * doc['paper'][k]:.1f} %")
+        t.add_row(
+            label,
+            f"{a['correct']}/{a['n']}",
+            f"{100 * a['accuracy']:.1f} %",
+            f"{100 * a['ci95'][0]:.1f}–{100 * a['ci95'][1]:.1f} %",
+            f"{100 * doc['paper'][k]:.1f} %",
+        )
     t.add_row("chance", "", f"{100 * doc['chance']:.1f} %", "", "3.7 %")
     if doc["plan_success"] is not None:
         s = doc["plan_success_detail"]
-        t.add_row("plan success", f"{s['correct']}/{s['n']}", f"{100 * s['accuracy']:.1f} %",
-                  f"{100 * s['ci95'][0]:.1f}–{100 * s['ci95'][1]:.1f} %", "")
+        t.add_row(
+            "plan success",
+            f"{s['correct']}/{s['n']}",
+            f"{100 * s['accuracy']:.1f} %",
+            f"{100 * s['ci95'][0]:.1f}–{100 * s['ci95'][1]:.1f} %",
+            "",
+        )
     out_console.print(t)
     st = Table(title="evaluation sets", title_justify="left")
     for c in ("set", "episodes", "accuracy", "well-posed", "refused_right", "wrong_actions"):
         st.add_column(c, justify="left" if c == "set" else "right")
     for name, s in doc["sets"].items():
-        st.add_row(plain(name or "corpus"), str(s["episodes"]), f"{100 * s['accuracy']:.1f} %",
-                   f"{100 * s['well_posed_accuracy']:.1f} % of {s['well_posed']}",
-                   "—" if s["refused_right"] is None else
-                   f"{100 * s['refused_right']:.1f} % of {s['ill_posed']}",
-                   str(s["wrong_actions"]))
+        st.add_row(
+            plain(name or "corpus"),
+            str(s["episodes"]),
+            f"{100 * s['accuracy']:.1f} %",
+            f"{100 * s['well_posed_accuracy']:.1f} % of {s['well_posed']}",
+            "—"
+            if s["refused_right"] is None
+            else f"{100 * s['refused_right']:.1f} % of {s['ill_posed']}",
+            str(s["wrong_actions"]),
+        )
     out_console.print(st)
     for title, key in (("per action", "per_action"), ("per construction", "per_construction")):
         tt = Table(title=title, title_justify="left")
@@ -148,17 +184,32 @@ def print_report(doc: dict[str, Any]) -> None:
         for c in ("episode", "stage", "utterance", "expected", "got", "detail"):
             ft.add_column(c, overflow="fold")
         for f in doc["failures"]:
-            exp = f"{f['expected']['action']} {','.join(f['expected']['targets'])}" \
-                if f.get("well_posed", True) else "refusal"
-            got = f"{f['got']['action']} {','.join(f['got']['targets'])}" \
-                if f["got"] and f["status"] == "ok" else f["status"]
-            got_cell = plain(f"{got} (wrong action)", "red") if f.get("wrong_action") \
-                else plain(got)
-            ft.add_row(plain(f["episode"]), plain(f["stage"]), plain(f["utterance"]), plain(exp),
-                       got_cell, plain(f["detail"] or f.get("message") or ""))
+            exp = (
+                f"{f['expected']['action']} {','.join(f['expected']['targets'])}"
+                if f.get("well_posed", True)
+                else "refusal"
+            )
+            got = (
+                f"{f['got']['action']} {','.join(f['got']['targets'])}"
+                if f["got"] and f["status"] == "ok"
+                else f["status"]
+            )
+            got_cell = (
+                plain(f"{got} (wrong action)", "red") if f.get("wrong_action") else plain(got)
+            )
+            ft.add_row(
+                plain(f["episode"]),
+                plain(f["stage"]),
+                plain(f["utterance"]),
+                plain(exp),
+                got_cell,
+                plain(f["detail"] or f.get("message") or ""),
+            )
         out_console.print(ft)
-    out_console.print(f"{doc['seconds']:.1f} s in all, {doc['seconds_per_episode']:.2f} s "
-                      "per episode (worker time)")
+    out_console.print(
+        f"{doc['seconds']:.1f} s in all, {doc['seconds_per_episode']:.2f} s "
+        "per episode (worker time)"
+    )
 
 
 def register(app: typer.Typer) -> None:

@@ -12,22 +12,45 @@ from tgg_cli.cli._common import err_console, handle_errors, note, out_console, p
 
 @handle_errors
 def ground(
-    recording: Path = typer.Argument(..., help="A recording (.mcap) with utterances and a "
-                                     "world model.", exists=True, dir_okay=False),
-    state: Path = typer.Option(None, "--state", help="Fact state K (JSON): loaded before the "
-                               "run when it exists, saved after it."),
+    recording: Path = typer.Argument(
+        ...,
+        help="A recording (.mcap) with utterances and a world model.",
+        exists=True,
+        dir_okay=False,
+    ),
+    state: Path = typer.Option(
+        None,
+        "--state",
+        help="Fact state K (JSON): loaded before the run when it exists, saved after it.",
+    ),
     json_out: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
-    plans: Path = typer.Option(None, "--plans", help="Write a PLAN.json per grounded command "
-                               "into this folder.", file_okay=False),
+    plans: Path = typer.Option(
+        None,
+        "--plans",
+        help="Write a PLAN.json per grounded command into this folder.",
+        file_okay=False,
+    ),
     beam: int = typer.Option(8, "--beam", min=1, help="DCG beam width."),
-    graph: bool = typer.Option(False, "--graph", help="With --json: include each command's "
-                               "DCG grounding graph."),
-    simulate: bool = typer.Option(False, "--simulate", help="Simulate each grounded command's "
-                                  "Baxter plan in MuJoCo (implies a plans folder)."),
-    rrd: Path = typer.Option(None, "--rrd", help="Write a Rerun recording of the run here "
-                             "(open it with `rerun OUT.rrd`).", dir_okay=False),
-    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --rrd file and "
-                               "the PLAN files of an earlier run in --plans."),
+    graph: bool = typer.Option(
+        False, "--graph", help="With --json: include each command's DCG grounding graph."
+    ),
+    simulate: bool = typer.Option(
+        False,
+        "--simulate",
+        help="Simulate each grounded command's Baxter plan in MuJoCo (implies a plans folder).",
+    ),
+    rrd: Path = typer.Option(
+        None,
+        "--rrd",
+        help="Write a Rerun recording of the run here (open it with `rerun OUT.rrd`).",
+        dir_okay=False,
+    ),
+    force: bool = typer.Option(
+        False,
+        "--force",
+        "-f",
+        help="Overwrite the --rrd file and the PLAN files of an earlier run in --plans.",
+    ),
 ) -> None:
     """Ground every utterance in what was seen and said before it, in time order.
 
@@ -39,21 +62,27 @@ def ground(
     from tgg_cli.knowledge import FactState
 
     if state is not None:
-        check_output(state, force=True)       # read if it exists, then replaced
+        check_output(state, force=True)  # read if it exists, then replaced
     if rrd is not None:
         check_output(rrd, force=force)
     if plans is not None:
         check_writable_folder(plans)
         earlier = sorted(plans.glob("PLAN_*.json")) if plans.is_dir() else []
         if earlier and not force:
-            raise InputError(f"{plans}: holds the plans of an earlier run ({earlier[0].name}, "
-                             f"...); use --force to overwrite them")
-    with locked(state, on_wait=lambda: note(f"waiting for another run that uses {state}")) \
-            if state is not None else contextlib.nullcontext():
+            raise InputError(
+                f"{plans}: holds the plans of an earlier run ({earlier[0].name}, "
+                f"...); use --force to overwrite them"
+            )
+    with (
+        locked(state, on_wait=lambda: note(f"waiting for another run that uses {state}"))
+        if state is not None
+        else contextlib.nullcontext()
+    ):
         k = FactState.load(state) if state is not None and state.exists() else FactState()
         k0 = k.copy()
-        report = ground_recording(recording, state=k, beam=beam,
-                                  plan=plans is not None or simulate or rrd is not None)
+        report = ground_recording(
+            recording, state=k, beam=beam, plan=plans is not None or simulate or rrd is not None
+        )
         if state is not None:
             k.save(state)
             note(f"saved fact state to {state}")
@@ -68,8 +97,12 @@ def ground(
     if json_out:
         doc = report.to_json(graph=graph)
         for i, r in sims.items():
-            doc["steps"][i]["simulation"] = {"success": r.success, "checks": r.checks,
-                                             "ik_error_m": r.ik_error_m, "message": r.message}
+            doc["steps"][i]["simulation"] = {
+                "success": r.success,
+                "checks": r.checks,
+                "ik_error_m": r.ik_error_m,
+                "message": r.message,
+            }
         print_json(doc)
         return
     print_grounding_table(report, recording.name, sims)
@@ -85,11 +118,15 @@ def simulate_steps(report) -> dict:
             res = run_sim(s.plan)
             out[i] = res
             style = "green" if res.success else "red"
-            err_console.print(plain(f"simulated {s.action} {', '.join(s.targets)}: ")
-                              + plain(res.message, style), highlight=False)
+            err_console.print(
+                plain(f"simulated {s.action} {', '.join(s.targets)}: ") + plain(res.message, style),
+                highlight=False,
+            )
         elif s.plan_error:
-            err_console.print(plain("no plan", "red") + plain(f" for {s.utterance!r}: "
-                                                              f"{s.plan_error}"), highlight=False)
+            err_console.print(
+                plain("no plan", "red") + plain(f" for {s.utterance!r}: {s.plan_error}"),
+                highlight=False,
+            )
     return out
 
 
@@ -112,26 +149,45 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
             if s.question:
                 what = s.question
             elif s.status != "ok" and s.message:
-                what = s.message       # a refusal: its reason
+                what = s.message  # a refusal: its reason
         elif s.facts:
             what = "; ".join(
                 f"{'¬' if f['negated'] else ''}{f['fact']}: "
-                + ", ".join(o for o, p in sorted(f["referent"].items(), key=lambda kv: -kv[1])[:3]
-                            if p >= 0.05) for f in s.facts)
+                + ", ".join(
+                    o
+                    for o, p in sorted(f["referent"].items(), key=lambda kv: -kv[1])[:3]
+                    if p >= 0.05
+                )
+                for f in s.facts
+            )
         elif s.pending:
             what = "pending: waits for the event"
         else:
             what = s.message or ""
         conf = f"{s.confidence:.2f}" if s.confidence is not None else ""
-        ev = f"{s.evidence['t0']:.1f}-{s.evidence['t1']:.1f} {s.evidence['source']}" \
-            if s.evidence and s.evidence.get("t0") is not None else ""
+        ev = (
+            f"{s.evidence['t0']:.1f}-{s.evidence['t1']:.1f} {s.evidence['source']}"
+            if s.evidence and s.evidence.get("t0") is not None
+            else ""
+        )
         style = {"ok": "green", "ambiguous": "yellow"}.get(s.status, "red")
-        row = [plain(f"{s.t:.1f}"), plain(s.utterance), plain(s.status, style), plain(what),
-               plain(conf), plain(ev)]
+        row = [
+            plain(f"{s.t:.1f}"),
+            plain(s.utterance),
+            plain(s.status, style),
+            plain(what),
+            plain(conf),
+            plain(ev),
+        ]
         if sims:
             r = sims.get(i)
-            row.append(plain("") if r is None else plain("success", "green") if r.success
-                       else plain("failed", "red") + plain(f" {r.message}"))
+            row.append(
+                plain("")
+                if r is None
+                else plain("success", "green")
+                if r.success
+                else plain("failed", "red") + plain(f" {r.message}")
+            )
         table.add_row(*row)
     out_console.print(table)
     if report.facts:
@@ -139,8 +195,12 @@ def print_grounding_table(report, name: str, sims: dict | None = None) -> None:
         facts.add_column("fact")
         facts.add_column("objects")
         for f, t in report.facts.items():
-            facts.add_row(plain(f), plain(", ".join(f"{o} {b:.2f}" for o, b in
-                                                    sorted(t.items(), key=lambda kv: -kv[1]))))
+            facts.add_row(
+                plain(f),
+                plain(
+                    ", ".join(f"{o} {b:.2f}" for o, b in sorted(t.items(), key=lambda kv: -kv[1]))
+                ),
+            )
         out_console.print(facts)
 
 

@@ -27,48 +27,83 @@ class TranscriptFormat(StrEnum):
 
 
 def ingest_command(
-    source: Path = typer.Argument(None, help="TUM RGB-D folder, video file, ROS 1 .bag, ROS 2 "
-                                  "bag (.mcap file or folder), or a folder with rgb/ (or "
-                                  "color/) and depth/ image folders."),
+    source: Path = typer.Argument(
+        None,
+        help="TUM RGB-D folder, video file, ROS 1 .bag, ROS 2 "
+        "bag (.mcap file or folder), or a folder with rgb/ (or "
+        "color/) and depth/ image folders.",
+    ),
     out: Path = typer.Option(..., "-o", "--out", help="The recording to write (.mcap)."),
     fmt: SourceFormat = typer.Option(None, "--format", help="Kind of SOURCE (default: detect)."),
     color: Path = typer.Option(None, "--color", help="Folder of colour images."),
     depth: Path = typer.Option(None, "--depth", help="Folder of 16-bit depth images."),
-    fps: float = typer.Option(None, "--fps", help="Frame rate, when file names or the video "
-                              "carry no times."),
-    depth_scale: float = typer.Option(None, "--depth-scale", help="Depth image units per metre "
-                                      "(default: 5000 for TUM, 1000 = millimetres otherwise)."),
+    fps: float = typer.Option(
+        None, "--fps", help="Frame rate, when file names or the video carry no times."
+    ),
+    depth_scale: float = typer.Option(
+        None,
+        "--depth-scale",
+        help="Depth image units per metre (default: 5000 for TUM, 1000 = millimetres otherwise).",
+    ),
     color_topic: str = typer.Option(None, "--color-topic", help="ROS colour image topic."),
     depth_topic: str = typer.Option(None, "--depth-topic", help="ROS depth image topic."),
-    sync_tolerance: float = typer.Option(None, "--sync-tolerance", help="Pair colour and "
-                                         "depth captured at most this many seconds apart "
-                                         "(default 0.05 for bags, 0.02 for image folders)."),
-    utterances: Path = typer.Option(None, "--utterances", "-u", help="Transcript: SRT, WebVTT, "
-                                    "JSONL ({\"t\", \"text\", \"speaker\"}) or 'SECONDS TEXT' lines."),
-    transcript_format: TranscriptFormat = typer.Option(None, "--transcript-format",
-                                                       help="Transcript format (default: detect)."),
+    sync_tolerance: float = typer.Option(
+        None,
+        "--sync-tolerance",
+        help="Pair colour and "
+        "depth captured at most this many seconds apart "
+        "(default 0.05 for bags, 0.02 for image folders).",
+    ),
+    utterances: Path = typer.Option(
+        None,
+        "--utterances",
+        "-u",
+        help='Transcript: SRT, WebVTT, JSONL ({"t", "text", "speaker"}) or \'SECONDS TEXT\' lines.',
+    ),
+    transcript_format: TranscriptFormat = typer.Option(
+        None, "--transcript-format", help="Transcript format (default: detect)."
+    ),
     say: list[str] = typer.Option(None, "--say", help="An utterance 'SECONDS:TEXT' (repeatable)."),
-    intrinsics: str = typer.Option(None, "--intrinsics", help="fx,fy,cx,cy or a ROS "
-                                   "camera_info YAML file."),
-    camera_pose: str = typer.Option(None, "--extrinsics", "--camera-pose", help="A known "
-                                    "camera pose: world_from_camera as 16 row-major numbers or "
-                                    "a JSON/YAML 4x4, in the robot's base frame (default: "
-                                    "derived from the table in the first frame's depth)."),
-    robot_pose: str = typer.Option(None, "--robot-pose", help="X,Y,YAW: the robot's base in "
-                                   "the frame derived from the table (origin at the middle of "
-                                   "the visible table, x along the view) [m, m, deg]; default: "
-                                   "0.40 m behind the table's near edge, facing along the "
-                                   "view."),
-    objects: Path = typer.Option(None, "--objects", help="JSON list of world objects (id, class, "
-                                 "position, ..., optional name) with their initial poses."),
+    intrinsics: str = typer.Option(
+        None, "--intrinsics", help="fx,fy,cx,cy or a ROS camera_info YAML file."
+    ),
+    camera_pose: str = typer.Option(
+        None,
+        "--extrinsics",
+        "--camera-pose",
+        help="A known "
+        "camera pose: world_from_camera as 16 row-major numbers or "
+        "a JSON/YAML 4x4, in the robot's base frame (default: "
+        "derived from the table in the first frame's depth).",
+    ),
+    robot_pose: str = typer.Option(
+        None,
+        "--robot-pose",
+        help="X,Y,YAW: the robot's base in "
+        "the frame derived from the table (origin at the middle of "
+        "the visible table, x along the view) [m, m, deg]; default: "
+        "0.40 m behind the table's near edge, facing along the "
+        "view.",
+    ),
+    objects: Path = typer.Option(
+        None,
+        "--objects",
+        help="JSON list of world objects (id, class, "
+        "position, ..., optional name) with their initial poses.",
+    ),
     png: bool = typer.Option(False, "--png", help="Store colour losslessly (PNG, not JPEG)."),
     jpeg_quality: int = typer.Option(90, "--jpeg-quality", min=1, max=100, help="JPEG quality."),
     force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
-    skip_bad: bool = typer.Option(False, "--skip-bad", help="Skip unreadable frames with a "
-                                  "warning instead of stopping."),
+    skip_bad: bool = typer.Option(
+        False, "--skip-bad", help="Skip unreadable frames with a warning instead of stopping."
+    ),
     max_frames: int = typer.Option(None, "--max-frames", help="Stop after N frames."),
-    workers: int = typer.Option(1, "--workers", min=1, help="Threads decoding source images "
-                                "ahead of the writer (same output for any number)."),
+    workers: int = typer.Option(
+        1,
+        "--workers",
+        min=1,
+        help="Threads decoding source images ahead of the writer (same output for any number).",
+    ),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as one JSON document."),
 ) -> None:
     """Turn RGB-D frames and a transcript into a tgg recording (MCAP).
@@ -89,26 +124,46 @@ def ingest_command(
     from tgg_cli.recording.ingest import IngestConfig, ingest
 
     cfg = IngestConfig(
-        fmt=fmt.value if fmt else None, color_dir=color, depth_dir=depth, fps=fps,
-        depth_scale=depth_scale, color_topic=color_topic, depth_topic=depth_topic,
+        fmt=fmt.value if fmt else None,
+        color_dir=color,
+        depth_dir=depth,
+        fps=fps,
+        depth_scale=depth_scale,
+        color_topic=color_topic,
+        depth_topic=depth_topic,
         utterances=utterances,
         transcript_format=transcript_format.value if transcript_format else None,
-        say=list(say or []), intrinsics=intrinsics, camera_pose=camera_pose,
+        say=list(say or []),
+        intrinsics=intrinsics,
+        camera_pose=camera_pose,
         robot_pose=parse_robot_pose(robot_pose) if robot_pose is not None else None,
-        sync_tolerance=sync_tolerance, objects=objects,
-        png=png, jpeg_quality=jpeg_quality, force=force, skip_bad=skip_bad,
-        max_frames=max_frames, workers=workers)
-    columns = (TextColumn("ingest"), BarColumn(), MofNCompleteColumn(), TextColumn("frames"),
-               TimeRemainingColumn())
-    with Progress(*columns, console=err_console, transient=True,
-                  disable=not err_console.is_terminal) as bar:
+        sync_tolerance=sync_tolerance,
+        objects=objects,
+        png=png,
+        jpeg_quality=jpeg_quality,
+        force=force,
+        skip_bad=skip_bad,
+        max_frames=max_frames,
+        workers=workers,
+    )
+    columns = (
+        TextColumn("ingest"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("frames"),
+        TimeRemainingColumn(),
+    )
+    with Progress(
+        *columns, console=err_console, transient=True, disable=not err_console.is_terminal
+    ) as bar:
         task = bar.add_task("ingest", total=None)
 
         def progress(done: int, total: int | None) -> None:
             bar.update(task, completed=done, total=total)
 
-        summary = ingest(source, out, cfg, progress=progress, warn=warn,
-                         pose_from_table=derived_camera_pose)
+        summary = ingest(
+            source, out, cfg, progress=progress, warn=warn, pose_from_table=derived_camera_pose
+        )
     if as_json:
         print_json(summary)
     else:
@@ -136,7 +191,8 @@ def info_command(
         detail = f" ({s['error']})" if s["error"] else ""
         raise RecordingError(
             f"{e}{detail}; could still read {s['frames']} frames ({s['duration_s']:.2f} s), "
-            f"{n_utt} utterance(s); messages: {counts}") from None
+            f"{n_utt} utterance(s); messages: {counts}"
+        ) from None
     if as_json:
         print_json(summary)
     else:
@@ -163,22 +219,31 @@ def render_summary(s: dict[str, Any], title: str) -> None:
     head.add_row("frames", plain(frames))
     k = s.get("calibration")
     if k:
-        head.add_row("intrinsics", f"fx {k['fx']:.1f}  fy {k['fy']:.1f}  cx {k['cx']:.1f}  "
-                                   f"cy {k['cy']:.1f}")
+        head.add_row(
+            "intrinsics", f"fx {k['fx']:.1f}  fy {k['fy']:.1f}  cx {k['cx']:.1f}  cy {k['cy']:.1f}"
+        )
     scene = s.get("scene") or {}
-    pose_from = {"table": "derived from the table", "given": "given (--extrinsics)",
-                 "default": "the scene's default (no table found)"}.get(scene.get("camera_pose"))
+    pose_from = {
+        "table": "derived from the table",
+        "given": "given (--extrinsics)",
+        "default": "the scene's default (no table found)",
+    }.get(scene.get("camera_pose"))
     if pose_from:
         if scene.get("camera_pose") == "table":
             pose_from += f"; robot base at {scene.get('robot_pose', '?')} (x, y, yaw) in its frame"
         head.add_row("camera pose", pose_from)
     if scene.get("frames"):
-        head.add_row("frames from", "a camera (real-camera detector)" if scene["frames"] ==
-                     "camera" else scene["frames"])
+        head.add_row(
+            "frames from",
+            "a camera (real-camera detector)" if scene["frames"] == "camera" else scene["frames"],
+        )
     if s.get("depth_offset_ms"):
         o = s["depth_offset_ms"]
-        head.add_row("depth paired", f"{o['frames']} frames, depth at most {o['max']:.0f} ms "
-                                     f"from colour (median {o['median']:.0f} ms)")
+        head.add_row(
+            "depth paired",
+            f"{o['frames']} frames, depth at most {o['max']:.0f} ms "
+            f"from colour (median {o['median']:.0f} ms)",
+        )
     if "elapsed_s" in s:
         rate = f"  ({s['ingest_fps']} frames/s)" if s.get("ingest_fps") else ""
         head.add_row("took", f"{s['elapsed_s']:.2f} s{rate}")
@@ -212,12 +277,19 @@ def render_summary(s: dict[str, Any], title: str) -> None:
         ot = Table(title="world objects", title_justify="left", box=None, pad_edge=False)
         named = any(o.get("name") for o in objs)
         for col in ("id", "class", "colour", "size", "position [m]", "on") + (
-                ("name",) if named else ()):
+            ("name",) if named else ()
+        ):
             ot.add_column(col)
         for o in objs[:12]:
             pos = ", ".join(f"{v:.2f}" for v in o["position"])
-            row = [o["id"], o["class"], o.get("colour") or "-", o.get("size") or "-", pos,
-                   o.get("on") or "-"] + ([o.get("name") or "-"] if named else [])
+            row = [
+                o["id"],
+                o["class"],
+                o.get("colour") or "-",
+                o.get("size") or "-",
+                pos,
+                o.get("on") or "-",
+            ] + ([o.get("name") or "-"] if named else [])
             ot.add_row(*(plain(v) for v in row))
         out_console.print(ot)
 

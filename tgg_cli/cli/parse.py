@@ -23,7 +23,7 @@ def parse_command(
 
     try:
         text.encode("utf-8")
-    except UnicodeEncodeError as e:    # bytes that are not UTF-8 reach Python as surrogates
+    except UnicodeEncodeError as e:  # bytes that are not UTF-8 reach Python as surrogates
         raise InputError(f"TEXT {printable(text)!r} is not UTF-8 (position {e.start})") from None
     parsed = parse(text)
     if parsed.dropped:
@@ -32,8 +32,9 @@ def parse_command(
         print_json(parsed.to_json())
         return
     for i, clause in enumerate(parsed.clauses, 1):
-        out_console.print(plain(f"{i}. {clause.mood}", "bold") + plain(f": {clause.text}"),
-                          highlight=False)
+        out_console.print(
+            plain(f"{i}. {clause.mood}", "bold") + plain(f": {clause.text}"), highlight=False
+        )
         out_console.print(plain(f"   {clause.logical_form}"), highlight=False)
         if clause.mood == "imperative":
             line = f"   action {clause.action}, target {', '.join(clause.target)}"
@@ -41,8 +42,9 @@ def parse_command(
                 line += f", destination {clause.destination}"
             out_console.print(plain(line), highlight=False)
         if clause.asserts:
-            out_console.print(plain("   asserts " + ", ".join(str(a) for a in clause.asserts)),
-                              highlight=False)
+            out_console.print(
+                plain("   asserts " + ", ".join(str(a) for a in clause.asserts)), highlight=False
+            )
         tenses = {p.tense for p in clause.predicates if p.tense}
         if tenses:
             out_console.print(plain("   tense " + ", ".join(sorted(tenses))), highlight=False)

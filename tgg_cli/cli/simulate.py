@@ -25,19 +25,30 @@ def register(app: typer.Typer) -> None:
 
 @handle_errors
 def simulate_command(
-    source: Path | None = typer.Argument(None, metavar="PLAN.json|REC.mcap",
-                                         help="PLAN.json, or a recording (.mcap) whose "
-                                         "annotated commands are planned and simulated."),
+    source: Path | None = typer.Argument(
+        None,
+        metavar="PLAN.json|REC.mcap",
+        help="PLAN.json, or a recording (.mcap) whose "
+        "annotated commands are planned and simulated.",
+    ),
     as_json: bool = typer.Option(False, "--json", help="Print one JSON document on stdout."),
-    video: Path | None = typer.Option(None, "--video", help="Write an .mp4 of the simulation "
-                                      "(offscreen, MUJOCO_GL=egl)."),
-    example: Action | None = typer.Option(None, "--example", help="Print a valid PLAN.json "
-                                          "for ACTION in a small example scene, and exit."),
-    rrd: Path | None = typer.Option(None, "--rrd", help="Write a Rerun recording of the "
-                                    "simulation (open it with `rerun OUT.rrd`).",
-                                    dir_okay=False),
-    force: bool = typer.Option(False, "--force", "-f", help="Overwrite the --video and --rrd "
-                               "files."),
+    video: Path | None = typer.Option(
+        None, "--video", help="Write an .mp4 of the simulation (offscreen, MUJOCO_GL=egl)."
+    ),
+    example: Action | None = typer.Option(
+        None,
+        "--example",
+        help="Print a valid PLAN.json for ACTION in a small example scene, and exit.",
+    ),
+    rrd: Path | None = typer.Option(
+        None,
+        "--rrd",
+        help="Write a Rerun recording of the simulation (open it with `rerun OUT.rrd`).",
+        dir_okay=False,
+    ),
+    force: bool = typer.Option(
+        False, "--force", "-f", help="Overwrite the --video and --rrd files."
+    ),
 ) -> None:
     """Plan and simulate a Baxter action: exit 0 when it succeeded, 1 when it ran and
     failed (or the target is out of reach), 2 for bad input."""
@@ -61,11 +72,14 @@ def simulate_command(
     try:
         runs = _load(source)
     except PlanningError as e:
-        _report([{"success": False, "checks": {}, "ik_error_m": None, "message": str(e)}],
-                as_json)
+        _report([{"success": False, "checks": {}, "ik_error_m": None, "message": str(e)}], as_json)
         raise typer.Exit(1) from None
-    videos = [video if video is None or len(runs) == 1 else
-              video.with_name(f"{video.stem}_{i}{video.suffix}") for i in range(len(runs))]
+    videos = [
+        video
+        if video is None or len(runs) == 1
+        else video.with_name(f"{video.stem}_{i}{video.suffix}")
+        for i in range(len(runs))
+    ]
     for v in videos:
         if v is not None:
             check_output(v, force=force)
@@ -73,13 +87,22 @@ def simulate_command(
     simulated = []
     for i, (label, plan) in enumerate(runs):
         if isinstance(plan, PlanningError):
-            results.append({"command": label, "success": False, "checks": {},
-                            "ik_error_m": None, "message": str(plan)})
+            results.append(
+                {
+                    "command": label,
+                    "success": False,
+                    "checks": {},
+                    "ik_error_m": None,
+                    "message": str(plan),
+                }
+            )
             continue
         from tgg_cli.planning import simulate
 
-        note(f"simulating {plan.action} {', '.join(t.id for t in plan.targets)} "
-             f"({plan.arm} arm, {plan.duration:.1f} s)")
+        note(
+            f"simulating {plan.action} {', '.join(t.id for t in plan.targets)} "
+            f"({plan.arm} arm, {plan.duration:.1f} s)"
+        )
         res = simulate(plan, video=videos[i])
         simulated.append((plan, res))
         doc = res.to_json()
@@ -134,14 +157,28 @@ def _report(results: list[dict], as_json: bool, recording: bool = False) -> None
     if as_json:
         if len(results) == 1 and not recording:
             r = results[0]
-            print_json({"success": r["success"], "checks": r["checks"],
-                        "ik_error_m": r["ik_error_m"], "message": r["message"]})
+            print_json(
+                {
+                    "success": r["success"],
+                    "checks": r["checks"],
+                    "ik_error_m": r["ik_error_m"],
+                    "message": r["message"],
+                }
+            )
         else:
             iks = [r["ik_error_m"] for r in results if r["ik_error_m"] is not None]
-            print_json({"success": all(r["success"] for r in results),
-                        "checks": results[0]["checks"] if len(results) == 1 else
-                        {f"{i}:{k}": v for i, r in enumerate(results) for k, v in r["checks"].items()},
-                        "ik_error_m": max(iks) if iks else None, "commands": results})
+            print_json(
+                {
+                    "success": all(r["success"] for r in results),
+                    "checks": results[0]["checks"]
+                    if len(results) == 1
+                    else {
+                        f"{i}:{k}": v for i, r in enumerate(results) for k, v in r["checks"].items()
+                    },
+                    "ik_error_m": max(iks) if iks else None,
+                    "commands": results,
+                }
+            )
         return
     from rich.table import Table
 
@@ -153,8 +190,11 @@ def _report(results: list[dict], as_json: bool, recording: bool = False) -> None
             table.add_column("check")
             table.add_column("value", justify="right")
             for k, v in r["checks"].items():
-                val = (plain("yes", "green") if v else plain("no", "red")) \
-                    if isinstance(v, bool) else plain(f"{v:.4f}")
+                val = (
+                    (plain("yes", "green") if v else plain("no", "red"))
+                    if isinstance(v, bool)
+                    else plain(f"{v:.4f}")
+                )
                 table.add_row(plain(k), val)
             out_console.print(table)
         colour = "green" if r["success"] else "red"

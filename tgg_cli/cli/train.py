@@ -8,8 +8,11 @@ import typer
 
 from tgg_cli.cli._common import handle_errors, note
 
-train_app = typer.Typer(help="Train the detector, the sentence tracker or the DCG; the "
-                        "parameters are written into tgg_cli/models/.", no_args_is_help=True)
+train_app = typer.Typer(
+    help="Train the detector, the sentence tracker or the DCG; the "
+    "parameters are written into tgg_cli/models/.",
+    no_args_is_help=True,
+)
 
 DEFAULT_CORPUS = Path("recordings/corpus")
 
@@ -18,9 +21,11 @@ DEFAULT_CORPUS = Path("recordings/corpus")
 @handle_errors
 def detector(
     corpus_dirs: list[Path] | None = typer.Argument(
-        None, help="Built corpora (tgg corpus build); default: recordings/corpus and "
-                   "recordings/detector-cans, the can scenes, built from "
-                   "corpus/detector/cans.yaml if missing."),
+        None,
+        help="Built corpora (tgg corpus build); default: recordings/corpus and "
+        "recordings/detector-cans, the can scenes, built from "
+        "corpus/detector/cans.yaml if missing.",
+    ),
     out: Path = typer.Option(None, "-o", "--out", help="Model file (default: the shipped one)."),
     seed: int = typer.Option(0, help="Random seed."),
     force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
@@ -38,8 +43,10 @@ def detector(
     if not corpus_dirs:
         cans = DEFAULT_CORPUS_DIRS[1]
         if not (cans / "index.json").is_file():
-            note(f"{cans} is missing: building the detector's can scenes from {CANS_SPEC} "
-                 f"first (under a minute)")
+            note(
+                f"{cans} is missing: building the detector's can scenes from {CANS_SPEC} "
+                f"first (under a minute)"
+            )
             ensure_can_scenes(cans)
         corpus_dirs = list(DEFAULT_CORPUS_DIRS)
     note("training the detector on " + ", ".join(map(str, corpus_dirs)))
@@ -51,7 +58,9 @@ def detector(
 @handle_errors
 def tracker(
     corpus_dir: Path = typer.Argument(DEFAULT_CORPUS, help="A built corpus (tgg corpus build)."),
-    out: Path = typer.Option(None, "-o", "--out", help="Parameter file (default: the shipped one)."),
+    out: Path = typer.Option(
+        None, "-o", "--out", help="Parameter file (default: the shipped one)."
+    ),
     seed: int = typer.Option(0, help="Random seed."),
     force: bool = typer.Option(False, "--force", "-f", help="Overwrite OUT if it exists."),
 ) -> None:

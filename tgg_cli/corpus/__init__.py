@@ -24,5 +24,16 @@ from tgg_cli.corpus.build import (  # noqa: E402
 from tgg_cli.corpus.labels import Labels  # noqa: E402
 from tgg_cli.corpus.spec import EpisodeSpec, load_spec  # noqa: E402
 
-__all__ = ["DEFAULT_DIR", "EpisodeSpec", "Labels", "build_corpus", "check_corpus", "dry_run",
-           "export_spec", "load_index", "load_labels", "load_spec", "plan"]
+__all__ = [
+    "DEFAULT_DIR",
+    "EpisodeSpec",
+    "Labels",
+    "build_corpus",
+    "check_corpus",
+    "dry_run",
+    "export_spec",
+    "load_index",
+    "load_labels",
+    "load_spec",
+    "plan",
+]

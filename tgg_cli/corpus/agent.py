@@ -34,7 +34,7 @@ from tgg_cli.corpus.world import HAND_SIZE
 
 CLIP_SECONDS = 3.0
 ACTIONS = ("pick-up", "put-down", "slide", "move-toward", "move-away-from")
-REST_X = 1.50          # where the hand waits, out of the camera's view [m]
+REST_X = 1.50  # where the hand waits, out of the camera's view [m]
 REST_Z = 0.28
 
 
@@ -51,7 +51,7 @@ class HandScript:
     object: str | None = None
     grasp_t: float | None = None
     release_t: float | None = None
-    side: float = 1.0            # +1 the hand comes from the robot's left (+y), -1 right
+    side: float = 1.0  # +1 the hand comes from the robot's left (+y), -1 right
 
     def position(self, t: float) -> np.ndarray:
         """Hand position (3,) at time ``t``."""
@@ -61,7 +61,7 @@ class HandScript:
         for (t0, p0), (t1, p1) in zip(ks[:-1], ks[1:], strict=True):
             if t <= t1:
                 s = (t - t0) / max(t1 - t0, 1e-9)
-                s = s * s * s * (10 - 15 * s + 6 * s * s)   # minimum jerk
+                s = s * s * s * (10 - 15 * s + 6 * s * s)  # minimum jerk
                 return p0 + (p1 - p0) * s
         return ks[-1][1].copy()
 
@@ -71,9 +71,16 @@ def grasp_height(top_z: float) -> float:
     return top_z + HAND_SIZE[2] / 2 + 0.004
 
 
-def script_action(action: str, *, obj_id: str, obj_pos: np.ndarray, obj_half_height: float,
-                  dest: np.ndarray | None, rng: np.random.Generator,
-                  hand_start: np.ndarray | None = None) -> HandScript:
+def script_action(
+    action: str,
+    *,
+    obj_id: str,
+    obj_pos: np.ndarray,
+    obj_half_height: float,
+    dest: np.ndarray | None,
+    rng: np.random.Generator,
+    hand_start: np.ndarray | None = None,
+) -> HandScript:
     """Hand keyframes for one action on one object.
 
     obj_pos : (3,) object bbox centre now [m] (for put-down: where it is held).
@@ -91,7 +98,7 @@ def script_action(action: str, *, obj_id: str, obj_pos: np.ndarray, obj_half_hei
     grip = np.array([obj_pos[0], obj_pos[1], grasp_height(top)])
     hand_off = grip - obj_pos
 
-    def via_of(a: np.ndarray, b: np.ndarray) -> np.ndarray:   # a bulge in the reaching path
+    def via_of(a: np.ndarray, b: np.ndarray) -> np.ndarray:  # a bulge in the reaching path
         return (a + b) / 2 + np.array([0.0, side * rng.uniform(0.0, 0.06), rng.uniform(0.06, 0.14)])
 
     s = HandScript(object=obj_id, side=side)
@@ -127,8 +134,9 @@ def script_action(action: str, *, obj_id: str, obj_pos: np.ndarray, obj_half_hei
     s.keys.append((t, grip.copy()))
     s.grasp_t = t
     if action == "pick-up":
-        lifted = grip + np.array([rng.uniform(0.0, 0.08), rng.uniform(-0.03, 0.03),
-                                  rng.uniform(0.12, 0.22)])
+        lifted = grip + np.array(
+            [rng.uniform(0.0, 0.08), rng.uniform(-0.03, 0.03), rng.uniform(0.12, 0.22)]
+        )
         t += rng.uniform(0.6, 0.8) / speed
         s.keys.append((t, lifted))
         s.keys.append((CLIP_SECONDS, lifted + rng.normal(0.0, 0.01, 3)))

@@ -27,8 +27,13 @@ INDEX_VERSION = 1
 DEFAULT_DIR = Path("recordings/corpus")
 
 
-def plan(*, seed: int = 0, episodes: int | None = None, clips: int | None = None,
-         spec: str | Path | None = None) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
+def plan(
+    *,
+    seed: int = 0,
+    episodes: int | None = None,
+    clips: int | None = None,
+    spec: str | Path | None = None,
+) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
     """The clips and episodes a build renders (no rendering).
 
     With ``spec`` they come from the file; otherwise from the built-in generator
@@ -48,7 +53,7 @@ def plan(*, seed: int = 0, episodes: int | None = None, clips: int | None = None
         if clips is None:
             clips = min(episodes, len(cl))
     if clips is not None:
-        cl = cl[:max(0, clips)]
+        cl = cl[: max(0, clips)]
     return cl, eps
 
 
@@ -67,20 +72,23 @@ def _balanced(eps: list[EpisodeSpec], n: int) -> list[EpisodeSpec]:
 def dry_run(**kw: Any) -> dict[str, Any]:
     """``{"clips": [...], "episodes": [...]}`` of what a build would render."""
     cl, eps = plan(**kw)
-    return {"clips": [_clip_summary(c) for c in cl],
-            "episodes": [_episode_summary(e) for e in eps]}
+    return {"clips": [_clip_summary(c) for c in cl], "episodes": [_episode_summary(e) for e in eps]}
 
 
 def export_spec(path: str | Path, **kw: Any) -> Path:
     """Write what a build would render as a spec file (JSON, one recording a line)."""
     cl, eps = plan(**kw)
     lines = ['{"clips": [']
-    lines += [json.dumps(c.to_json(), separators=(",", ":")) + ("," if i < len(cl) - 1 else "")
-              for i, c in enumerate(cl)]
+    lines += [
+        json.dumps(c.to_json(), separators=(",", ":")) + ("," if i < len(cl) - 1 else "")
+        for i, c in enumerate(cl)
+    ]
     lines += ['], "episodes": [']
-    lines += [json.dumps(e.to_json(), separators=(",", ":")) + ("," if i < len(eps) - 1 else "")
-              for i, e in enumerate(eps)]
-    lines += [']}']
+    lines += [
+        json.dumps(e.to_json(), separators=(",", ":")) + ("," if i < len(eps) - 1 else "")
+        for i, e in enumerate(eps)
+    ]
+    lines += ["]}"]
     return write_text_atomic(path, "\n".join(lines) + "\n")
 
 
@@ -90,24 +98,49 @@ def _clip_summary(c: EpisodeSpec) -> dict[str, Any]:
     from tgg_cli.corpus.catalogue import CATALOGUE
 
     k = CATALOGUE[o.kind]
-    return {"id": c.id, "caption": c.caption, "action": a.action, "object": a.object,
-            "kind": o.kind, "class": k.cls, "colour": k.colour, "size": k.size,
-            "layout": c.layout, "seed": c.seed, "spec": c.to_json()}
+    return {
+        "id": c.id,
+        "caption": c.caption,
+        "action": a.action,
+        "object": a.object,
+        "kind": o.kind,
+        "class": k.cls,
+        "colour": k.colour,
+        "size": k.size,
+        "layout": c.layout,
+        "seed": c.seed,
+        "spec": c.to_json(),
+    }
 
 
 def _episode_summary(e: EpisodeSpec) -> dict[str, Any]:
     assert e.command is not None
-    return {"id": e.id, "kind": e.kind, "clips": [a.clip for a in e.actions],
-            "actions": [{"action": a.action, "object": a.object} for a in e.actions],
-            "sentences": [{"t": round(e.sentence_time(s), 4), "text": s.text}
-                          for s in sorted(e.sentences, key=e.sentence_time)],
-            "command": {"t": round(e.command_time, 4), "text": e.command.text},
-            "construction": e.command.construction,
-            "expected": e.expected, "seed": e.seed, "spec": e.to_json()}
+    return {
+        "id": e.id,
+        "kind": e.kind,
+        "clips": [a.clip for a in e.actions],
+        "actions": [{"action": a.action, "object": a.object} for a in e.actions],
+        "sentences": [
+            {"t": round(e.sentence_time(s), 4), "text": s.text}
+            for s in sorted(e.sentences, key=e.sentence_time)
+        ],
+        "command": {"t": round(e.command_time, 4), "text": e.command.text},
+        "construction": e.command.construction,
+        "expected": e.expected,
+        "seed": e.seed,
+        "spec": e.to_json(),
+    }
 
 
-def _render_job(kind: str, spec_json: dict, out_dir: str, width: int, height: int,
-                jpeg_quality: int, max_frames: int | None) -> dict[str, Any]:
+def _render_job(
+    kind: str,
+    spec_json: dict,
+    out_dir: str,
+    width: int,
+    height: int,
+    jpeg_quality: int,
+    max_frames: int | None,
+) -> dict[str, Any]:
     os.environ.setdefault("MUJOCO_GL", "egl")
     from tgg_cli.corpus.record import record_episode
 
@@ -116,18 +149,35 @@ def _render_job(kind: str, spec_json: dict, out_dir: str, width: int, height: in
     rel_rec = f"{sub}/{spec.id}.mcap"
     rel_lab = f"labels/{spec.id}.npz"
     t0 = time.perf_counter()
-    rec = record_episode(spec, Path(out_dir) / rel_rec, Path(out_dir) / rel_lab, width=width,
-                         height=height, jpeg_quality=jpeg_quality, max_frames=max_frames)
+    rec = record_episode(
+        spec,
+        Path(out_dir) / rel_rec,
+        Path(out_dir) / rel_lab,
+        width=width,
+        height=height,
+        jpeg_quality=jpeg_quality,
+        max_frames=max_frames,
+    )
     rec["seconds"] = round(time.perf_counter() - t0, 3)
     rec["recording"], rec["labels"] = rel_rec, rel_lab
     return rec
 
 
-def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: int | None = None,
-                 spec: str | Path | None = None, workers: int = 1, progress: bool = True,
-                 clips: int | None = None, max_frames: int | None = None,
-                 width: int | None = None, height: int | None = None,
-                 jpeg_quality: int = 85, reuse: bool = True) -> Path:
+def build_corpus(
+    out_dir: str | Path = DEFAULT_DIR,
+    *,
+    seed: int = 0,
+    episodes: int | None = None,
+    spec: str | Path | None = None,
+    workers: int = 1,
+    progress: bool = True,
+    clips: int | None = None,
+    max_frames: int | None = None,
+    width: int | None = None,
+    height: int | None = None,
+    jpeg_quality: int = 85,
+    reuse: bool = True,
+) -> Path:
     """Render the corpus into ``out_dir``; returns the path of its ``index.json``.
 
     ``max_frames`` cuts every recording short (tests); ``workers`` renders in
@@ -152,10 +202,19 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     first_build = None
     if reuse:
         results = _reusable(out, jobs, width, height, jpeg_quality, max_frames)
-        if results:   # keep the figures of the build that rendered most of it
+        if results:  # keep the figures of the build that rendered most of it
             old = load_index(out).get("figures", {})
-            first_build = old.get("first_build") or {k: old.get(k) for k in (
-                "recordings", "frames", "build_minutes", "cpu_minutes", "disk_mb", "workers")}
+            first_build = old.get("first_build") or {
+                k: old.get(k)
+                for k in (
+                    "recordings",
+                    "frames",
+                    "build_minutes",
+                    "cpu_minutes",
+                    "disk_mb",
+                    "workers",
+                )
+            }
         jobs = [(k, s) for k, s in jobs if s.id not in results]
     n_reused = len(results)
     cpu0 = _cpu_seconds()
@@ -170,8 +229,9 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
         else:
             import multiprocessing as mp
 
-            with ProcessPoolExecutor(max_workers=workers,
-                                     mp_context=mp.get_context("spawn")) as pool:
+            with ProcessPoolExecutor(
+                max_workers=workers, mp_context=mp.get_context("spawn")
+            ) as pool:
                 futs = [pool.submit(_render_job, *a) for a in args]
                 for f in as_completed(futs):
                     r = f.result()
@@ -182,22 +242,34 @@ def build_corpus(out_dir: str | Path = DEFAULT_DIR, *, seed: int = 0, episodes: 
     minutes = (time.perf_counter() - t_start) / 60.0
     cpu_minutes = (_cpu_seconds() - cpu0) / 60.0
     index = {
-        "version": INDEX_VERSION, "seed": seed, "spec": str(spec) if spec else None,
-        "width": width, "height": height, "fps": scene.CAMERA_FPS, "jpeg_quality": jpeg_quality,
+        "version": INDEX_VERSION,
+        "seed": seed,
+        "spec": str(spec) if spec else None,
+        "width": width,
+        "height": height,
+        "fps": scene.CAMERA_FPS,
+        "jpeg_quality": jpeg_quality,
         "max_frames": max_frames,
         "clips": [_clip_index(c, results[c.id]) for c in cl],
         "episodes": [_episode_index(e, results[e.id]) for e in eps],
     }
     n_frames = sum(r["n_frames"] for r in results.values())
-    disk = sum((out / r[k]).stat().st_size for r in results.values()
-               for k in ("recording", "labels"))
-    index["figures"] = {"recordings": len(results), "reused": n_reused, "frames": n_frames,
-                        "build_minutes": round(minutes, 3), "cpu_minutes": round(cpu_minutes, 3),
-                        "disk_mb": round(disk / 2**20, 2),
-                        "workers": workers,
-                        "ill_posed": [e["id"] for e in index["episodes"] if not e["well_posed"]],
-                        "disagree_with_spec": [e["id"] for e in index["episodes"]
-                                               if e.get("agrees_with_spec") is False]}
+    disk = sum(
+        (out / r[k]).stat().st_size for r in results.values() for k in ("recording", "labels")
+    )
+    index["figures"] = {
+        "recordings": len(results),
+        "reused": n_reused,
+        "frames": n_frames,
+        "build_minutes": round(minutes, 3),
+        "cpu_minutes": round(cpu_minutes, 3),
+        "disk_mb": round(disk / 2**20, 2),
+        "workers": workers,
+        "ill_posed": [e["id"] for e in index["episodes"] if not e["well_posed"]],
+        "disagree_with_spec": [
+            e["id"] for e in index["episodes"] if e.get("agrees_with_spec") is False
+        ],
+    }
     if first_build is not None:
         index["figures"]["first_build"] = first_build
     return _write_json(out / "index.json", index)
@@ -211,16 +283,26 @@ def _cpu_seconds() -> float:
     return a.ru_utime + a.ru_stime + b.ru_utime + b.ru_stime
 
 
-def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height: int,
-              jpeg_quality: int, max_frames: int | None) -> dict[str, dict[str, Any]]:
+def _reusable(
+    out: Path,
+    jobs: list[tuple[str, EpisodeSpec]],
+    width: int,
+    height: int,
+    jpeg_quality: int,
+    max_frames: int | None,
+) -> dict[str, dict[str, Any]]:
     """Records of an earlier build in ``out`` that this build would render identically:
     same spec, same render settings, as many frames (``--max-frames`` cuts them)."""
     try:
         old = load_index(out)
     except InputError:
         return {}
-    if (old.get("width"), old.get("height"), old.get("jpeg_quality", 85),
-            old.get("max_frames")) != (width, height, jpeg_quality, max_frames):
+    if (
+        old.get("width"),
+        old.get("height"),
+        old.get("jpeg_quality", 85),
+        old.get("max_frames"),
+    ) != (width, height, jpeg_quality, max_frames):
         return {}
     entries = {e["id"]: e for e in old.get("clips", []) + old.get("episodes", [])}
     keep: dict[str, dict[str, Any]] = {}
@@ -228,19 +310,28 @@ def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height
         e = entries.get(s.id)
         if e is None or not all((out / e.get(k, "")).is_file() for k in ("recording", "labels")):
             continue
-        if e.get("n_frames") != s.n_frames(max_frames):   # cut short by an older build
+        if e.get("n_frames") != s.n_frames(max_frames):  # cut short by an older build
             continue
         if kind == "clip":
-            same = (e.get("spec") == s.to_json() if "spec" in e else
-                    {k: e.get(k) for k in ("seed", "caption", "action", "object", "layout")}
-                    == {k: v for k, v in _clip_summary(s).items()
-                        if k in ("seed", "caption", "action", "object", "layout")})
+            same = (
+                e.get("spec") == s.to_json()
+                if "spec" in e
+                else {k: e.get(k) for k in ("seed", "caption", "action", "object", "layout")}
+                == {
+                    k: v
+                    for k, v in _clip_summary(s).items()
+                    if k in ("seed", "caption", "action", "object", "layout")
+                }
+            )
         else:
             same = e.get("spec") == s.to_json()
         if not same:
             continue
-        r = {k: e[k] for k in ("id", "recording", "labels", "n_frames", "duration", "events",
-                               "objects") if k in e}
+        r = {
+            k: e[k]
+            for k in ("id", "recording", "labels", "n_frames", "duration", "events", "objects")
+            if k in e
+        }
         if kind != "clip":
             r.update(annotation=e["annotation"], well_posed=e["well_posed"])
             if "agrees_with_spec" in e:
@@ -251,8 +342,14 @@ def _reusable(out: Path, jobs: list[tuple[str, EpisodeSpec]], width: int, height
 
 def _clip_index(c: EpisodeSpec, r: dict[str, Any]) -> dict[str, Any]:
     d = _clip_summary(c)
-    d.update(recording=r["recording"], labels=r["labels"], n_frames=r["n_frames"],
-             duration=r["duration"], events=r["events"], objects=r["objects"])
+    d.update(
+        recording=r["recording"],
+        labels=r["labels"],
+        n_frames=r["n_frames"],
+        duration=r["duration"],
+        events=r["events"],
+        objects=r["objects"],
+    )
     return d
 
 
@@ -260,10 +357,17 @@ def _episode_index(e: EpisodeSpec, r: dict[str, Any]) -> dict[str, Any]:
     d = _episode_summary(e)
     d["intended"] = d.pop("expected")
     ann = r["annotation"]
-    d.update(recording=r["recording"], labels=r["labels"], n_frames=r["n_frames"],
-             duration=r["duration"], events=r["events"], objects=r["objects"],
-             expected={"action": ann["action"], "targets": ann["targets"]},
-             annotation=ann, well_posed=r["well_posed"])
+    d.update(
+        recording=r["recording"],
+        labels=r["labels"],
+        n_frames=r["n_frames"],
+        duration=r["duration"],
+        events=r["events"],
+        objects=r["objects"],
+        expected={"action": ann["action"], "targets": ann["targets"]},
+        annotation=ann,
+        well_posed=r["well_posed"],
+    )
     if "agrees_with_spec" in r:
         d["agrees_with_spec"] = r["agrees_with_spec"]
     return d
@@ -289,9 +393,15 @@ class _progress:
                 TimeRemainingColumn,
             )
 
-            self.p = Progress(TextColumn("rendering"), BarColumn(), MofNCompleteColumn(),
-                              TextColumn("{task.description}"), TimeElapsedColumn(),
-                              TimeRemainingColumn(), console=Console(stderr=True))
+            self.p = Progress(
+                TextColumn("rendering"),
+                BarColumn(),
+                MofNCompleteColumn(),
+                TextColumn("{task.description}"),
+                TimeElapsedColumn(),
+                TimeRemainingColumn(),
+                console=Console(stderr=True),
+            )
             self.p.start()
             self.task = self.p.add_task("", total=total)
 
@@ -359,12 +469,14 @@ def check_corpus(corpus_dir: str | Path = DEFAULT_DIR) -> dict[str, Any]:
         replay, info = annotate(spec, lab.t, lab.support, events)
         got = anns[0]
         if (got.action, sorted(got.targets)) != (replay.action, replay.targets):
-            problems.append(f"{eid}: annotation {got.action} {got.targets} but the replay gives "
-                            f"{replay.action} {replay.targets}")
+            problems.append(
+                f"{eid}: annotation {got.action} {got.targets} but the replay gives "
+                f"{replay.action} {replay.targets}"
+            )
         elif not info["well_posed"] and (e.get("intended") or {}).get("targets") != []:
             problems.append(f"{eid}: command picks out {replay.targets}, not one object")
         elif not info["well_posed"]:
-            n_ok += 1      # an ill-posed command by design (adversarial sets): to be refused
+            n_ok += 1  # an ill-posed command by design (adversarial sets): to be refused
         elif e.get("expected", {}).get("targets") != replay.targets:
             problems.append(f"{eid}: index.json says {e.get('expected')}")
         else:
@@ -379,7 +491,15 @@ def check_corpus(corpus_dir: str | Path = DEFAULT_DIR) -> dict[str, Any]:
         if any(ev.action == c["action"] and ev.object == c["object"] for ev in events):
             n_clip_ok += 1
         else:
-            problems.append(f"{c['id']}: {c['action']} of {c['object']} not seen in the simulation"
-                            f" (saw {[(ev.action, ev.object) for ev in events]})")
-    return {"episodes": len(idx["episodes"]), "episodes_ok": n_ok, "clips": len(idx["clips"]),
-            "clips_ok": n_clip_ok, "problems": problems, "ok": not problems}
+            problems.append(
+                f"{c['id']}: {c['action']} of {c['object']} not seen in the simulation"
+                f" (saw {[(ev.action, ev.object) for ev in events]})"
+            )
+    return {
+        "episodes": len(idx["episodes"]),
+        "episodes_ok": n_ok,
+        "clips": len(idx["clips"]),
+        "clips_ok": n_clip_ok,
+        "problems": problems,
+        "ok": not problems,
+    }

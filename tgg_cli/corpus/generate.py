@@ -33,10 +33,19 @@ from tgg_cli.corpus.spec import (
 from tgg_cli.corpus.truth import Event, GroundTruth
 
 N_CLIPS, N_SHORT, N_LONG = 96, 180, 75
-STACK_ON = ("red-box", "yellow-box")                       # kinds with a usable top
-STACKABLE = {"red-box": ("red-apple", "green-lime", "yellow-lemon", "red-cup", "green-cup",
-                         "yellow-cup", "yellow-box"),
-             "yellow-box": ("green-lime", "yellow-lemon")}
+STACK_ON = ("red-box", "yellow-box")  # kinds with a usable top
+STACKABLE = {
+    "red-box": (
+        "red-apple",
+        "green-lime",
+        "yellow-lemon",
+        "red-cup",
+        "green-cup",
+        "yellow-cup",
+        "yellow-box",
+    ),
+    "yellow-box": ("green-lime", "yellow-lemon"),
+}
 
 
 @functools.cache
@@ -51,7 +60,7 @@ def templates() -> dict:
 class _Obj:
     kind: ObjectKind
     xy: np.ndarray
-    support: str | None      # "table", an object id, or None (held)
+    support: str | None  # "table", an object id, or None (held)
 
 
 class SymbolicScene:
@@ -78,20 +87,27 @@ class SymbolicScene:
 
 def _free(objs: dict[str, _Obj], k: ObjectKind, xy: np.ndarray) -> bool:
     r = k.footprint_radius
-    return all(np.linalg.norm(xy - v.xy) - r - v.kind.footprint_radius >= MIN_GAP + 0.01
-               for v in objs.values() if v.support == "table")
+    return all(
+        np.linalg.norm(xy - v.xy) - r - v.kind.footprint_radius >= MIN_GAP + 0.01
+        for v in objs.values()
+        if v.support == "table"
+    )
 
 
-def random_scene(rng: np.random.Generator, *, stacked: str | None = None,
-                 on: str | None = None, on_x: tuple[float, float] | None = None
-                 ) -> SymbolicScene | None:
+def random_scene(
+    rng: np.random.Generator,
+    *,
+    stacked: str | None = None,
+    on: str | None = None,
+    on_x: tuple[float, float] | None = None,
+) -> SymbolicScene | None:
     """The eight paper objects at random free spots; ``stacked`` stands on ``on``.
 
     ``on_x``: x range for the supporting object's centre (room to step off it).
     """
     order = list(PAPER_OBJECTS)
     rng.shuffle(order)
-    order.sort(key=lambda n: -CATALOGUE[n].footprint_radius)   # big ones first
+    order.sort(key=lambda n: -CATALOGUE[n].footprint_radius)  # big ones first
     objs: dict[str, _Obj] = {}
     ids = {n: f"o{PAPER_OBJECTS.index(n) + 1}" for n in PAPER_OBJECTS}
     for n in order:
@@ -103,8 +119,12 @@ def random_scene(rng: np.random.Generator, *, stacked: str | None = None,
         if n == on and on_x is not None:
             x_lo, x_hi = max(x_lo, on_x[0]), min(x_hi, on_x[1])
         for _ in range(200):
-            xy = np.array([rng.uniform(x_lo, x_hi),
-                           rng.uniform(scene.WORKSPACE_Y[0] + r * 0.5, scene.WORKSPACE_Y[1] - r * 0.5)])
+            xy = np.array(
+                [
+                    rng.uniform(x_lo, x_hi),
+                    rng.uniform(scene.WORKSPACE_Y[0] + r * 0.5, scene.WORKSPACE_Y[1] - r * 0.5),
+                ]
+            )
             if _free(objs, k, xy):
                 objs[ids[n]] = _Obj(k, xy, "table")
                 break
@@ -116,8 +136,9 @@ def random_scene(rng: np.random.Generator, *, stacked: str | None = None,
     return SymbolicScene({i: objs[i] for i in sorted(objs, key=lambda s: int(s[1:]))})
 
 
-def plan_action(sc: SymbolicScene, action: str, oid: str, rng: np.random.Generator,
-                onto: str | None = None) -> ActionSpec | None:
+def plan_action(
+    sc: SymbolicScene, action: str, oid: str, rng: np.random.Generator, onto: str | None = None
+) -> ActionSpec | None:
     """Plan one action symbolically (destination included) and apply it to ``sc``."""
     v = sc.o[oid]
     if action == "pick-up":
@@ -134,8 +155,11 @@ def plan_action(sc: SymbolicScene, action: str, oid: str, rng: np.random.Generat
         for _ in range(100):
             xy = v.xy + rng.normal(0.0, 0.08, 2)
             r = v.kind.footprint_radius
-            xy = np.clip(xy, [scene.WORKSPACE_X[0] + r / 2, scene.WORKSPACE_Y[0] + r / 2],
-                         [scene.WORKSPACE_X[1] - r / 2, scene.WORKSPACE_Y[1] - r / 2])
+            xy = np.clip(
+                xy,
+                [scene.WORKSPACE_X[0] + r / 2, scene.WORKSPACE_Y[0] + r / 2],
+                [scene.WORKSPACE_X[1] - r / 2, scene.WORKSPACE_Y[1] - r / 2],
+            )
             if _free({i: w for i, w in sc.o.items() if i != oid}, v.kind, xy):
                 v.xy, v.support = xy, "table"
                 return ActionSpec(action, oid, (round(float(xy[0]), 4), round(float(xy[1]), 4)))
@@ -149,8 +173,9 @@ def plan_action(sc: SymbolicScene, action: str, oid: str, rng: np.random.Generat
     d = goal - v.xy
     if action == "slide" and not (abs(d[1]) >= 0.09 and abs(d[1]) > 2 * abs(d[0])):
         return None
-    if action != "slide" and not (abs(d[0]) >= 0.09 and abs(d[0]) > 2 * abs(d[1])
-                                  and (d[0] < 0) == (action == "move-toward")):
+    if action != "slide" and not (
+        abs(d[0]) >= 0.09 and abs(d[0]) > 2 * abs(d[1]) and (d[0] < 0) == (action == "move-toward")
+    ):
         return None
     if not _free({i: w for i, w in sc.o.items() if i != oid}, v.kind, goal):
         return None
@@ -243,8 +268,11 @@ def _scene_for(rng: np.random.Generator) -> tuple[SymbolicScene, str | None]:
             continue
         held = None
         if rng.random() < 0.3:
-            cand = [i for i, v in sc.o.items() if v.support == "table"
-                    and not any(w.support == i for w in sc.o.values())]
+            cand = [
+                i
+                for i, v in sc.o.items()
+                if v.support == "table" and not any(w.support == i for w in sc.o.values())
+            ]
             held = _pick(rng, cand)
             sc.o[held].support = None
         return sc, held
@@ -264,8 +292,15 @@ def _objects_spec(sc: SymbolicScene) -> list[ObjectSpec]:
     return out
 
 
-def _event_np(gt: GroundTruth, target: str, event: str, t: float, rng: np.random.Generator,
-              tense: str = "past", who: list[str] | None = None) -> tuple[str, dict] | None:
+def _event_np(
+    gt: GroundTruth,
+    target: str,
+    event: str,
+    t: float,
+    rng: np.random.Generator,
+    tense: str = "past",
+    who: list[str] | None = None,
+) -> tuple[str, dict] | None:
     """'the HEAD (that) the person VERBED' naming exactly ``target`` where HEAD alone is ambiguous."""
     T = templates()
     k = gt.kinds[target]
@@ -303,7 +338,7 @@ def _short(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
     h = _History(sc)
     n = 1 if i % 3 == 0 else 2
     forced = None
-    if i == 0:          # the paper's example: one object picked up, another put down
+    if i == 0:  # the paper's example: one object picked up, another put down
         forced = "paper-red"
     elif i == 1:
         forced = "paper-box"
@@ -324,8 +359,11 @@ def _short(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
         tc = h.t[-1] + 1.0
         if gt.resolve({"class": "object", "colour": "red", "event": "put-down"}, tc) != {a}:
             return None
-        text, ref, action = ("Pick up the red object the person put down.",
-                             {"class": "object", "colour": "red", "event": "put-down"}, "pick-up")
+        text, ref, action = (
+            "Pick up the red object the person put down.",
+            {"class": "object", "colour": "red", "event": "put-down"},
+            "pick-up",
+        )
     elif forced in ("paper-box", "paper-box-passive"):
         boxes = [j for j, v in sc.o.items() if v.kind.cls == "box"]
         if held is not None:
@@ -360,23 +398,56 @@ def _short(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
     targets = gt.command(ref, tc)
     if len(targets) != 1 or not _restable(gt, targets, tc, action):
         return None
-    return _episode(f"s{i + 1:03d}", "short", seed, i, sc, h, [], CommandSpec(
-        text, action, ref, ["past-event"] + (["relation"] if "on" in ref else [])), targets, rng)
+    return _episode(
+        f"s{i + 1:03d}",
+        "short",
+        seed,
+        i,
+        sc,
+        h,
+        [],
+        CommandSpec(text, action, ref, ["past-event"] + (["relation"] if "on" in ref else [])),
+        targets,
+        rng,
+    )
 
 
-def _episode(eid: str, kind: str, seed: int, i: int, sc0: SymbolicScene, h: _History,
-             sentences: list[SentenceSpec], cmd: CommandSpec, targets: set[str],
-             rng: np.random.Generator) -> EpisodeSpec:
+def _episode(
+    eid: str,
+    kind: str,
+    seed: int,
+    i: int,
+    sc0: SymbolicScene,
+    h: _History,
+    sentences: list[SentenceSpec],
+    cmd: CommandSpec,
+    targets: set[str],
+    rng: np.random.Generator,
+) -> EpisodeSpec:
     acts = h.actions
     for a, lay in zip(acts, h.layouts, strict=True):
         a.clip = clip_key(a.action, sc0.kinds[a.object].name, lay)
-    return EpisodeSpec(eid, _objects_spec(sc0), acts, sentences, cmd,
-                       {"action": cmd.action, "targets": sorted(targets)}, kind,
-                       seed=int(rng.integers(1 << 30)), light=round(float(rng.uniform(0.8, 1.2)), 3))
+    return EpisodeSpec(
+        eid,
+        _objects_spec(sc0),
+        acts,
+        sentences,
+        cmd,
+        {"action": cmd.action, "targets": sorted(targets)},
+        kind,
+        seed=int(rng.integers(1 << 30)),
+        light=round(float(rng.uniform(0.8, 1.2)), 3),
+    )
 
 
-LONG_TYPES = ("event-fact", "fusion", "aggregate", "future-pronoun", "narration-pronoun",
-              "relation-fact")
+LONG_TYPES = (
+    "event-fact",
+    "fusion",
+    "aggregate",
+    "future-pronoun",
+    "narration-pronoun",
+    "relation-fact",
+)
 
 
 def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
@@ -387,7 +458,7 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
     n = 2 + int(rng.integers(2))
     h = _History(sc)
     sentences: list[SentenceSpec] = []
-    paper = i < len(LONG_TYPES)   # the first of each type uses the paper's sentences
+    paper = i < len(LONG_TYPES)  # the first of each type uses the paper's sentences
     # more of the paper's sentences: "the fruit I placed on the table is my snack" (i = 6),
     # "the box I put down on the table is mine" (i = 12), example (e) (i = 7)
     placed = {6: "fruit", 12: "box"}.get(i)
@@ -420,15 +491,26 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
             ref = {"class": placed, "event": "put-down", "on": "table"}
             got = None
             if ev.action == "put-down" and gt.resolve(ref, after(ev.clip)) == {ev.object}:
-                got = ({"fruit": "the fruit I placed on the table",
-                        "box": "the box I put down on the table"}[placed], ref)
+                got = (
+                    {
+                        "fruit": "the fruit I placed on the table",
+                        "box": "the box I put down on the table",
+                    }[placed],
+                    ref,
+                )
         if got is None:
             return None
         np_text, ref = got
         fact = {"fruit": "snack", "box": "mine"}.get(placed or "", _pick(rng, ["snack", "mine"]))
-        sentences.append(SentenceSpec(_cap(_pick(rng, T["facts"][fact]["is"]).format(np=np_text)),
-                                      after=ev.clip, fact=fact, refer=ref,
-                                      construction=["past-event"]))
+        sentences.append(
+            SentenceSpec(
+                _cap(_pick(rng, T["facts"][fact]["is"]).format(np=np_text)),
+                after=ev.clip,
+                fact=fact,
+                refer=ref,
+                construction=["past-event"],
+            )
+        )
         gt.state(fact, ref, after(ev.clip))
         cref = {"fact": fact}
         cls = gt.kinds[ev.object].cls
@@ -445,25 +527,40 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
             r1 = {"class": "object", "colour": k.colour}
             r2 = {"class": k.cls, "on": "table"}
             t2 = after(n - 1)
-            if (gt.resolve(r1, 0.0) & gt.resolve(r2, t2)) == {o} and len(gt.resolve(r2, t2)) >= 2 \
-                    and len(gt.resolve(r1, 0.0)) >= 2:
+            if (
+                (gt.resolve(r1, 0.0) & gt.resolve(r2, t2)) == {o}
+                and len(gt.resolve(r2, t2)) >= 2
+                and len(gt.resolve(r1, 0.0)) >= 2
+            ):
                 opts.append((o, r1, r2))
         if paper:
-            opts = [x for x in opts if sc.kinds[x[0]].colour == "green"
-                    and sc.kinds[x[0]].cls == "fruit"] or opts
-        if paper_e:   # "The fruit on the table is mine." "The green fruit is mine."
+            opts = [
+                x
+                for x in opts
+                if sc.kinds[x[0]].colour == "green" and sc.kinds[x[0]].cls == "fruit"
+            ] or opts
+        if paper_e:  # "The fruit on the table is mine." "The green fruit is mine."
             fact = "mine"
             lime = next(o for o in sc.ids if sc.kinds[o].name == "green-lime")
             r2 = {"class": "fruit", "on": "table"}
             r1 = {"class": "fruit", "colour": "green"}
             t1 = after(c1)
-            if not (gt.resolve(r2, t1) & gt.resolve(r1, t1) == {lime}
-                    and len(gt.resolve(r2, t1)) >= 2):
+            if not (
+                gt.resolve(r2, t1) & gt.resolve(r1, t1) == {lime} and len(gt.resolve(r2, t1)) >= 2
+            ):
                 return None
-            sentences.append(SentenceSpec("The fruit on the table is mine.", after=c1,
-                                          fact=fact, refer=r2, construction=["relation"]))
-            sentences.append(SentenceSpec("The green fruit is mine.", after=n - 1, fact=fact,
-                                          refer=r1))
+            sentences.append(
+                SentenceSpec(
+                    "The fruit on the table is mine.",
+                    after=c1,
+                    fact=fact,
+                    refer=r2,
+                    construction=["relation"],
+                )
+            )
+            sentences.append(
+                SentenceSpec("The green fruit is mine.", after=n - 1, fact=fact, refer=r1)
+            )
             gt.state(fact, r2, t1)
             gt.state(fact, r1, after(n - 1))
             k = sc.kinds[lime]
@@ -476,8 +573,9 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
             s1 = _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {k.colour} object"))
             s2 = _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {k.cls} on the table"))
             sentences.append(SentenceSpec(s1, after=c1, fact=fact, refer=r1))
-            sentences.append(SentenceSpec(s2, after=n - 1, fact=fact, refer=r2,
-                                          construction=["relation"]))
+            sentences.append(
+                SentenceSpec(s2, after=n - 1, fact=fact, refer=r2, construction=["relation"])
+            )
             gt.state(fact, r1, after(c1))
             gt.state(fact, r2, after(n - 1))
         cls = "object" if fact == "oldest" else k.cls
@@ -497,16 +595,20 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
         fact = "snack"
         ref = {"and": [r1, r2]}
         text = _cap(_pick(rng, T["facts"][fact]["are"]).format(np=f"{np1} and the {np2}"))
-        sentences.append(SentenceSpec(text, after=n - 1, fact=fact, refer=ref,
-                                      construction=["aggregate", "past-event"]))
+        sentences.append(
+            SentenceSpec(
+                text, after=n - 1, fact=fact, refer=ref, construction=["aggregate", "past-event"]
+            )
+        )
         gt.state(fact, ref, after(n - 1))
         cref = {"fact": fact, "plural": True}
         cnp = "my snack"
         construction = ["aggregate", "fact-lookup"]
     elif typ == "future-pronoun":
         ev = _pick(rng, h.events)
-        got = _event_np(gt, ev.object, ev.action, LEAD_IN_S + CLIP_SECONDS * ev.clip - 0.1, rng,
-                        tense="future")
+        got = _event_np(
+            gt, ev.object, ev.action, LEAD_IN_S + CLIP_SECONDS * ev.clip - 0.1, rng, tense="future"
+        )
         if paper:
             if ev.action != "put-down" or gt.kinds[ev.object].cls != "box":
                 ev = next((e for e in h.events if e.action == "put-down"), ev)
@@ -517,17 +619,26 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
         np_text, ref = got
         fact = "snack" if paper else _pick(rng, ["snack", "mine"])
         t_s = LEAD_IN_S + CLIP_SECONDS * ev.clip - 0.1
-        sentences.append(SentenceSpec(_cap(_pick(rng, T["facts"][fact]["is"]).format(np=np_text)),
-                                      before=ev.clip, fact=fact, refer=ref,
-                                      construction=["future-event"]))
+        sentences.append(
+            SentenceSpec(
+                _cap(_pick(rng, T["facts"][fact]["is"]).format(np=np_text)),
+                before=ev.clip,
+                fact=fact,
+                refer=ref,
+                construction=["future-event"],
+            )
+        )
         gt.state(fact, ref, t_s)
         cref = {"it": True}
         cnp = None
         construction = ["future-event", "pronoun"]
     elif typ == "narration-pronoun":
         ev = _pick(rng, h.events)
-        hs = [(hd, r) for hd, r in heads(sc.kinds[ev.object])
-              if gt.resolve(dict(r, event=ev.action), after(ev.clip)) == {ev.object}]
+        hs = [
+            (hd, r)
+            for hd, r in heads(sc.kinds[ev.object])
+            if gt.resolve(dict(r, event=ev.action), after(ev.clip)) == {ev.object}
+        ]
         if not hs:
             return None
         hd, r = _pick(rng, hs)
@@ -537,7 +648,8 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
             # "The person moved the cup toward the robot.": particles after the object
             parts = verb.split(" ", 1)
             text = _pick(rng, ["The person {v} the {hd}{rest}.", "I {v} the {hd}{rest}."]).format(
-                v=parts[0], hd=hd, rest=(" " + parts[1]) if len(parts) > 1 else "")
+                v=parts[0], hd=hd, rest=(" " + parts[1]) if len(parts) > 1 else ""
+            )
         else:
             text = _pick(rng, T["narration"]).format(verb=verb, head=hd)
         sentences.append(SentenceSpec(text, after=ev.clip, refer=ref, construction=["past-event"]))
@@ -562,9 +674,15 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
             return None
         o, hd, rr = _pick(rng, opts)
         fact = "snack" if paper else _pick(rng, ["snack", "mine", "fresh"])
-        sentences.append(SentenceSpec(
-            _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {hd} on the table")),
-            after=n - 1, fact=fact, refer=rr, construction=["relation"]))
+        sentences.append(
+            SentenceSpec(
+                _cap(_pick(rng, T["facts"][fact]["is"]).format(np=f"the {hd} on the table")),
+                after=n - 1,
+                fact=fact,
+                refer=rr,
+                construction=["relation"],
+            )
+        )
         gt.state(fact, rr, t_s)
         cls = sc.kinds[o].cls
         cnp = _pick(rng, T["facts"][fact]["np"]).format(cls=cls)
@@ -572,9 +690,15 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
         if "{cls}" in T["facts"][fact]["np"][0]:
             cref["class"] = cls
         construction = ["fact-lookup", "relation"]
-    action = "pick-up" if (paper and typ in ("future-pronoun", "relation-fact")) else \
-        "point" if ((paper or paper_e) and typ == "fusion") else \
-        "pack-up" if placed == "fruit" else _pick(rng, ["pick-up", "point", "pack-up"])
+    action = (
+        "pick-up"
+        if (paper and typ in ("future-pronoun", "relation-fact"))
+        else "point"
+        if ((paper or paper_e) and typ == "fusion")
+        else "pack-up"
+        if placed == "fruit"
+        else _pick(rng, ["pick-up", "point", "pack-up"])
+    )
     if typ == "aggregate":
         action = "pack-up" if paper or rng.random() < 0.6 else _pick(rng, ["point", "pick-up"])
     if paper_e:
@@ -591,8 +715,18 @@ def _long(i: int, seed: int, attempt: int = 0) -> EpisodeSpec | None:
         return None
     if not _restable(gt, targets, tc, action):
         return None
-    return _episode(f"l{i + 1:03d}", "long", seed, i, sc, h, sentences,
-                    CommandSpec(text, action, cref, construction), targets, rng)
+    return _episode(
+        f"l{i + 1:03d}",
+        "long",
+        seed,
+        i,
+        sc,
+        h,
+        sentences,
+        CommandSpec(text, action, cref, construction),
+        targets,
+        rng,
+    )
 
 
 # --- seed clips -------------------------------------------------------------------------------------
@@ -610,8 +744,12 @@ def clip_pairings() -> list[tuple[str, str, str]]:
             base.append((action, kname, "table"))
             if stackable and action != "slide":
                 base.append((action, kname, "stacked"))
-    extra = [p for a in ("move-toward", "move-away-from", "slide", "put-down", "pick-up")
-             for p in base if p[0] == a and p[2] == "table"]
+    extra = [
+        p
+        for a in ("move-toward", "move-away-from", "slide", "put-down", "pick-up")
+        for p in base
+        if p[0] == a and p[2] == "table"
+    ]
     return (base + extra)[:N_CLIPS]
 
 
@@ -634,9 +772,13 @@ def _clip(j: int, pairing: tuple[str, str, str], seed: int, take: int) -> Episod
             return None
         sc.o[oid].support = None
         if layout == "stacked":
-            onto = next(i for i, k in sc.kinds.items() if k.name in STACK_ON
-                        and kname in STACKABLE[k.name]
-                        and not any(v.support == i for v in sc.o.values()))
+            onto = next(
+                i
+                for i, k in sc.kinds.items()
+                if k.name in STACK_ON
+                and kname in STACKABLE[k.name]
+                and not any(v.support == i for v in sc.o.values())
+            )
     h = _History(sc)
     if not h.do(action, oid, rng, onto=onto):
         return None
@@ -645,13 +787,24 @@ def _clip(j: int, pairing: tuple[str, str, str], seed: int, take: int) -> Episod
     a = h.actions[0]
     a.clip = None
     cid = f"c{j + 1:03d}"
-    return EpisodeSpec(cid, _objects_spec(sc), [a], [], None, None, "clip",
-                       seed=int(rng.integers(1 << 30)), light=round(float(rng.uniform(0.8, 1.2)), 3),
-                       caption=caption, layout=layout)
+    return EpisodeSpec(
+        cid,
+        _objects_spec(sc),
+        [a],
+        [],
+        None,
+        None,
+        "clip",
+        seed=int(rng.integers(1 << 30)),
+        light=round(float(rng.uniform(0.8, 1.2)), 3),
+        caption=caption,
+        layout=layout,
+    )
 
 
-def generate_corpus(seed: int = 0, *, n_clips: int = N_CLIPS, n_short: int = N_SHORT,
-                    n_long: int = N_LONG) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
+def generate_corpus(
+    seed: int = 0, *, n_clips: int = N_CLIPS, n_short: int = N_SHORT, n_long: int = N_LONG
+) -> tuple[list[EpisodeSpec], list[EpisodeSpec]]:
     """(seed clips, episodes) of the built-in corpus; deterministic in ``seed``."""
     clips = []
     pairings = clip_pairings()
@@ -678,9 +831,14 @@ def generate_corpus(seed: int = 0, *, n_clips: int = N_CLIPS, n_short: int = N_S
                     break
             else:
                 raise RuntimeError(f"could not plan episode {maker.__name__} {i}")
-    keys = {clip_key(c.actions[0].action, next(o.kind for o in c.objects
-                                               if o.id == c.actions[0].object), c.layout or "")
-            : c.id for c in reversed(clips)}
+    keys = {
+        clip_key(
+            c.actions[0].action,
+            next(o.kind for o in c.objects if o.id == c.actions[0].object),
+            c.layout or "",
+        ): c.id
+        for c in reversed(clips)
+    }
     for e in episodes:
         for a in e.actions:
             a.clip = keys.get(a.clip or "", None)

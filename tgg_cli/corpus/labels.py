@@ -44,18 +44,18 @@ SEG_BACKGROUND, SEG_TABLE, SEG_BIN, SEG_HAND, SEG_ARM, SEG_OBJECT0 = 0, 1, 2, 3,
 class Labels:
     """Ground truth for one recording (see the module docstring for units)."""
 
-    t: np.ndarray                                  # (n,)
+    t: np.ndarray  # (n,)
     object_ids: list[str]
-    positions: dict[str, np.ndarray]               # id -> (n, 3)
-    extents: dict[str, np.ndarray]                 # id -> (3,)
-    hand: np.ndarray                               # (n, 3), NaN when not visible
-    hand_true: np.ndarray                          # (n, 3)
-    visible_fraction: dict[str, np.ndarray]        # id -> (n,)
-    boxes: dict[str, np.ndarray]                   # id or "hand" -> (n, 4), NaN when unseen
-    seg_frames: np.ndarray                         # (k,)
-    seg: np.ndarray                                # (k, H, W) uint8
-    seg_ids: dict[int, dict]                       # id -> {"object", "class", "colour", "size"}
-    held: list[str | None] = field(default_factory=list)            # (n,)
+    positions: dict[str, np.ndarray]  # id -> (n, 3)
+    extents: dict[str, np.ndarray]  # id -> (3,)
+    hand: np.ndarray  # (n, 3), NaN when not visible
+    hand_true: np.ndarray  # (n, 3)
+    visible_fraction: dict[str, np.ndarray]  # id -> (n,)
+    boxes: dict[str, np.ndarray]  # id or "hand" -> (n, 4), NaN when unseen
+    seg_frames: np.ndarray  # (k,)
+    seg: np.ndarray  # (k, H, W) uint8
+    seg_ids: dict[int, dict]  # id -> {"object", "class", "colour", "size"}
+    held: list[str | None] = field(default_factory=list)  # (n,)
     support: dict[str, list[str | None]] = field(default_factory=dict)  # id -> (n,)
     clip_frames: list[tuple[int, int]] = field(default_factory=list)
 
@@ -73,19 +73,28 @@ class Labels:
     def save(self, path: str | Path) -> Path:
         """Write atomically (:func:`tgg_cli.atomic.atomic_path`); returns the path."""
         ids = self.object_ids
-        meta = {"object_ids": ids, "held": self.held, "support": self.support,
-                "clip_frames": [list(c) for c in self.clip_frames],
-                "seg_ids": {str(k): v for k, v in self.seg_ids.items()}}
+        meta = {
+            "object_ids": ids,
+            "held": self.held,
+            "support": self.support,
+            "clip_frames": [list(c) for c in self.clip_frames],
+            "seg_ids": {str(k): v for k, v in self.seg_ids.items()},
+        }
         boxes = np.stack([self.boxes[i] for i in ids] + [self.boxes["hand"]], axis=1)
-        with atomic_path(path) as tmp:   # named .part.npz: savez adds no second suffix
+        with atomic_path(path) as tmp:  # named .part.npz: savez adds no second suffix
             np.savez_compressed(
-                tmp, t=self.t.astype(np.float64),
+                tmp,
+                t=self.t.astype(np.float64),
                 positions=np.stack([self.positions[i] for i in ids]).astype(np.float32),
                 extents=np.stack([self.extents[i] for i in ids]).astype(np.float32),
-                hand=self.hand.astype(np.float32), hand_true=self.hand_true.astype(np.float32),
+                hand=self.hand.astype(np.float32),
+                hand_true=self.hand_true.astype(np.float32),
                 visible=np.stack([self.visible_fraction[i] for i in ids]).astype(np.float32),
-                boxes=boxes.astype(np.float32), seg_frames=self.seg_frames.astype(np.int32),
-                seg=self.seg.astype(np.uint8), meta=np.array(json.dumps(meta)))
+                boxes=boxes.astype(np.float32),
+                seg_frames=self.seg_frames.astype(np.int32),
+                seg=self.seg.astype(np.uint8),
+                meta=np.array(json.dumps(meta)),
+            )
         return Path(path)
 
     @classmethod
@@ -99,17 +108,33 @@ class Labels:
                 ids = list(meta["object_ids"])
                 boxes = z["boxes"]
                 lab = cls(
-                    t=z["t"], object_ids=ids,
+                    t=z["t"],
+                    object_ids=ids,
                     positions={i: z["positions"][k] for k, i in enumerate(ids)},
                     extents={i: z["extents"][k] for k, i in enumerate(ids)},
-                    hand=z["hand"], hand_true=z["hand_true"],
+                    hand=z["hand"],
+                    hand_true=z["hand_true"],
                     visible_fraction={i: z["visible"][k] for k, i in enumerate(ids)},
-                    boxes={**{i: boxes[:, k] for k, i in enumerate(ids)}, "hand": boxes[:, len(ids)]},
-                    seg_frames=z["seg_frames"], seg=z["seg"],
+                    boxes={
+                        **{i: boxes[:, k] for k, i in enumerate(ids)},
+                        "hand": boxes[:, len(ids)],
+                    },
+                    seg_frames=z["seg_frames"],
+                    seg=z["seg"],
                     seg_ids={int(k): v for k, v in meta["seg_ids"].items()},
-                    held=list(meta["held"]), support={k: list(v) for k, v in meta["support"].items()},
-                    clip_frames=[tuple(c) for c in meta["clip_frames"]])
-        except (OSError, KeyError, ValueError, IndexError, TypeError, EOFError, zlib.error,
-                zipfile.BadZipFile) as e:
+                    held=list(meta["held"]),
+                    support={k: list(v) for k, v in meta["support"].items()},
+                    clip_frames=[tuple(c) for c in meta["clip_frames"]],
+                )
+        except (
+            OSError,
+            KeyError,
+            ValueError,
+            IndexError,
+            TypeError,
+            EOFError,
+            zlib.error,
+            zipfile.BadZipFile,
+        ) as e:
             raise InputError(f"{p}: not a tgg labels file, truncated or damaged ({e})") from None
         return lab

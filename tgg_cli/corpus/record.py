@@ -35,9 +35,9 @@ from tgg_cli.corpus.world import PlacedObject
 from tgg_cli.errors import InputError
 from tgg_cli.recording.types import Annotation, WorldObject
 
-SEG_EVERY = 3            # store a segmentation map every this many frames
-HAND_MIN_PIXELS = 15     # fewer skin pixels than this: the hand counts as not visible
-MIN_GAP = 0.02           # free space kept between objects' footprints [m]
+SEG_EVERY = 3  # store a segmentation map every this many frames
+HAND_MIN_PIXELS = 15  # fewer skin pixels than this: the hand counts as not visible
+MIN_GAP = 0.02  # free space kept between objects' footprints [m]
 
 
 def placed_objects(spec: EpisodeSpec) -> list[PlacedObject]:
@@ -69,16 +69,25 @@ def placed_objects(spec: EpisodeSpec) -> list[PlacedObject]:
     return [PlacedObject(o.id, CATALOGUE[o.kind], place(o.id), o.yaw) for o in spec.objects]
 
 
-def free_spot(sim: TabletopSim, obj: str, want: np.ndarray, rng: np.random.Generator,
-              exclude: tuple[str, ...] = (), axis: int | None = None) -> np.ndarray:
+def free_spot(
+    sim: TabletopSim,
+    obj: str,
+    want: np.ndarray,
+    rng: np.random.Generator,
+    exclude: tuple[str, ...] = (),
+    axis: int | None = None,
+) -> np.ndarray:
     """An (x, y) near ``want`` inside the workspace where ``obj`` touches nothing.
 
     ``axis`` (0 = x, 1 = y): search mostly along that axis, so that the motion keeps
     its direction (a slide stays lateral, a move toward stays along x).
     """
     r = sim.kinds[obj].footprint_radius
-    others = [(sim.position(o)[:2], sim.kinds[o].footprint_radius) for o in sim.ids
-              if o != obj and o not in exclude and sim.support(o) is not None]
+    others = [
+        (sim.position(o)[:2], sim.kinds[o].footprint_radius)
+        for o in sim.ids
+        if o != obj and o not in exclude and sim.support(o) is not None
+    ]
     lo = np.array([scene.WORKSPACE_X[0], scene.WORKSPACE_Y[0]]) + r * 0.6
     hi = np.array([scene.WORKSPACE_X[1], scene.WORKSPACE_Y[1]]) - r * 0.6
     best, best_d = np.clip(want, lo, hi), -np.inf
@@ -95,8 +104,9 @@ def free_spot(sim: TabletopSim, obj: str, want: np.ndarray, rng: np.random.Gener
     return best
 
 
-def destination(sim: TabletopSim, spec: EpisodeSpec, i: int, rng: np.random.Generator
-                ) -> np.ndarray | None:
+def destination(
+    sim: TabletopSim, spec: EpisodeSpec, i: int, rng: np.random.Generator
+) -> np.ndarray | None:
     """The bbox centre (3,) the action's object should end at (None for pick-up)."""
     a = spec.actions[i]
     if a.action == "pick-up":
@@ -114,8 +124,11 @@ def destination(sim: TabletopSim, spec: EpisodeSpec, i: int, rng: np.random.Gene
         xy = free_spot(sim, a.object, p[:2], rng)
     else:
         xy = motion_goal(sim, a.action, a.object, rng)
-    z = (p[2] if (a.action == "slide" and sim.support(a.object) == "table")
-         else scene.TABLE_TOP_Z + k.half_height + 0.003)
+    z = (
+        p[2]
+        if (a.action == "slide" and sim.support(a.object) == "table")
+        else scene.TABLE_TOP_Z + k.half_height + 0.003
+    )
     return np.array([xy[0], xy[1], z])
 
 
@@ -128,8 +141,11 @@ def motion_goal(sim: TabletopSim, action: str, obj: str, rng: np.random.Generato
     """
     p = sim.position(obj)[:2]
     r = sim.kinds[obj].footprint_radius
-    others = [(sim.position(o)[:2], sim.kinds[o].footprint_radius) for o in sim.ids
-              if o != obj and sim.support(o) is not None and sim.support(o) != obj]
+    others = [
+        (sim.position(o)[:2], sim.kinds[o].footprint_radius)
+        for o in sim.ids
+        if o != obj and sim.support(o) is not None and sim.support(o) != obj
+    ]
     lo = np.array([scene.WORKSPACE_X[0], scene.WORKSPACE_Y[0]]) + r * 0.5
     hi = np.array([scene.WORKSPACE_X[1], scene.WORKSPACE_Y[1]]) - r * 0.5
     if action == "slide":
@@ -141,7 +157,7 @@ def motion_goal(sim: TabletopSim, action: str, obj: str, rng: np.random.Generato
         dirs = [np.array([1.0, 0.0])]
     perp = np.array([[0.0, 1.0], [1.0, 0.0]])
     steps = (0.2, 0.16, 0.12, 0.09)
-    if sim.support(obj) not in ("table", None):     # stepping off another object's top
+    if sim.support(obj) not in ("table", None):  # stepping off another object's top
         steps = (0.3, 0.26, 0.22) + steps
     for step in steps:
         for d in dirs:
@@ -159,7 +175,7 @@ def _seg_lut(sim: TabletopSim) -> np.ndarray:
     import mujoco
 
     m = sim.model
-    lut = np.zeros(m.ngeom + 1, np.uint8)   # index -1 (background) maps to 0 via the last slot
+    lut = np.zeros(m.ngeom + 1, np.uint8)  # index -1 (background) maps to 0 via the last slot
     obj_index = {oid: SEG_OBJECT0 + i for i, oid in enumerate(sim.ids)}
     for g in range(m.ngeom):
         name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or ""
@@ -187,7 +203,8 @@ class _Projector:
     def box(self, centre: np.ndarray, extent: np.ndarray) -> np.ndarray:
         """(4,) image box x0, y0, x1, y1 of an axis-aligned world box's 8 corners."""
         corners = centre + 0.5 * extent * np.array(
-            [[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+            [[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+        )
         c = corners @ self.cam_from_world[:3, :3].T + self.cam_from_world[:3, 3]
         uv = (c @ self.K.T)[:, :2] / np.maximum(c[:, 2:3], 1e-6)
         return np.array([uv[:, 0].min(), uv[:, 1].min(), uv[:, 0].max(), uv[:, 1].max()])
@@ -217,10 +234,18 @@ def _boxes(seg: np.ndarray, n_obj: int) -> np.ndarray:
     return out
 
 
-def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | Path, *,
-                   width: int = scene.CAMERA_WIDTH, height: int = scene.CAMERA_HEIGHT,
-                   jpeg_quality: int = 85, noise: SensorNoise | None = None,
-                   max_frames: int | None = None, force: bool = True) -> dict[str, Any]:
+def record_episode(
+    spec: EpisodeSpec,
+    mcap_path: str | Path,
+    labels_path: str | Path,
+    *,
+    width: int = scene.CAMERA_WIDTH,
+    height: int = scene.CAMERA_HEIGHT,
+    jpeg_quality: int = 85,
+    noise: SensorNoise | None = None,
+    max_frames: int | None = None,
+    force: bool = True,
+) -> dict[str, Any]:
     """Simulate, render and write one episode; returns its index record.
 
     The record holds the recording/labels paths (as given), the frame count, the
@@ -232,8 +257,9 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     rng = np.random.default_rng([int(spec.seed) & 0x7FFFFFFF, 7])
     noise = noise or SensorNoise()
     held0 = next((o.id for o in spec.objects if o.held), None)
-    sim = TabletopSim(placed_objects(spec), light=spec.light, held=held0, width=width,
-                      height=height)
+    sim = TabletopSim(
+        placed_objects(spec), light=spec.light, held=held0, width=width, height=height
+    )
     ids = sim.ids
     n_obj = len(ids)
     lut = _seg_lut(sim)
@@ -244,18 +270,28 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     n_clip = int(round(CLIP_SECONDS * fps))
     n_total = spec.n_frames(max_frames)
 
-    utter = sorted(((spec.sentence_time(s), s.text, "person") for s in spec.sentences),
-                   key=lambda u: u[0])
+    utter = sorted(
+        ((spec.sentence_time(s), s.text, "person") for s in spec.sentences), key=lambda u: u[0]
+    )
     if spec.command is not None:
         utter.append((spec.command_time, spec.command.text, "person"))
     if spec.caption:
         # a seed clip's true caption: speaker "caption", so it is not mistaken for speech
         utter.append((n_total / fps - 1.0 / fps, spec.caption, "caption"))
 
-    world0 = [WorldObject(o, sim.kinds[o].cls, sim.kinds[o].colour, sim.kinds[o].size,
-                          tuple(round(float(v), 5) for v in sim.position(o)),
-                          tuple(round(float(v), 5) for v in sim.world_extent(o)),
-                          sim.support(o), name=sim.kinds[o].noun) for o in ids]
+    world0 = [
+        WorldObject(
+            o,
+            sim.kinds[o].cls,
+            sim.kinds[o].colour,
+            sim.kinds[o].size,
+            tuple(round(float(v), 5) for v in sim.position(o)),
+            tuple(round(float(v), 5) for v in sim.world_extent(o)),
+            sim.support(o),
+            name=sim.kinds[o].noun,
+        )
+        for o in ids
+    ]
 
     T = np.zeros(n_total)
     P = np.zeros((n_obj, n_total, 3))
@@ -269,8 +305,12 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
     clip_frames: list[tuple[int, int]] = []
     script: HandScript | None = None
     proj = _Projector(intr, scene.camera_pose())
-    with RecordingWriter(mcap_path, force=force, jpeg_quality=jpeg_quality, zstd_level=3,
-                         zstd_hash_log=None) as w, RGBDCamera(sim.model, width, height) as cam:
+    with (
+        RecordingWriter(
+            mcap_path, force=force, jpeg_quality=jpeg_quality, zstd_level=3, zstd_hash_log=None
+        ) as w,
+        RGBDCamera(sim.model, width, height) as cam,
+    ):
         w.write_calibration(0.0, intr)
         w.write_transform(0.0, scene.camera_pose())
         w.write_world_model(0.0, world0)
@@ -287,9 +327,14 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
                     dest = destination(sim, spec, clip, rng)
                     p = sim.position(a.object)
                     script = script_action(
-                        a.action, obj_id=a.object, obj_pos=p,
-                        obj_half_height=sim.world_extent(a.object)[2] / 2, dest=dest, rng=rng,
-                        hand_start=sim.hand_pos.copy() if sim.attached else None)
+                        a.action,
+                        obj_id=a.object,
+                        obj_pos=p,
+                        obj_half_height=sim.world_extent(a.object)[2] / 2,
+                        dest=dest,
+                        rng=rng,
+                        hand_start=sim.hand_pos.copy() if sim.attached else None,
+                    )
                     clip_frames.append((f, min(f + n_clip - 1, n_total - 1)))
             sim.step_frame(script if clip >= 0 else None, t_clip)
             t = f / fps
@@ -297,14 +342,18 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
             seg = lut[cam.segment(sim.data)]
             counts = np.bincount(seg.ravel(), minlength=SEG_OBJECT0 + n_obj)
             if counts[SEG_HAND] + counts[SEG_ARM] > 0 and _arm_overlaps(seg, proj, sim):
-                bare = np.bincount(lut[cam.segment(sim.data, arm=False)].ravel(),
-                                   minlength=SEG_OBJECT0 + n_obj)
-            else:   # the arm covers no object: nothing is hidden by it
+                bare = np.bincount(
+                    lut[cam.segment(sim.data, arm=False)].ravel(), minlength=SEG_OBJECT0 + n_obj
+                )
+            else:  # the arm covers no object: nothing is hidden by it
                 bare = counts
             with np.errstate(divide="ignore", invalid="ignore"):
-                V[:, f] = np.where(bare[SEG_OBJECT0:SEG_OBJECT0 + n_obj] > 0,
-                                   counts[SEG_OBJECT0:SEG_OBJECT0 + n_obj]
-                                   / np.maximum(bare[SEG_OBJECT0:SEG_OBJECT0 + n_obj], 1), 0.0)
+                V[:, f] = np.where(
+                    bare[SEG_OBJECT0 : SEG_OBJECT0 + n_obj] > 0,
+                    counts[SEG_OBJECT0 : SEG_OBJECT0 + n_obj]
+                    / np.maximum(bare[SEG_OBJECT0 : SEG_OBJECT0 + n_obj], 1),
+                    0.0,
+                )
             B[f] = _boxes(seg, n_obj)
             if counts[SEG_HAND] < HAND_MIN_PIXELS:
                 B[f, n_obj] = np.nan
@@ -329,7 +378,9 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
         positions = {o: P[k] for k, o in enumerate(ids)}
         events = truth.detect_events(T, positions, held, clip_frames)
         record: dict[str, Any] = {
-            "id": spec.id, "kind": spec.kind, "n_frames": n_total,
+            "id": spec.id,
+            "kind": spec.kind,
+            "n_frames": n_total,
             "duration": round(n_total / fps, 4),
             "events": [{"clip": e.clip, "action": e.action, "object": e.object} for e in events],
             "objects": [o.to_json() for o in world0],
@@ -339,26 +390,47 @@ def record_episode(spec: EpisodeSpec, mcap_path: str | Path, labels_path: str | 
             w.write_annotation(ann.t, ann)
             record["annotation"] = ann.to_json()
             record.update(info)
-    seg_ids = {0: {"object": None, "class": "background"}, SEG_TABLE: {"object": None, "class": "table"},
-               SEG_BIN: {"object": None, "class": "bin"}, SEG_HAND: {"object": None, "class": "hand"},
-               SEG_ARM: {"object": None, "class": "arm"}}
+    seg_ids = {
+        0: {"object": None, "class": "background"},
+        SEG_TABLE: {"object": None, "class": "table"},
+        SEG_BIN: {"object": None, "class": "bin"},
+        SEG_HAND: {"object": None, "class": "hand"},
+        SEG_ARM: {"object": None, "class": "arm"},
+    }
     for k, o in enumerate(ids):
         kd = sim.kinds[o]
-        seg_ids[SEG_OBJECT0 + k] = {"object": o, "class": kd.cls, "colour": kd.colour,
-                                    "size": kd.size, "kind": kd.name}
-    Labels(t=T, object_ids=ids, positions=positions,
-           extents={o: np.asarray(world0[k].extent) for k, o in enumerate(ids)},
-           hand=H, hand_true=Htrue, visible_fraction={o: V[k] for k, o in enumerate(ids)},
-           boxes={**{o: B[:, k] for k, o in enumerate(ids)}, "hand": B[:, n_obj]},
-           seg_frames=np.array(seg_frames, np.int32),
-           seg=np.array(segs, np.uint8).reshape(-1, height, width),
-           seg_ids=seg_ids, held=held, support=support, clip_frames=clip_frames,
-           ).save(labels_path)
+        seg_ids[SEG_OBJECT0 + k] = {
+            "object": o,
+            "class": kd.cls,
+            "colour": kd.colour,
+            "size": kd.size,
+            "kind": kd.name,
+        }
+    Labels(
+        t=T,
+        object_ids=ids,
+        positions=positions,
+        extents={o: np.asarray(world0[k].extent) for k, o in enumerate(ids)},
+        hand=H,
+        hand_true=Htrue,
+        visible_fraction={o: V[k] for k, o in enumerate(ids)},
+        boxes={**{o: B[:, k] for k, o in enumerate(ids)}, "hand": B[:, n_obj]},
+        seg_frames=np.array(seg_frames, np.int32),
+        seg=np.array(segs, np.uint8).reshape(-1, height, width),
+        seg_ids=seg_ids,
+        held=held,
+        support=support,
+        clip_frames=clip_frames,
+    ).save(labels_path)
     return record
 
 
-def annotate(spec: EpisodeSpec, t: np.ndarray, support: dict[str, list[str | None]],
-             events: list[truth.Event]) -> tuple[Annotation, dict[str, Any]]:
+def annotate(
+    spec: EpisodeSpec,
+    t: np.ndarray,
+    support: dict[str, list[str | None]],
+    events: list[truth.Event],
+) -> tuple[Annotation, dict[str, Any]]:
     """The command's expected action and targets, from the simulator's ground truth."""
     assert spec.command is not None
     kinds = {o.id: CATALOGUE[o.kind] for o in spec.objects}
@@ -369,25 +441,36 @@ def annotate(spec: EpisodeSpec, t: np.ndarray, support: dict[str, list[str | Non
             continue
         if s.fact:
             gt.state(s.fact, s.refer, spec.sentence_time(s), negated=bool(s.negated))
-        else:   # narration: only introduces a referent for a later pronoun
+        else:  # narration: only introduces a referent for a later pronoun
             gt.last = gt.resolve(s.refer, spec.sentence_time(s))
         last_plural = bool("and" in s.refer or s.refer.get("plural"))
     ref = spec.command.refer
     targets = sorted(gt.command(ref, spec.command_time))
-    plural = bool("and" in ref or ref.get("plural") or (ref.get("it") and last_plural)
-                  or (ref.get("fact") and _fact_plural(spec, ref)))
+    plural = bool(
+        "and" in ref
+        or ref.get("plural")
+        or (ref.get("it") and last_plural)
+        or (ref.get("fact") and _fact_plural(spec, ref))
+    )
     ok = bool(targets) and (plural or len(targets) == 1)
     construction = list(spec.command.construction)
-    ann = Annotation(t=round(spec.command_time, 6), utterance=spec.command.text,
-                     action=spec.command.action, targets=targets, episode=spec.id,
-                     kind=spec.kind, construction=construction)
+    ann = Annotation(
+        t=round(spec.command_time, 6),
+        utterance=spec.command.text,
+        action=spec.command.action,
+        targets=targets,
+        episode=spec.id,
+        kind=spec.kind,
+        construction=construction,
+    )
     info: dict[str, Any] = {"well_posed": ok}
     if spec.expected is not None:
         want = sorted(spec.expected["targets"])
         # "targets: []" is the author's "ill-posed": it agrees with any command the
         # simulation finds ill-posed (no referent, or several for a singular one)
-        info["agrees_with_spec"] = (spec.expected["action"] == ann.action
-                                    and (want == targets or (not want and not ok)))
+        info["agrees_with_spec"] = spec.expected["action"] == ann.action and (
+            want == targets or (not want and not ok)
+        )
     if not math.isfinite(ann.t):
         raise InputError(f"episode {spec.id!r}: bad command time")
     return ann, info
@@ -395,5 +478,10 @@ def annotate(spec: EpisodeSpec, t: np.ndarray, support: dict[str, list[str | Non
 
 def _fact_plural(spec: EpisodeSpec, refer: dict) -> bool:
     fact = refer.get("fact")
-    return any(s.fact == fact and s.refer is not None and not s.negated
-               and ("and" in s.refer or s.refer.get("plural")) for s in spec.sentences)
+    return any(
+        s.fact == fact
+        and s.refer is not None
+        and not s.negated
+        and ("and" in s.refer or s.refer.get("plural"))
+        for s in spec.sentences
+    )

@@ -57,15 +57,22 @@ class RGBDCamera:
         far = np.float32(model.vis.map.zfar * extent)
         c = -(far + near) / (far - near)
         d = -(np.float32(2) * far * near) / (far - near)
-        self._c = np.float32(-0.5) * c - np.float32(0.5)   # reversed-Z, as mujoco.Renderer
+        self._c = np.float32(-0.5) * c - np.float32(0.5)  # reversed-Z, as mujoco.Renderer
         self._d = np.float32(-0.5) * d
         self._far = float(far)
 
     def render(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Colour (H, W, 3) uint8 RGB and depth (H, W) float32 metres (0 = background)."""
         self._gl.make_current()
-        mujoco.mjv_updateScene(self.model, data, self._opt, self._pert, self._cam,
-                               mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        mujoco.mjv_updateScene(
+            self.model,
+            data,
+            self._opt,
+            self._pert,
+            self._cam,
+            mujoco.mjtCatBit.mjCAT_ALL,
+            self._scene,
+        )
         mujoco.mjr_render(self._rect, self._scene, self._con)
         mujoco.mjr_readPixels(self._rgb, self._z, self._rect, self._con)
         depth = self._d / (self._z + self._c)
@@ -75,8 +82,15 @@ class RGBDCamera:
     def segment(self, data: mujoco.MjData, *, arm: bool = True) -> np.ndarray:
         """Geom id per pixel (H, W) int32, -1 for background; ``arm=False`` hides the arm."""
         self._gl.make_current()
-        mujoco.mjv_updateScene(self.model, data, self._opt if arm else self._opt_noarm,
-                               self._pert, self._cam, mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        mujoco.mjv_updateScene(
+            self.model,
+            data,
+            self._opt if arm else self._opt_noarm,
+            self._pert,
+            self._cam,
+            mujoco.mjtCatBit.mjCAT_ALL,
+            self._scene,
+        )
         flags = self._scene.flags
         flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = True
         flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = True
@@ -127,18 +141,18 @@ class SensorNoise:
     noise mostly frozen in time is what lets depth compress to a few kB a frame.
     """
 
-    f_ir: float = 580.0                 # the IR camera's focal length [px]
-    baseline: float = 0.075             # projector-camera baseline [m]
-    disparity_subpixels: float = 8.0    # disparity quantisation steps per pixel
-    field_sigma: float = 0.06           # smooth disparity error [px], frozen per recording
-    pattern_sigma: float = 0.03         # per-pixel disparity error [px], frozen per recording
-    flicker: float = 0.005              # fraction of pixels one step off in each frame
-    edge_dropout: float = 0.5           # P(no reading) next to a depth discontinuity
-    edge_jump: float = 0.03             # depth jump that counts as a discontinuity [m]
-    blob_dropouts: float = 1.0          # mean number of dropout blobs per frame
-    max_range: float = 3.5              # [m]
-    colour_sigma: float = 1.5           # per-pixel colour noise [intensity levels]
-    gain_sigma: float = 0.012           # per-frame brightness flicker (relative)
+    f_ir: float = 580.0  # the IR camera's focal length [px]
+    baseline: float = 0.075  # projector-camera baseline [m]
+    disparity_subpixels: float = 8.0  # disparity quantisation steps per pixel
+    field_sigma: float = 0.06  # smooth disparity error [px], frozen per recording
+    pattern_sigma: float = 0.03  # per-pixel disparity error [px], frozen per recording
+    flicker: float = 0.005  # fraction of pixels one step off in each frame
+    edge_dropout: float = 0.5  # P(no reading) next to a depth discontinuity
+    edge_jump: float = 0.03  # depth jump that counts as a discontinuity [m]
+    blob_dropouts: float = 1.0  # mean number of dropout blobs per frame
+    max_range: float = 3.5  # [m]
+    colour_sigma: float = 1.5  # per-pixel colour noise [intensity levels]
+    gain_sigma: float = 0.012  # per-frame brightness flicker (relative)
 
     def sensor(self, height: int, width: int, rng: np.random.Generator) -> Sensor:
         """A sensor with this noise and its frozen error pattern drawn from ``rng``."""
@@ -154,8 +168,9 @@ class Sensor:
         self.noise, self.rng = noise, rng
         h, w = height, width
         coarse = rng.normal(0.0, noise.field_sigma, (h // 40 + 2, w // 40 + 2))
-        self.pattern_ = (cv2.resize(coarse, (w, h), interpolation=cv2.INTER_LINEAR)
-                         + rng.normal(0.0, noise.pattern_sigma, (h, w)))
+        self.pattern_ = cv2.resize(coarse, (w, h), interpolation=cv2.INTER_LINEAR) + rng.normal(
+            0.0, noise.pattern_sigma, (h, w)
+        )
         self.edge_drop_ = rng.random((h, w)) < noise.edge_dropout
         # a bank of colour-noise images (offset by +32 so they fit uint8), one drawn per frame
         bank = rng.normal(32.0, noise.colour_sigma, (4, h, w, 3))
@@ -183,13 +198,13 @@ class Sensor:
         edge = cv2.dilate(edge, np.ones((2, 2), np.uint8)).astype(bool)
         drop = edge & self.edge_drop_
         e = np.flatnonzero(edge)
-        if len(e):   # a tenth of the edge pixels flicker between reading and dropping out
+        if len(e):  # a tenth of the edge pixels flicker between reading and dropping out
             f = e[rng.random(len(e)) < 0.1]
             drop.ravel()[f] = ~drop.ravel()[f]
         for _ in range(rng.poisson(nz.blob_dropouts)):
             cx, cy = int(rng.integers(0, w)), int(rng.integers(0, h))
             r = int(rng.integers(2, 7))
-            drop[max(0, cy - r):cy + r, max(0, cx - r):cx + r] = True
+            drop[max(0, cy - r) : cy + r, max(0, cx - r) : cx + r] = True
         out[drop] = 0.0
         return np.clip(np.round(out * 1000.0), 0, 65535).astype(np.uint16)
 

@@ -27,7 +27,7 @@ from tgg_cli.corpus.world import (  # noqa: E402
     quat_z_to,
 )
 
-SUPPORT_TOL = 0.012    # an object rests on a surface when its bottom is this close [m]
+SUPPORT_TOL = 0.012  # an object rests on a surface when its bottom is this close [m]
 
 
 class TabletopSim:
@@ -41,22 +41,32 @@ class TabletopSim:
     held : id of an object that starts in the person's hand, or None.
     """
 
-    def __init__(self, objects: list[PlacedObject], *, light: float = 1.0,
-                 held: str | None = None, width: int = scene.CAMERA_WIDTH,
-                 height: int = scene.CAMERA_HEIGHT, settle_s: float = 0.6):
+    def __init__(
+        self,
+        objects: list[PlacedObject],
+        *,
+        light: float = 1.0,
+        held: str | None = None,
+        width: int = scene.CAMERA_WIDTH,
+        height: int = scene.CAMERA_HEIGHT,
+        settle_s: float = 0.6,
+    ):
         self.objects = list(objects)
         self.ids = [o.id for o in objects]
         self.kinds = {o.id: o.kind for o in objects}
         self.width, self.height = width, height
-        self.model = mujoco.MjModel.from_xml_string(build_mjcf(objects, width=width,
-                                                               height=height, light=light))
+        self.model = mujoco.MjModel.from_xml_string(
+            build_mjcf(objects, width=width, height=height, light=light)
+        )
         self.data = mujoco.MjData(self.model)
         m = self.model
         self._body = {i: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, i) for i in self.ids}
         self._qadr = {i: m.jnt_qposadr[m.body_jntadr[b]] for i, b in self._body.items()}
         self._vadr = {i: m.jnt_dofadr[m.body_jntadr[b]] for i, b in self._body.items()}
-        self._mocap = {n: m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n)]
-                       for n in ("hand", "forearm", "upperarm")}
+        self._mocap = {
+            n: m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n)]
+            for n in ("hand", "forearm", "upperarm")
+        }
         self.substeps = max(1, int(round(1.0 / scene.CAMERA_FPS / m.opt.timestep)))
         self.frame_dt = self.substeps * m.opt.timestep
         self.hand_pos = np.array([REST_X, 0.25, REST_Z])
@@ -69,7 +79,9 @@ class TabletopSim:
             p = self.position(held)
             from tgg_cli.corpus.agent import grasp_height
 
-            self.hand_pos = np.array([p[0], p[1], grasp_height(p[2] + self.kinds[held].half_height)])
+            self.hand_pos = np.array(
+                [p[0], p[1], grasp_height(p[2] + self.kinds[held].half_height)]
+            )
             self._set_arm(self.hand_pos)
             self.attach(held)
         for _ in range(int(settle_s / m.opt.timestep)):
@@ -81,7 +93,7 @@ class TabletopSim:
     def position(self, obj_id: str) -> np.ndarray:
         """Bbox centre (3,) of an object in the world frame [m]."""
         a = self._qadr[obj_id]
-        return self.data.qpos[a:a + 3].copy()
+        return self.data.qpos[a : a + 3].copy()
 
     def positions(self) -> np.ndarray:
         """(n_objects, 3) bbox centres in the order of ``ids``."""
@@ -91,7 +103,7 @@ class TabletopSim:
         """(3,) axis-aligned extent of the object now (rotation taken into account)."""
         a = self._qadr[obj_id]
         R = np.empty(9)
-        mujoco.mju_quat2Mat(R, self.data.qpos[a + 3:a + 7])
+        mujoco.mju_quat2Mat(R, self.data.qpos[a + 3 : a + 7])
         return np.abs(R.reshape(3, 3)) @ np.asarray(self.kinds[obj_id].extent)
 
     def support(self, obj_id: str) -> str | None:
@@ -101,8 +113,11 @@ class TabletopSim:
         p = self.position(obj_id)
         bottom = p[2] - self.world_extent(obj_id)[2] / 2
         bx, by, bz = scene.BIN_CENTRE
-        if (abs(p[0] - bx) < scene.BIN_SIZE[0] / 2 and abs(p[1] - by) < scene.BIN_SIZE[1] / 2
-                and bottom < bz + scene.BIN_SIZE[2]):
+        if (
+            abs(p[0] - bx) < scene.BIN_SIZE[0] / 2
+            and abs(p[1] - by) < scene.BIN_SIZE[1] / 2
+            and bottom < bz + scene.BIN_SIZE[2]
+        ):
             return "bin"
         best, gap = None, SUPPORT_TOL
         for other in self.ids:
@@ -150,9 +165,9 @@ class TabletopSim:
         if self.attached is None:
             return
         a, v = self._qadr[self.attached], self._vadr[self.attached]
-        self.data.qpos[a:a + 3] = self.hand_pos + self._offset
-        self.data.qvel[v:v + 3] = self._hand_vel
-        self.data.qvel[v + 3:v + 6] = 0.0
+        self.data.qpos[a : a + 3] = self.hand_pos + self._offset
+        self.data.qvel[v : v + 3] = self._hand_vel
+        self.data.qvel[v + 3 : v + 6] = 0.0
 
     # --- time -------------------------------------------------------------------------
     def step_frame(self, script: HandScript | None, t_clip: float) -> None:
@@ -170,17 +185,24 @@ class TabletopSim:
                 new = script.position(tk)
                 self._hand_vel = (new - self.hand_pos) / dt
                 self.hand_pos = new
-                if (script.grasp_t is not None and self.attached is None
-                        and tk - dt < script.grasp_t <= tk and script.object is not None):
+                if (
+                    script.grasp_t is not None
+                    and self.attached is None
+                    and tk - dt < script.grasp_t <= tk
+                    and script.object is not None
+                ):
                     self.attach(script.object)
-                if (script.release_t is not None and self.attached is not None
-                        and tk - dt < script.release_t <= tk):
+                if (
+                    script.release_t is not None
+                    and self.attached is not None
+                    and tk - dt < script.release_t <= tk
+                ):
                     self.release()
             else:
                 self._hand_vel[:] = 0.0
             self.data.mocap_pos[self._mocap["hand"]] = self.hand_pos
             self._hold_attached()
             mujoco.mj_step(m, d)
-        self._set_arm(self.hand_pos)     # the arm is only seen, never felt: once a frame
-        mujoco.mj_kinematics(m, d)       # so the rendered arm is this frame's, not the last
+        self._set_arm(self.hand_pos)  # the arm is only seen, never felt: once a frame
+        mujoco.mj_kinematics(m, d)  # so the rendered arm is this frame's, not the last
         self.t += self.frame_dt

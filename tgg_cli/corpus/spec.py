@@ -20,46 +20,46 @@ from tgg_cli.errors import InputError
 from tgg_cli.inputs import read_text
 
 COMMAND_ACTIONS = ("pick-up", "point", "pack-up")
-LEAD_IN_S = 0.4      # still frames before the first clip [s]
-TAIL_S = 0.6         # still frames after the last clip, before the command [s]
-HELD_LIFT = 0.17     # how high above the table a held object starts [m]
+LEAD_IN_S = 0.4  # still frames before the first clip [s]
+TAIL_S = 0.6  # still frames after the last clip, before the command [s]
+HELD_LIFT = 0.17  # how high above the table a held object starts [m]
 
 
 @dataclass
 class ObjectSpec:
     id: str
-    kind: str                              # catalogue key, e.g. "red-cup"
+    kind: str  # catalogue key, e.g. "red-cup"
     at: tuple[float, float] | None = None  # x, y on the table [m] (or where it is held)
-    on: str = "table"                      # "table" or the id of the object it stands on
-    held: bool = False                     # starts in the person's hand
-    yaw: float = 0.0                       # rotation about z [rad], multiples of pi/2
+    on: str = "table"  # "table" or the id of the object it stands on
+    held: bool = False  # starts in the person's hand
+    yaw: float = 0.0  # rotation about z [rad], multiples of pi/2
 
 
 @dataclass
 class ActionSpec:
-    action: str                            # one of agent.ACTIONS
+    action: str  # one of agent.ACTIONS
     object: str
     to: tuple[float, float] | None = None  # destination x, y (None: chosen at render time)
-    onto: str | None = None                # put-down / move-*: onto another object's top
-    clip: str | None = None                # the seed clip with the same pairing
+    onto: str | None = None  # put-down / move-*: onto another object's top
+    clip: str | None = None  # the seed clip with the same pairing
 
 
 @dataclass
 class SentenceSpec:
     text: str
-    t: float | None = None                 # seconds from the start, or:
-    after: int | None = None               # said at the end of this clip (index), or
-    before: int | None = None              # said just before this clip starts
-    fact: str | None = None                # declaratives: the fact asserted ("snack")
-    refer: dict | None = None              # what the subject refers to (truth.py)
+    t: float | None = None  # seconds from the start, or:
+    after: int | None = None  # said at the end of this clip (index), or
+    before: int | None = None  # said just before this clip starts
+    fact: str | None = None  # declaratives: the fact asserted ("snack")
+    refer: dict | None = None  # what the subject refers to (truth.py)
     construction: list[str] = field(default_factory=list)
-    negated: bool | None = None            # True: "REFER is not FACT" (None: affirmative)
+    negated: bool | None = None  # True: "REFER is not FACT" (None: affirmative)
 
 
 @dataclass
 class CommandSpec:
     text: str
-    action: str                            # pick-up | point | pack-up
+    action: str  # pick-up | point | pack-up
     refer: dict = field(default_factory=dict)
     construction: list[str] = field(default_factory=list)
 
@@ -71,12 +71,12 @@ class EpisodeSpec:
     actions: list[ActionSpec]
     sentences: list[SentenceSpec] = field(default_factory=list)
     command: CommandSpec | None = None
-    expected: dict | None = None           # {"action", "targets"}: the author's answer
-    kind: str = "spec"                     # short | long | clip | spec
+    expected: dict | None = None  # {"action", "targets"}: the author's answer
+    kind: str = "spec"  # short | long | clip | spec
     seed: int = 0
     light: float = 1.0
-    caption: str | None = None             # seed clips: the true caption
-    layout: str | None = None              # seed clips: "table" | "stacked"
+    caption: str | None = None  # seed clips: the true caption
+    layout: str | None = None  # seed clips: "table" | "stacked"
 
     @property
     def duration(self) -> float:
@@ -101,15 +101,20 @@ class EpisodeSpec:
     def n_frames(self, max_frames: int | None = None) -> int:
         """Frames of its recording: lead-in, the clips, the tail (at most ``max_frames``)."""
         fps = scene.CAMERA_FPS
-        n = int(round(LEAD_IN_S * fps)) + int(round(CLIP_SECONDS * fps)) * len(self.actions) \
+        n = (
+            int(round(LEAD_IN_S * fps))
+            + int(round(CLIP_SECONDS * fps)) * len(self.actions)
             + (int(round(TAIL_S * fps)) if self.command else 0)
+        )
         return n if max_frames is None else min(n, max_frames)
 
     def to_json(self) -> dict[str, Any]:
         d = _clean(asdict(self))
-        if self.expected is not None:   # keep "targets: []" (an ill-posed command's answer)
-            d["expected"] = {"action": self.expected["action"],
-                             "targets": list(self.expected["targets"])}
+        if self.expected is not None:  # keep "targets: []" (an ill-posed command's answer)
+            d["expected"] = {
+                "action": self.expected["action"],
+                "targets": list(self.expected["targets"]),
+            }
         return d
 
 
@@ -148,8 +153,23 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
         raise InputError(f"{default_id}: an episode must be a mapping")
     eid = str(d.get("id", default_id))
     w = f"episode {eid!r}"
-    _allowed(d, {"id", "objects", "actions", "sentences", "command", "expected", "kind", "seed",
-                 "light", "caption", "layout"}, w)
+    _allowed(
+        d,
+        {
+            "id",
+            "objects",
+            "actions",
+            "sentences",
+            "command",
+            "expected",
+            "kind",
+            "seed",
+            "light",
+            "caption",
+            "layout",
+        },
+        w,
+    )
     objs = []
     raw_objs = _req(d, "objects", w)
     if not isinstance(raw_objs, list) or not raw_objs:
@@ -166,8 +186,16 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
         on = str(o.get("on", "table"))
         if at is None and on == "table":
             raise InputError(f"{wo}: needs 'at' (x, y) or 'on' (an object id)")
-        objs.append(ObjectSpec(str(_req(o, "id", wo)), k, at, on, bool(o.get("held", False)),
-                               float(o.get("yaw", 0.0))))
+        objs.append(
+            ObjectSpec(
+                str(_req(o, "id", wo)),
+                k,
+                at,
+                on,
+                bool(o.get("held", False)),
+                float(o.get("yaw", 0.0)),
+            )
+        )
     ids = [o.id for o in objs]
     if len(set(ids)) != len(ids):
         raise InputError(f"{w}.objects: object ids must be unique")
@@ -176,9 +204,12 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
             raise InputError(f"{w} objects[{i}].on: {o.on!r} is neither 'table' nor an object id")
         if o.at is not None:
             x, y = o.at
-            if not (scene.TABLE_CENTRE_XY[0] - scene.TABLE_SIZE_XY[0] / 2 < x
-                    < scene.TABLE_CENTRE_XY[0] + scene.TABLE_SIZE_XY[0] / 2
-                    and abs(y) < scene.TABLE_SIZE_XY[1] / 2):
+            if not (
+                scene.TABLE_CENTRE_XY[0] - scene.TABLE_SIZE_XY[0] / 2
+                < x
+                < scene.TABLE_CENTRE_XY[0] + scene.TABLE_SIZE_XY[0] / 2
+                and abs(y) < scene.TABLE_SIZE_XY[1] / 2
+            ):
                 raise InputError(f"{w} objects[{i}].at: ({x}, {y}) is off the table")
     if sum(o.held for o in objs) > 1:
         raise InputError(f"{w}.objects: at most one object can start in the hand")
@@ -197,8 +228,11 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
         onto = a.get("onto")
         if onto is not None and onto not in ids:
             raise InputError(f"{wa}.onto: {onto!r} is not an object of this episode")
-        acts.append(ActionSpec(act, ob, _xy(a["to"], f"{wa}.to") if "to" in a else None,
-                               onto, a.get("clip")))
+        acts.append(
+            ActionSpec(
+                act, ob, _xy(a["to"], f"{wa}.to") if "to" in a else None, onto, a.get("clip")
+            )
+        )
     _check_hand(objs, acts, w)
     sents = []
     for i, s in enumerate(d.get("sentences", []) or []):
@@ -207,8 +241,9 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
             s = {"text": s}
         if not isinstance(s, dict):
             raise InputError(f"{ws}: must be a mapping or a string")
-        _allowed(s, {"text", "t", "after", "before", "fact", "refer", "construction", "negated"},
-                 ws)
+        _allowed(
+            s, {"text", "t", "after", "before", "fact", "refer", "construction", "negated"}, ws
+        )
         for key in ("after", "before"):
             if key in s and not (isinstance(s[key], int) and 0 <= s[key] < len(acts)):
                 raise InputError(f"{ws}.{key}: must be a clip index 0..{len(acts) - 1}")
@@ -221,9 +256,18 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
             raise InputError(f"{ws}.negated: must be true or false, got {neg!r}")
         if neg and "fact" not in s:
             raise InputError(f"{ws}: 'negated' needs the 'fact' it denies")
-        sents.append(SentenceSpec(str(_req(s, "text", ws)), s.get("t"), s.get("after"),
-                                  s.get("before"), s.get("fact"), s.get("refer"),
-                                  list(s.get("construction", [])), True if neg else None))
+        sents.append(
+            SentenceSpec(
+                str(_req(s, "text", ws)),
+                s.get("t"),
+                s.get("after"),
+                s.get("before"),
+                s.get("fact"),
+                s.get("refer"),
+                list(s.get("construction", [])),
+                True if neg else None,
+            )
+        )
     cmd = None
     if d.get("command") is not None:
         c = d["command"]
@@ -235,8 +279,9 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
         if act not in COMMAND_ACTIONS:
             raise InputError(f"{wc}.action: {act!r} is not one of {list(COMMAND_ACTIONS)}")
         check_refer(_req(c, "refer", wc), f"{wc}.refer")
-        cmd = CommandSpec(str(_req(c, "text", wc)), act, dict(c["refer"]),
-                          list(c.get("construction", [])))
+        cmd = CommandSpec(
+            str(_req(c, "text", wc)), act, dict(c["refer"]), list(c.get("construction", []))
+        )
     exp = d.get("expected")
     if exp is not None:
         if not isinstance(exp, dict) or "action" not in exp or "targets" not in exp:
@@ -245,9 +290,19 @@ def episode_from_json(d: Any, default_id: str = "episode") -> EpisodeSpec:
         if bad:
             raise InputError(f"{w}.expected.targets: unknown object id(s) {bad}")
         exp = {"action": str(exp["action"]), "targets": sorted(str(t) for t in exp["targets"])}
-    return EpisodeSpec(eid, objs, acts, sents, cmd, exp, str(d.get("kind", "spec")),
-                       int(d.get("seed", 0)), float(d.get("light", 1.0)), d.get("caption"),
-                       d.get("layout"))
+    return EpisodeSpec(
+        eid,
+        objs,
+        acts,
+        sents,
+        cmd,
+        exp,
+        str(d.get("kind", "spec")),
+        int(d.get("seed", 0)),
+        float(d.get("light", 1.0)),
+        d.get("caption"),
+        d.get("layout"),
+    )
 
 
 def _check_hand(objs: list[ObjectSpec], acts: list[ActionSpec], where: str) -> None:
@@ -257,8 +312,10 @@ def _check_hand(objs: list[ObjectSpec], acts: list[ActionSpec], where: str) -> N
         wa = f"{where} actions[{i}]"
         if a.action == "put-down":
             if held != a.object:
-                raise InputError(f"{wa}: put-down of {a.object!r}, but the hand holds "
-                                 f"{held!r} (pick it up first or start it 'held')")
+                raise InputError(
+                    f"{wa}: put-down of {a.object!r}, but the hand holds "
+                    f"{held!r} (pick it up first or start it 'held')"
+                )
             held = None
         else:
             if held is not None:

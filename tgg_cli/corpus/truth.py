@@ -32,26 +32,31 @@ import numpy as np
 from tgg_cli.corpus.agent import ACTIONS
 from tgg_cli.corpus.catalogue import ObjectKind
 
-MOVE_MIN = 0.05       # net displacement that counts as moving an object [m]
-LIFT_MIN = 0.06       # height gain that counts as lifting it [m]
+MOVE_MIN = 0.05  # net displacement that counts as moving an object [m]
+LIFT_MIN = 0.06  # height gain that counts as lifting it [m]
 
-REFER_KEYS = frozenset({"kind", "class", "colour", "size", "event", "tense", "on", "fact", "and", "it",
-                        "plural"})
+REFER_KEYS = frozenset(
+    {"kind", "class", "colour", "size", "event", "tense", "on", "fact", "and", "it", "plural"}
+)
 
 
 @dataclass(frozen=True)
 class Event:
     """An action the person performed on an object, found in the simulator's state."""
 
-    clip: int          # index of the clip within the episode
-    action: str        # one of agent.ACTIONS
-    object: str        # object id
-    t0: float          # clip start [s from the recording start]
-    t1: float          # clip end [s]
+    clip: int  # index of the clip within the episode
+    action: str  # one of agent.ACTIONS
+    object: str  # object id
+    t0: float  # clip start [s from the recording start]
+    t1: float  # clip end [s]
 
 
-def detect_events(t: np.ndarray, positions: dict[str, np.ndarray], held: list[str | None],
-                  clip_frames: list[tuple[int, int]]) -> list[Event]:
+def detect_events(
+    t: np.ndarray,
+    positions: dict[str, np.ndarray],
+    held: list[str | None],
+    clip_frames: list[tuple[int, int]],
+) -> list[Event]:
     """Events per clip from trajectories.
 
     t : (n,) frame times [s];  positions : object id -> (n, 3) bbox centres [m];
@@ -62,7 +67,7 @@ def detect_events(t: np.ndarray, positions: dict[str, np.ndarray], held: list[st
     for c, (f0, f1) in enumerate(clip_frames):
         for oid, p in positions.items():
             h0, h1 = held[f0] == oid, held[f1] == oid
-            seg = p[f0:f1 + 1]
+            seg = p[f0 : f1 + 1]
             d = seg[-1] - seg[0]
             lift = float(seg[:, 2].max() - seg[0, 2])
             action = None
@@ -90,11 +95,16 @@ class GroundTruth:
     events : from :func:`detect_events`.
     """
 
-    def __init__(self, kinds: dict[str, ObjectKind], t: np.ndarray,
-                 support: dict[str, list[str | None]], events: list[Event]):
+    def __init__(
+        self,
+        kinds: dict[str, ObjectKind],
+        t: np.ndarray,
+        support: dict[str, list[str | None]],
+        events: list[Event],
+    ):
         self.kinds, self.t, self.support, self.events = kinds, np.asarray(t), support, events
         self.facts: dict[str, set[str]] = {}
-        self.denied: dict[str, set[str]] = {}   # objects a negated statement excluded
+        self.denied: dict[str, set[str]] = {}  # objects a negated statement excluded
         self.last: set[str] = set()
 
     def _frame(self, t: float) -> int:
@@ -120,8 +130,12 @@ class GroundTruth:
                 ids = {i for i in ids if getattr(self.kinds[i], key) == refer[key]}
         if refer.get("event"):
             future = refer.get("tense", "past") == "future"
-            hit = {e.object for e in self.events if e.action == refer["event"]
-                   and ((e.t0 >= t - 0.5) if future else (e.t1 <= t + 0.5))}
+            hit = {
+                e.object
+                for e in self.events
+                if e.action == refer["event"]
+                and ((e.t0 >= t - 0.5) if future else (e.t1 <= t + 0.5))
+            }
             ids &= hit
         if refer.get("on"):
             f = self._frame(t)
@@ -129,14 +143,26 @@ class GroundTruth:
             if on == "table":
                 ids = {i for i in ids if self.support[i][f] == "table"}
             else:
-                ids = {i for i in ids if (s := self.support[i][f]) is not None
-                       and s in self.kinds and self.kinds[s].cls == on}
+                ids = {
+                    i
+                    for i in ids
+                    if (s := self.support[i][f]) is not None
+                    and s in self.kinds
+                    and self.kinds[s].cls == on
+                }
         if refer.get("fact"):
             ids &= self.facts.get(refer["fact"], set())
         return ids
 
-    def state(self, fact: str, refer: dict, t: float, *, t_resolve: float | None = None,
-              negated: bool = False) -> set[str]:
+    def state(
+        self,
+        fact: str,
+        refer: dict,
+        t: float,
+        *,
+        t_resolve: float | None = None,
+        negated: bool = False,
+    ) -> set[str]:
         """Record a statement "REFER is FACT" (or, ``negated``, "REFER is not FACT")
         made at ``t``; returns its referents.
 
@@ -169,8 +195,9 @@ def check_refer(refer: object, where: str) -> None:
         raise InputError(f"{where}: 'refer' must be a mapping, got {type(refer).__name__}")
     bad = set(refer) - REFER_KEYS
     if bad:
-        raise InputError(f"{where}: unknown reference field(s) {sorted(bad)}; "
-                         f"allowed: {sorted(REFER_KEYS)}")
+        raise InputError(
+            f"{where}: unknown reference field(s) {sorted(bad)}; allowed: {sorted(REFER_KEYS)}"
+        )
     if "event" in refer and refer["event"] not in ACTIONS:
         raise InputError(f"{where}: 'event' must be one of {list(ACTIONS)}, got {refer['event']!r}")
     if refer.get("tense", "past") not in ("past", "future"):

@@ -35,9 +35,9 @@ from tgg_cli.corpus.catalogue import (
     ObjectKind,
 )
 
-SUBSTEPS = 10            # physics steps per camera frame
-ARM_GROUP = 2            # geom group of the person's arm and hand
-HAND_SIZE = (0.085, 0.075, 0.026)   # palm box full size along hand x, y, z [m]
+SUBSTEPS = 10  # physics steps per camera frame
+ARM_GROUP = 2  # geom group of the person's arm and hand
+HAND_SIZE = (0.085, 0.075, 0.026)  # palm box full size along hand x, y, z [m]
 FOREARM_LENGTH = 0.27
 UPPERARM_LENGTH = 0.30
 FOREARM_RADIUS = 0.034
@@ -51,7 +51,7 @@ class PlacedObject:
     id: str
     kind: ObjectKind
     position: tuple[float, float, float]
-    yaw: float = 0.0          # rotation about world z [rad]; multiples of pi/2 keep extents
+    yaw: float = 0.0  # rotation about world z [rad]; multiples of pi/2 keep extents
 
 
 def _rgba(rgb, a: float = 1.0) -> str:
@@ -65,23 +65,33 @@ def _object_geoms(obj: PlacedObject) -> str:
     dens_mass = f'mass="{k.mass:.3f}"'
     name = obj.id
     if k.shape == "sphere":
-        return (f'<geom name="{name}/body" type="sphere" size="{ex / 2:.4f}" rgba="{rgba}" '
-                f'{dens_mass} condim="6" friction="1 0.02 0.01"/>')
+        return (
+            f'<geom name="{name}/body" type="sphere" size="{ex / 2:.4f}" rgba="{rgba}" '
+            f'{dens_mass} condim="6" friction="1 0.02 0.01"/>'
+        )
     if k.shape == "ellipsoid":
-        return (f'<geom name="{name}/body" type="ellipsoid" size="{ex / 2:.4f} {ey / 2:.4f} '
-                f'{ez / 2:.4f}" rgba="{rgba}" {dens_mass} condim="6" friction="1 0.02 0.01"/>')
+        return (
+            f'<geom name="{name}/body" type="ellipsoid" size="{ex / 2:.4f} {ey / 2:.4f} '
+            f'{ez / 2:.4f}" rgba="{rgba}" {dens_mass} condim="6" friction="1 0.02 0.01"/>'
+        )
     if k.shape == "box":
-        return (f'<geom name="{name}/body" type="box" size="{ex / 2:.4f} {ey / 2:.4f} '
-                f'{ez / 2:.4f}" rgba="{rgba}" {dens_mass}/>')
+        return (
+            f'<geom name="{name}/body" type="box" size="{ex / 2:.4f} {ey / 2:.4f} '
+            f'{ez / 2:.4f}" rgba="{rgba}" {dens_mass}/>'
+        )
     if k.shape == "cylinder":
-        return (f'<geom name="{name}/body" type="cylinder" size="{ex / 2:.4f} {ez / 2:.4f}" '
-                f'rgba="{rgba}" {dens_mass}/>')
+        return (
+            f'<geom name="{name}/body" type="cylinder" size="{ex / 2:.4f} {ez / 2:.4f}" '
+            f'rgba="{rgba}" {dens_mass}/>'
+        )
     if k.shape == "open-cylinder":
         r, h, t = ex / 2, ez / 2, CUP_WALL_THICKNESS
         bottom = 0.004
         m_each = k.mass / (CUP_WALLS + 2)
-        parts = [f'<geom name="{name}/bottom" type="cylinder" size="{r:.4f} {bottom:.4f}" '
-                 f'pos="0 0 {-h + bottom:.4f}" rgba="{rgba}" group="3" mass="{2 * m_each:.4f}"/>']
+        parts = [
+            f'<geom name="{name}/bottom" type="cylinder" size="{r:.4f} {bottom:.4f}" '
+            f'pos="0 0 {-h + bottom:.4f}" rgba="{rgba}" group="3" mass="{2 * m_each:.4f}"/>'
+        ]
         half_chord = r * math.sin(math.pi / CUP_WALLS) * 1.08
         for i in range(CUP_WALLS):
             a = 2 * math.pi * i / CUP_WALLS
@@ -89,21 +99,31 @@ def _object_geoms(obj: PlacedObject) -> str:
             parts.append(
                 f'<geom name="{name}/wall{i}" type="box" size="{t / 2:.4f} {half_chord:.4f} '
                 f'{h:.4f}" pos="{cx:.4f} {cy:.4f} 0" euler="0 0 {a:.4f}" group="3" '
-                f'rgba="{rgba}" mass="{m_each:.4f}"/>')
+                f'rgba="{rgba}" mass="{m_each:.4f}"/>'
+            )
         # what the camera sees: a smooth outer wall (visual only) and the dark inside
         # seen through the opening; the collision walls above are in hidden group 3
-        parts.append(f'<geom name="{name}/shell" type="cylinder" size="{r:.4f} {h:.4f}" '
-                     f'rgba="{rgba}" contype="0" conaffinity="0" mass="0.0001"/>')
+        parts.append(
+            f'<geom name="{name}/shell" type="cylinder" size="{r:.4f} {h:.4f}" '
+            f'rgba="{rgba}" contype="0" conaffinity="0" mass="0.0001"/>'
+        )
         inner = _rgba(tuple(0.45 * c for c in COLOUR_RGB[k.colour]))
-        parts.append(f'<geom name="{name}/inside" type="cylinder" size="{r - t:.4f} 0.0008" '
-                     f'pos="0 0 {h:.4f}" rgba="{inner}" contype="0" '
-                     f'conaffinity="0" mass="0.0001"/>')
+        parts.append(
+            f'<geom name="{name}/inside" type="cylinder" size="{r - t:.4f} 0.0008" '
+            f'pos="0 0 {h:.4f}" rgba="{inner}" contype="0" '
+            f'conaffinity="0" mass="0.0001"/>'
+        )
         return "\n".join(parts)
     raise ValueError(f"unknown shape {k.shape!r}")
 
 
-def build_mjcf(objects: list[PlacedObject], *, width: int = scene.CAMERA_WIDTH,
-               height: int = scene.CAMERA_HEIGHT, light: float = 1.0) -> str:
+def build_mjcf(
+    objects: list[PlacedObject],
+    *,
+    width: int = scene.CAMERA_WIDTH,
+    height: int = scene.CAMERA_HEIGHT,
+    light: float = 1.0,
+) -> str:
     """MJCF XML of the tabletop with ``objects`` at their initial poses.
 
     ``light`` scales the diffuse light (light variation between episodes).
@@ -121,24 +141,27 @@ def build_mjcf(objects: list[PlacedObject], *, width: int = scene.CAMERA_WIDTH,
     bx, by, bz = scene.BIN_CENTRE
     bsx, bsy, bsz = scene.BIN_SIZE
     w = scene.BIN_WALL
-    bin_geoms = "\n".join([
-        f'<geom name="bin/floor" type="box" size="{bsx / 2} {bsy / 2} {w / 2}" '
-        f'pos="{bx} {by} {bz + w / 2}" rgba="{_rgba(BIN_RGB)}"/>',
-        f'<geom name="bin/w0" type="box" size="{w / 2} {bsy / 2} {bsz / 2}" '
-        f'pos="{bx - bsx / 2 + w / 2} {by} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
-        f'<geom name="bin/w1" type="box" size="{w / 2} {bsy / 2} {bsz / 2}" '
-        f'pos="{bx + bsx / 2 - w / 2} {by} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
-        f'<geom name="bin/w2" type="box" size="{bsx / 2} {w / 2} {bsz / 2}" '
-        f'pos="{bx} {by - bsy / 2 + w / 2} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
-        f'<geom name="bin/w3" type="box" size="{bsx / 2} {w / 2} {bsz / 2}" '
-        f'pos="{bx} {by + bsy / 2 - w / 2} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
-    ])
+    bin_geoms = "\n".join(
+        [
+            f'<geom name="bin/floor" type="box" size="{bsx / 2} {bsy / 2} {w / 2}" '
+            f'pos="{bx} {by} {bz + w / 2}" rgba="{_rgba(BIN_RGB)}"/>',
+            f'<geom name="bin/w0" type="box" size="{w / 2} {bsy / 2} {bsz / 2}" '
+            f'pos="{bx - bsx / 2 + w / 2} {by} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
+            f'<geom name="bin/w1" type="box" size="{w / 2} {bsy / 2} {bsz / 2}" '
+            f'pos="{bx + bsx / 2 - w / 2} {by} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
+            f'<geom name="bin/w2" type="box" size="{bsx / 2} {w / 2} {bsz / 2}" '
+            f'pos="{bx} {by - bsy / 2 + w / 2} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
+            f'<geom name="bin/w3" type="box" size="{bsx / 2} {w / 2} {bsz / 2}" '
+            f'pos="{bx} {by + bsy / 2 - w / 2} {bz + bsz / 2}" rgba="{_rgba(BIN_RGB)}"/>',
+        ]
+    )
     bodies = []
     for o in objects:
         px, py, pz = o.position
         bodies.append(
             f'<body name="{o.id}" pos="{px:.5f} {py:.5f} {pz:.5f}" euler="0 0 {o.yaw:.5f}">'
-            f'<freejoint name="{o.id}/free"/>{_object_geoms(o)}</body>')
+            f'<freejoint name="{o.id}/free"/>{_object_geoms(o)}</body>'
+        )
     hx, hy, hz = (s / 2 for s in HAND_SIZE)
     skin, sleeve = _rgba(SKIN_RGB), _rgba(SLEEVE_RGB)
     arm_attr = f'contype="0" conaffinity="0" group="{ARM_GROUP}"'

@@ -3,5 +3,11 @@
 from tgg_cli.evaluation.runner import EvalReport, evaluate_corpus, evaluate_episode
 from tgg_cli.evaluation.stats import CHANCE, PAPER, wilson_interval
 
-__all__ = ["CHANCE", "PAPER", "EvalReport", "evaluate_corpus", "evaluate_episode",
-           "wilson_interval"]
+__all__ = [
+    "CHANCE",
+    "PAPER",
+    "EvalReport",
+    "evaluate_corpus",
+    "evaluate_episode",
+    "wilson_interval",
+]

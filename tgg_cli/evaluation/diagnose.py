@@ -22,8 +22,9 @@ ACTION_OF = {"PickUp": "pick-up", "Point": "point", "PackUp": "pack-up", "Place"
 NEAR_M = 0.06
 
 
-def failure_stage(rec, world, steps: list[dict[str, Any]], step: dict[str, Any] | None,
-                  ann) -> tuple[str, str]:
+def failure_stage(
+    rec, world, steps: list[dict[str, Any]], step: dict[str, Any] | None, ann
+) -> tuple[str, str]:
     from tgg_cli.errors import TggError
     from tgg_cli.language import parse
     from tgg_cli.language.forms import is_fact
@@ -60,19 +61,25 @@ def failure_stage(rec, world, steps: list[dict[str, Any]], step: dict[str, Any] 
         var, best = wrong[0]
         stage = "fact state" if uses_fact and _fact_only(clause, var) else "tracker"
         if stage == "fact state" and _taught_by_events(steps):
-            stage = "tracker"   # K was fed by statements about events the tracker misread
+            stage = "tracker"  # K was fed by statements about events the tracker misread
         return stage, f"{var} grounded to {best}, expected {', '.join(ann.targets)}"
     if step.get("status") in ("ambiguous", "no-referent"):
         stage = "fact state" if uses_fact else "tracker"
         return stage, f"{step.get('status')}: {step.get('question') or ''}".strip()
-    return "DCG", (f"got {step.get('action')} {step.get('targets')}, "
-                   f"expected {ann.action} {sorted(ann.targets)}")
+    return "DCG", (
+        f"got {step.get('action')} {step.get('targets')}, "
+        f"expected {ann.action} {sorted(ann.targets)}"
+    )
 
 
 def _taught_by_events(steps: list[dict[str, Any]]) -> bool:
     """Whether a statement that updated K had its referent decided by an event."""
-    return any(s.get("mood") == "declarative" and s.get("facts")
-               and (s.get("evidence") or {}).get("source") == "event" for s in steps)
+    return any(
+        s.get("mood") == "declarative"
+        and s.get("facts")
+        and (s.get("evidence") or {}).get("source") == "event"
+        for s in steps
+    )
 
 
 def _fact_only(clause, var: str) -> bool:
@@ -98,8 +105,9 @@ def _undetected(rec, world, targets: list[str]) -> list[str]:
         if o is None:
             continue
         p = np.asarray(o.position)
-        seen = any(np.linalg.norm(np.asarray(d.centre) - p) < NEAR_M
-                   for f in first for d in f.detections)
+        seen = any(
+            np.linalg.norm(np.asarray(d.centre) - p) < NEAR_M for f in first for d in f.detections
+        )
         if not seen:
             missing.append(tid)
     return missing

@@ -64,13 +64,29 @@ from tgg_cli.scene import CAMERA_FPS
 
 STRATEGIES = ("no_state", "tgg", "full_state")
 SCENARIO_ACTIONS = ("PickUp", "Slide", "MoveToward", "MoveAwayFrom")
-VERB_PHRASE = {"PickUp": "picked up", "Slide": "slid", "MoveToward": "moved toward you",
-               "MoveAwayFrom": "moved away from you"}
+VERB_PHRASE = {
+    "PickUp": "picked up",
+    "Slide": "slid",
+    "MoveToward": "moved toward you",
+    "MoveAwayFrom": "moved away from you",
+}
 # facts the person teaches, as "... is my <noun>." and looked up as "Pick up my <noun>."
 # (a fact noun alone gives a fact-only description: nothing perceptual to re-read)
-FACT_NOUNS = ("snack", "drink", "lunch", "dessert", "breakfast", "tea", "medicine",
-              "present", "toy", "gift", "dinner", "favourite")
-FIXED = ("table", "bin", "robot")            # untracked symbols a relation may name
+FACT_NOUNS = (
+    "snack",
+    "drink",
+    "lunch",
+    "dessert",
+    "breakfast",
+    "tea",
+    "medicine",
+    "present",
+    "toy",
+    "gift",
+    "dinner",
+    "favourite",
+)
+FIXED = ("table", "bin", "robot")  # untracked symbols a relation may name
 UNARY = ("Object", "Fruit", "Cup", "Box", "Can", "Red", "Green", "Yellow", "Small", "Large")
 
 
@@ -101,7 +117,7 @@ class Scenario:
 
 
 def _description(o: WorldObject, world: Sequence[WorldObject]) -> str:
-    """"red cup", or "small red cup" when colour and class do not single it out."""
+    """ "red cup", or "small red cup" when colour and class do not single it out."""
     words = [o.colour or "", o.cls]
     same = [w for w in world if w.cls == o.cls and w.colour == o.colour]
     if len(same) > 1 and o.size:
@@ -109,8 +125,14 @@ def _description(o: WorldObject, world: Sequence[WorldObject]) -> str:
     return " ".join(w for w in words if w)
 
 
-def build_scenario(n_utterances: int = 10, *, n_objects: int = 5, seed: int = 0,
-                   clip_seconds: float = 3.0, fps: float = CAMERA_FPS) -> Scenario:
+def build_scenario(
+    n_utterances: int = 10,
+    *,
+    n_objects: int = 5,
+    seed: int = 0,
+    clip_seconds: float = 3.0,
+    fps: float = CAMERA_FPS,
+) -> Scenario:
     """A person acts on the objects one after another and talks about it.
 
     The table is redrawn (seeded) until colour and class single out every object
@@ -137,12 +159,13 @@ def build_scenario(n_utterances: int = 10, *, n_objects: int = 5, seed: int = 0,
     order = list(rng.permutation(n_objects))
     targets = [int(order[k % n_objects]) for k in range(n_utterances)]
     actions = [SCENARIO_ACTIONS[k % len(SCENARIO_ACTIONS)] for k in range(n_utterances)]
-    ep = generate_episode(actions, seed=seed, world=world, targets=targets,
-                          clip_seconds=clip_seconds, fps=fps)
+    ep = generate_episode(
+        actions, seed=seed, world=world, targets=targets, clip_seconds=clip_seconds, fps=fps
+    )
     utterances: list[Utterance] = []
     truth: list[str] = []
     kinds: list[str] = []
-    asserted: list[tuple[int, str]] = []        # (fact index, object id) of past statements
+    asserted: list[tuple[int, str]] = []  # (fact index, object id) of past statements
     n_facts = 0
     for k, (action, oid, _t0, t1) in enumerate(ep.script):
         o = next(w for w in ep.world if w.id == oid)
@@ -201,8 +224,11 @@ def clause_queries(parsed: ParsedUtterance) -> list[Query]:
         perceptual = [p for p in c.predicates if p.name in PERCEPTUAL]
         facts = [p for p in c.predicates if is_fact(p.name) and p.args == (var,)]
         asserts = [a for a in c.asserts if a.args[:1] == (var,)]
-        out.append(Query(c.mood, var, perceptual, facts, asserts,
-                         any(p.name in EVENTS for p in perceptual)))
+        out.append(
+            Query(
+                c.mood, var, perceptual, facts, asserts, any(p.name in EVENTS for p in perceptual)
+            )
+        )
     return out
 
 
@@ -215,8 +241,9 @@ def _normalise(scores: np.ndarray) -> np.ndarray:
     return p / p.sum()
 
 
-def _with_facts(d: np.ndarray, facts: list[Predicate], state: FactState,
-                ids: list[str]) -> np.ndarray:
+def _with_facts(
+    d: np.ndarray, facts: list[Predicate], state: FactState, ids: list[str]
+) -> np.ndarray:
     """Perceptual referent distribution times the fact beliefs, renormalised."""
     m = d / d.max() if d.max() > 0 else d.copy()
     for p in facts:
@@ -263,8 +290,9 @@ class TGGStrategy:
 
     name = "tgg"
 
-    def __init__(self, perception: LazyPerception, parser: Callable[[str], ParsedUtterance]
-                 ) -> None:
+    def __init__(
+        self, perception: LazyPerception, parser: Callable[[str], ParsedUtterance]
+    ) -> None:
         self.perception = perception
         self.parser = parser
         self.state_ = FactState()
@@ -278,8 +306,9 @@ class TGGStrategy:
             d = self.perception.distribution(lat, q, utterance.t)
             r = _with_facts(d, q.facts, self.state_, ids)
             for a in q.asserts:
-                self.state_.update(a.name, dict(zip(ids, r.tolist(), strict=True)),
-                                   negated=a.negated)
+                self.state_.update(
+                    a.name, dict(zip(ids, r.tolist(), strict=True)), negated=a.negated
+                )
             referent = ids[int(np.argmax(r))] if r.sum() > 0 else None
         return referent
 
@@ -298,8 +327,14 @@ class NoStateStrategy:
 
     name = "no_state"
 
-    def __init__(self, perception: LazyPerception, parser: Callable[[str], ParsedUtterance],
-                 joint_cap: int = 500_000, reliability: float = 0.95, chunk: int = 65_536) -> None:
+    def __init__(
+        self,
+        perception: LazyPerception,
+        parser: Callable[[str], ParsedUtterance],
+        joint_cap: int = 500_000,
+        reliability: float = 0.95,
+        chunk: int = 65_536,
+    ) -> None:
         if joint_cap < 1:
             raise InputError(f"joint_cap must be at least 1, got {joint_cap}")
         self.perception = perception
@@ -342,8 +377,8 @@ class NoStateStrategy:
         n = logp[0].size
         order = [np.argsort(-lp, kind="stable") for lp in logp]
         sizes = [n] * V
-        self.last_joint_size_ = n ** V
-        while math.prod(sizes) > self.joint_cap:      # cut the least probable candidate
+        self.last_joint_size_ = n**V
+        while math.prod(sizes) > self.joint_cap:  # cut the least probable candidate
             open_ = [i for i in range(V) if sizes[i] > 1]
             if not open_:
                 break
@@ -356,8 +391,12 @@ class NoStateStrategy:
         terms: list[tuple[int, bool, list[tuple[int, float]]]] = []
         for s, q in enumerate(queries):
             for p in q.facts:
-                src = [(r, -1.0 if a.negated else 1.0) for r in range(s)
-                       for a in queries[r].asserts if a.name == p.name]
+                src = [
+                    (r, -1.0 if a.negated else 1.0)
+                    for r in range(s)
+                    for a in queries[r].asserts
+                    if a.name == p.name
+                ]
                 terms.append((s, p.negated, src))
         best_score, best_idx = -np.inf, 0
         for start in range(0, total, self.chunk):
@@ -374,7 +413,7 @@ class NoStateStrategy:
                 c = np.zeros(idx.size)
                 for r, sign in src:
                     c += sign * (A[:, r] == A[:, s])
-                lb = -np.logaddexp(0.0, -c * llr)           # log sigmoid(c * llr)
+                lb = -np.logaddexp(0.0, -c * llr)  # log sigmoid(c * llr)
                 lnb = -np.logaddexp(0.0, c * llr)
                 score += lnb if negated else lb
             i = int(np.argmax(score))
@@ -413,9 +452,15 @@ class FullStateStrategy:
 
     name = "full_state"
 
-    def __init__(self, tracker: Any, world: list[WorldObject],
-                 parser: Callable[[str], ParsedUtterance], gate: float = 0.12,
-                 appearance_weight: float = 0.15, relation_weight: float = 5.0) -> None:
+    def __init__(
+        self,
+        tracker: Any,
+        world: list[WorldObject],
+        parser: Callable[[str], ParsedUtterance],
+        gate: float = 0.12,
+        appearance_weight: float = 0.15,
+        relation_weight: float = 5.0,
+    ) -> None:
         self.tracker = tracker
         self.world = world
         self.parser = parser
@@ -424,8 +469,8 @@ class FullStateStrategy:
         self.appearance_weight = appearance_weight
         self.relation_weight = relation_weight
         self.events = sorted(n for n in tracker.events if n in EVENTS)
-        self.poses_ = np.array([o.position for o in world], float)       # (O, 3)
-        self.unseen_s_ = np.zeros(len(world))                             # s since last seen
+        self.poses_ = np.array([o.position for o in world], float)  # (O, 3)
+        self.unseen_s_ = np.zeros(len(world))  # s since last seen
         self.segments_: list[dict[str, Any]] = []
         n = len(self.ids)
         self.event_max_ = {e: np.full(n, -np.inf) for e in self.events}
@@ -443,11 +488,18 @@ class FullStateStrategy:
         if not frames:
             return
         lat = DetectionLattice.from_frames(frames, self.tracker.velocity_lag)
-        assoc, start = self._associate(lat)           # (T, O) detection index or -1
-        seg_world = [replace(o, position=tuple(float(x) for x in start[j]))
-                     for j, o in enumerate(self.world)]
-        seg: dict[str, Any] = {"t0": float(lat.t[0]), "t1": float(lat.t[-1]),
-                               "event": {}, "unary": {}, "relation": {}, "pose": {}}
+        assoc, start = self._associate(lat)  # (T, O) detection index or -1
+        seg_world = [
+            replace(o, position=tuple(float(x) for x in start[j])) for j, o in enumerate(self.world)
+        ]
+        seg: dict[str, Any] = {
+            "t0": float(lat.t[0]),
+            "t1": float(lat.t[-1]),
+            "event": {},
+            "unary": {},
+            "relation": {},
+            "pose": {},
+        }
         # events over (human, object) pairs: the log-likelihood ratio of "the person
         # <event> o" against "o is there and nothing happened to it", per object
         llr = {e: np.full(len(self.ids), -np.inf) for e in self.events}
@@ -463,8 +515,8 @@ class FullStateStrategy:
             self.event_max_[e] = np.maximum(self.event_max_[e], llr[e])
             seg["event"][e] = dict(zip(self.ids, llr[e].tolist(), strict=True))
         T = lat.n_frames
-        for u in UNARY:                               # unary attributes per object
-            lp = attribute_log_prob(lat, u)           # (T, D)
+        for u in UNARY:  # unary attributes per object
+            lp = attribute_log_prob(lat, u)  # (T, D)
             rows = np.arange(T)[:, None].repeat(len(self.ids), 1)
             v = np.where(assoc >= 0, lp[rows, np.maximum(assoc, 0)], math.log(0.5)).sum(0)
             self.unary_sum_[u] += v
@@ -479,9 +531,10 @@ class FullStateStrategy:
         fe = np.array([f["extent"] for f in fixed])[None]
         self.relation_now_ = {}
         for r in sorted(RELATIONS):
-            pair = relation_log_score(r, a, b, self.tracker.relation_scale)        # (O, O)
-            with_fixed = relation_log_score(r, a, {"centre": fc, "extent": fe},
-                                            self.tracker.relation_scale)          # (O, F)
+            pair = relation_log_score(r, a, b, self.tracker.relation_scale)  # (O, O)
+            with_fixed = relation_log_score(
+                r, a, {"centre": fc, "extent": fe}, self.tracker.relation_scale
+            )  # (O, F)
             self.relation_now_[r] = np.concatenate([pair, with_fixed], axis=1)
             table = {}
             for i, oi in enumerate(self.ids):
@@ -491,8 +544,9 @@ class FullStateStrategy:
                 for j, s in enumerate(FIXED):
                     table[f"{oi}|{s}"] = float(with_fixed[i, j])
             seg["relation"][r] = table
-        seg["pose"] = {o: [round(float(x), 4) for x in self.poses_[j]]
-                       for j, o in enumerate(self.ids)}
+        seg["pose"] = {
+            o: [round(float(x), 4) for x in self.poses_[j]] for j, o in enumerate(self.ids)
+        }
         self.segments_.append(seg)
 
     def _associate(self, lat: Any) -> tuple[np.ndarray, np.ndarray]:
@@ -506,16 +560,17 @@ class FullStateStrategy:
         from tgg_cli.recording.types import DETECTOR_CLASSES
 
         T, n_obj = lat.n_frames, len(self.ids)
-        cls_idx = np.array([DETECTOR_CLASSES.index(o.cls) if o.cls in DETECTOR_CLASSES else 0
-                            for o in self.world])
+        cls_idx = np.array(
+            [DETECTOR_CLASSES.index(o.cls) if o.cls in DETECTOR_CLASSES else 0 for o in self.world]
+        )
         out = np.full((T, n_obj), -1, np.int64)
         start = self.poses_.copy()
         for t in range(T):
             valid = np.flatnonzero(lat.valid[t])
             if valid.size:
-                c = lat.centre[t, valid]                                         # (n, 3)
+                c = lat.centre[t, valid]  # (n, 3)
                 dist = np.linalg.norm(self.poses_[:, None, :] - c[None], axis=-1)  # (O, n)
-                agree = lat.cls[t, valid][:, cls_idx].T                          # (O, n)
+                agree = lat.cls[t, valid][:, cls_idx].T  # (O, n)
                 cost = dist + self.appearance_weight * (1.0 - agree)
                 gate = np.minimum(self.gate * (1.0 + self.unseen_s_), 3.0 * self.gate)
                 cost[dist > gate[:, None]] = np.inf
@@ -555,14 +610,19 @@ class FullStateStrategy:
 
         s = unary(q.var)
         humans = {p.args[0] for p in q.perceptual if p.name == "Human"}
-        fixed_of = {p.args[0]: p.name.lower() for p in q.perceptual
-                    if p.name in ("Table", "Bin", "Robot")}
+        fixed_of = {
+            p.args[0]: p.name.lower() for p in q.perceptual if p.name in ("Table", "Bin", "Robot")
+        }
         for p in q.perceptual:
-            if p.name in self.event_max_ and len(p.args) == 2 and p.args[1] == q.var \
-                    and p.args[0] in humans:
+            if (
+                p.name in self.event_max_
+                and len(p.args) == 2
+                and p.args[1] == q.var
+                and p.args[0] in humans
+            ):
                 s = s + self.event_max_[p.name]
             elif p.name in self.relation_now_ and len(p.args) == 2 and q.var in p.args:
-                rel = self.relation_now_[p.name]                             # (O, O + F)
+                rel = self.relation_now_[p.name]  # (O, O + F)
                 other = p.args[1] if p.args[0] == q.var else p.args[0]
                 if other in fixed_of:
                     col = n + FIXED.index(fixed_of[other])
@@ -577,20 +637,28 @@ class FullStateStrategy:
         """Ground the current utterance from the stored state; returns its referent."""
         referent = None
         for q in clause_queries(self.parser(utterance.text)):
-            d = _normalise(self.scores(q)) if q.perceptual else np.full(len(self.ids),
-                                                                          1.0 / len(self.ids))
+            d = (
+                _normalise(self.scores(q))
+                if q.perceptual
+                else np.full(len(self.ids), 1.0 / len(self.ids))
+            )
             r = _with_facts(d, q.facts, self.state_, self.ids)
             for a in q.asserts:
-                self.state_.update(a.name, dict(zip(self.ids, r.tolist(), strict=True)),
-                                   negated=a.negated)
+                self.state_.update(
+                    a.name, dict(zip(self.ids, r.tolist(), strict=True)), negated=a.negated
+                )
             referent = self.ids[int(np.argmax(r))] if r.sum() > 0 else None
         return referent
 
     def state_size(self) -> tuple[int, int]:
         """(bytes, entries): every stored perceptual grounding (Γ^P) plus K (Γ^F)."""
         doc = {"perceptual": self.segments_, "facts": self.state_.to_json()}
-        entries = sum(len(tab) for seg in self.segments_
-                      for key in ("event", "unary", "relation") for tab in seg[key].values())
+        entries = sum(
+            len(tab)
+            for seg in self.segments_
+            for key in ("event", "unary", "relation")
+            for tab in seg[key].values()
+        )
         entries += sum(len(t) for t in self.state_.facts().values())
         return _json_bytes(doc), entries
 
@@ -622,20 +690,20 @@ class ScalingResult:
     """Per step t = 1..N: time [ms] and stored state per strategy, plus the fits."""
 
     t: list[int]
-    ms: dict[str, list[float]]               # CPU time [ms] (the machine may be shared)
-    wall_ms: dict[str, list[float]]          # wall-clock time [ms]
+    ms: dict[str, list[float]]  # CPU time [ms] (the machine may be shared)
+    wall_ms: dict[str, list[float]]  # wall-clock time [ms]
     state_bytes: dict[str, list[int]]
     state_entries: dict[str, list[int]]
-    retained_bytes: dict[str, list[int]]     # raw observations kept (L, Z) per strategy
-    update_ms: list[float]                   # full state: eager evaluation of each stretch
+    retained_bytes: dict[str, list[int]]  # raw observations kept (L, Z) per strategy
+    update_ms: list[float]  # full state: eager evaluation of each stretch
     referents: dict[str, list[str | None]]
     truth: list[str]
     utterances: list[str]
     joint_enumerated: list[int]
     joint_size: list[int]
     joint_cap: int
-    joint_ms: list[float]                    # no state: the joint MAP's share of ms
-    tuples: dict[str, list[int]]             # storage vs tuples sweep (full state)
+    joint_ms: list[float]  # no state: the joint MAP's share of ms
+    tuples: dict[str, list[int]]  # storage vs tuples sweep (full state)
     slopes: dict[str, float]
     checks: dict[str, bool]
     config: dict[str, Any]
@@ -645,19 +713,28 @@ class ScalingResult:
     def uncapped_ms(self) -> list[float]:
         """No state: the time each step would take with the whole joint enumerated,
         extrapolated from the measured cost per assignment (= ``ms`` where uncapped)."""
-        return [m - j + j * size / max(1, n) for m, j, size, n in
-                zip(self.ms["no_state"], self.joint_ms, self.joint_size, self.joint_enumerated,
-                    strict=True)]
+        return [
+            m - j + j * size / max(1, n)
+            for m, j, size, n in zip(
+                self.ms["no_state"],
+                self.joint_ms,
+                self.joint_size,
+                self.joint_enumerated,
+                strict=True,
+            )
+        ]
 
     def to_json(self) -> dict[str, Any]:
         def strat(s: str) -> dict[str, Any]:
-            d: dict[str, Any] = {"ms": [round(x, 3) for x in self.ms[s]],
-                                 "wall_ms": [round(x, 3) for x in self.wall_ms[s]],
-                                 "state_bytes": self.state_bytes[s],
-                                 "state_entries": self.state_entries[s],
-                                 "retained_bytes": self.retained_bytes[s],
-                                 "referents": self.referents[s],
-                                 "accuracy": _accuracy(self.referents[s], self.truth)}
+            d: dict[str, Any] = {
+                "ms": [round(x, 3) for x in self.ms[s]],
+                "wall_ms": [round(x, 3) for x in self.wall_ms[s]],
+                "state_bytes": self.state_bytes[s],
+                "state_entries": self.state_entries[s],
+                "retained_bytes": self.retained_bytes[s],
+                "referents": self.referents[s],
+                "accuracy": _accuracy(self.referents[s], self.truth),
+            }
             if s == "full_state":
                 d["update_ms"] = [round(x, 3) for x in self.update_ms]
             if s == "no_state":
@@ -668,10 +745,18 @@ class ScalingResult:
                 d["uncapped_ms_estimate"] = [round(x, 1) for x in self.uncapped_ms()]
             return d
 
-        return {"t": self.t, **{s: strat(s) for s in STRATEGIES},
-                "truth": self.truth, "utterances": self.utterances,
-                "tuples": self.tuples, "slopes": self.slopes, "checks": self.checks,
-                "config": self.config, "plot": self.plot, "notes": self.notes}
+        return {
+            "t": self.t,
+            **{s: strat(s) for s in STRATEGIES},
+            "truth": self.truth,
+            "utterances": self.utterances,
+            "tuples": self.tuples,
+            "slopes": self.slopes,
+            "checks": self.checks,
+            "config": self.config,
+            "plot": self.plot,
+            "notes": self.notes,
+        }
 
 
 def _accuracy(refs: Sequence[str | None], truth: Sequence[str]) -> float:
@@ -694,14 +779,22 @@ def linear_r2(x: Sequence[float], y: Sequence[float]) -> float:
         return float("nan")
     b, a = np.polyfit(xa, ya, 1)
     res = ya - (a + b * xa)
-    return float(1.0 - (res ** 2).sum() / ((ya - ya.mean()) ** 2).sum())
+    return float(1.0 - (res**2).sum() / ((ya - ya.mean()) ** 2).sum())
 
 
-def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
-                joint_cap: int = 500_000, repeats: int = 3,
-                tuple_objects: Sequence[int] = (3, 4, 5, 6, 8), tuple_utterances: int = 3,
-                tracker: Any = None, parser: Callable[[str], ParsedUtterance] | None = None,
-                log: Callable[[str], None] | None = None) -> ScalingResult:
+def run_scaling(
+    n_utterances: int = 12,
+    *,
+    n_objects: int = 5,
+    seed: int = 0,
+    joint_cap: int = 500_000,
+    repeats: int = 3,
+    tuple_objects: Sequence[int] = (3, 4, 5, 6, 8),
+    tuple_utterances: int = 3,
+    tracker: Any = None,
+    parser: Callable[[str], ParsedUtterance] | None = None,
+    log: Callable[[str], None] | None = None,
+) -> ScalingResult:
     """Run the three strategies of Table 2 over one synthetic history.
 
     n_utterances : N, the history length (t = 1..N)
@@ -726,7 +819,7 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     say = log or (lambda _m: None)
     sc = build_scenario(n_utterances, n_objects=n_objects, seed=seed)
     sweeps = [build_scenario(tuple_utterances, n_objects=o, seed=seed) for o in tuple_objects]
-    for u in sc.utterances:                       # fail early, with the sentence, on a bad parse
+    for u in sc.utterances:  # fail early, with the sentence, on a bad parse
         try:
             if not clause_queries(parser(u.text)):
                 raise InputError(f"scenario utterance without a referent: {u.text!r}")
@@ -737,8 +830,8 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     frame_bytes = np.cumsum([_json_bytes(f.to_json()) for f in sc.frames])
     text_bytes = np.cumsum([len(u.text.encode()) for u in sc.utterances])
     N = len(sc.utterances)
-    ms = {s: [math.inf] * N for s in STRATEGIES}          # CPU time of the process
-    wall_ms = {s: [math.inf] * N for s in STRATEGIES}     # wall clock
+    ms = {s: [math.inf] * N for s in STRATEGIES}  # CPU time of the process
+    wall_ms = {s: [math.inf] * N for s in STRATEGIES}  # wall clock
     update_ms = [math.inf] * N
     sizes: dict[str, list[tuple[int, int]]] = {s: [] for s in STRATEGIES}
     refs: dict[str, list[str | None]] = {s: [] for s in STRATEGIES}
@@ -753,29 +846,32 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
     for q in clause_queries(parser(sc.utterances[0].text)):
         warm.distribution(warm.lattice(sc.frames[: ends[0]]), q, sc.utterances[0].t)
     for rep in range(repeats):
-        say(f"pass {rep + 1}/{repeats}: {N} utterances, {len(sc.world)} objects, "
-            f"{ends[-1]} frames")
+        say(f"pass {rep + 1}/{repeats}: {N} utterances, {len(sc.world)} objects, {ends[-1]} frames")
         perception = LazyPerception(tracker, sc.world)
         tgg = TGGStrategy(perception, parser)
-        nost = NoStateStrategy(perception, parser, joint_cap=joint_cap,
-                               reliability=tgg.state_.reliability)
+        nost = NoStateStrategy(
+            perception, parser, joint_cap=joint_cap, reliability=tgg.state_.reliability
+        )
         full = FullStateStrategy(tracker, sc.world, parser)
         for k, u in enumerate(sc.utterances):
-            z = sc.frames[: ends[k]]                   # Z_0:t, as it has arrived
+            z = sc.frames[: ends[k]]  # Z_0:t, as it has arrived
             gc.collect()
-            gc.disable()                               # no collector pauses inside a timing
+            gc.disable()  # no collector pauses inside a timing
             c0, w0 = time.process_time(), time.perf_counter()
             r_ns = nost.step(z, sc.utterances[: k + 1])
             c1, w1 = time.process_time(), time.perf_counter()
             r_tgg = tgg.step(z, u)
             c2, w2 = time.process_time(), time.perf_counter()
-            full.observe(sc.frames[starts[k]: ends[k]])
+            full.observe(sc.frames[starts[k] : ends[k]])
             c3, w3 = time.process_time(), time.perf_counter()
             r_full = full.step(u)
             c4, w4 = time.process_time(), time.perf_counter()
             gc.enable()
-            for s, dt, dw in (("no_state", c1 - c0, w1 - w0), ("tgg", c2 - c1, w2 - w1),
-                              ("full_state", c4 - c3, w4 - w3)):
+            for s, dt, dw in (
+                ("no_state", c1 - c0, w1 - w0),
+                ("tgg", c2 - c1, w2 - w1),
+                ("full_state", c4 - c3, w4 - w3),
+            ):
                 ms[s][k] = min(ms[s][k], 1000.0 * dt)
                 wall_ms[s][k] = min(wall_ms[s][k], 1000.0 * dw)
             update_ms[k] = min(update_ms[k], 1000.0 * (c3 - c2))
@@ -787,14 +883,22 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
                     sizes[s].append(strat.state_size())
                 enumerated.append(nost.last_enumerated_)
                 joint_size.append(nost.last_joint_size_)
-                say(f"t={k + 1:2d} {u.text!r}: no-state {ms['no_state'][k]:.0f} ms, "
-                    f"TGG {ms['tgg'][k]:.0f} ms, full {ms['full_state'][k]:.1f} ms")
-    retained = {"no_state": [int(frame_bytes[e - 1] + text_bytes[k]) for k, e in enumerate(ends)],
-                "tgg": [int(frame_bytes[e - 1]) for e in ends],
-                "full_state": [0] * N}
+                say(
+                    f"t={k + 1:2d} {u.text!r}: no-state {ms['no_state'][k]:.0f} ms, "
+                    f"TGG {ms['tgg'][k]:.0f} ms, full {ms['full_state'][k]:.1f} ms"
+                )
+    retained = {
+        "no_state": [int(frame_bytes[e - 1] + text_bytes[k]) for k, e in enumerate(ends)],
+        "tgg": [int(frame_bytes[e - 1]) for e in ends],
+        "full_state": [0] * N,
+    }
     # storage against the number of object tuples (full state), a few table sizes
-    tuples: dict[str, list[int]] = {"objects": [], "tuples": [], "full_state_bytes": [],
-                                    "tgg_bytes": []}
+    tuples: dict[str, list[int]] = {
+        "objects": [],
+        "tuples": [],
+        "full_state_bytes": [],
+        "tgg_bytes": [],
+    }
     for o, sw in zip(tuple_objects, sweeps, strict=True):
         say(f"storage sweep: {o} objects")
         e_sw = [sw.frames_until(u.t) for u in sw.utterances]
@@ -802,7 +906,7 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
         tg = TGGStrategy(LazyPerception(tracker, sw.world), parser)
         a = 0
         for k, u in enumerate(sw.utterances):
-            fs.observe(sw.frames[a: e_sw[k]])
+            fs.observe(sw.frames[a : e_sw[k]])
             fs.step(u)
             tg.step(sw.frames[: e_sw[k]], u)
             a = e_sw[k]
@@ -827,36 +931,71 @@ def run_scaling(n_utterances: int = 12, *, n_objects: int = 5, seed: int = 0,
         # the later half of the history, where constant overheads matter least
         "no_state_ms_vs_t_late": loglog_slope(ts[late:], ms["no_state"][late:]),
         # the steps that read the whole past (an event to find), where the bounds bite
-        "no_state_event_ms_vs_t": loglog_slope([t for t in ts if events[t - 1]],
-                                               [m for m, e in zip(ms["no_state"], events,
-                                                                  strict=True) if e]),
-        "tgg_event_ms_vs_t": loglog_slope([t for t in ts if events[t - 1]],
-                                          [m for m, e in zip(ms["tgg"], events, strict=True)
-                                           if e]),
+        "no_state_event_ms_vs_t": loglog_slope(
+            [t for t in ts if events[t - 1]],
+            [m for m, e in zip(ms["no_state"], events, strict=True) if e],
+        ),
+        "tgg_event_ms_vs_t": loglog_slope(
+            [t for t in ts if events[t - 1]],
+            [m for m, e in zip(ms["tgg"], events, strict=True) if e],
+        ),
     }
     slopes = {k: round(v, 3) if math.isfinite(v) else float("nan") for k, v in slopes.items()}
     checks = {
         "tgg_linear_in_t": bool(0.6 <= slopes["tgg_event_ms_vs_t"] <= 1.3),
-        "no_state_superlinear": bool(slopes["no_state_ms_vs_t_late"] >= 1.5
-                                     and slopes["no_state_ms_vs_t_late"]
-                                     > slopes["tgg_event_ms_vs_t"] + 0.4),
+        "no_state_superlinear": bool(
+            slopes["no_state_ms_vs_t_late"] >= 1.5
+            and slopes["no_state_ms_vs_t_late"] > slopes["tgg_event_ms_vs_t"] + 0.4
+        ),
         "full_state_grounding_flat": bool(slopes["full_state_ms_vs_t"] < 0.5),
         "full_state_storage_linear_in_t": bool(0.8 <= slopes["full_state_bytes_vs_t"] <= 1.2),
         "full_state_storage_grows_with_tuples": bool(slopes["full_state_bytes_vs_tuples"] >= 0.8),
-        "storage_order": bool(all(f > g >= 0 for f, g in zip(state_bytes["full_state"],
-                                                              state_bytes["tgg"], strict=True))),
+        "storage_order": bool(
+            all(
+                f > g >= 0
+                for f, g in zip(state_bytes["full_state"], state_bytes["tgg"], strict=True)
+            )
+        ),
     }
-    notes = [f"no-state joint: one referent variable per utterance, exact up to {joint_cap} "
-             "assignments, then the least probable candidates dropped until it fits"]
+    notes = [
+        f"no-state joint: one referent variable per utterance, exact up to {joint_cap} "
+        "assignments, then the least probable candidates dropped until it fits"
+    ]
     capped = [k + 1 for k in range(N) if enumerated[k] < joint_size[k]]
     if capped:
         notes.append(f"no-state joint capped at t = {capped[0]}..{capped[-1]}")
-    config = {"n_utterances": N, "n_objects": len(sc.world), "seed": seed, "repeats": repeats,
-              "frames": ends[-1], "fps": CAMERA_FPS, "joint_cap": joint_cap,
-              "tuple_objects": list(tuple_objects), "tuple_utterances": tuple_utterances}
-    return ScalingResult(ts, ms, wall_ms, state_bytes, state_entries, retained, update_ms, refs,
-                         sc.truth, [u.text for u in sc.utterances], enumerated, joint_size,
-                         joint_cap, joint_ms, tuples, slopes, checks, config, notes=notes)
+    config = {
+        "n_utterances": N,
+        "n_objects": len(sc.world),
+        "seed": seed,
+        "repeats": repeats,
+        "frames": ends[-1],
+        "fps": CAMERA_FPS,
+        "joint_cap": joint_cap,
+        "tuple_objects": list(tuple_objects),
+        "tuple_utterances": tuple_utterances,
+    }
+    return ScalingResult(
+        ts,
+        ms,
+        wall_ms,
+        state_bytes,
+        state_entries,
+        retained,
+        update_ms,
+        refs,
+        sc.truth,
+        [u.text for u in sc.utterances],
+        enumerated,
+        joint_size,
+        joint_cap,
+        joint_ms,
+        tuples,
+        slopes,
+        checks,
+        config,
+        notes=notes,
+    )
 
 
 # ----------------------------------------------------------------------------- plot
@@ -876,26 +1015,53 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     import matplotlib.ticker
 
     path = Path(path)
-    labels = {"no_state": "no state keeping", "tgg": "TGG (facts only)",
-              "full_state": "full state keeping"}
+    labels = {
+        "no_state": "no state keeping",
+        "tgg": "TGG (facts only)",
+        "full_state": "full state keeping",
+    }
     colours = {"no_state": "tab:red", "tgg": "tab:blue", "full_state": "tab:green"}
     fig, axes = plt.subplots(1, 3, figsize=(15, 5.2))
     t = result.t
     ax = axes[0]
     for s in STRATEGIES:
-        ax.plot(t, result.ms[s], "o-", color=colours[s],
-                label=f"{labels[s]} (slope {_fmt_slope(result.slopes[s + '_ms_vs_t'])})")
+        ax.plot(
+            t,
+            result.ms[s],
+            "o-",
+            color=colours[s],
+            label=f"{labels[s]} (slope {_fmt_slope(result.slopes[s + '_ms_vs_t'])})",
+        )
     capped = [k for k in range(len(t)) if result.joint_enumerated[k] < result.joint_size[k]]
     if capped:
         k0 = max(0, capped[0] - 1)
-        ax.plot(t[k0:], result.uncapped_ms()[k0:], "o--", color=colours["no_state"], alpha=0.45,
-                mfc="none", label="no state, whole joint (extrapolated)")
-    ax.plot(t, result.update_ms, "x--", color=colours["full_state"], alpha=0.6,
-            label="full state: eager update per stretch")
+        ax.plot(
+            t[k0:],
+            result.uncapped_ms()[k0:],
+            "o--",
+            color=colours["no_state"],
+            alpha=0.45,
+            mfc="none",
+            label="no state, whole joint (extrapolated)",
+        )
+    ax.plot(
+        t,
+        result.update_ms,
+        "x--",
+        color=colours["full_state"],
+        alpha=0.6,
+        label="full state: eager update per stretch",
+    )
     tt = np.asarray(t, float)
     for s, power, style in (("tgg", 1, ":"), ("no_state", 2, "-.")):
-        ax.plot(tt, result.ms[s][-1] * (tt / tt[-1]) ** power, style, color="0.55", lw=1,
-                label=f"guide ∝ t{'²' if power == 2 else ''}")
+        ax.plot(
+            tt,
+            result.ms[s][-1] * (tt / tt[-1]) ** power,
+            style,
+            color="0.55",
+            lw=1,
+            label=f"guide ∝ t{'²' if power == 2 else ''}",
+        )
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xticks([x for x in t if x in (1, 2, 3, 4, 6, 8, 12, 16, 24, 32)])
@@ -909,8 +1075,13 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     ax = axes[1]
     for s in ("tgg", "full_state"):
         ax.plot(t, result.state_bytes[s], "o-", color=colours[s], label=f"{labels[s]} state")
-    ax.plot(t, result.retained_bytes["no_state"], "s:", color="tab:gray",
-            label="raw observations kept (no state: L, Z; TGG: Z)")
+    ax.plot(
+        t,
+        result.retained_bytes["no_state"],
+        "s:",
+        color="tab:gray",
+        label="raw observations kept (no state: L, Z; TGG: Z)",
+    )
     ax.set_yscale("log")
     ax.set_xticks(t)
     ax.set_xlabel("utterances t")
@@ -920,8 +1091,13 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     ax.grid(True, which="both", alpha=0.3)
     ax = axes[2]
     tu = result.tuples
-    ax.plot(tu["tuples"], tu["full_state_bytes"], "o-", color=colours["full_state"],
-            label=f"full state (slope {_fmt_slope(result.slopes['full_state_bytes_vs_tuples'])})")
+    ax.plot(
+        tu["tuples"],
+        tu["full_state_bytes"],
+        "o-",
+        color=colours["full_state"],
+        label=f"full state (slope {_fmt_slope(result.slopes['full_state_bytes_vs_tuples'])})",
+    )
     ax.plot(tu["tuples"], tu["tgg_bytes"], "o-", color=colours["tgg"], label="TGG state")
     for x, y, o in zip(tu["tuples"], tu["full_state_bytes"], tu["objects"], strict=True):
         ax.annotate(f"o={o}", (x, y), textcoords="offset points", xytext=(4, -10), fontsize=8)
@@ -935,8 +1111,10 @@ def plot_scaling(result: ScalingResult, path: str | Path) -> Path:
     ax.set_title("Storage vs object tuples")
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle(f"Table 2 measured: {result.config['n_objects']} objects, "
-                 f"{result.config['frames']} frames at {result.config['fps']:g} Hz")
+    fig.suptitle(
+        f"Table 2 measured: {result.config['n_objects']} objects, "
+        f"{result.config['frames']} frames at {result.config['fps']:g} Hz"
+    )
     fig.tight_layout()
     try:
         with atomic_path(path) as tmp:

@@ -6,7 +6,7 @@ import math
 
 # Paul et al. 2017, §4.2
 PAPER = {"all": 0.925, "short": 0.902, "long": 0.947}
-CHANCE = 1.0 / 27.0   # 1/9 for the object times 1/3 for the action
+CHANCE = 1.0 / 27.0  # 1/9 for the object times 1/3 for the action
 
 
 def wilson_interval(k: int, n: int, z: float = 1.96) -> tuple[float, float]:

@@ -11,5 +11,14 @@ from tgg_cli.grounding.filter import TemporalGrounder, ground_recording
 from tgg_cli.grounding.follower import ObjectFollower, object_states, objects_at
 from tgg_cli.grounding.report import REFUSALS, STATUSES, GroundingReport, GroundingStep
 
-__all__ = ["REFUSALS", "STATUSES", "GroundingReport", "GroundingStep", "ObjectFollower",
-           "TemporalGrounder", "ground_recording", "object_states", "objects_at"]
+__all__ = [
+    "REFUSALS",
+    "STATUSES",
+    "GroundingReport",
+    "GroundingStep",
+    "ObjectFollower",
+    "TemporalGrounder",
+    "ground_recording",
+    "object_states",
+    "objects_at",
+]

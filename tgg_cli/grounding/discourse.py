@@ -22,6 +22,7 @@ from tgg_cli.language.lexicon import lookup
 if TYPE_CHECKING:
     from tgg_cli.grounding.report import GroundingStep
 
+
 @dataclass
 class Antecedent:
     """A referent a later pronoun may take up.
@@ -41,8 +42,11 @@ class Antecedent:
     def objects(self, floor: float = 0.5) -> list[str]:
         """The objects it names: weight at least ``floor`` of the best one's."""
         mx = max(self.referent.values(), default=0.0)
-        return [o for o, w in sorted(self.referent.items(), key=lambda kv: -kv[1])
-                if mx > 0 and w >= floor * mx]
+        return [
+            o
+            for o, w in sorted(self.referent.items(), key=lambda kv: -kv[1])
+            if mx > 0 and w >= floor * mx
+        ]
 
 
 @dataclass
@@ -60,10 +64,11 @@ class Discourse:
 
     antecedent: Antecedent | None = None
     pending: list[Pending] = field(default_factory=list)
-    awaited: Pending | None = None     # the pending statement a pronoun now refers to
+    awaited: Pending | None = None  # the pending statement a pronoun now refers to
 
-    def introduce(self, referent: dict[str, float], *, plural: bool,
-                  evidence: dict[str, Any] | None, t: float) -> None:
+    def introduce(
+        self, referent: dict[str, float], *, plural: bool, evidence: dict[str, Any] | None, t: float
+    ) -> None:
         """A new antecedent (a grounded command's targets, a statement's subject)."""
         if not referent or max(referent.values(), default=0.0) <= 0.0:
             return
@@ -78,7 +83,7 @@ class Discourse:
 
 
 def pronoun_number(clause: Clause, var: str) -> str:
-    """"plural" / "singular" / "any" for the pronoun that introduces ``var``.
+    """ "plural" / "singular" / "any" for the pronoun that introduces ``var``.
 
     The number comes from the parser (``clause.plural``) and from the lexicon's entries
     for the phrase's words: a plural pronoun or determiner ("them", "those", "both")
@@ -94,7 +99,10 @@ def pronoun_number(clause: Clause, var: str) -> str:
             entries = [lookup(w.lower()) for w in ph.words]
             if any(e.category in ("PRON", "DET") and e.form == "pl" for e in entries):
                 return "plural"
-            if any((e.category == "PRON" or (e.category == "NOUN" and e.name == "Object"))
-                   and e.form != "pl" for e in entries):
+            if any(
+                (e.category == "PRON" or (e.category == "NOUN" and e.name == "Object"))
+                and e.form != "pl"
+                for e in entries
+            ):
                 return "singular"
     return "any"

@@ -32,18 +32,18 @@ from tgg_cli.language.forms import Predicate
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
 PERSON_EVENTS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
-IN_HAND_EVENTS = ("PickUp", "PutDown")   # the object goes into or out of the hand
-PAD = 0.7            # seconds around a motion interval given to the event HMMs (reach, release)
+IN_HAND_EVENTS = ("PickUp", "PutDown")  # the object goes into or out of the hand
+PAD = 0.7  # seconds around a motion interval given to the event HMMs (reach, release)
 
 
-MOVE_STEP = 0.015    # a followed centre moving this much in MOVE_LAG is in motion [m]
-MOVE_LAG = 0.3       # [s]
-SMOOTH = 5           # frames of the running median over followed centres
-MISSED_FRAMES = 2    # unseen at least this many frames in a row counts (one miss is noise)
-MOVE_NET = 0.03      # net displacement over an interval that counts as moved [m]
-HIDDEN_FRAMES = 4    # unseen or lifted this many frames in a row: carried [frames]
-LIFTED = 0.05        # a centre this far above where the motion started is off the table [m]
-MERGE_GAP = 0.5      # motion intervals closer than this are one [s]
+MOVE_STEP = 0.015  # a followed centre moving this much in MOVE_LAG is in motion [m]
+MOVE_LAG = 0.3  # [s]
+SMOOTH = 5  # frames of the running median over followed centres
+MISSED_FRAMES = 2  # unseen at least this many frames in a row counts (one miss is noise)
+MOVE_NET = 0.03  # net displacement over an interval that counts as moved [m]
+HIDDEN_FRAMES = 4  # unseen or lifted this many frames in a row: carried [frames]
+LIFTED = 0.05  # a centre this far above where the motion started is off the table [m]
+MERGE_GAP = 0.5  # motion intervals closer than this are one [s]
 
 
 class Motion(NamedTuple):
@@ -55,14 +55,16 @@ class Motion(NamedTuple):
     in_hand: bool
 
 
-def motion_intervals(world: list[WorldObject], frames: Sequence[FrameDetections],
-                     t0: float, t1: float) -> dict[str, list[tuple[float, float]]]:
+def motion_intervals(
+    world: list[WorldObject], frames: Sequence[FrameDetections], t0: float, t1: float
+) -> dict[str, list[tuple[float, float]]]:
     """When each object moved: :func:`motions` as (start, end) [s]."""
     return {o: [(m.start, m.end) for m in ms] for o, ms in motions(world, frames, t0, t1).items()}
 
 
-def motions(world: list[WorldObject], frames: Sequence[FrameDetections],
-            t0: float, t1: float) -> dict[str, list[Motion]]:
+def motions(
+    world: list[WorldObject], frames: Sequence[FrameDetections], t0: float, t1: float
+) -> dict[str, list[Motion]]:
     """When each object moved, as seen by following it (:class:`ObjectFollower`).
 
     Every action of the person (pick up, put down, slide, move toward or away)
@@ -115,22 +117,40 @@ def motions(world: list[WorldObject], frames: Sequence[FrameDetections],
         kept: list[Motion] = []
         for a, b in runs:
             before, after = pos[max(a - 1, 0), i], pos[min(b + 1, len(sel) - 1), i]
-            carried = _lifted(hidden[a:b + 1, i], hand_z[a:b + 1, i]) | (
-                pos[a:b + 1, i, 2] - before[2] > LIFTED)
+            carried = _lifted(hidden[a : b + 1, i], hand_z[a : b + 1, i]) | (
+                pos[a : b + 1, i, 2] - before[2] > LIFTED
+            )
             longest = _longest_run(carried)
             # moved: it ends elsewhere, or it was in the hand long enough to have been
             # carried (a cup picked up and put back where it was)
-            if _longest_run(hidden[a:b + 1, i]) < HIDDEN_FRAMES and longest < HIDDEN_FRAMES \
-                    and np.linalg.norm(after - before) < MOVE_NET:
+            if (
+                _longest_run(hidden[a : b + 1, i]) < HIDDEN_FRAMES
+                and longest < HIDDEN_FRAMES
+                and np.linalg.norm(after - before) < MOVE_NET
+            ):
                 continue
-            cut = _carry_middle(carried, rested_before=bool(seen[max(0, a - 3):a, i].any()),
-                                rests_after=bool((seen[b + 1:b + 4, i] & (
-                                    pos[b + 1:b + 4, i, 2] - before[2] <= LIFTED)).any())) \
-                if longest >= HIDDEN_FRAMES else None
-            held = bool(hidden[a:b + 1, i].any() or (pos[a:b + 1, i, 2] - before[2] > LIFTED).any())
+            cut = (
+                _carry_middle(
+                    carried,
+                    rested_before=bool(seen[max(0, a - 3) : a, i].any()),
+                    rests_after=bool(
+                        (
+                            seen[b + 1 : b + 4, i]
+                            & (pos[b + 1 : b + 4, i, 2] - before[2] <= LIFTED)
+                        ).any()
+                    ),
+                )
+                if longest >= HIDDEN_FRAMES
+                else None
+            )
+            held = bool(
+                hidden[a : b + 1, i].any() or (pos[a : b + 1, i, 2] - before[2] > LIFTED).any()
+            )
             if cut is not None:
-                kept += [Motion(float(times[a]), float(times[a + cut]), held),
-                         Motion(float(times[a + cut]), float(times[b]), held)]
+                kept += [
+                    Motion(float(times[a]), float(times[a + cut]), held),
+                    Motion(float(times[a + cut]), float(times[b]), held),
+                ]
             else:
                 kept.append(Motion(float(times[a]), float(times[b]), held))
         out[o.id] = kept
@@ -148,7 +168,7 @@ def _seen_median(pos: np.ndarray, seen: np.ndarray, n: int) -> np.ndarray:
         if not len(idx):
             continue
         x = pos[idx, i]
-        sm = np.array([np.median(x[max(0, k - h):k + h + 1], axis=0) for k in range(len(x))])
+        sm = np.array([np.median(x[max(0, k - h) : k + h + 1], axis=0) for k in range(len(x))])
         at = np.clip(np.searchsorted(idx, np.arange(len(pos)), side="right") - 1, 0, None)
         out[:, i] = sm[at]
     return out
@@ -176,7 +196,7 @@ def _lifted(hidden: np.ndarray, hand_z: np.ndarray) -> np.ndarray:
             if up.any():
                 first, last = np.flatnonzero(up)[[0, -1]]
                 out[k:e] = False
-                out[k + first:k + last + 1] = True
+                out[k + first : k + last + 1] = True
             else:
                 out[k:e] = False
         k = e
@@ -209,8 +229,11 @@ def _carry_middle(hidden: np.ndarray, *, rested_before: bool, rests_after: bool)
         else:
             cur = 0
     n, s0 = best
-    if n < HIDDEN_FRAMES or (s0 == 0 and not rested_before) or \
-            (s0 + n >= len(hidden) and not rests_after):
+    if (
+        n < HIDDEN_FRAMES
+        or (s0 == 0 and not rested_before)
+        or (s0 + n >= len(hidden) and not rests_after)
+    ):
         return None
     if s0 + n // 2 == 0:
         return None
@@ -227,7 +250,7 @@ class Explained:
     object: str
     interval: tuple[float, float]
     llr: dict[str, float] = field(default_factory=dict)
-    in_hand: bool = True        # in the hand or off the table in it (Motion.in_hand)
+    in_hand: bool = True  # in the hand or off the table in it (Motion.in_hand)
 
     def possible(self, event: str) -> bool:
         """Picking up and putting down take the object into or out of the hand: a
@@ -244,19 +267,27 @@ class Explained:
 
     def did(self, event: str, threshold: float, margin: float) -> bool:
         x = self.llr.get(event, -np.inf)
-        return bool(self.possible(event) and x >= threshold
-                    and x >= self.best_possible() - margin)
+        return bool(self.possible(event) and x >= threshold and x >= self.best_possible() - margin)
 
     def to_json(self) -> dict[str, Any]:
-        return {"object": self.object, "interval": [round(self.interval[0], 3),
-                                                    round(self.interval[1], 3)],
-                "in_hand": self.in_hand,
-                "llr_nats": {e: round(float(x), 1) for e, x in self.llr.items()}}
+        return {
+            "object": self.object,
+            "interval": [round(self.interval[0], 3), round(self.interval[1], 3)],
+            "in_hand": self.in_hand,
+            "llr_nats": {e: round(float(x), 1) for e, x in self.llr.items()},
+        }
 
 
-def classify_motion(tracker: Any, frames: Sequence[FrameDetections], times: Sequence[float],
-                    world: list[WorldObject], oid: str, interval: tuple[float, float],
-                    tense: str = "past", follower: ObjectFollower | None = None) -> Explained:
+def classify_motion(
+    tracker: Any,
+    frames: Sequence[FrameDetections],
+    times: Sequence[float],
+    world: list[WorldObject],
+    oid: str,
+    interval: tuple[float, float],
+    tense: str = "past",
+    follower: ObjectFollower | None = None,
+) -> Explained:
     """Score the five actions on one object's motion interval (padded by ``PAD``).
 
     The tracker runs over the padded interval's frames only, with every object where
@@ -275,18 +306,28 @@ def classify_motion(tracker: Any, frames: Sequence[FrameDetections], times: Sequ
         follower = ObjectFollower(world)
     follower.advance(frames, times[i - 1] if i > 0 else -np.inf)
     now, missed = follower.objects(), follower.missed()
-    here = [dataclasses.replace(now[o.id], on=None) if missed[o.id] >= UNSEEN_FRAMES
-            else now[o.id] for o in world]
+    here = [
+        dataclasses.replace(now[o.id], on=None) if missed[o.id] >= UNSEEN_FRAMES else now[o.id]
+        for o in world
+    ]
     try:
-        out.llr = tracker.explain(sub, [Predicate("Object", ("y",))], PERSON_EVENTS, here,
-                                  window=(sub[0].t, sub[-1].t), tense=tense, allowed=[oid])
+        out.llr = tracker.explain(
+            sub,
+            [Predicate("Object", ("y",))],
+            PERSON_EVENTS,
+            here,
+            window=(sub[0].t, sub[-1].t),
+            tense=tense,
+            allowed=[oid],
+        )
     except (GroundingError, InputError):
         out.llr = dict.fromkeys(PERSON_EVENTS, -np.inf)
     return out
 
 
-def one_hand(done: list[Explained], explained: list[Explained], event: str,
-             overlap: float = 0.5) -> list[Explained]:
+def one_hand(
+    done: list[Explained], explained: list[Explained], event: str, overlap: float = 0.5
+) -> list[Explained]:
     """One person, one hand: of motions that overlap in time (intersection at least
     ``overlap`` of the shorter one), only the best-explained one was the person's
     action, unless another is within ``safety.RIVAL_EVENT_MARGIN`` of it.  A
@@ -322,13 +363,14 @@ class EventWitness:
     """The event test over one recording, its motions and explanations cached (every
     command of a recording asks about the same frames)."""
 
-    def __init__(self, tracker: Any, world: list[WorldObject],
-                 frames: Sequence[FrameDetections]) -> None:
+    def __init__(
+        self, tracker: Any, world: list[WorldObject], frames: Sequence[FrameDetections]
+    ) -> None:
         self.tracker, self.world, self.frames = tracker, list(world), list(frames)
         self.times = [f.t for f in self.frames]
         self._motions: dict[tuple[float, float], dict[str, list[Motion]]] = {}
         self._explained: dict[tuple[str, tuple[float, float], str], Explained] = {}
-        self._follower = ObjectFollower(self.world)   # advanced from one motion to the next
+        self._follower = ObjectFollower(self.world)  # advanced from one motion to the next
 
     def motions(self, window: tuple[float, float]) -> dict[str, list[Motion]]:
         key = (round(window[0], 6), round(window[1], 6))
@@ -339,16 +381,30 @@ class EventWitness:
     def explained(self, oid: str, motion: Motion, tense: str) -> Explained:
         key = (oid, motion, tense)
         if key not in self._explained:
-            if self._follower.t_ >= motion.start - PAD:     # only ever moves forward
+            if self._follower.t_ >= motion.start - PAD:  # only ever moves forward
                 self._follower = ObjectFollower(self.world)
-            ex = classify_motion(self.tracker, self.frames, self.times, self.world, oid,
-                                 (motion.start, motion.end), tense, follower=self._follower)
+            ex = classify_motion(
+                self.tracker,
+                self.frames,
+                self.times,
+                self.world,
+                oid,
+                (motion.start, motion.end),
+                tense,
+                follower=self._follower,
+            )
             ex.in_hand = motion.in_hand
             self._explained[key] = ex
         return self._explained[key]
 
-    def test(self, event: Predicate, v: str, allowed: Sequence[str],
-             window: tuple[float, float], threshold: float) -> EventTest:
+    def test(
+        self,
+        event: Predicate,
+        v: str,
+        allowed: Sequence[str],
+        window: tuple[float, float],
+        threshold: float,
+    ) -> EventTest:
         """Which of the ``allowed`` objects (those the description can denote) did
         ``event`` in ``window``: a motion of theirs that the event explains, not a
         simultaneous motion's borrowed evidence (:func:`one_hand`)."""
@@ -363,8 +419,9 @@ class EventWitness:
             if oid in allowed:
                 continue
             for iv in intervals:
-                if any(min(iv[1], c.interval[1]) > max(iv[0], c.interval[0])
-                       for c in et.candidates):
+                if any(
+                    min(iv[1], c.interval[1]) > max(iv[0], c.interval[0]) for c in et.candidates
+                ):
                     et.others.append(self.explained(oid, iv, tense))
         done = [c for c in et.candidates if c.did(event.name, threshold, RIVAL_EVENT_MARGIN)]
         done = one_hand(done, et.candidates + et.others, event.name)
@@ -372,8 +429,13 @@ class EventWitness:
         for c in done:
             did[c.object] = max(did.get(c.object, -np.inf), c.llr[event.name])
         et.did = sorted(did, key=lambda o: -did[o])
-        if not et.did:      # a refusal says what was seen instead: every motion explained
+        if not et.did:  # a refusal says what was seen instead: every motion explained
             seen = {(c.object, c.interval) for c in et.others}
-            et.others += [self.explained(o, iv, tense) for o, ivs in moved.items()
-                          if o not in allowed for iv in ivs if (o, iv) not in seen]
+            et.others += [
+                self.explained(o, iv, tense)
+                for o, ivs in moved.items()
+                if o not in allowed
+                for iv in ivs
+                if (o, iv) not in seen
+            ]
         return et

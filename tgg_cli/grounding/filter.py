@@ -91,14 +91,25 @@ class TemporalGrounder:
         The event null hypothesis's threshold [nats] (:data:`safety.EVENT_THRESHOLD`).
     """
 
-    def __init__(self, world: list[WorldObject], detections: Sequence[FrameDetections], *,
-                 state: FactState | None = None, dcg: DCG | None = None,
-                 tracker: Any = None, parser: Callable[[str], ParsedUtterance] | None = None,
-                 beam: int = 8, plan: bool = False,
-                 ambiguity_ratio: float = 0.5, membership: float = 0.8,
-                 min_confidence: float = 0.6, static_window: float = 1.0,
-                 horizon: float | None = None, odds_ratio: float = 0.6,
-                 event_threshold: float = S.EVENT_THRESHOLD) -> None:
+    def __init__(
+        self,
+        world: list[WorldObject],
+        detections: Sequence[FrameDetections],
+        *,
+        state: FactState | None = None,
+        dcg: DCG | None = None,
+        tracker: Any = None,
+        parser: Callable[[str], ParsedUtterance] | None = None,
+        beam: int = 8,
+        plan: bool = False,
+        ambiguity_ratio: float = 0.5,
+        membership: float = 0.8,
+        min_confidence: float = 0.6,
+        static_window: float = 1.0,
+        horizon: float | None = None,
+        odds_ratio: float = 0.6,
+        event_threshold: float = S.EVENT_THRESHOLD,
+    ) -> None:
         if beam < 1:
             raise InputError(f"beam width must be at least 1, got {beam}")
         if not 0.0 < ambiguity_ratio < 1.0:
@@ -169,22 +180,31 @@ class TemporalGrounder:
             return step
         clauses = list(parsed.clauses)
         if not clauses:
-            step = GroundingStep(t, utterance.text, None, "not-understood",
-                                 message="no clause to ground")
+            step = GroundingStep(
+                t, utterance.text, None, "not-understood", message="no clause to ground"
+            )
             self.steps_.append(step)
             return step
         imperative = [c for c in clauses if c.mood == "imperative"]
-        step = GroundingStep(t, utterance.text, "imperative" if imperative else "declarative", "ok",
-                             skipped=list(getattr(parsed, "skipped", []) or [])
-                             + list(getattr(parsed, "dropped", []) or []))
+        step = GroundingStep(
+            t,
+            utterance.text,
+            "imperative" if imperative else "declarative",
+            "ok",
+            skipped=list(getattr(parsed, "skipped", []) or [])
+            + list(getattr(parsed, "dropped", []) or []),
+        )
         unknown = R.unknown_modifiers(getattr(parsed, "dropped", []) or [], self.world)
         if unknown:
             # "the stacked block": a word that would narrow the reference, which the
             # robot does not know and no object is called; dropping it could pick the
             # wrong object
-            step.refuse("not-understood", f"I do not know the word {unknown[0]!r} "
-                        f"(it is not part of any object's name), so I cannot tell which "
-                        f"object is meant")
+            step.refuse(
+                "not-understood",
+                f"I do not know the word {unknown[0]!r} "
+                f"(it is not part of any object's name), so I cannot tell which "
+                f"object is meant",
+            )
             self.steps_.append(step)
             return step
         for clause in clauses:
@@ -229,8 +249,10 @@ class TemporalGrounder:
             return out
         t0, t1 = self._window(clause, t, after)
         has_event = any(p.name in EVENTS for p in preds)
-        world_model = R.Referents(dists=R.world_model_distributions(preds, self.world),
-                                  evidence={"t0": t0, "t1": t1, "source": "world model"})
+        world_model = R.Referents(
+            dists=R.world_model_distributions(preds, self.world),
+            evidence={"t0": t0, "t1": t1, "source": "world model"},
+        )
         no_event = R.Referents(dists={v: {} for p in preds if p.name in EVENTS for v in p.args})
         if not self._frames_in(t0, t1):
             return no_event if has_event else world_model
@@ -240,20 +262,22 @@ class TemporalGrounder:
             else:
                 res = self._ground_now(preds, t0, t1)
                 n = len(getattr(res, "times", None) or [])
-                out.dists = {v: {o: float(p) for o, p in d.items() if o in self.objects}
-                             for v, d in res.distributions.items()}
+                out.dists = {
+                    v: {o: float(p) for o, p in d.items() if o in self.objects}
+                    for v, d in res.distributions.items()
+                }
                 scores = getattr(res, "scores", None) or {}
                 out.dists.update(R.tempered_distributions(scores, n, self.objects))
-                out.compat = R.tempered_distributions(scores, n, self.objects,
-                                                      per_frame=True)
+                out.compat = R.tempered_distributions(scores, n, self.objects, per_frame=True)
                 out.evidence = {"t0": round(t0, 3), "t1": round(t1, 3), "source": "scene"}
                 out.tracks = track_samples(res)
         except (GroundingError, InputError):
             return no_event if has_event else world_model
         return out
 
-    def _ground_event(self, clause: Clause, preds: list[Predicate], window: tuple[float, float],
-                      *, test: bool) -> R.Referents:
+    def _ground_event(
+        self, clause: Clause, preds: list[Predicate], window: tuple[float, float], *, test: bool
+    ) -> R.Referents:
         """An event reference: the tracker's answer and (``test``) its null hypothesis.
 
         The candidates are the objects the description can denote that were seen to
@@ -261,21 +285,29 @@ class TemporalGrounder:
         (:mod:`tgg_cli.grounding.events`), and only the objects whose motion the
         described event explains are kept in the answer.
         """
-        ev_pred = next((p for p in preds if p.name in EVENTS and not p.negated
-                        and p.name in PERSON_EVENTS), None)
+        ev_pred = next(
+            (p for p in preds if p.name in EVENTS and not p.negated and p.name in PERSON_EVENTS),
+            None,
+        )
         res = self.tracker.ground(self.frames, preds, self.world, window=window)
         out = R.Referents(tracks=track_samples(res))
-        out.dists = {v: {o: float(p) for o, p in d.items() if o in self.objects}
-                     for v, d in res.distributions.items()}
+        out.dists = {
+            v: {o: float(p) for o, p in d.items() if o in self.objects}
+            for v, d in res.distributions.items()
+        }
         span = res.event_span
         if span is not None:
-            out.evidence = {"t0": round(float(span[0]), 3), "t1": round(float(span[1]), 3),
-                            "source": "event"}
+            out.evidence = {
+                "t0": round(float(span[0]), 3),
+                "t1": round(float(span[1]), 3),
+                "source": "event",
+            }
         if ev_pred is None or not test:
             return out
         v = ev_pred.args[1] if len(ev_pred.args) >= 2 else ev_pred.args[0]
-        et = self.witness.test(ev_pred, v, self._allowed(v, preds, clause), window,
-                               self.event_threshold)
+        et = self.witness.test(
+            ev_pred, v, self._allowed(v, preds, clause), window, self.event_threshold
+        )
         out.event = et
         if et.did:
             # the answer is among the objects that did it: the tracker's distribution
@@ -283,16 +315,25 @@ class TemporalGrounder:
             # (a plural, "the cups I moved", is every object that did it: the tracker's
             # one best track says nothing about the others)
             d = {o: out.dists.get(v, {}).get(o, 0.0) for o in et.did}
-            out.dists[v] = ({o: 1.0 / len(et.did) for o in et.did} if v in clause.plural
-                            else R.normalised(d) or {o: 1.0 / len(et.did) for o in et.did})
+            out.dists[v] = (
+                {o: 1.0 / len(et.did) for o in et.did}
+                if v in clause.plural
+                else R.normalised(d) or {o: 1.0 / len(et.did) for o in et.did}
+            )
             top = max(out.dists[v], key=lambda o: out.dists[v][o])
-            if out.evidence is None or top != max(res.distributions.get(v, {top: 1.0}).items(),
-                                                  key=lambda kv: kv[1])[0]:
+            if (
+                out.evidence is None
+                or top != max(res.distributions.get(v, {top: 1.0}).items(), key=lambda kv: kv[1])[0]
+            ):
                 # the tracker's own event span is another object's: the motion's interval
-                c = max((c for c in et.candidates if c.object == top),
-                        key=lambda c: c.llr[ev_pred.name])
-                out.evidence = {"t0": round(c.interval[0], 3), "t1": round(c.interval[1], 3),
-                                "source": "event"}
+                c = max(
+                    (c for c in et.candidates if c.object == top), key=lambda c: c.llr[ev_pred.name]
+                )
+                out.evidence = {
+                    "t0": round(c.interval[0], 3),
+                    "t1": round(c.interval[1], 3),
+                    "source": "event",
+                }
         return out
 
     def _allowed(self, v: str, preds: list[Predicate], clause: Clause) -> list[str]:
@@ -338,21 +379,25 @@ class TemporalGrounder:
         conj = R.conjunctions(clause.tree)
         names = R.name_words(clause, self.world)
         out = R.Referents(evidence=ev, compat=per.compat, event=per.event, tracks=per.tracks)
-        singular_vars: set[str] = set()       # those whose members are their distribution
+        singular_vars: set[str] = set()  # those whose members are their distribution
         for v in variables:
             preds = by_var.get(v, [])
             if any(p.name in R.NON_OBJECT for p in preds if len(p.args) == 1) or v in conj:
                 continue
-            d = dict(dists.get(v, uniform)) if any(p.name in PERCEPTUAL for p in preds) \
-                or v in dists else dict(uniform)
+            d = (
+                dict(dists.get(v, uniform))
+                if any(p.name in PERCEPTUAL for p in preds) or v in dists
+                else dict(uniform)
+            )
             d = R.name_mask(R.symbol_mask(d, preds, self.objects), names.get(v, ()), self.objects)
             ana = [p for p in preds if p.name in ANAPHORA]
             ante = self.discourse_.antecedent
             if ana and ante is not None and ante.plural and all(p.name == "Anaphor" for p in ana):
                 # "them": the aggregate itself, each object with its membership
                 set_vars.add(v)
-                out.members[v] = {o: min(1.0, ante.referent.get(o, 0.0)) if d.get(o, 0.0) > 0
-                                  else 0.0 for o in d}
+                out.members[v] = {
+                    o: min(1.0, ante.referent.get(o, 0.0)) if d.get(o, 0.0) > 0 else 0.0 for o in d
+                }
                 out.dists[v] = R.normalised(out.members[v])
                 if out.evidence is None:
                     out.evidence = ante.evidence
@@ -362,7 +407,7 @@ class TemporalGrounder:
                 for p in ana:
                     if p.name == "Anaphor":
                         d = {o: d.get(o, 0.0) * weights.get(o, 0.0) for o in d}
-                    else:   # Other: not the antecedent
+                    else:  # Other: not the antecedent
                         d = {o: d.get(o, 0.0) * (1.0 - weights.get(o, 0.0)) for o in d}
                 if out.evidence is None and ante is not None:
                     out.evidence = ante.evidence
@@ -370,13 +415,16 @@ class TemporalGrounder:
             facts = [p for p in preds if is_fact(p.name) and len(p.args) == 1]
             if facts or v in set_vars:
                 if v in per.compat and not ana:
-                    d = R.name_mask(R.symbol_mask(dict(per.compat[v]), preds, self.objects),
-                                    names.get(v, ()), self.objects)
+                    d = R.name_mask(
+                        R.symbol_mask(dict(per.compat[v]), preds, self.objects),
+                        names.get(v, ()),
+                        self.objects,
+                    )
                 m = R.compatibility(d)
                 for p in facts:
                     b = self.state.belief(p.name, list(m))
                     m = {o: r * ((1.0 - b[o]) if p.negated else b[o]) for o, r in m.items()}
-                    if p.name in self.fact_evidence_:    # a stated fact decided it
+                    if p.name in self.fact_evidence_:  # a stated fact decided it
                         out.evidence = self.fact_evidence_[p.name]
                 out.members[v] = m
                 out.dists[v] = R.normalised(m)
@@ -384,17 +432,18 @@ class TemporalGrounder:
                 out.dists[v] = d
                 out.members[v] = d
                 singular_vars.add(v)
-        for v, kids in conj.items():   # "the box and the can": the union of the conjuncts
+        for v, kids in conj.items():  # "the box and the can": the union of the conjuncts
             m: dict[str, float] = {}
             # singular conjuncts denote distinct objects ("the mug and the glass" with
             # two cups: one each, not the likelier cup twice)
             single = [k for k in kids if k in singular_vars and out.members.get(k)]
-            joint = R.distinct_marginals([out.members[k] for k in single]) \
-                if len(single) >= 2 else None
+            joint = (
+                R.distinct_marginals([out.members[k] for k in single]) if len(single) >= 2 else None
+            )
             if joint is not None:
                 for k, dk in zip(single, joint, strict=True):
                     out.dists[k] = out.members[k] = dk
-                for dk in joint:    # the conjuncts' referents are distinct: P's add
+                for dk in joint:  # the conjuncts' referents are distinct: P's add
                     for o, p in dk.items():
                         m[o] = min(1.0, m.get(o, 0.0) + p)
             for k in kids:
@@ -405,8 +454,11 @@ class TemporalGrounder:
                 # a singular conjunct that singles out its object counts it fully; one
                 # that does not ("the lime" with two limes) keeps its distribution, so
                 # the aggregate never takes in objects its words do not pick out
-                decided = bool(top) and top[0] > 0 and (
-                    len(top) < 2 or top[1] < self.ambiguity_ratio * top[0])
+                decided = (
+                    bool(top)
+                    and top[0] > 0
+                    and (len(top) < 2 or top[1] < self.ambiguity_ratio * top[0])
+                )
                 for o, r in km.items():
                     rel = r / top[0] if k not in set_vars and decided else r
                     m[o] = max(m.get(o, 0.0), rel)
@@ -421,26 +473,35 @@ class TemporalGrounder:
         if test is None:
             return None
         singular = clause.mood == "imperative" and test.variable not in clause.plural
-        return S.event_verdict(test, self._description(clause, test.variable), self.objects,
-                               singular=singular)
+        return S.event_verdict(
+            test, self._description(clause, test.variable), self.objects, singular=singular
+        )
 
     def _exclude(self, clause: Clause, ref: R.Referents) -> None:
-        """"…, not the red one": the objects the excluded phrases single out are no
+        """ "…, not the red one": the objects the excluded phrases single out are no
         candidates for the targets (an excluded phrase that fits several objects
         removes none of them: it does not say which)."""
         gone: set[str] = set()
-        heads = [p for v in clause.target or [] for p in clause.predicates
-                 if p.args == (v,) and p.name in CLASS_OF and not p.negated]
+        heads = [
+            p
+            for v in clause.target or []
+            for p in clause.predicates
+            if p.args == (v,) and p.name in CLASS_OF and not p.negated
+        ]
         for x in getattr(clause, "excluded", None) or []:
             d = ref.dists.get(x, {})
             own = [p for p in clause.predicates if p.args == (x,)]
             if not any(p.name in CLASS_OF for p in own):
                 # "not the green one": "one" stands for the target's noun
-                d = R.normalised(R.symbol_mask(d, [type(p)(p.name, (x,)) for p in heads],
-                                               self.objects))
+                d = R.normalised(
+                    R.symbol_mask(d, [type(p)(p.name, (x,)) for p in heads], self.objects)
+                )
             top = sorted(d.items(), key=lambda kv: -kv[1])
-            if top and top[0][1] > 0 and (len(top) < 2 or
-                                          top[1][1] < self.ambiguity_ratio * top[0][1]):
+            if (
+                top
+                and top[0][1] > 0
+                and (len(top) < 2 or top[1][1] < self.ambiguity_ratio * top[0][1])
+            ):
                 gone.add(top[0][0])
         if not gone:
             return
@@ -451,7 +512,7 @@ class TemporalGrounder:
             ref.dists[v] = R.normalised(ref.dists.get(v, {}))
 
     def _description(self, clause: Clause, v: str) -> str:
-        """"red box" / "object": the words of v's class, colour and size."""
+        """ "red box" / "object": the words of v's class, colour and size."""
         preds = [p for p in clause.predicates if p.args == (v,) and not p.negated]
         colour = [p.name.lower() for p in preds if p.name in COLOURS]
         size = [p.name.lower() for p in preds if p.name in SIZE_OF]
@@ -466,33 +527,47 @@ class TemporalGrounder:
         ante = self.discourse_.antecedent
         word = "them" if pronoun_number(clause, v) == "plural" else "it"
         if ante is None:
-            return S.Verdict("no-referent", f"I do not know what {word!r} refers to: "
-                             "nothing was mentioned before")
+            return S.Verdict(
+                "no-referent",
+                f"I do not know what {word!r} refers to: nothing was mentioned before",
+            )
         number = pronoun_number(clause, v)
         named = ante.objects()
         mx = max(ante.referent.values(), default=0.0)
         unsure = [o for o, w in ante.referent.items() if mx > 0 and 0.35 <= w / mx < 0.8]
         if ante.plural and unsure:
-            return S.ambiguous_between(sorted(unsure, key=lambda o: -ante.referent[o]) + named,
-                                       self.objects, f"{word!r} may or may not take in "
-                                       f"{', '.join(sorted(unsure))}",
-                                       {"antecedent": {o: round(w, 3) for o, w in
-                                                       ante.referent.items()}})
+            return S.ambiguous_between(
+                sorted(unsure, key=lambda o: -ante.referent[o]) + named,
+                self.objects,
+                f"{word!r} may or may not take in {', '.join(sorted(unsure))}",
+                {"antecedent": {o: round(w, 3) for o, w in ante.referent.items()}},
+            )
         if number == "plural" and len(named) < 2:
-            return S.Verdict("no-referent", f"{word!r} needs several objects, but only "
-                             f"{', '.join(named) or 'nothing'} was mentioned before",
-                             None, {"antecedent": named})
+            return S.Verdict(
+                "no-referent",
+                f"{word!r} needs several objects, but only "
+                f"{', '.join(named) or 'nothing'} was mentioned before",
+                None,
+                {"antecedent": named},
+            )
         if number == "singular" and (ante.plural or len(named) > 1) and len(named) > 1:
-            return S.ambiguous_between(named, self.objects,
-                                       f"{word!r} could be any of {', '.join(named)}",
-                                       {"antecedent": named})
+            return S.ambiguous_between(
+                named,
+                self.objects,
+                f"{word!r} could be any of {', '.join(named)}",
+                {"antecedent": named},
+            )
         return None
 
-    def _check_reference(self, v: str, clause: Clause, ref: R.Referents, set_vars: set[str]
-                         ) -> S.Verdict | None:
+    def _check_reference(
+        self, v: str, clause: Clause, ref: R.Referents, set_vars: set[str]
+    ) -> S.Verdict | None:
         """Safety before the DCG: a Verdict when a target is unsafe."""
-        facts = [p.name for p in clause.predicates if p.args == (v,) and is_fact(p.name)
-                 and not p.negated]
+        facts = [
+            p.name
+            for p in clause.predicates
+            if p.args == (v,) and is_fact(p.name) and not p.negated
+        ]
         unknown = [f for f in facts if not self.state.known(f)]
         if unknown:
             return S.Verdict("no-referent", f"nothing is known to be {unknown[0]}")
@@ -503,13 +578,14 @@ class TemporalGrounder:
         if v in set_vars and self._singular_head(v, clause):
             return S.belief_verdict(ref.members.get(v, {}), self.objects, self.odds_ratio, what)
         if v in set_vars:
-            return S.set_verdict(ref.members.get(v, {}), self.objects, self.membership,
-                                 self.ambiguity_ratio, what)
-        return S.singular_verdict(ref.dists.get(v, {}), self.objects, self.ambiguity_ratio,
-                                  self._description(clause, v))
+            return S.set_verdict(
+                ref.members.get(v, {}), self.objects, self.membership, self.ambiguity_ratio, what
+            )
+        return S.singular_verdict(
+            ref.dists.get(v, {}), self.objects, self.ambiguity_ratio, self._description(clause, v)
+        )
 
-    def _relations(self, clause: Clause, ref: R.Referents, t: float, v: str
-                   ) -> S.Verdict | None:
+    def _relations(self, clause: Clause, ref: R.Referents, t: float, v: str) -> S.Verdict | None:
         """A referent described by a static relation ("the can on the box", a command's
         target or a statement's subject) must stand in it now, with some object its
         partner's description can denote: the tracker ranks the candidates against
@@ -529,20 +605,39 @@ class TemporalGrounder:
             if fixed is not None:
                 partners: list[Any] = [fixed]
             else:
-                partners = [now[o] for o in self._allowed(other, [
-                    q for q in clause.predicates if q.args == (other,)], clause)]
+                partners = [
+                    now[o]
+                    for o in self._allowed(
+                        other, [q for q in clause.predicates if q.args == (other,)], clause
+                    )
+                ]
             fits, first = [], None
             for o in cands:
                 a = now[o]
-                holds, best = max(((R.relation_holds(p.name, *((a, b) if p.args[0] == v
-                                                              else (b, a)),
-                                                     self.tracker.relation_scale), b)
-                                   for b in partners
-                                   if not (isinstance(b, WorldObject) and b.id == o)),
-                                  key=lambda x: x[0], default=(0.0, None))
-                verdict = S.relation_verdict(a, p.name, self._description(clause, other)
-                                             if fixed is None else fixed, holds, best,
-                                             self._description(clause, v))
+                holds, best = max(
+                    (
+                        (
+                            R.relation_holds(
+                                p.name,
+                                *((a, b) if p.args[0] == v else (b, a)),
+                                self.tracker.relation_scale,
+                            ),
+                            b,
+                        )
+                        for b in partners
+                        if not (isinstance(b, WorldObject) and b.id == o)
+                    ),
+                    key=lambda x: x[0],
+                    default=(0.0, None),
+                )
+                verdict = S.relation_verdict(
+                    a,
+                    p.name,
+                    self._description(clause, other) if fixed is None else fixed,
+                    holds,
+                    best,
+                    self._description(clause, v),
+                )
                 if verdict is None:
                     fits.append(o)
                 elif first is None:
@@ -567,11 +662,16 @@ class TemporalGrounder:
     def _singular_head(v: str, clause: Clause) -> bool:
         """A singular NP headed by a class noun ("my fruit"), not a fact noun ("my snack")."""
         return v not in clause.plural and any(
-            p.args == (v,) and p.name in CLASSES for p in clause.predicates)
+            p.args == (v,) and p.name in CLASSES for p in clause.predicates
+        )
 
-    def _one_of(self, clause: Clause, conj: Mapping[str, list[str]], targets: list[str],
-                members: Mapping[str, Mapping[str, float]]
-                ) -> tuple[S.Verdict | None, list[str]]:
+    def _one_of(
+        self,
+        clause: Clause,
+        conj: Mapping[str, list[str]],
+        targets: list[str],
+        members: Mapping[str, Mapping[str, float]],
+    ) -> tuple[S.Verdict | None, list[str]]:
         """A singular noun phrase headed by a class ("my fruit", "the oldest object")
         denotes one object even when a fact is part of its description; the set
         semantics of fact NPs is for fact nouns ("my snack") and plurals.  When the DCG
@@ -586,8 +686,9 @@ class TemporalGrounder:
         ranked = sorted(targets, key=lambda o: -m.get(o, 0.0))
         best, second = ranked[0], ranked[1]
         if S.odds(m.get(second, 0.0)) >= self.odds_ratio * S.odds(m.get(best, 0.0)):
-            return S.ambiguous_between([best, second], self.objects,
-                                       f"{best} and {second} both fit"), targets
+            return S.ambiguous_between(
+                [best, second], self.objects, f"{best} and {second} both fit"
+            ), targets
         return None, [best]
 
     # -- declarative grounding -------------------------------------------------------------
@@ -603,16 +704,21 @@ class TemporalGrounder:
         """A narration asserts no fact ("I picked up the fruit."): what it is about is the
         patient of its events, else its first object variable; it becomes the antecedent
         of a following "it"."""
-        people = {p.args[0] for p in clause.predicates
-                  if p.name in R.NON_OBJECT and len(p.args) == 1}
-        vs = [p.args[1] for p in clause.predicates
-              if p.name in EVENTS and len(p.args) > 1 and p.args[1] not in people]
+        people = {
+            p.args[0] for p in clause.predicates if p.name in R.NON_OBJECT and len(p.args) == 1
+        }
+        vs = [
+            p.args[1]
+            for p in clause.predicates
+            if p.name in EVENTS and len(p.args) > 1 and p.args[1] not in people
+        ]
         if not vs:
             vs = [v for v in clause.variables() if v not in people][:1]
         return list(dict.fromkeys(vs))
 
-    def _declarative(self, clause: Clause, t: float, step: GroundingStep,
-                     after: float | None = None) -> None:
+    def _declarative(
+        self, clause: Clause, t: float, step: GroundingStep, after: float | None = None
+    ) -> None:
         future = any(p.name in EVENTS and p.tense == "future" for p in clause.predicates)
         if future and after is None:
             self.discourse_.wait_for(Pending(clause, t, step))
@@ -673,24 +779,37 @@ class TemporalGrounder:
                 g[o] = min(1.0, g.get(o, 0.0) + p) if add else max(g.get(o, 0.0), p)
         for (name, negated), r in grouped.items():
             self.state.update(name, {o: r.get(o, 0.0) for o in self.objects}, negated=negated)
-            span = ref.evidence if ref.evidence is not None and \
-                ref.evidence.get("source") == "event" else None
+            span = (
+                ref.evidence
+                if ref.evidence is not None and ref.evidence.get("source") == "event"
+                else None
+            )
             self.fact_evidence_[name] = {
                 "t0": span["t0"] if span else round(step.t, 3),
                 "t1": span["t1"] if span else round(step.t, 3),
-                "source": "fact", "fact": name, "stated_at": round(step.t, 3),
-                "utterance": step.utterance}
-            step.facts.append({"fact": name, "negated": negated,
-                               "referent": {o: round(p, 4) for o, p in r.items() if p > 1e-4},
-                               "belief": {o: round(b, 4) for o, b in
-                                          self.state.belief(name, list(self.objects)).items()}})
+                "source": "fact",
+                "fact": name,
+                "stated_at": round(step.t, 3),
+                "utterance": step.utterance,
+            }
+            step.facts.append(
+                {
+                    "fact": name,
+                    "negated": negated,
+                    "referent": {o: round(p, 4) for o, p in r.items() if p > 1e-4},
+                    "belief": {
+                        o: round(b, 4)
+                        for o, b in self.state.belief(name, list(self.objects)).items()
+                    },
+                }
+            )
         subs = [v for v in subjects if v in members]
         if subs:
             plural = len(subs) > 1 or subs[0] in set_vars or subs[0] in conj
             if plural:
                 ante: dict[str, float] = {}
                 for v in subs:
-                    if v in distinct:       # one object each: their marginals add up
+                    if v in distinct:  # one object each: their marginals add up
                         for o, p in distinct[v].items():
                             ante[o] = min(1.0, ante.get(o, 0.0) + p)
                         continue
@@ -711,8 +830,12 @@ class TemporalGrounder:
                 continue
             ref = self.referents(pend.clause, t, after=pend.t)
             subj = self._subject_vars(pend.clause)
-            seen = bool(ref.evidence is not None and ref.evidence.get("source") == "event"
-                        and subj and self._singled_out(subj[0], pend.clause, ref))
+            seen = bool(
+                ref.evidence is not None
+                and ref.evidence.get("source") == "event"
+                and subj
+                and self._singled_out(subj[0], pend.clause, ref)
+            )
             if not seen and not final:
                 keep.append(pend)
                 continue
@@ -738,8 +861,7 @@ class TemporalGrounder:
             m = ref.members.get(v, {})
             return bool(m) and max(m.values()) >= self.membership
         top = sorted(ref.dists.get(v, {}).values(), reverse=True)
-        return bool(top) and top[0] > 0 and (len(top) < 2 or
-                                             top[1] < self.ambiguity_ratio * top[0])
+        return bool(top) and top[0] > 0 and (len(top) < 2 or top[1] < self.ambiguity_ratio * top[0])
 
     # -- imperative grounding --------------------------------------------------------------
     def _imperative(self, clause: Clause, t: float, step: GroundingStep) -> None:
@@ -749,16 +871,21 @@ class TemporalGrounder:
         step.action = ACTION_NAMES.get(clause.action or "")
         if step.action is None:
             what = (clause.action or "that").lower()
-            step.refuse("not-understood", f"the robot cannot {what} objects: it can pick "
-                        "them up, point at them and pack them up")
+            step.refuse(
+                "not-understood",
+                f"the robot cannot {what} objects: it can pick "
+                "them up, point at them and pack them up",
+            )
             return
         if self.discourse_.awaited is not None and any(
-                p.name in ANAPHORA for p in clause.predicates):
+            p.name in ANAPHORA for p in clause.predicates
+        ):
             step.refuse("no-referent", "the event the pronoun refers to has not happened yet")
             return
         ref = self.referents(clause, t)
-        step.referents = {v: {o: p for o, p in m.items() if p > 1e-4}
-                          for v, m in ref.members.items()}
+        step.referents = {
+            v: {o: p for o, p in m.items() if p > 1e-4} for v, m in ref.members.items()
+        }
         step.evidence = ref.evidence
         step.tracks.update(ref.tracks)
         verdict = self._event_verdict(clause, ref)
@@ -768,8 +895,11 @@ class TemporalGrounder:
         conj = R.conjunctions(clause.tree)
         set_vars = set_variables(clause) | set(conj)
         self._exclude(clause, ref)
-        verdict = self._relations(clause, ref, t, clause.target[0]) \
-            if len(clause.target or []) == 1 else None
+        verdict = (
+            self._relations(clause, ref, t, clause.target[0])
+            if len(clause.target or []) == 1
+            else None
+        )
         if verdict is not None:
             step.refuse(verdict.status, verdict.reason, verdict.question, verdict.evidence)
             return
@@ -794,11 +924,16 @@ class TemporalGrounder:
             a = self.objects.get(targets[0])
             b = self.objects.get(alt[0]) if alt else None
             q = S.question(a, b) if a and b and a.id != b.id else "Which object do you mean?"
-            step.refuse("ambiguous", f"the command's grounding is uncertain (confidence "
-                        f"{g.confidence:.2f} below {self.min_confidence})", q)
+            step.refuse(
+                "ambiguous",
+                f"the command's grounding is uncertain (confidence "
+                f"{g.confidence:.2f} below {self.min_confidence})",
+                q,
+            )
             return
-        self.discourse_.introduce(dict.fromkeys(targets, 1.0), plural=len(targets) > 1,
-                                  evidence=ref.evidence, t=t)
+        self.discourse_.introduce(
+            dict.fromkeys(targets, 1.0), plural=len(targets) > 1, evidence=ref.evidence, t=t
+        )
         if self.make_plans and g.action is not None:
             self._plan(step, g.action, targets, g.destination)
 
@@ -813,13 +948,20 @@ class TemporalGrounder:
 def track_samples(res: Any) -> dict[str, list[tuple[float, int | None]]]:
     """A TrackerResult's tracks as variable -> [(frame time, detection index or None)]."""
     times = list(getattr(res, "times", None) or [])
-    return {v: list(zip(times, dets, strict=False))
-            for v, dets in (getattr(res, "tracks", None) or {}).items()}
+    return {
+        v: list(zip(times, dets, strict=False))
+        for v, dets in (getattr(res, "tracks", None) or {}).items()
+    }
 
 
-def ground_recording(rec_path: str | Path, *, state: FactState | None = None, beam: int = 8,
-                     plan: bool = False, grounder_kwargs: dict[str, Any] | None = None
-                     ) -> GroundingReport:
+def ground_recording(
+    rec_path: str | Path,
+    *,
+    state: FactState | None = None,
+    beam: int = 8,
+    plan: bool = False,
+    grounder_kwargs: dict[str, Any] | None = None,
+) -> GroundingReport:
     """Run the filter over every utterance of a recording, in time order.
 
     Detections come from the ``/perception/detections`` cache when present, else
@@ -838,15 +980,17 @@ def ground_recording(rec_path: str | Path, *, state: FactState | None = None, be
         from tgg_cli.perception import detect_recording
 
         detections = detect_recording(rec)
-    if not world:   # a camera's recording: the objects seen first are the world's symbols
+    if not world:  # a camera's recording: the objects seen first are the world's symbols
         from tgg_cli.perception.world import world_model_from_detections
 
         world = world_model_from_detections(detections)
     if not world:
-        raise InputError(f"{rec_path}: no world model (/world/objects) and no object "
-                         f"detected; cannot ground")
-    grounder = TemporalGrounder(world, detections, state=state, beam=beam, plan=plan,
-                                **(grounder_kwargs or {}))
+        raise InputError(
+            f"{rec_path}: no world model (/world/objects) and no object detected; cannot ground"
+        )
+    grounder = TemporalGrounder(
+        world, detections, state=state, beam=beam, plan=plan, **(grounder_kwargs or {})
+    )
     for u in sorted(rec.utterances(), key=lambda u: u.t):
         grounder.step(u)
     grounder.finish(max(rec.duration_s, grounder._times[-1] if grounder._times else 0.0))

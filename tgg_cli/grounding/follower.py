@@ -14,27 +14,40 @@ import numpy as np
 
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
-UNSEEN_FRAMES = 3    # unseen this many frames before a window -> the object starts it unseen
-REACH = 0.05         # a hand detection within this of an object's side (horizontally) and
-                     # not below it can hold it [m]
-REACH_ABOVE = 0.3    # ... and at most this far above its centre (holding it from above) [m]
-REACH_FRAMES = 3     # frames around going out of sight in which the hand may take it
-GRASP_SPEED = 0.5    # a hand faster than this is passing by, not grasping [m/s]
-MIN_FIT = 0.02       # P(class)·P(colour) below this: the detection is not the object (both
-                     # wrong: at the 0.05 floors, 0.0025), whatever the distance
+UNSEEN_FRAMES = 3  # unseen this many frames before a window -> the object starts it unseen
+REACH = 0.05  # a hand detection within this of an object's side (horizontally) and
+# not below it can hold it [m]
+REACH_ABOVE = 0.3  # ... and at most this far above its centre (holding it from above) [m]
+REACH_FRAMES = 3  # frames around going out of sight in which the hand may take it
+GRASP_SPEED = 0.5  # a hand faster than this is passing by, not grasping [m/s]
+MIN_FIT = 0.02  # P(class)·P(colour) below this: the detection is not the object (both
+# wrong: at the 0.05 floors, 0.0025), whatever the distance
 
 
-def objects_at(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
-               gate: float = 0.08, gate_growth: float = 0.03,
-               hand_radius: float = 0.12) -> dict[str, WorldObject]:
+def objects_at(
+    world: list[WorldObject],
+    frames: Sequence[FrameDetections],
+    t: float,
+    *,
+    gate: float = 0.08,
+    gate_growth: float = 0.03,
+    hand_radius: float = 0.12,
+) -> dict[str, WorldObject]:
     """The world's objects with their poses at time ``t`` (see :func:`object_states`)."""
-    return object_states(world, frames, t, gate=gate, gate_growth=gate_growth,
-                         hand_radius=hand_radius)[0]
+    return object_states(
+        world, frames, t, gate=gate, gate_growth=gate_growth, hand_radius=hand_radius
+    )[0]
 
 
-def object_states(world: list[WorldObject], frames: Sequence[FrameDetections], t: float, *,
-                  gate: float = 0.08, gate_growth: float = 0.03, hand_radius: float = 0.12
-                  ) -> tuple[dict[str, WorldObject], dict[str, int]]:
+def object_states(
+    world: list[WorldObject],
+    frames: Sequence[FrameDetections],
+    t: float,
+    *,
+    gate: float = 0.08,
+    gate_growth: float = 0.03,
+    hand_radius: float = 0.12,
+) -> tuple[dict[str, WorldObject], dict[str, int]]:
     """The world's objects with their poses at time ``t``, followed through the detections.
 
     Returns (objects, missed): each object with its last seen pose, and for each the
@@ -77,9 +90,15 @@ class ObjectFollower:
     t_ : time of the last frame read [s].
     """
 
-    def __init__(self, world: list[WorldObject], *, gate: float = 0.08,
-                 gate_growth: float = 0.03, hand_radius: float = 0.12,
-                 reach: float = REACH) -> None:
+    def __init__(
+        self,
+        world: list[WorldObject],
+        *,
+        gate: float = 0.08,
+        gate_growth: float = 0.03,
+        hand_radius: float = 0.12,
+        reach: float = REACH,
+    ) -> None:
         self.world = list(world)
         self.gate, self.gate_growth, self.hand_radius = gate, gate_growth, hand_radius
         self.reach = reach
@@ -91,18 +110,26 @@ class ObjectFollower:
         self._prev_t = -np.inf
         self.missed_ = np.zeros(len(self.world))
         self.held_ = np.array([o.on is None for o in self.world], bool)
-        self.hand_ = np.full((len(self.world), 3), np.nan)   # the holding hand, last seen
-        self._hand_missed = np.zeros(len(self.world))        # frames since it was seen
+        self.hand_ = np.full((len(self.world), 3), np.nan)  # the holding hand, last seen
+        self._hand_missed = np.zeros(len(self.world))  # frames since it was seen
         self.t_ = -np.inf
-        self._n = 0            # frames of the last sequence read
+        self._n = 0  # frames of the last sequence read
 
     def advance(self, frames: Sequence[FrameDetections], t: float) -> ObjectFollower:
         """Read the frames of ``frames`` (sorted by time) after the last one read, up to ``t``."""
-        start = self._n if self._n <= len(frames) and (
-            self._n == 0 or frames[self._n - 1].t == self.t_) else 0
+        start = (
+            self._n
+            if self._n <= len(frames) and (self._n == 0 or frames[self._n - 1].t == self.t_)
+            else 0
+        )
         if start == 0 and self._n:
-            self.__init__(self.world, gate=self.gate, gate_growth=self.gate_growth,
-                          hand_radius=self.hand_radius, reach=self.reach)
+            self.__init__(
+                self.world,
+                gate=self.gate,
+                gate_growth=self.gate_growth,
+                hand_radius=self.hand_radius,
+                reach=self.reach,
+            )
         k = start
         for f in frames[start:]:
             if f.t > t:
@@ -115,8 +142,9 @@ class ObjectFollower:
 
     def _step(self, f: FrameDetections) -> None:
         world, pos = self.world, self.pos_
-        hands = np.array([d.centre for d in f.detections if d.cls.get("hand", 0.0) >= 0.5],
-                         dtype=float).reshape(-1, 3)
+        hands = np.array(
+            [d.centre for d in f.detections if d.cls.get("hand", 0.0) >= 0.5], dtype=float
+        ).reshape(-1, 3)
         busy = self._follow_hands(hands)
         # a hand that grasps stops at what it takes: one passing by does not take it
         dt = max(f.t - self._prev_t, 1e-3)
@@ -127,18 +155,31 @@ class ObjectFollower:
         self._prev_hands, self._prev_t = hands, f.t
         # a carried object merges with the hand into one detection: nothing within
         # hand_radius of a hand is trusted as a resting object's pose
-        dets = [d for d in f.detections if d.cls.get("hand", 0.0) < 0.5
-                and all(np.linalg.norm(np.asarray(d.centre) - h) > self.hand_radius
-                        for h in hands)]
+        dets = [
+            d
+            for d in f.detections
+            if d.cls.get("hand", 0.0) < 0.5
+            and all(np.linalg.norm(np.asarray(d.centre) - h) > self.hand_radius for h in hands)
+        ]
         seen = np.zeros(len(world), bool)
         if dets and len(world):
             c = np.array([d.centre for d in dets], dtype=float)
             # the world model's class and colour of each object against each detection's
             # (an unknown colour does not constrain)
-            pc = np.array([[max(d.cls.get(o.cls, 0.0), 0.05)
-                            * (max(d.colour.get(o.colour, 0.0), 0.05)
-                               if o.colour and d.colour and o.colour in d.colour else 1.0)
-                            for d in dets] for o in world])
+            pc = np.array(
+                [
+                    [
+                        max(d.cls.get(o.cls, 0.0), 0.05)
+                        * (
+                            max(d.colour.get(o.colour, 0.0), 0.05)
+                            if o.colour and d.colour and o.colour in d.colour
+                            else 1.0
+                        )
+                        for d in dets
+                    ]
+                    for o in world
+                ]
+            )
             dist = np.linalg.norm(pos[:, None, :] - c[None, :, :], axis=2)
             # in the hand: it comes back under the hand, wherever that went, or where it
             # was taken from; out of sight otherwise, the gate widens (it may have been
@@ -153,8 +194,12 @@ class ObjectFollower:
             used = np.zeros(len(dets), bool)
             for flat in np.argsort(cost, axis=None):
                 i, j = divmod(int(flat), len(dets))
-                if seen[i] or used[j] or pc[i, j] < MIN_FIT or not (
-                        dist[i, j] <= limit[i] or use_hand[i, j]):
+                if (
+                    seen[i]
+                    or used[j]
+                    or pc[i, j] < MIN_FIT
+                    or not (dist[i, j] <= limit[i] or use_hand[i, j])
+                ):
                     continue
                 pos[i], seen[i], used[j] = c[j], True, True
                 # another detection inside this object's box is a piece of it (objects
@@ -167,14 +212,22 @@ class ObjectFollower:
             d = np.linalg.norm(pos[:, None, :2] - hands[None, :, :2], axis=2)
             up = hands[None, :, 2] - pos[:, None, 2]
             near = d / (self.reach + 0.5 * self._size[:, None])
-            can = (near <= 1.0) & (up >= -self.reach) & (up <= REACH_ABOVE) & (
-                ~busy & (speed <= GRASP_SPEED))[None, :]
+            can = (
+                (near <= 1.0)
+                & (up >= -self.reach)
+                & (up <= REACH_ABOVE)
+                & (~busy & (speed <= GRASP_SPEED))[None, :]
+            )
             # a hand reaches for one object: the one it is nearest to, seen or not (one
             # the arm hides on the way is not it; of a stack, the top one)
             d3 = np.linalg.norm(pos[:, None, :] - hands[None], axis=2)
             can &= np.arange(len(pos))[:, None] == np.argmin(d3, axis=0)[None, :]
-            at = can.any(axis=1) & (self.missed_ >= 1) & (
-                self.missed_ <= REACH_FRAMES + 1) & ~self.held_
+            at = (
+                can.any(axis=1)
+                & (self.missed_ >= 1)
+                & (self.missed_ <= REACH_FRAMES + 1)
+                & ~self.held_
+            )
             for i in np.flatnonzero(at):
                 self.hand_[i] = hands[int(np.argmin(np.where(can[i], d[i], np.inf)))]
                 self._hand_missed[i] = 0
@@ -197,8 +250,11 @@ class ObjectFollower:
                 # in the hand from the start: the hand found at it
                 d = np.linalg.norm(hands[:, :2] - self.pos_[i, :2], axis=1)
                 up = hands[:, 2] - self.pos_[i, 2]
-                ok = (d <= self.reach + 0.5 * self._size[i]) & (up >= -self.reach) & (
-                    up <= REACH_ABOVE)
+                ok = (
+                    (d <= self.reach + 0.5 * self._size[i])
+                    & (up >= -self.reach)
+                    & (up <= REACH_ABOVE)
+                )
             j = int(np.argmin(np.where(ok, d, np.inf)))
             if ok[j]:
                 self.hand_[i], self._hand_missed[i] = hands[j], 0
@@ -206,8 +262,10 @@ class ObjectFollower:
         return busy
 
     def objects(self) -> dict[str, WorldObject]:
-        return {o.id: dataclasses.replace(o, position=tuple(float(v) for v in self.pos_[k]))
-                for k, o in enumerate(self.world)}
+        return {
+            o.id: dataclasses.replace(o, position=tuple(float(v) for v in self.pos_[k]))
+            for k, o in enumerate(self.world)
+        }
 
     def missed(self) -> dict[str, int]:
         return {o.id: int(m) for o, m in zip(self.world, self.missed_, strict=True)}

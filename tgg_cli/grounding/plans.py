@@ -18,8 +18,9 @@ if TYPE_CHECKING:
     from tgg_cli.planning import Plan
 
 
-def destination_point(dest: str | None, targets: Sequence[str], world: Sequence[WorldObject]
-                      ) -> tuple[float, float, float] | None:
+def destination_point(
+    dest: str | None, targets: Sequence[str], world: Sequence[WorldObject]
+) -> tuple[float, float, float] | None:
     """Where a "place" command puts its object: the bin, on another object, or the
     free spot of the table farthest from every other object (world frame, metres)."""
     if dest is None:
@@ -36,18 +37,29 @@ def destination_point(dest: str | None, targets: Sequence[str], world: Sequence[
         for j in range(8):
             x = WORKSPACE_X[0] + (WORKSPACE_X[1] - WORKSPACE_X[0]) * i / 7
             y = WORKSPACE_Y[0] + (WORKSPACE_Y[1] - WORKSPACE_Y[0]) * j / 7
-            d = min(((x - o.position[0]) ** 2 + (y - o.position[1]) ** 2 for o in others),
-                    default=1.0)
+            d = min(
+                ((x - o.position[0]) ** 2 + (y - o.position[1]) ** 2 for o in others), default=1.0
+            )
             if d > best_d:
                 best, best_d = (x, y), d
     return (best[0], best[1], TABLE_TOP_Z)
 
 
-def plan_command(world: list[WorldObject], frames: Sequence[FrameDetections], t: float,
-                 action: str, targets: Sequence[str], dest: str | None) -> Plan:
+def plan_command(
+    world: list[WorldObject],
+    frames: Sequence[FrameDetections],
+    t: float,
+    action: str,
+    targets: Sequence[str],
+    dest: str | None,
+) -> Plan:
     """The Baxter plan of a grounded command said at ``t`` (raises PlanningError)."""
     from tgg_cli.planning import make_plan
 
     now = objects_at(world, frames, t)
-    return make_plan(action, [now[o] for o in targets], list(now.values()),
-                     destination_point(dest, targets, world) if action == "place" else None)
+    return make_plan(
+        action,
+        [now[o] for o in targets],
+        list(now.values()),
+        destination_point(dest, targets, world) if action == "place" else None,
+    )

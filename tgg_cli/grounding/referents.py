@@ -42,8 +42,8 @@ from tgg_cli.tracker.predicates import (
 
 NON_OBJECT = frozenset({"Human", "Robot", "Table", "Bin"})
 STATIC = (CLASSES | PROPERTIES) - NON_OBJECT
-COMPATIBLE = 0.5   # an object fitting a description at least this fraction as well as the
-                   # best one fits it fully (set membership, partial statements)
+COMPATIBLE = 0.5  # an object fitting a description at least this fraction as well as the
+# best one fits it fully (set membership, partial statements)
 
 
 @dataclass
@@ -88,9 +88,13 @@ class EventTest:
     did: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
-        return {"variable": self.variable, "event": self.event, "did": list(self.did),
-                "candidates": [c.to_json() for c in self.candidates],
-                "others": [c.to_json() for c in self.others]}
+        return {
+            "variable": self.variable,
+            "event": self.event,
+            "did": list(self.did),
+            "candidates": [c.to_json() for c in self.candidates],
+            "others": [c.to_json() for c in self.others],
+        }
 
 
 # --- the tree -------------------------------------------------------------------------------
@@ -149,8 +153,9 @@ def attribute_holds(p: Predicate, o: WorldObject) -> bool | None:
     return None
 
 
-def symbol_mask(d: Mapping[str, float], preds: Iterable[Predicate],
-                objects: Mapping[str, WorldObject]) -> dict[str, float]:
+def symbol_mask(
+    d: Mapping[str, float], preds: Iterable[Predicate], objects: Mapping[str, WorldObject]
+) -> dict[str, float]:
     """Zero the objects whose symbol contradicts a class / colour / size predicate.
 
     The world model's symbols carry their class, colour and size (paper §2); a
@@ -169,8 +174,9 @@ def symbol_mask(d: Mapping[str, float], preds: Iterable[Predicate],
     return out
 
 
-def world_model_distributions(preds: Sequence[Predicate], world: Sequence[WorldObject]
-                              ) -> dict[str, dict[str, float]]:
+def world_model_distributions(
+    preds: Sequence[Predicate], world: Sequence[WorldObject]
+) -> dict[str, dict[str, float]]:
     """Without frames: static descriptions against the world model's initial poses."""
     out: dict[str, dict[str, float]] = {}
 
@@ -214,10 +220,8 @@ def name_words(clause: Clause, world: Sequence[WorldObject]) -> dict[str, list[s
             e = lookup(w)
             if e.category == "NOUN" and e.name in STATIC and e.form == "pl":
                 w = singular(w)
-            specific = e.category == "NOUN" and e.name in KIND_NOUN_CLASSES \
-                and w != e.name.lower()
-            if not (e.category == "UNK" and fact_name(singular(w)) not in facts) \
-                    and not specific:
+            specific = e.category == "NOUN" and e.name in KIND_NOUN_CLASSES and w != e.name.lower()
+            if not (e.category == "UNK" and fact_name(singular(w)) not in facts) and not specific:
                 continue
             if any(w in n for n in named):
                 out.setdefault(ph.var, []).append(w)
@@ -232,8 +236,9 @@ def unknown_modifiers(dropped: Sequence[str], world: Sequence[WorldObject]) -> l
     return [w for w in dropped if not any(w.lower() in n for n in named)]
 
 
-def name_mask(d: Mapping[str, float], words: Sequence[str],
-              objects: Mapping[str, WorldObject]) -> dict[str, float]:
+def name_mask(
+    d: Mapping[str, float], words: Sequence[str], objects: Mapping[str, WorldObject]
+) -> dict[str, float]:
     """Zero the objects whose known name lacks one of ``words``; objects without a
     name are not constrained (what they are called is unknown).  When that would zero
     every candidate, the words narrow nothing (they are another name of the class)."""
@@ -252,9 +257,13 @@ def name_mask(d: Mapping[str, float], words: Sequence[str],
 
 
 # --- the tracker's answer -------------------------------------------------------------------
-def tempered_distributions(scores: Mapping[str, Mapping[str, float]], n_frames: int,
-                           objects: Iterable[str], *, per_frame: bool = False
-                           ) -> dict[str, dict[str, float]]:
+def tempered_distributions(
+    scores: Mapping[str, Mapping[str, float]],
+    n_frames: int,
+    objects: Iterable[str],
+    *,
+    per_frame: bool = False,
+) -> dict[str, dict[str, float]]:
     """Referent distributions of a description without an event, from the tracker's
     max-marginal log-scores tempered by the window's length.
 
@@ -283,8 +292,9 @@ def tempered_distributions(scores: Mapping[str, Mapping[str, float]], n_frames: 
     return out
 
 
-def distinct_marginals(ds: Sequence[Mapping[str, float]], *, keep: int = 6,
-                       floor: float = 1e-4) -> list[dict[str, float]] | None:
+def distinct_marginals(
+    ds: Sequence[Mapping[str, float]], *, keep: int = 6, floor: float = 1e-4
+) -> list[dict[str, float]] | None:
     """Each distribution conditioned on all of them denoting distinct objects.
 
     ``ds``: the referent distributions of coordinated singular noun phrases ("the mug
@@ -299,8 +309,9 @@ def distinct_marginals(ds: Sequence[Mapping[str, float]], *, keep: int = 6,
     cands = []
     for d in ds:
         top = max(d.values(), default=0.0)
-        c = sorted((o for o, p in d.items() if top > 0 and p >= floor * top),
-                   key=lambda o: -d[o])[:keep]
+        c = sorted((o for o, p in d.items() if top > 0 and p >= floor * top), key=lambda o: -d[o])[
+            :keep
+        ]
         cands.append(c)
     out: list[dict[str, float]] = [dict.fromkeys(d, 0.0) for d in ds]
     z = 0.0
@@ -333,6 +344,7 @@ def relation_holds(name: str, a: WorldObject | str, b: WorldObject | str, scale:
     """P(name(a, b)) from where the two are now: each an object (its followed pose and
     the world model's extent) or a fixed symbol ("table", "robot", "bin"); the
     tracker's relation score (``tracker.predicates.relation_log_score``)."""
+
     def box(x: WorldObject | str) -> dict[str, Any]:
         if isinstance(x, str):
             return fixed_box(x)
@@ -346,12 +358,20 @@ def relation_holds(name: str, a: WorldObject | str, b: WorldObject | str, scale:
 def relation_partners(clause: Clause, v: str) -> list[tuple[Predicate, str, str | None]]:
     """The static relations of ``v`` in a clause: (predicate, the other variable, its
     fixed symbol or None), negated ones left out."""
-    fixed = {p.args[0]: FIXED_SYMBOLS[p.name] for p in clause.predicates
-             if p.name in FIXED_SYMBOLS and len(p.args) == 1}
+    fixed = {
+        p.args[0]: FIXED_SYMBOLS[p.name]
+        for p in clause.predicates
+        if p.name in FIXED_SYMBOLS and len(p.args) == 1
+    }
     out = []
     for p in clause.predicates:
-        if p.name in RELATIONS and len(p.args) == 2 and v in p.args and not p.negated \
-                and p.args[0] != p.args[1]:
+        if (
+            p.name in RELATIONS
+            and len(p.args) == 2
+            and v in p.args
+            and not p.negated
+            and p.args[0] != p.args[1]
+        ):
             other = p.args[1] if p.args[0] == v else p.args[0]
             out.append((p, other, fixed.get(other)))
     return out

@@ -47,22 +47,30 @@ from tgg_cli.scene import TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 NOUNS = {"fruit": ["fruit"], "cup": ["cup"], "box": ["box"], "can": ["can"]}
 PLURALS = {"fruit": "fruits", "cup": "cups", "box": "boxes", "can": "cans"}
 SIZE_WORDS = {"small": ["small"], "large": ["big", "large"]}
-EXTENTS = {"fruit": (0.07, 0.07, 0.07), "cup": (0.08, 0.08, 0.10),
-           "box": (0.16, 0.06, 0.22), "can": (0.07, 0.07, 0.12)}
-EVENT_PHRASES = {"PutDown": ["that I put down", "I put down", "the person placed",
-                             "that the human put down"],
-                 "PickUp": ["that I picked up", "I picked up", "the person lifted",
-                            "that was picked up"],
-                 "Slide": ["that I slid", "the human pushed", "that the person slid"],
-                 "MoveToward": ["I moved toward you", "that the person moved toward the robot"],
-                 "MoveAwayFrom": ["that I moved away from you", "the human moved away from you"]}
-VERBS = {"pick-up": ["pick up", "lift", "grab", "take"],
-         "point": ["point at", "point to", "show me"],
-         "pack-up": ["pack up", "put away"], "place": ["put", "place"]}
+EXTENTS = {
+    "fruit": (0.07, 0.07, 0.07),
+    "cup": (0.08, 0.08, 0.10),
+    "box": (0.16, 0.06, 0.22),
+    "can": (0.07, 0.07, 0.12),
+}
+EVENT_PHRASES = {
+    "PutDown": ["that I put down", "I put down", "the person placed", "that the human put down"],
+    "PickUp": ["that I picked up", "I picked up", "the person lifted", "that was picked up"],
+    "Slide": ["that I slid", "the human pushed", "that the person slid"],
+    "MoveToward": ["I moved toward you", "that the person moved toward the robot"],
+    "MoveAwayFrom": ["that I moved away from you", "the human moved away from you"],
+}
+VERBS = {
+    "pick-up": ["pick up", "lift", "grab", "take"],
+    "point": ["point at", "point to", "show me"],
+    "pack-up": ["pack up", "put away"],
+    "place": ["put", "place"],
+}
 FACT_NOUNS = {"Snack": "snack", "Favourite": "favourite"}
 SINGLETONS = {"table", "bin", "human", "robot"}
-_STATIC = frozenset({"Fruit", "Cup", "Box", "Can", "Object", "Red", "Green", "Yellow",
-                     "Small", "Large"})
+_STATIC = frozenset(
+    {"Fruit", "Cup", "Box", "Can", "Object", "Red", "Green", "Yellow", "Small", "Large"}
+)
 
 
 # -- worlds ---------------------------------------------------------------------------
@@ -81,9 +89,17 @@ def random_world(rng: random.Random, n_objects: int | None = None) -> list[World
             base = rng.choice(boxes)
             on, (x, y) = base.id, base.position[:2]
         z = TABLE_TOP_Z + ext[2] / 2 if on == "table" else TABLE_TOP_Z + 0.22 + ext[2] / 2
-        world.append(WorldObject(f"o{i + 1}", cls, rng.choice(COLOURS), size,
-                                 (round(x, 3), round(y, 3), round(z, 3)),
-                                 tuple(round(e, 3) for e in ext), on))  # type: ignore[arg-type]
+        world.append(
+            WorldObject(
+                f"o{i + 1}",
+                cls,
+                rng.choice(COLOURS),
+                size,
+                (round(x, 3), round(y, 3), round(z, 3)),
+                tuple(round(e, 3) for e in ext),
+                on,
+            )
+        )  # type: ignore[arg-type]
     return world
 
 
@@ -102,8 +118,9 @@ class Scene:
 Test = Callable[[WorldObject], bool]
 
 
-def _describe(rng: random.Random, scene: Scene, target: WorldObject,
-              construction: str) -> str | None:
+def _describe(
+    rng: random.Random, scene: Scene, target: WorldObject, construction: str
+) -> str | None:
     """A singular NP that denotes exactly ``target`` in ``scene``, or None."""
     noun = rng.choice(NOUNS[target.cls])
     tests: list[Test] = [lambda o: o.cls == target.cls]
@@ -134,8 +151,11 @@ def _describe(rng: random.Random, scene: Scene, target: WorldObject,
         tests.append(lambda o: (name, o.id) in scene.events)
     elif construction == "fact-mine":
         scene.facts.setdefault("Mine", set()).add(target.id)
-        return None if sum(o.cls == target.cls and o.id in scene.facts["Mine"]
-                           for o in scene.world) != 1 else f"my {noun}"
+        return (
+            None
+            if sum(o.cls == target.cls and o.id in scene.facts["Mine"] for o in scene.world) != 1
+            else f"my {noun}"
+        )
     elif construction != "class":
         raise ValueError(construction)
     if sum(all(t(o) for t in tests) for o in scene.world) != 1:
@@ -144,12 +164,24 @@ def _describe(rng: random.Random, scene: Scene, target: WorldObject,
     return f"{np_} {tail}".strip()
 
 
-CONSTRUCTIONS = ("class", "colour", "size", "colour+size", "support", "event",
-                 "fact-mine", "fact", "conj", "plural", "pronoun")
+CONSTRUCTIONS = (
+    "class",
+    "colour",
+    "size",
+    "colour+size",
+    "support",
+    "event",
+    "fact-mine",
+    "fact",
+    "conj",
+    "plural",
+    "pronoun",
+)
 
 
-def _target_phrase(rng: random.Random, scene: Scene, construction: str
-                   ) -> tuple[str, list[str]] | None:
+def _target_phrase(
+    rng: random.Random, scene: Scene, construction: str
+) -> tuple[str, list[str]] | None:
     """(NP text, target ids) for one construction, or None when the world does not allow it."""
     world = scene.world
     if construction == "fact":
@@ -201,15 +233,18 @@ def generate_instructions(n: int, seed: int = 0) -> list[dict[str, Any]]:
         if action == "place":
             if len(targets) != 1:
                 continue
-            supports = [o for o in scene.world if o.cls == "box" and o.id not in targets
-                        and o.on == "table"]
+            supports = [
+                o for o in scene.world if o.cls == "box" and o.id not in targets and o.on == "table"
+            ]
             if supports and rng.random() < 0.5:
                 base = rng.choice(supports)
                 same = [o for o in supports if o.colour == base.colour]
                 if sum(o.cls == "box" for o in scene.world) == 1:
                     dest_np = "the box"
-                elif len(same) == 1 and sum(o.cls == "box" and o.colour == base.colour
-                                            for o in scene.world) == 1:
+                elif (
+                    len(same) == 1
+                    and sum(o.cls == "box" and o.colour == base.colour for o in scene.world) == 1
+                ):
                     dest_np = f"the {base.colour} box"
                 else:
                     continue
@@ -217,28 +252,36 @@ def generate_instructions(n: int, seed: int = 0) -> list[dict[str, Any]]:
             else:
                 dest_np, destination = "the table", "region:table"
             text = f"{verb} {np_} on {dest_np}"
-        elif (verb.endswith(" up") or verb == "put away") and rng.random() < 0.3 \
-                and np_ in ("it", "them"):
+        elif (
+            (verb.endswith(" up") or verb == "put away")
+            and rng.random() < 0.3
+            and np_ in ("it", "them")
+        ):
             head, particle = verb.split()
             text = f"{head} {np_} {particle}"
         else:
             text = f"{verb} {np_}"
-        out.append({
-            "id": f"dcg-{seed}-{len(out):04d}", "text": text, "construction": construction,
-            "world": [o.to_json() for o in scene.world],
-            "events": [{"name": e, "object": o} for e, o in scene.events],
-            "facts": {f: sorted(s) for f, s in sorted(scene.facts.items())},
-            "antecedent": scene.antecedent,
-            "truth": {"action": action, "targets": targets, "destination": destination},
-            "seed": rng.randrange(2**31),
-        })
+        out.append(
+            {
+                "id": f"dcg-{seed}-{len(out):04d}",
+                "text": text,
+                "construction": construction,
+                "world": [o.to_json() for o in scene.world],
+                "events": [{"name": e, "object": o} for e, o in scene.events],
+                "facts": {f: sorted(s) for f, s in sorted(scene.facts.items())},
+                "antecedent": scene.antecedent,
+                "truth": {"action": action, "targets": targets, "destination": destination},
+                "seed": rng.randrange(2**31),
+            }
+        )
     return out
 
 
 def write_instructions(path: Path, instructions: list[dict[str, Any]]) -> Path:
     """Write instructions as JSON lines, atomically; returns the path."""
-    return write_text_atomic(path, "".join(json.dumps(d, sort_keys=True) + "\n"
-                                           for d in instructions))
+    return write_text_atomic(
+        path, "".join(json.dumps(d, sort_keys=True) + "\n" for d in instructions)
+    )
 
 
 def read_instructions(data_dir: Path, split: str | None = None) -> list[dict[str, Any]]:
@@ -258,10 +301,12 @@ def read_instructions(data_dir: Path, split: str | None = None) -> list[dict[str
 
 
 def scene_of(inst: dict[str, Any]) -> Scene:
-    return Scene([WorldObject.from_json(o) for o in inst["world"]],
-                 [(e["name"], e["object"]) for e in inst.get("events", [])],
-                 {f: set(v) for f, v in inst.get("facts", {}).items()},
-                 list(inst.get("antecedent", [])))
+    return Scene(
+        [WorldObject.from_json(o) for o in inst["world"]],
+        [(e["name"], e["object"]) for e in inst.get("events", [])],
+        {f: set(v) for f, v in inst.get("facts", {}).items()},
+        list(inst.get("antecedent", [])),
+    )
 
 
 # -- the oracle: evaluate a clause's logical form in the true scene ---------------------
@@ -290,7 +335,7 @@ def _holds(name: str, args: tuple[str, ...], env: dict[str, str], scene: Scene) 
             return o0 is not None and v0 not in scene.antecedent
         if is_fact(name):
             return v0 in scene.facts.get(name, set())
-        return True                      # superlatives etc.: not generated
+        return True  # superlatives etc.: not generated
     v1 = vals[1]
     if name == "On":
         return o0 is not None and o0.on == v1
@@ -325,13 +370,14 @@ def evaluate_clause(clause: Clause, scene: Scene) -> dict[str, set[str]]:
             for v, val in env.items():
                 sat[v].add(val)
     for v in variables:
-        if v not in constrained:      # e.g. the variable of a conjunction: no description
+        if v not in constrained:  # e.g. the variable of a conjunction: no description
             sat[v] = set()
     return sat
 
 
-def phrase_labels(clause: Clause, scene: Scene, truth: dict[str, Any]
-                  ) -> dict[int, frozenset[Symbol]] | None:
+def phrase_labels(
+    clause: Clause, scene: Scene, truth: dict[str, Any]
+) -> dict[int, frozenset[Symbol]] | None:
     """The true correspondences of every phrase (keyed by postorder index), or None.
 
     None when the parse and the generator disagree on the targets or the destination.
@@ -347,14 +393,19 @@ def phrase_labels(clause: Clause, scene: Scene, truth: dict[str, Any]
         true: set[Symbol] = set()
         if p.kind in ("NP", "PRO", "RC", "CONJ"):
             vals = sat.get(p.var, set()) if p.var else set()
-            if p.kind == "CONJ" or (p.kind == "NP" and not (vals & objects)
-                                    and any(c.kind == "NP" for c in p.children)):
+            if p.kind == "CONJ" or (
+                p.kind == "NP" and not (vals & objects) and any(c.kind == "NP" for c in p.children)
+            ):
                 for c in p.children:
                     vals = vals | {s.ref for s in labels[idx[id(c)]] if s.kind == "object"}
             obj_vals = sorted(vals & objects)
-            if p.kind == "NP" and len(obj_vals) > 1 and p.var not in set_variables(clause) \
-                    and not any(c.kind == "NP" for c in p.children):
-                return None          # a singular description that is not unique
+            if (
+                p.kind == "NP"
+                and len(obj_vals) > 1
+                and p.var not in set_variables(clause)
+                and not any(c.kind == "NP" for c in p.children)
+            ):
+                return None  # a singular description that is not unique
             true |= {Symbol("object", "object", o) for o in obj_vals}
             if len(obj_vals) > 1 and p.kind != "RC":
                 true.add(Symbol("aggregate", "aggregate"))
@@ -373,8 +424,14 @@ def phrase_labels(clause: Clause, scene: Scene, truth: dict[str, Any]
         labels[i] = frozenset(true)
     from tgg_cli.imperative.dcg import destination_phrase, target_phrases
 
-    got = sorted({s.ref for tp in target_phrases(clause, clause.tree)
-                  for s in labels[idx[id(tp)]] if s.kind == "object"})
+    got = sorted(
+        {
+            s.ref
+            for tp in target_phrases(clause, clause.tree)
+            for s in labels[idx[id(tp)]]
+            if s.kind == "object"
+        }
+    )
     if got != sorted(truth["targets"]):
         return None
     dp = destination_phrase(clause, clause.tree)
@@ -386,8 +443,9 @@ def phrase_labels(clause: Clause, scene: Scene, truth: dict[str, Any]
 
 
 # -- simulated declarative groundings ---------------------------------------------------
-def simulate_referents(clause: Clause, scene: Scene, seed: int,
-                       sat: dict[str, set[str]] | None = None) -> dict[str, dict[str, float]]:
+def simulate_referents(
+    clause: Clause, scene: Scene, seed: int, sat: dict[str, set[str]] | None = None
+) -> dict[str, dict[str, float]]:
     """The declarative groundings the filter would give (tracker + fact state), with noise.
 
     Set variables get membership probabilities: for a fact, members 0.8-0.99,
@@ -405,8 +463,11 @@ def simulate_referents(clause: Clause, scene: Scene, seed: int,
     sat = sat if sat is not None else evaluate_clause(clause, scene)
     objects = [o.id for o in scene.world]
     set_vars = set_variables(clause)
-    classes = {p.args[0]: p.name.lower() for p in clause.predicates
-               if len(p.args) == 1 and p.name.lower() in OBJECT_CLASSES}
+    classes = {
+        p.args[0]: p.name.lower()
+        for p in clause.predicates
+        if len(p.args) == 1 and p.name.lower() in OBJECT_CLASSES
+    }
     objs = {o.id: o for o in scene.world}
     out: dict[str, dict[str, float]] = {}
     for v, vals in sat.items():
@@ -422,20 +483,34 @@ def simulate_referents(clause: Clause, scene: Scene, seed: int,
             continue
         compat = {o for o in objects if v not in classes or objs[o].cls == classes[v]}
         preds = [p.name for p in clause.predicates if p.args == (v,)]
-        if any(is_fact(n) for n in preds):      # beliefs of K × perceptual compatibility
+        if any(is_fact(n) for n in preds):  # beliefs of K × perceptual compatibility
             lo, hi, lo_c, hi_c = 0.8, 0.99, 0.3, 0.78
-        elif "Anaphor" in preds:                 # the antecedent's objects
+        elif "Anaphor" in preds:  # the antecedent's objects
             lo, hi, lo_c, hi_c = 0.9, 1.0, 0.0, 0.05
-        else:                                    # a plural description: relative to the best
+        else:  # a plural description: relative to the best
             lo, hi, lo_c, hi_c = 0.7, 1.0, 0.0, 0.5
         if v in set_vars or len(members) > 1:
-            out[v] = {o: (rng.uniform(lo, hi) if o in vals else
-                          rng.uniform(lo_c, hi_c) if o in compat else rng.uniform(0.0, 0.1))
-                      for o in objects}
+            out[v] = {
+                o: (
+                    rng.uniform(lo, hi)
+                    if o in vals
+                    else rng.uniform(lo_c, hi_c)
+                    if o in compat
+                    else rng.uniform(0.0, 0.1)
+                )
+                for o in objects
+            }
         else:
-            w = {o: (rng.uniform(3.0, 20.0) if o in vals else
-                     rng.uniform(0.0, 1.4) if o in compat else rng.uniform(0.0, 0.3))
-                 for o in objects}
+            w = {
+                o: (
+                    rng.uniform(3.0, 20.0)
+                    if o in vals
+                    else rng.uniform(0.0, 1.4)
+                    if o in compat
+                    else rng.uniform(0.0, 0.3)
+                )
+                for o in objects
+            }
             z = sum(w.values())
             out[v] = {o: x / z for o, x in w.items()}
     return out

@@ -41,19 +41,26 @@ OBJECT_PHRASES = frozenset({"NP", "CONJ", "PRO"})
 class ImperativeGrounding:
     """The DCG's answer for one imperative clause."""
 
-    action: str | None                 # "pick-up" | "point" | "pack-up" | "place"
-    targets: list[str]                 # object ids, sorted
-    destination: str | None            # "region:table" | "region:bin" | "region:on:o2" | None
-    confidence: float                  # P(best outcome | best or runner-up outcome), beam mass
-    runner_up: dict[str, Any] | None   # the next-best outcome {action, targets, destination, confidence}
-    graph: dict[str, Any] = field(default_factory=dict)   # phrases, candidates, true correspondences
+    action: str | None  # "pick-up" | "point" | "pack-up" | "place"
+    targets: list[str]  # object ids, sorted
+    destination: str | None  # "region:table" | "region:bin" | "region:on:o2" | None
+    confidence: float  # P(best outcome | best or runner-up outcome), beam mass
+    runner_up: (
+        dict[str, Any] | None
+    )  # the next-best outcome {action, targets, destination, confidence}
+    graph: dict[str, Any] = field(default_factory=dict)  # phrases, candidates, true correspondences
     constraints: list[str] = field(default_factory=list)  # true planner constraints of the VP
 
     def to_json(self) -> dict[str, Any]:
-        return {"action": self.action, "targets": list(self.targets),
-                "destination": self.destination, "confidence": self.confidence,
-                "runner_up": self.runner_up, "constraints": list(self.constraints),
-                "graph": self.graph}
+        return {
+            "action": self.action,
+            "targets": list(self.targets),
+            "destination": self.destination,
+            "confidence": self.confidence,
+            "runner_up": self.runner_up,
+            "constraints": list(self.constraints),
+            "graph": self.graph,
+        }
 
 
 def postorder(tree: Phrase) -> list[Phrase]:
@@ -93,13 +100,22 @@ def destination_phrase(clause: Clause, tree: Phrase) -> Phrase | None:
     return pps[0] if pps else None
 
 
-def make_context(phrase: Phrase, children: list[tuple[Phrase, frozenset[Symbol]]],
-                 clause: Clause, referents: Mapping[str, Mapping[str, float]],
-                 set_vars: set[str]) -> PhraseContext:
+def make_context(
+    phrase: Phrase,
+    children: list[tuple[Phrase, frozenset[Symbol]]],
+    clause: Clause,
+    referents: Mapping[str, Mapping[str, float]],
+    set_vars: set[str],
+) -> PhraseContext:
     ref = referents.get(phrase.var) if phrase.var is not None else None
     is_set = phrase.var in set_vars or phrase.kind == "CONJ"
-    return PhraseContext(phrase, children, ref if ref else None, is_set=is_set,
-                         parser_action=clause.action if phrase.kind == "VP" else None)
+    return PhraseContext(
+        phrase,
+        children,
+        ref if ref else None,
+        is_set=is_set,
+        parser_action=clause.action if phrase.kind == "VP" else None,
+    )
 
 
 FIXED_CLASSES = frozenset({"Human", "Robot", "Table", "Bin"})
@@ -110,8 +126,9 @@ def fixed_variables(clause: Clause) -> set[str]:
     return {p.args[0] for p in clause.predicates if p.name in FIXED_CLASSES and len(p.args) == 1}
 
 
-def phrase_candidates(phrase: Phrase, clause: Clause, gamma: dict[str, list[Symbol]],
-                      fixed: set[str] | None = None) -> list[Symbol]:
+def phrase_candidates(
+    phrase: Phrase, clause: Clause, gamma: dict[str, list[Symbol]], fixed: set[str] | None = None
+) -> list[Symbol]:
     """The candidate symbols of one phrase; none for a noun phrase of a fixed symbol."""
     fixed = fixed_variables(clause) if fixed is None else fixed
     if phrase.var is not None and phrase.var in fixed and phrase.kind != "VP":
@@ -170,8 +187,12 @@ class DCG:
         The intercept shared by all factors.
     """
 
-    def __init__(self, weights: Mapping[str, float] | None = None, bias: float = 0.0,
-                 meta: dict[str, Any] | None = None) -> None:
+    def __init__(
+        self,
+        weights: Mapping[str, float] | None = None,
+        bias: float = 0.0,
+        meta: dict[str, Any] | None = None,
+    ) -> None:
         self.weights_ = dict(weights or {})
         self.bias_ = float(bias)
         self.meta_ = dict(meta or {})
@@ -187,9 +208,14 @@ class DCG:
         return 1.0 / (1.0 + math.exp(-z)) if z > -700 else 0.0
 
     # -- inference ------------------------------------------------------------------
-    def ground(self, clause: Clause, world: list[WorldObject],
-               referents: Mapping[str, Mapping[str, float]] | None = None, *,
-               beam: int = 8) -> ImperativeGrounding:
+    def ground(
+        self,
+        clause: Clause,
+        world: list[WorldObject],
+        referents: Mapping[str, Mapping[str, float]] | None = None,
+        *,
+        beam: int = 8,
+    ) -> ImperativeGrounding:
         """Ground an imperative clause's phrase tree in Γ of ``world``.
 
         Parameters
@@ -228,8 +254,10 @@ class DCG:
         for i, p in enumerate(phrases):
             new: list[tuple[float, tuple[frozenset[int], ...]]] = []
             for score, assign in hyps:
-                kids = [(c, frozenset(cands[index[id(c)]][j] for j in assign[index[id(c)]]))
-                        for c in p.children]
+                kids = [
+                    (c, frozenset(cands[index[id(c)]][j] for j in assign[index[id(c)]]))
+                    for c in p.children
+                ]
                 key = (i, tuple(t for _, t in kids))
                 if key not in cache:
                     ctx = make_context(p, kids, clause, referents, set_vars)
@@ -241,8 +269,9 @@ class DCG:
 
         def logits_of(assign: tuple[frozenset[int], ...], i: int) -> list[float]:
             p = phrases[i]
-            kids = tuple(frozenset(cands[index[id(c)]][j] for j in assign[index[id(c)]])
-                         for c in p.children)
+            kids = tuple(
+                frozenset(cands[index[id(c)]][j] for j in assign[index[id(c)]]) for c in p.children
+            )
             return cache[(i, kids)]
 
         root = len(phrases) - 1
@@ -250,15 +279,24 @@ class DCG:
         dp = destination_phrase(clause, clause.tree)
         dphr = index[id(dp)] if dp is not None else None
 
-        def outcome(assign: tuple[frozenset[int], ...]) -> tuple[str | None, tuple[str, ...], str | None]:
+        def outcome(
+            assign: tuple[frozenset[int], ...],
+        ) -> tuple[str | None, tuple[str, ...], str | None]:
             zs = logits_of(assign, root)
-            acts = [(zs[j], cands[root][j].name) for j in range(len(zs))
-                    if cands[root][j].kind == "action"]
-            true_acts = [(zs[j], cands[root][j].name) for j in assign[root]
-                         if cands[root][j].kind == "action"]
+            acts = [
+                (zs[j], cands[root][j].name)
+                for j in range(len(zs))
+                if cands[root][j].kind == "action"
+            ]
+            true_acts = [
+                (zs[j], cands[root][j].name)
+                for j in assign[root]
+                if cands[root][j].kind == "action"
+            ]
             action = max(true_acts or acts)[1] if acts else None
-            targets = sorted({cands[i][j].ref for i in tphr for j in assign[i]
-                              if cands[i][j].kind == "object"})
+            targets = sorted(
+                {cands[i][j].ref for i in tphr for j in assign[i] if cands[i][j].kind == "object"}
+            )
             dest = None
             if dphr is not None:
                 dz = logits_of(assign, dphr)
@@ -279,17 +317,23 @@ class DCG:
         if len(ranked) > 1:
             (a2, t2, d2), m2 = ranked[1]
             conf = m1 / (m1 + m2)
-            runner = {"action": a2, "targets": list(t2), "destination": d2,
-                      "confidence": m2 / (m1 + m2)}
+            runner = {
+                "action": a2,
+                "targets": list(t2),
+                "destination": d2,
+                "confidence": m2 / (m1 + m2),
+            }
         best = hyps[0][1]
-        constraints = sorted(cands[root][j].name for j in best[root]
-                             if cands[root][j].kind == "constraint")
+        constraints = sorted(
+            cands[root][j].name for j in best[root] if cands[root][j].kind == "constraint"
+        )
         graph = self._graph(phrases, cands, best, logits_of, index)
         return ImperativeGrounding(act, list(targets), dest, conf, runner, graph, constraints)
 
     @staticmethod
-    def _phrase_assignments(phrase: Phrase, cands: list[Symbol], logits: list[float], k: int
-                            ) -> list[tuple[float, frozenset[int]]]:
+    def _phrase_assignments(
+        phrase: Phrase, cands: list[Symbol], logits: list[float], k: int
+    ) -> list[tuple[float, frozenset[int]]]:
         """The k best assignments of one phrase; a noun phrase denotes at least one object."""
         if phrase.kind not in OBJECT_PHRASES:
             return kbest_assignments(logits, k)
@@ -299,25 +343,46 @@ class DCG:
         out = [a for a in kbest_assignments(logits, 4 * k + len(objects)) if a[1] & objects]
         return out[:k]
 
-    def _graph(self, phrases: list[Phrase], cands: list[list[Symbol]],
-               best: tuple[frozenset[int], ...], logits_of: Any, index: dict[int, int]
-               ) -> dict[str, Any]:
+    def _graph(
+        self,
+        phrases: list[Phrase],
+        cands: list[list[Symbol]],
+        best: tuple[frozenset[int], ...],
+        logits_of: Any,
+        index: dict[int, int],
+    ) -> dict[str, Any]:
         nodes = []
         for i, p in enumerate(phrases):
             zs = logits_of(best, i)
-            cl = sorted(((1.0 / (1.0 + math.exp(-max(min(z, 50.0), -50.0))), cands[i][j].key)
-                         for j, z in enumerate(zs)), reverse=True)
-            nodes.append({"id": i, "kind": p.kind, "words": list(p.words), "var": p.var,
-                          "children": [index[id(c)] for c in p.children],
-                          "candidates": [{"symbol": k, "p": round(pr, 4)} for pr, k in cl],
-                          "true": sorted(cands[i][j].key for j in best[i])})
+            cl = sorted(
+                (
+                    (1.0 / (1.0 + math.exp(-max(min(z, 50.0), -50.0))), cands[i][j].key)
+                    for j, z in enumerate(zs)
+                ),
+                reverse=True,
+            )
+            nodes.append(
+                {
+                    "id": i,
+                    "kind": p.kind,
+                    "words": list(p.words),
+                    "var": p.var,
+                    "children": [index[id(c)] for c in p.children],
+                    "candidates": [{"symbol": k, "p": round(pr, 4)} for pr, k in cl],
+                    "true": sorted(cands[i][j].key for j in best[i]),
+                }
+            )
         return {"phrases": nodes, "root": len(phrases) - 1}
 
     # -- persistence ----------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:
-        return {"schema_version": SCHEMA_VERSION, "model": "dcg", "bias": self.bias_,
-                "meta": self.meta_,
-                "weights": {k: round(v, 6) for k, v in sorted(self.weights_.items()) if v != 0.0}}
+        return {
+            "schema_version": SCHEMA_VERSION,
+            "model": "dcg",
+            "bias": self.bias_,
+            "meta": self.meta_,
+            "weights": {k: round(v, 6) for k, v in sorted(self.weights_.items()) if v != 0.0},
+        }
 
     @classmethod
     def load(cls, path: str | Path | None = None) -> DCG:
@@ -329,8 +394,11 @@ class DCG:
             raise ModelError(f"DCG weights {path} not found (run `tgg train dcg`)") from None
         except (OSError, ValueError) as e:
             raise ModelError(f"cannot read DCG weights {path}: {e}") from None
-        if not isinstance(doc, dict) or doc.get("model") != "dcg" \
-                or doc.get("schema_version") != SCHEMA_VERSION:
+        if (
+            not isinstance(doc, dict)
+            or doc.get("model") != "dcg"
+            or doc.get("schema_version") != SCHEMA_VERSION
+        ):
             raise ModelError(f"{path} is not a DCG weight file of schema {SCHEMA_VERSION}")
         try:
             weights = {str(k): float(v) for k, v in doc["weights"].items()}

@@ -24,8 +24,14 @@ Features = dict[str, float]
 
 # lexeme -> the candidate property value it names
 _LEX_VALUES: dict[str, dict[str, str]] = {
-    "cls": {"Fruit": "fruit", "Cup": "cup", "Box": "box", "Can": "can", "Block": "block",
-            "Tray": "tray"},
+    "cls": {
+        "Fruit": "fruit",
+        "Cup": "cup",
+        "Box": "box",
+        "Can": "can",
+        "Block": "block",
+        "Tray": "tray",
+    },
     "col": {"Red": "red", "Green": "green", "Yellow": "yellow"},
     "size": {"Small": "small", "Large": "large"},
 }
@@ -79,7 +85,7 @@ class PhraseContext:
     phrase: Phrase
     children: list[tuple[Phrase, frozenset[Symbol]]]
     referent: Mapping[str, float] | None
-    is_set: bool = False              # plural NP or fact NP: may denote several objects
+    is_set: bool = False  # plural NP or fact NP: may denote several objects
     parser_action: str | None = None  # the parser's action for the clause (PickUp, ...)
     words: list[str] = field(default_factory=list)
     lex: list[str] = field(default_factory=list)
@@ -89,8 +95,7 @@ class PhraseContext:
             self.words = phrase_words(self.phrase)
         if not self.lex:
             # a command's multi-word verb ("get rid of") also gives its own lexeme
-            self.lex = lexemes(self.words,
-                               self.phrase.words if self.phrase.kind == "VP" else ())
+            self.lex = lexemes(self.words, self.phrase.words if self.phrase.kind == "VP" else ())
 
 
 def factor_features(ctx: PhraseContext, cand: Symbol, world: Mapping[str, WorldObject]) -> Features:
@@ -108,8 +113,9 @@ def factor_features(ctx: PhraseContext, cand: Symbol, world: Mapping[str, WorldO
     return f
 
 
-def _object_features(f: Features, ctx: PhraseContext, cand: Symbol,
-                     world: Mapping[str, WorldObject]) -> None:
+def _object_features(
+    f: Features, ctx: PhraseContext, cand: Symbol, world: Mapping[str, WorldObject]
+) -> None:
     pk = ctx.phrase.kind
     o = world[cand.ref]  # type: ignore[index]
     for w in ctx.words:
@@ -165,8 +171,11 @@ def _object_features(f: Features, ctx: PhraseContext, cand: Symbol,
 
 def _aggregate_features(f: Features, ctx: PhraseContext) -> None:
     pk = ctx.phrase.kind
-    nonempty = [c for c, true in ctx.children
-                if any(s.kind == "object" for s in true) and c.kind in ("NP", "PRO", "CONJ")]
+    nonempty = [
+        c
+        for c, true in ctx.children
+        if any(s.kind == "object" for s in true) and c.kind in ("NP", "PRO", "CONJ")
+    ]
     if len(nonempty) > 1:
         f[f"{pk}|agg|children>1"] = 1.0
     if ctx.is_set:

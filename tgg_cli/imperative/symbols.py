@@ -49,8 +49,8 @@ ACTION_NAMES = {"PickUp": "pick-up", "Point": "point", "PackUp": "pack-up", "Pla
 class Symbol:
     """One grounding symbol γ ∈ Γ; ``ref`` is an object id for objects and ``on`` regions."""
 
-    kind: str            # one of SYMBOL_KINDS
-    name: str            # action / constraint / region name, "object" or "aggregate"
+    kind: str  # one of SYMBOL_KINDS
+    name: str  # action / constraint / region name, "object" or "aggregate"
     ref: str | None = None
 
     @property

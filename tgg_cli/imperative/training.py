@@ -36,13 +36,14 @@ Parser = Callable[[str], Any]
 def _default_parser() -> Parser:
     try:
         from tgg_cli.language import parse
-    except ImportError:     # the package may not re-export it
+    except ImportError:  # the package may not re-export it
         from tgg_cli.language.parser import parse
     return parse
 
 
-def build_examples(instructions: list[dict[str, Any]], parser: Parser | None = None
-                   ) -> tuple[list[FactorExample], dict[str, int]]:
+def build_examples(
+    instructions: list[dict[str, Any]], parser: Parser | None = None
+) -> tuple[list[FactorExample], dict[str, int]]:
     """Factor examples of all instructions; counts of used / unparsed / disagreeing ones."""
     parser = parser or _default_parser()
     examples: list[FactorExample] = []
@@ -65,8 +66,9 @@ def build_examples(instructions: list[dict[str, Any]], parser: Parser | None = N
     return examples, counts
 
 
-def fit_logistic(examples: list[FactorExample], l2: float = 1.0, max_iter: int = 500
-                 ) -> tuple[dict[str, float], float, dict[str, Any]]:
+def fit_logistic(
+    examples: list[FactorExample], l2: float = 1.0, max_iter: int = 500
+) -> tuple[dict[str, float], float, dict[str, Any]]:
     """Weights, bias and a fit summary for the examples' features."""
     if not examples:
         raise InputError("no factor examples to train on")
@@ -89,24 +91,35 @@ def fit_logistic(examples: list[FactorExample], l2: float = 1.0, max_iter: int =
         z = X @ w + b
         m = -y * z
         ll = np.logaddexp(0.0, m)
-        s = -y * 0.5 * (1.0 + np.tanh(m / 2.0))   # d/dz log(1+exp(-y z))
+        s = -y * 0.5 * (1.0 + np.tanh(m / 2.0))  # d/dz log(1+exp(-y z))
         g = np.empty(d + 1)
         g[:d] = X.T @ s + l2 * w
         g[d] = s.sum()
         return float(ll.sum() + 0.5 * l2 * w @ w), g
 
-    res = optimize.minimize(loss, np.zeros(d + 1), jac=True, method="L-BFGS-B",
-                            options={"maxiter": max_iter})
+    res = optimize.minimize(
+        loss, np.zeros(d + 1), jac=True, method="L-BFGS-B", options={"maxiter": max_iter}
+    )
     w, b = res.x[:d], float(res.x[d])
     acc = float(np.mean(np.sign(X @ w + b + 1e-12) == y))
     inv = {j: k for k, j in vocab.items()}
     weights = {inv[j]: float(w[j]) for j in range(d) if abs(w[j]) > 1e-6}
-    return weights, b, {"n_features": d, "loss": float(res.fun), "converged": bool(res.success),
-                        "iterations": int(res.nit), "factor_accuracy": acc}
+    return (
+        weights,
+        b,
+        {
+            "n_features": d,
+            "loss": float(res.fun),
+            "converged": bool(res.success),
+            "iterations": int(res.nit),
+            "factor_accuracy": acc,
+        },
+    )
 
 
-def evaluate_dcg(dcg: DCG, instructions: list[dict[str, Any]], *, beam: int = 8,
-                 parser: Parser | None = None) -> dict[str, Any]:
+def evaluate_dcg(
+    dcg: DCG, instructions: list[dict[str, Any]], *, beam: int = 8, parser: Parser | None = None
+) -> dict[str, Any]:
     """Exact-match accuracy (action, targets, destination) on instructions.
 
     An instruction the parser cannot parse counts as wrong.
@@ -126,19 +139,32 @@ def evaluate_dcg(dcg: DCG, instructions: list[dict[str, Any]], *, beam: int = 8,
         scene = scene_of(inst)
         refs = simulate_referents(clause, scene, int(inst.get("seed", 0)))
         g = dcg.ground(clause, scene.world, refs, beam=beam)
-        ok = (g.action == truth["action"] and sorted(g.targets) == sorted(truth["targets"])
-              and g.destination == truth.get("destination"))
+        ok = (
+            g.action == truth["action"]
+            and sorted(g.targets) == sorted(truth["targets"])
+            and g.destination == truth.get("destination")
+        )
         n_ok += ok
         if not ok:
-            wrong.append({"id": inst["id"], "text": inst["text"],
-                          "got": [g.action, g.targets, g.destination],
-                          "want": [truth["action"], truth["targets"], truth.get("destination")]})
+            wrong.append(
+                {
+                    "id": inst["id"],
+                    "text": inst["text"],
+                    "got": [g.action, g.targets, g.destination],
+                    "want": [truth["action"], truth["targets"], truth.get("destination")],
+                }
+            )
     n = len(instructions)
     return {"n": n, "correct": n_ok, "accuracy": n_ok / n if n else 0.0, "wrong": wrong}
 
 
-def train_dcg(data_dir: str | Path, out: str | Path | None = None, l2: float = 1.0,
-              *, parser: Parser | None = None) -> Path:
+def train_dcg(
+    data_dir: str | Path,
+    out: str | Path | None = None,
+    l2: float = 1.0,
+    *,
+    parser: Parser | None = None,
+) -> Path:
     """Fit the DCG on ``data_dir/train*.jsonl``; write the weights; return the path."""
     data_dir = Path(data_dir)
     train = read_instructions(data_dir, "train")

@@ -42,9 +42,9 @@ from tgg_cli.errors import InputError
 from tgg_cli.inputs import read_json
 
 SCHEMA_VERSION = 1
-PRIOR = 0.5                       # prior of σ(o) before anything is known of σ
-CLOSED_WORLD = 0.25               # β: likelihood ratio of not being named in a statement of σ
-_EPS = 1e-6                       # beliefs are kept in [_EPS, 1-_EPS]
+PRIOR = 0.5  # prior of σ(o) before anything is known of σ
+CLOSED_WORLD = 0.25  # β: likelihood ratio of not being named in a statement of σ
+_EPS = 1e-6  # beliefs are kept in [_EPS, 1-_EPS]
 
 
 class FactState:
@@ -62,8 +62,12 @@ class FactState:
         statement of σ (1: open world, the paper's uniform prior).
     """
 
-    def __init__(self, reliability: float = 0.95, forgetting: float = 0.05,
-                 closed_world: float = CLOSED_WORLD) -> None:
+    def __init__(
+        self,
+        reliability: float = 0.95,
+        forgetting: float = 0.05,
+        closed_world: float = CLOSED_WORLD,
+    ) -> None:
         if not 0.0 < closed_world <= 1.0:
             raise ValueError(f"closed_world must be in (0, 1], got {closed_world}")
         self.closed_world = closed_world
@@ -109,7 +113,9 @@ class FactState:
         for o, r in referent.items():
             r = float(r)
             if not math.isfinite(r) or r < 0.0 or r > 1.0 + 1e-9:
-                raise InputError(f"referent probability of {o} for {fact} must be in [0, 1], got {r}")
+                raise InputError(
+                    f"referent probability of {o} for {fact} must be in [0, 1], got {r}"
+                )
             if r <= 0.0 and (negated or self.closed_world == 1.0):
                 continue
             b = table.get(o, PRIOR)
@@ -146,10 +152,14 @@ class FactState:
 
     # -- persistence ----------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:
-        return {"schema_version": SCHEMA_VERSION, "reliability": self.reliability,
-                "forgetting": self.forgetting, "closed_world": self.closed_world,
-                "n_updates": self.n_updates_,
-                "facts": self.facts()}
+        return {
+            "schema_version": SCHEMA_VERSION,
+            "reliability": self.reliability,
+            "forgetting": self.forgetting,
+            "closed_world": self.closed_world,
+            "n_updates": self.n_updates_,
+            "facts": self.facts(),
+        }
 
     def save(self, path: str | Path) -> Path:
         """Write K as JSON atomically (temp file + os.replace); returns the path."""
@@ -166,11 +176,15 @@ class FactState:
             raise InputError(f"{source}: schema_version {version!r} is not {SCHEMA_VERSION}")
         facts = doc.get("facts")
         if not isinstance(facts, dict):
-            raise InputError(f"{source}: malformed fact state (needs \"facts\": {{FACT: "
-                             f"{{OBJECT: BELIEF}}}})")
+            raise InputError(
+                f'{source}: malformed fact state (needs "facts": {{FACT: {{OBJECT: BELIEF}}}})'
+            )
         try:
-            k = cls(_number(doc.get("reliability", 0.95)), _number(doc.get("forgetting", 0.05)),
-                    _number(doc.get("closed_world", CLOSED_WORLD)))
+            k = cls(
+                _number(doc.get("reliability", 0.95)),
+                _number(doc.get("forgetting", 0.05)),
+                _number(doc.get("closed_world", CLOSED_WORLD)),
+            )
             for fact, table in facts.items():
                 if not fact or not isinstance(table, dict):
                     raise ValueError(f"fact {fact!r} needs a name and {{OBJECT: BELIEF}}")

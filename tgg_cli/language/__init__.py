@@ -17,5 +17,13 @@ from tgg_cli.language.forms import (
 )
 from tgg_cli.language.parser import normalise, parse
 
-__all__ = ["Assertion", "Clause", "ParsedUtterance", "Phrase", "Predicate", "is_fact",
-           "normalise", "parse"]
+__all__ = [
+    "Assertion",
+    "Clause",
+    "ParsedUtterance",
+    "Phrase",
+    "Predicate",
+    "is_fact",
+    "normalise",
+    "parse",
+]

@@ -55,22 +55,25 @@ class Copula(NounPhrases):
         return self._copula(subjects, complements)
 
     def copular_ellipsis(self, tree: Tree) -> Clause:
-        """"the green apple is not mine, the red one is": the previous complement."""
+        """ "the green apple is not mine, the red one is": the previous complement."""
         subjects = self.nps(tree.children[0])
         if not self._last_complements:
             raise ParseError(f'nothing is said of "{self._text(tree.children[0])}"')
         return self._copula(subjects, [(False, c) for _, c in self._last_complements])
 
     def belongs(self, tree: Tree) -> Clause:
-        """"X belongs to me" = "X is mine"; "X belongs to you" = "X is yours"."""
+        """ "X belongs to me" = "X is mine"; "X belongs to you" = "X is yours"."""
         nps_t, vgroup_t, *_, owner = tree.children
         subjects = self.nps(nps_t)
         negated = any(t.type == "NOT" for t in vgroup_t.children)
         negated ^= any(s.negative for s in subjects)
         name = self._owner(owner)
-        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
-                      asserts=[Assertion(name, (s.var,), negated) for s in subjects],
-                      tree=aggregate(subjects))
+        return Clause(
+            mood="declarative",
+            predicates=[p for s in subjects for p in s.preds],
+            asserts=[Assertion(name, (s.var,), negated) for s in subjects],
+            tree=aggregate(subjects),
+        )
 
     def _owner(self, tok: Token) -> str:
         word = self._word(tok)
@@ -113,16 +116,18 @@ class Copula(NounPhrases):
             out.relation = (self._prep_name(tree.children[0]), np)
         elif kind == "c_for":
             out.facts = self._purpose(tree.children[-1])
-        else:                                    # c_np
+        else:  # c_np
             np = self.np(tree.children[0])
             out.np = np
             out.facts = list(np.facts)
-            out.percepts = [p.name for p in np.preds if p.args == (np.var,)
-                            and not is_fact(p.name) and p.name != "Object"]
+            out.percepts = [
+                p.name
+                for p in np.preds
+                if p.args == (np.var,) and not is_fact(p.name) and p.name != "Object"
+            ]
         return out
 
-    def _copula(self, subjects: list[NounPhrase], complements: list[tuple[bool, Tree]]
-                ) -> Clause:
+    def _copula(self, subjects: list[NounPhrase], complements: list[tuple[bool, Tree]]) -> Clause:
         neg_subject = any(s.negative for s in subjects)
         said = [self._said(neg ^ neg_subject, c) for neg, c in complements]
         if not subjects or not said:
@@ -137,8 +142,12 @@ class Copula(NounPhrases):
                     if not s.negated:
                         preds.extend(Predicate(n, (sub.var,)) for n in s.percepts)
                 self._relation(s, subjects, preds, asserts)
-            return Clause(mood="declarative", predicates=_dedupe(preds), asserts=asserts,
-                          tree=aggregate(subjects))
+            return Clause(
+                mood="declarative",
+                predicates=_dedupe(preds),
+                asserts=asserts,
+                tree=aggregate(subjects),
+            )
         own_facts = [f for s in subjects for f in s.facts]
         descriptive = all(s.relation is None for s in said)
         if own_facts and descriptive:
@@ -150,11 +159,13 @@ class Copula(NounPhrases):
             self._relation(s, subjects, preds, asserts)
         if not asserts:
             raise ParseError("nothing is said of the subject")
-        return Clause(mood="declarative", predicates=_dedupe(preds), asserts=asserts,
-                      tree=aggregate(subjects))
+        return Clause(
+            mood="declarative", predicates=_dedupe(preds), asserts=asserts, tree=aggregate(subjects)
+        )
 
-    def _relation(self, s: _Said, subjects: list[NounPhrase], preds: list[Predicate],
-                  asserts: list[Assertion]) -> None:
+    def _relation(
+        self, s: _Said, subjects: list[NounPhrase], preds: list[Predicate], asserts: list[Assertion]
+    ) -> None:
         if s.relation is None:
             return
         name, np = s.relation
@@ -163,7 +174,7 @@ class Copula(NounPhrases):
             asserts.append(Assertion(name, (sub.var, np.var), s.negated))
 
     def _partial(self, subjects: list[NounPhrase], said: list[_Said]) -> Clause:
-        """"my cup is green", "my breakfast is the apple and the mug" (module docstring)."""
+        """ "my cup is green", "my breakfast is the apple and the mug" (module docstring)."""
         facts = list(dict.fromkeys(f for s in subjects for f in s.facts))
         negated = any(s.negated for s in said)
         described = [p for s in subjects for p in s.preds if p.name not in facts]
@@ -178,20 +189,28 @@ class Copula(NounPhrases):
                 preds.extend(Predicate(p.name, (np.var,)) for p in own)
                 preds.extend(Predicate(n, (np.var,)) for n in adjs)
             asserts = [Assertion(f, (np.var,), negated) for np in nps for f in facts]
-            return Clause(mood="declarative", predicates=_dedupe(preds), asserts=asserts,
-                          tree=aggregate(nps))
+            return Clause(
+                mood="declarative", predicates=_dedupe(preds), asserts=asserts, tree=aggregate(nps)
+            )
         preds = list(described)
         for sub in subjects:
-            for np in nps:       # "my mug is the red one": Cup ∧ Red, the "one" adds nothing
-                preds.extend(_substitute([p for p in np.preds if not (
-                    p.name == "Object" and p.args == (np.var,))], np.var, sub.var))
+            for np in nps:  # "my mug is the red one": Cup ∧ Red, the "one" adds nothing
+                preds.extend(
+                    _substitute(
+                        [p for p in np.preds if not (p.name == "Object" and p.args == (np.var,))],
+                        np.var,
+                        sub.var,
+                    )
+                )
             preds.extend(Predicate(n, (sub.var,)) for n in adjs)
         asserts = [Assertion(f, (sub.var,), negated) for sub in subjects for f in facts]
-        return Clause(mood="declarative", predicates=_dedupe(preds), asserts=asserts,
-                      tree=aggregate(subjects))
+        return Clause(
+            mood="declarative", predicates=_dedupe(preds), asserts=asserts, tree=aggregate(subjects)
+        )
 
-    def _rc_copular(self, tree: Tree, head_var: str
-                    ) -> tuple[list[Predicate], list[Predicate], Phrase]:
+    def _rc_copular(
+        self, tree: Tree, head_var: str
+    ) -> tuple[list[Predicate], list[Predicate], Phrase]:
         after: list[Predicate] = []
         for negated, c in _complements(tree.children[-1]):
             s = self._said(negated, c)
@@ -201,10 +220,9 @@ class Copula(NounPhrases):
                 name, np = s.relation
                 after.append(Predicate(name, (head_var, np.var), None, s.negated))
                 after.extend(np.preds)
-            elif s.np is not None:           # "the box that is my snack": its relations
+            elif s.np is not None:  # "the box that is my snack": its relations
                 after.extend(p for p in s.np.preds if p.args != (s.np.var,))
-        return [], after, Phrase("RC", self._own_words(tree.children) or ("that",),
-                                 var=head_var)
+        return [], after, Phrase("RC", self._own_words(tree.children) or ("that",), var=head_var)
 
 
 def _complements(tree: Tree) -> list[tuple[bool, Tree]]:

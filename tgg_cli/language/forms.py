@@ -17,17 +17,42 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-CLASSES = frozenset({"Human", "Robot", "Object", "Fruit", "Cup", "Box", "Can", "Block",
-                     "Tray", "Bin", "Table"})
+CLASSES = frozenset(
+    {"Human", "Robot", "Object", "Fruit", "Cup", "Box", "Can", "Block", "Tray", "Bin", "Table"}
+)
 # colours: the corpus's three and the common real ones; sizes
-COLOURS = frozenset({"Red", "Green", "Yellow", "Blue", "Pink", "Purple", "White", "Black",
-                     "Brown", "Grey", "Orange"})
+COLOURS = frozenset(
+    {
+        "Red",
+        "Green",
+        "Yellow",
+        "Blue",
+        "Pink",
+        "Purple",
+        "White",
+        "Black",
+        "Brown",
+        "Grey",
+        "Orange",
+    }
+)
 PROPERTIES = COLOURS | {"Small", "Large"}
 RELATIONS = frozenset({"On", "Under", "Near", "LeftOf", "RightOf", "InFrontOf", "Behind"})
 EVENTS = frozenset({"PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom", "Approach"})
 # superlatives and ordinals are perceptual, relative to the other candidates
-SUPERLATIVES = frozenset({"Biggest", "Smallest", "Leftmost", "Rightmost", "Nearest",
-                          "Farthest", "First", "Last", "Middle"})
+SUPERLATIVES = frozenset(
+    {
+        "Biggest",
+        "Smallest",
+        "Leftmost",
+        "Rightmost",
+        "Nearest",
+        "Farthest",
+        "First",
+        "Last",
+        "Middle",
+    }
+)
 # reference predicates the parser emits for pronouns and "the other one";
 # the grounding filter resolves them against earlier referents
 ANAPHORA = frozenset({"Anaphor", "Other"})
@@ -53,8 +78,8 @@ class Predicate:
 
     name: str
     args: tuple[str, ...]
-    tense: str | None = None      # for events: "past" | "present" | "future"; else None
-    negated: bool = False         # "the cup that I did not pick up"
+    tense: str | None = None  # for events: "past" | "present" | "future"; else None
+    negated: bool = False  # "the cup that I did not pick up"
 
     def __str__(self) -> str:
         s = f"{self.name}({','.join(self.args)})"
@@ -93,32 +118,36 @@ class Phrase:
     """
 
     kind: str
-    words: tuple[str, ...]                    # the phrase's own words (head, modifiers)
+    words: tuple[str, ...]  # the phrase's own words (head, modifiers)
     children: list[Phrase] = field(default_factory=list)
-    var: str | None = None                    # the variable an NP/PRO/CONJ refers to
+    var: str | None = None  # the variable an NP/PRO/CONJ refers to
 
     def to_json(self) -> dict[str, Any]:
-        return {"kind": self.kind, "words": list(self.words), "var": self.var,
-                "children": [c.to_json() for c in self.children]}
+        return {
+            "kind": self.kind,
+            "words": list(self.words),
+            "var": self.var,
+            "children": [c.to_json() for c in self.children],
+        }
 
 
 @dataclass
 class Clause:
     """One imperative or declarative constituent of an utterance."""
 
-    mood: str                                        # "imperative" | "declarative"
-    predicates: list[Predicate]                      # the perceptual/fact description
-    asserts: list[Assertion] = field(default_factory=list)   # declaratives: facts asserted
-    action: str | None = None                        # imperatives: one of ROBOT_ACTIONS
+    mood: str  # "imperative" | "declarative"
+    predicates: list[Predicate]  # the perceptual/fact description
+    asserts: list[Assertion] = field(default_factory=list)  # declaratives: facts asserted
+    action: str | None = None  # imperatives: one of ROBOT_ACTIONS
     target: list[str] = field(default_factory=list)  # imperatives: variable(s) acted on
-    destination: str | None = None                   # imperatives: variable of "on/in Y"
+    destination: str | None = None  # imperatives: variable of "on/in Y"
     plural: list[str] = field(default_factory=list)  # variables whose NP is plural
-    tree: Phrase | None = None                       # phrase tree for the DCG
-    text: str = ""                                   # the words of this clause
+    tree: Phrase | None = None  # phrase tree for the DCG
+    text: str = ""  # the words of this clause
     # imperatives: variables of objects the person excluded ("..., not the red one");
     # their description is among ``predicates``, they are never targets
     excluded: list[str] = field(default_factory=list)
-    direction: str | None = None                     # Slide: one of DIRECTIONS, or None
+    direction: str | None = None  # Slide: one of DIRECTIONS, or None
 
     @property
     def logical_form(self) -> str:
@@ -160,11 +189,15 @@ class ParsedUtterance:
 
     text: str
     clauses: list[Clause]
-    dropped: list[str] = field(default_factory=list)   # unknown modifiers that were dropped
+    dropped: list[str] = field(default_factory=list)  # unknown modifiers that were dropped
     # words the robust layer removed: fillers, adverbs, request wrappers, discourse
     # markers ("could you", "please", "very"); they carry no fact and no reference
     skipped: list[str] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
-        return {"text": self.text, "clauses": [c.to_json() for c in self.clauses],
-                "dropped": list(self.dropped), "skipped": list(self.skipped)}
+        return {
+            "text": self.text,
+            "clauses": [c.to_json() for c in self.clauses],
+            "dropped": list(self.dropped),
+            "skipped": list(self.skipped),
+        }

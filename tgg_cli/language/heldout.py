@@ -42,12 +42,16 @@ from tgg_cli.language.forms import EVENTS, ParsedUtterance, is_fact
 from tgg_cli.language.lexicon import LEXICON
 
 UNLISTED = frozenset({"Object", "Human", "Robot"})
-ACTION_NAMES = {"PickUp": "pick-up", "Point": "point", "PackUp": "pack-up",
-                "Place": "place", "Slide": "slide"}
+ACTION_NAMES = {
+    "PickUp": "pick-up",
+    "Point": "point",
+    "PackUp": "pack-up",
+    "Place": "place",
+    "Slide": "slide",
+}
 _SWAP = {"MoveToward": "MoveAwayFrom", "MoveAwayFrom": "MoveToward"}
 # every fact name the lexicon can give; any other fact was made up from a word
-KNOWN_FACTS = frozenset(e.name for e in LEXICON.values()
-                        if e.name is not None and is_fact(e.name))
+KNOWN_FACTS = frozenset(e.name for e in LEXICON.values() if e.name is not None and is_fact(e.name))
 
 
 @dataclass(frozen=True)
@@ -101,10 +105,18 @@ def read_table(path: Path) -> list[Row]:
                 harder = "harder" in rec[0] if not rec[0].startswith("# ---") else False
                 continue
             cat, text, mood, action, preds, facts, unknown = (rec + [""] * 7)[:7]
-            rows.append(Row(cat, text, mood.strip(), _field(action),
-                            frozenset(_swap_direction(p) for p in (_field(preds) or "").split()),
-                            frozenset((_field(facts) or "").split()), _field(unknown),
-                            harder))
+            rows.append(
+                Row(
+                    cat,
+                    text,
+                    mood.strip(),
+                    _field(action),
+                    frozenset(_swap_direction(p) for p in (_field(preds) or "").split()),
+                    frozenset((_field(facts) or "").split()),
+                    _field(unknown),
+                    harder,
+                )
+            )
     return rows
 
 
@@ -144,10 +156,17 @@ def run_row(row: Row, parse: Callable[[str], ParsedUtterance]) -> Summary:
 def matches(row: Row, got: Summary) -> bool:
     """True when the parse reads the row as the table says."""
     if row.mood == "none":
-        return got.mood == "none" and row.unknown is not None and \
-            f'"{row.unknown.lower()}"' in (got.error or "").lower()
-    return (got.mood == row.mood and got.action == row.action
-            and got.predicates == row.predicates and got.facts == row.facts)
+        return (
+            got.mood == "none"
+            and row.unknown is not None
+            and f'"{row.unknown.lower()}"' in (got.error or "").lower()
+        )
+    return (
+        got.mood == row.mood
+        and got.action == row.action
+        and got.predicates == row.predicates
+        and got.facts == row.facts
+    )
 
 
 def unknown_as_fact(row: Row, got: Summary) -> bool:
@@ -173,17 +192,34 @@ def evaluate(rows: Iterable[Row], parse: Callable[[str], ParsedUtterance]) -> di
         per[row.category][1] += 1
         n_unknown_fact += unknown_as_fact(row, got)
         if not ok:
-            wrong.append({"category": row.category, "text": row.text,
-                          "want": [row.mood, row.action, sorted(row.predicates),
-                                   sorted(row.facts), row.unknown],
-                          "got": [got.mood, got.action, sorted(got.predicates),
-                                  sorted(got.facts), got.error]})
+            wrong.append(
+                {
+                    "category": row.category,
+                    "text": row.text,
+                    "want": [
+                        row.mood,
+                        row.action,
+                        sorted(row.predicates),
+                        sorted(row.facts),
+                        row.unknown,
+                    ],
+                    "got": [
+                        got.mood,
+                        got.action,
+                        sorted(got.predicates),
+                        sorted(got.facts),
+                        got.error,
+                    ],
+                }
+            )
     n_ok = sum(v[0] for v in per.values())
-    return {"paraphrase_accuracy": n_ok / len(rows) if rows else 0.0,
-            "paraphrase_rows": len(rows),
-            "paraphrase_per_category": {k: v[0] / v[1] for k, v in sorted(per.items())},
-            "unknown_as_fact": n_unknown_fact,
-            "paraphrase_failures": wrong}
+    return {
+        "paraphrase_accuracy": n_ok / len(rows) if rows else 0.0,
+        "paraphrase_rows": len(rows),
+        "paraphrase_per_category": {k: v[0] / v[1] for k, v in sorted(per.items())},
+        "unknown_as_fact": n_unknown_fact,
+        "paraphrase_failures": wrong,
+    }
 
 
 @dataclass(frozen=True)
@@ -205,8 +241,16 @@ def read_calvin(path: Path) -> list[CalvinRow]:
             if not rec or rec[0] in ("task", "") or rec[0].startswith("#"):
                 continue
             task, text, action, colour, cls, in_domain = (rec + [""] * 6)[:6]
-            rows.append(CalvinRow(task, text, _field(action), _field(colour), _field(cls),
-                                  in_domain.strip() == "yes"))
+            rows.append(
+                CalvinRow(
+                    task,
+                    text,
+                    _field(action),
+                    _field(colour),
+                    _field(cls),
+                    in_domain.strip() == "yes",
+                )
+            )
     return rows
 
 
@@ -216,12 +260,12 @@ def calvin_understood(row: CalvinRow, parsed: ParsedUtterance) -> bool:
     if not commands or ACTION_NAMES.get(commands[-1].action or "") != row.action:
         return False
     names = {p.name for c in commands for p in c.predicates if len(p.args) == 1}
-    return (row.cls is None or row.cls.capitalize() in names) and \
-        (row.colour is None or row.colour.capitalize() in names)
+    return (row.cls is None or row.cls.capitalize() in names) and (
+        row.colour is None or row.colour.capitalize() in names
+    )
 
 
-def evaluate_calvin(rows: Iterable[CalvinRow], parse: Callable[[str], ParsedUtterance]
-                    ) -> dict:
+def evaluate_calvin(rows: Iterable[CalvinRow], parse: Callable[[str], ParsedUtterance]) -> dict:
     """``calvin_understood`` (in-domain share read right) and
     ``calvin_out_of_domain_rejected`` (out-of-domain share refused as not understood),
     with the rows that failed.  A parse that dropped a modifier ("remove the stacked
@@ -248,9 +292,16 @@ def evaluate_calvin(rows: Iterable[CalvinRow], parse: Callable[[str], ParsedUtte
             ok = parsed is None
             ok_out += ok
         if not ok:
-            got = error if parsed is None else [
-                (c.mood, c.action, c.logical_form) for c in parsed.clauses]
+            got = (
+                error
+                if parsed is None
+                else [(c.mood, c.action, c.logical_form) for c in parsed.clauses]
+            )
             wrong.append({"task": row.task, "text": row.text, "got": got})
-    return {"calvin_understood": ok_in / n_in if n_in else 0.0, "calvin_in_domain": n_in,
-            "calvin_out_of_domain_rejected": ok_out / n_out if n_out else 0.0,
-            "calvin_out_of_domain": n_out, "calvin_failures": wrong}
+    return {
+        "calvin_understood": ok_in / n_in if n_in else 0.0,
+        "calvin_in_domain": n_in,
+        "calvin_out_of_domain_rejected": ok_out / n_out if n_out else 0.0,
+        "calvin_out_of_domain": n_out,
+        "calvin_failures": wrong,
+    }

@@ -54,8 +54,9 @@ class Entry:
 LEXICON: dict[str, Entry] = {}
 
 
-def _add(category: str, words: str | list[str], name: str | None = None,
-         form: str | None = None) -> None:
+def _add(
+    category: str, words: str | list[str], name: str | None = None, form: str | None = None
+) -> None:
     for w in words.split() if isinstance(words, str) else words:
         LEXICON[w] = Entry(category, name, form)
 
@@ -77,8 +78,13 @@ def _regular(base: str) -> tuple[str, str, str, str, str]:
         stem, past = base, base[:-1] + "ied"
     else:
         stem, past = base, base + "ed"
-    s3 = base + "es" if base.endswith(("s", "sh", "ch", "x", "z")) else (
-        base[:-1] + "ies" if base.endswith("y") and base[-2:-1] not in "aeiou" else base + "s")
+    s3 = (
+        base + "es"
+        if base.endswith(("s", "sh", "ch", "x", "z"))
+        else (
+            base[:-1] + "ies" if base.endswith("y") and base[-2:-1] not in "aeiou" else base + "s"
+        )
+    )
     return base, s3, past, past, stem + "ing"
 
 
@@ -87,11 +93,9 @@ def _regular(base: str) -> tuple[str, str, str, str, str]:
 NOUN_READINGS: dict[str, Entry] = {}
 
 
-def _verb(category: str, name: str, base: str, s3: str, past: str, part: str,
-          prog: str) -> None:
+def _verb(category: str, name: str, base: str, s3: str, past: str, part: str, prog: str) -> None:
     forms: dict[str, set[str]] = {}
-    for word, form in ((base, "base"), (s3, "s3"), (past, "past"), (part, "part"),
-                       (prog, "prog")):
+    for word, form in ((base, "base"), (s3, "s3"), (past, "past"), (part, "part"), (prog, "prog")):
         forms.setdefault(word, set()).add(form)
     for word, fs in forms.items():
         if len(fs) == 1:
@@ -131,8 +135,20 @@ _add("ADJ", "two three four five six seven eight 2 3 4 5 6 7 8", None, "pl")
 # --- adjectives: perceptual properties, superlatives ---------------------------------
 # colours: the corpus's three and the common real ones (a detector that does not
 # know a colour simply does not constrain by it)
-for _w in ("red", "green", "yellow", "blue", "pink", "purple", "white", "black",
-           "brown", "grey", "gray", "orange"):
+for _w in (
+    "red",
+    "green",
+    "yellow",
+    "blue",
+    "pink",
+    "purple",
+    "white",
+    "black",
+    "brown",
+    "grey",
+    "gray",
+    "orange",
+):
     _add("ADJ", _w, "Grey" if _w == "gray" else _w.capitalize())
 _add("ADJ", "small little tiny smallish mini short", "Small")
 _add("ADJ", "big large huge giant tall bigger larger", "Large")
@@ -164,24 +180,34 @@ for _w in _FACT_ADJECTIVES:
         _add("ADJ", _w, _SPELLING.get(_w, _w.capitalize()))
 
 # --- nouns -------------------------------------------------------------------------
-_noun("Fruit", "fruit/fruits apple/apples banana/bananas lemon/lemons pear/pears "
-               "peach/peaches plum/plums lime/limes kiwi/kiwis mango/mangos "
-               "tangerine/tangerines grapefruit/grapefruits nectarine/nectarines")
+_noun(
+    "Fruit",
+    "fruit/fruits apple/apples banana/bananas lemon/lemons pear/pears "
+    "peach/peaches plum/plums lime/limes kiwi/kiwis mango/mangos "
+    "tangerine/tangerines grapefruit/grapefruits nectarine/nectarines",
+)
 _noun("Cup", "cup/cups mug/mugs glass/glasses beaker/beakers tumbler/tumblers")
 # classes whose nouns name distinct kinds (an apple is not a lemon); the nouns of the
 # other classes are synonyms (a mug is a cup, a crate a box, a tin a can)
 KIND_NOUN_CLASSES = frozenset({"Fruit"})
 # blocks are boxes: the detector's class for a cuboid (CALVIN's blocks, paper's "block")
-_noun("Box", "box/boxes carton/cartons package/packages packet/packets crate/crates "
-             "block/blocks cube/cubes brick/bricks")
+_noun(
+    "Box",
+    "box/boxes carton/cartons package/packages packet/packets crate/crates "
+    "block/blocks cube/cubes brick/bricks",
+)
 _noun("Can", "can/cans tin/tins")
 _noun("Tray", "tray/trays")
-_noun("Bin", "bin/bins basket/baskets bucket/buckets trash/trashes garbage rubbish "
-             "wastebasket/wastebaskets dustbin/dustbins trashcan/trashcans")
+_noun(
+    "Bin",
+    "bin/bins basket/baskets bucket/buckets trash/trashes garbage rubbish "
+    "wastebasket/wastebaskets dustbin/dustbins trashcan/trashcans",
+)
 _noun("Table", "table/tables tabletop/tabletops counter/counters desk/desks")
 _noun("Object", "object/objects thing/things item/items")
-_noun("Human", "person/people human/humans man/men woman/women guy/guys user/users "
-               "operator/operators")
+_noun(
+    "Human", "person/people human/humans man/men woman/women guy/guys user/users operator/operators"
+)
 _noun("Robot", "robot/robots baxter")
 # "one" is a noun for any object ("the red one"); "that one" is a pronoun
 _add("NOUN", "one", "Object")
@@ -191,9 +217,11 @@ _add("ADJ", "orange", "Orange")
 LEXICON["oranges"] = Entry("NOUN", "Fruit", "pl")
 # fact nouns: what a person calls an object that is no class ("my snack", "my
 # breakfast"); a fact, named after the noun
-for _w in ("snack breakfast lunch dinner supper dessert meal drink food treat "
-           "leftover present gift reserve backup keeper property stuff belonging "
-           "souvenir medicine trophy").split():
+for _w in (
+    "snack breakfast lunch dinner supper dessert meal drink food treat "
+    "leftover present gift reserve backup keeper property stuff belonging "
+    "souvenir medicine trophy"
+).split():
     LEXICON[_w] = Entry("NOUN", _w.capitalize())
     LEXICON[_w + "s"] = Entry("NOUN", _w.capitalize(), "pl")
 # "favourite" is an adjective ("my favourite", "my favourite cup"); its plural a noun
@@ -222,32 +250,52 @@ _add("WHICH", "which who whom")
 # the frame (terminal) decides the robot's action in a command and the syntax;
 # the name is the person's event in a statement.
 # V_LIFT: pick-up verbs, "up" before or after the object ("pick the mug up")
-_verbs("V_LIFT", "PickUp",
-       "pick, lift, raise, grab grabs grabbed grabbed grabbing, take takes took taken taking,"
-       "get gets got gotten getting, grasp, hold holds held held holding, fetch,"
-       "collect, snatch, seize, grip grips gripped gripped gripping, retrieve, hoist,"
-       "scoop")
+_verbs(
+    "V_LIFT",
+    "PickUp",
+    "pick, lift, raise, grab grabs grabbed grabbed grabbing, take takes took taken taking,"
+    "get gets got gotten getting, grasp, hold holds held held holding, fetch,"
+    "collect, snatch, seize, grip grips gripped gripped gripping, retrieve, hoist,"
+    "scoop",
+)
 # V_GIVE: the robot brings something to the person, "give me X" / "hand X to me"
 _verbs("V_GIVE", "PickUp", "give gives gave given giving, hand, pass")
 # V_PLACE: put-down verbs, with a place or a particle ("put it down", "put it away")
-_verbs("V_PLACE", "PutDown",
-       "put puts put put putting, place, set sets set set setting, lay lays laid laid laying,"
-       "drop drops dropped dropped dropping, rest, lower, leave leaves left left leaving,"
-       "return, deposit, plonk, plop plops plopped plopped plopping")
-_verbs("V_SLIDE", "Slide",
-       "slide slides slid slid sliding, push, shove, nudge, drag drags dragged dragged "
-       "dragging, sweep sweeps swept swept sweeping, scoot, roll, shift, bump")
+_verbs(
+    "V_PLACE",
+    "PutDown",
+    "put puts put put putting, place, set sets set set setting, lay lays laid laid laying,"
+    "drop drops dropped dropped dropping, rest, lower, leave leaves left left leaving,"
+    "return, deposit, plonk, plop plops plopped plopped plopping",
+)
+_verbs(
+    "V_SLIDE",
+    "Slide",
+    "slide slides slid slid sliding, push, shove, nudge, drag drags dragged dragged "
+    "dragging, sweep sweeps swept swept sweeping, scoot, roll, shift, bump",
+)
 # V_MOVE: direction decides the event (toward / away from); alone it is a Slide
-_verbs("V_MOVE", "Slide",
-       "move, bring brings brought brought bringing, pull, carry, draw draws drew drawn "
-       "drawing, relocate, transfer, reposition")
+_verbs(
+    "V_MOVE",
+    "Slide",
+    "move, bring brings brought brought bringing, pull, carry, draw draws drew drawn "
+    "drawing, relocate, transfer, reposition",
+)
 _verbs("V_APPROACH", "Approach", "approach, reach, touch")
 _verbs("V_POINT", "Point", "point, aim")
-_verbs("V_SHOW", "Point", "show shows showed shown showing, indicate, identify,"
-       "highlight, gesture, tap taps tapped tapped tapping")
-_verbs("V_PACK", "PackUp", "pack, stow, tidy, clear, store, discard, bin bins binned "
-       "binned binning, trash, dump, chuck, toss, throw throws threw thrown throwing,"
-       "dispose, remove")
+_verbs(
+    "V_SHOW",
+    "Point",
+    "show shows showed shown showing, indicate, identify,"
+    "highlight, gesture, tap taps tapped tapped tapping",
+)
+_verbs(
+    "V_PACK",
+    "PackUp",
+    "pack, stow, tidy, clear, store, discard, bin bins binned "
+    "binned binning, trash, dump, chuck, toss, throw throws threw thrown throwing,"
+    "dispose, remove",
+)
 # V_KEEP: "I'm keeping the apple for later", "save the cup for my lunch"
 _verbs("V_KEEP", "Keep", "keep keeps kept kept keeping, save, reserve")
 # V_SEE: verbs of seeing that embed what the person did ("you saw me put ...")
@@ -257,8 +305,7 @@ _verb("BELONG", "Mine", "belong", "belongs", "belonged", "belonged", "belonging"
 _verbs("V_OWN", "Mine", "own")
 # where a thing is, without an event: "the cup sitting on the box", "that rests on";
 # tokenise() reads them as the copula they stand for
-_add("LOC", "sitting resting lying standing located positioned sat sits rests lies "
-            "stands kept")
+_add("LOC", "sitting resting lying standing located positioned sat sits rests lies stands kept")
 
 # --- auxiliaries (form = the tense they give) ----------------------------------------
 _add("AUX", "will shall", None, "future")
@@ -271,7 +318,7 @@ _add("AUX", "do does", None, "present")
 _add("AUX", "did", None, "past")
 # the perfect ("I have picked up") refers to the past
 _add("AUX", "have has had", None, "past")
-_add("AUX", "gonna", None, "future")   # "going to", "about to": one AUX by tokenise()
+_add("AUX", "gonna", None, "future")  # "going to", "about to": one AUX by tokenise()
 _add("NOT", "not never")
 
 # --- connectives, particles, prepositions --------------------------------------------
@@ -319,26 +366,30 @@ def lookup(word: str) -> Entry:
 FILLERS = frozenset("um umm uh uhh er erm ah ahh hmm mm please kindly thanks".split())
 # adverbs: degree, manner, time; they qualify a fact or an action but carry none
 # ("the mug is very dirty" asserts Dirty); removed everywhere
-ADVERBS = frozenset("""very really quite rather extremely super totally completely
+ADVERBS = frozenset(
+    """very really quite rather extremely super totally completely
 fairly pretty somewhat slightly truly definitely certainly surely probably possibly
 maybe perhaps actually basically honestly literally obviously clearly apparently
 so just also too again still already even only simply quickly slowly carefully gently
 softly immediately now currently recently earlier today finally lastly instead
-here there""".split())
+here there""".split()
+)
 # discourse markers and interjections: removed at the start of a clause ...
-DISCOURSE_START = frozenset("""okay ok alright well right yes yeah yep sure no nope oh
+DISCOURSE_START = frozenset(
+    """okay ok alright well right yes yeah yep sure no nope oh
 hey hi hello anyway anyways next first firstly second secondly then also and but
-good great fine cool perfect excellent lastly careful wait""".split())
+good great fine cool perfect excellent lastly careful wait""".split()
+)
 # ... and at its end ("put it down, okay?"); focus particles ("the lime is not mine
 # either", "the can is my snack too") add nothing a fact state can keep
-DISCOURSE_END = frozenset("okay ok alright then yes yeah no first please either too also"
-                          .split())
+DISCOURSE_END = frozenset("okay ok alright then yes yeah no first please either too also".split())
 
 
 def _phrases(text: str) -> tuple[tuple[str, ...], ...]:
     """Comma-separated phrases as word tuples, longest first (matched greedily)."""
-    return tuple(sorted((tuple(p.split()) for p in text.split(",") if p.strip()),
-                        key=len, reverse=True))
+    return tuple(
+        sorted((tuple(p.split()) for p in text.split(",") if p.strip()), key=len, reverse=True)
+    )
 
 
 # request wrappers and openings, removed at the start of a clause ("can you ...")
@@ -395,31 +446,54 @@ def _multi(category: str, name: str | None, phrases: str) -> None:
 
 
 _multi("PREP", "On", "on top of,in top of,at the top of,on the top of")
-_multi("PREP", "Near", "next to,close to,near to,beside,by the side of,right next to,"
-                       "right beside,over by,right by")
+_multi(
+    "PREP",
+    "Near",
+    "next to,close to,near to,beside,by the side of,right next to,right beside,over by,right by",
+)
 _multi("PREP", "InFrontOf", "in front of,right in front of")
 _multi("PREP", "Behind", "in back of,at the back of,right behind")
 _multi("PREP", "Under", "underneath of")
 for _side, _rel in (("left", "LeftOf"), ("right", "RightOf")):
-    _multi("PREP", _rel, ",".join(f"{lead}{_side}{side} of"
-                                  for lead in ("", "to the ", "on the ", "at the ")
-                                  for side in ("", " side", " hand side")))
-    _multi("REGION", _rel[:-2] + "most", ",".join(f"{lead}the {_side}{side}"
-                                  for lead in ("on ", "to ", "at ", "over on ",
-                                               "towards ", "toward ", "over to ")
-                                  for side in ("", " side", " hand side")))
-_multi("REGION", "Middle", "in the middle,at the middle,in the center,in the centre,"
-                           "in the middle of the table,in the center of the table,"
-                           "in the centre of the table")
+    _multi(
+        "PREP",
+        _rel,
+        ",".join(
+            f"{lead}{_side}{side} of"
+            for lead in ("", "to the ", "on the ", "at the ")
+            for side in ("", " side", " hand side")
+        ),
+    )
+    _multi(
+        "REGION",
+        _rel[:-2] + "most",
+        ",".join(
+            f"{lead}the {_side}{side}"
+            for lead in ("on ", "to ", "at ", "over on ", "towards ", "toward ", "over to ")
+            for side in ("", " side", " hand side")
+        ),
+    )
+_multi(
+    "REGION",
+    "Middle",
+    "in the middle,at the middle,in the center,in the centre,"
+    "in the middle of the table,in the center of the table,"
+    "in the centre of the table",
+)
 # particles of a slide out of the way: "pushed to the side"
 _multi("ASIDE", None, "to the side,to one side,out of the way,to the other side")
 # one word for a pick-up verb: "grab hold of the orange"
-_multi("V_LIFT", "PickUp", "grab hold of,take hold of,get hold of,grabbed hold of,"
-                           "took hold of,got hold of")
+_multi(
+    "V_LIFT",
+    "PickUp",
+    "grab hold of,take hold of,get hold of,grabbed hold of,took hold of,got hold of",
+)
 # pronouns for several: "both of them", "those two"
-for _p in ("both of them,all of them,each of them,them both,them all,those two,these two,"
-           "those three,these three,the two of them,both of those,both of these,"
-           "all of those,all of these").split(","):
+for _p in (
+    "both of them,all of them,each of them,them both,them all,those two,these two,"
+    "those three,these three,the two of them,both of those,both of these,"
+    "all of those,all of these"
+).split(","):
     MULTIWORD[tuple(_p.split())] = Entry("PRON", "Anaphor", "pl")
 # negative determiners: "none of the cans are mine"
 for _p in ("none of the", "none of my", "none of those", "none of these"):
@@ -427,26 +501,45 @@ for _p in ("none of the", "none of my", "none of those", "none of these"):
 # a person's own: "the lemon is my own"
 _multi("MINE", "Mine", "my own,our own,all mine")
 # directions of a move: toward a person or away from one
-_multi("TOWARD", None, "closer to,nearer to,over to,up to,in the direction of,"
-                       "right up to,all the way to,back to,back toward,back towards,"
-                       "closer toward,closer towards,nearer toward,nearer towards")
-_multi("AWAY_FROM", None, "away from,further from,farther from,further away from,"
-                          "farther away from,back from,off from,out of reach of")
+_multi(
+    "TOWARD",
+    None,
+    "closer to,nearer to,over to,up to,in the direction of,"
+    "right up to,all the way to,back to,back toward,back towards,"
+    "closer toward,closer towards,nearer toward,nearer towards",
+)
+_multi(
+    "AWAY_FROM",
+    None,
+    "away from,further from,farther from,further away from,"
+    "farther away from,back from,off from,out of reach of",
+)
 # a move "in your direction" / "your way" is toward you
 for _poss, _who in (("your", "you"), ("my", "me")):
     for _p in (f"in {_poss} direction", f"{_poss} way", f"in {_poss} direction a bit"):
         MULTIWORD[tuple(_p.split())] = Entry("DIRECTION", _who)
 # "get rid of", "put in the bin": verbs of more than one word
-_multi("V_PACK", "PackUp", "get rid of,gets rid of,got rid of,getting rid of,clean up,"
-                           "cleans up,cleaned up,cleaning up")
+_multi(
+    "V_PACK",
+    "PackUp",
+    "get rid of,gets rid of,got rid of,getting rid of,clean up,cleans up,cleaned up,cleaning up",
+)
 # intentions are the future: "I want to pick up the cup", "I'd like to move it"
-for _p in ("want to,wants to,would like to,need to,needs to,plan to,plans to,intend to,"
-           "intends to,mean to,means to,would love to,am planning to,is planning to").split(","):
+for _p in (
+    "want to,wants to,would like to,need to,needs to,plan to,plans to,intend to,"
+    "intends to,mean to,means to,would love to,am planning to,is planning to"
+).split(","):
     MULTIWORD[tuple(_p.split())] = Entry("AUX", None, "future")
 # "one of the boxes": one of a set, singular
 for _lead in ("one of", "any of", "either of"):
-    for _d, _name in (("the", None), ("those", None), ("these", None), ("my", "Mine"),
-                      ("our", "Mine"), ("your", "Yours")):
+    for _d, _name in (
+        ("the", None),
+        ("those", None),
+        ("these", None),
+        ("my", "Mine"),
+        ("our", "Mine"),
+        ("your", "Yours"),
+    ):
         MULTIWORD[(*_lead.split(), _d)] = Entry("DET", _name, "one")
 # collections: "a set of blocks" (paper §3.1) is a plural noun phrase
 for _w in ("set", "pair", "couple", "bunch", "group", "pile", "stack"):

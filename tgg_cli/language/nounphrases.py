@@ -20,7 +20,7 @@ from tgg_cli.errors import ParseError
 from tgg_cli.language.forms import CLASSES, Phrase, Predicate, is_fact
 from tgg_cli.language.lexicon import Entry
 
-if TYPE_CHECKING:                                    # the relative clauses' reader
+if TYPE_CHECKING:  # the relative clauses' reader
     RC = tuple[list[Predicate], list[Predicate], Phrase]
 
 
@@ -48,8 +48,8 @@ class NounPhrase:
     preds: list[Predicate]
     phrase: Phrase
     plural: bool = False
-    facts: list[str] = field(default_factory=list)   # facts its own words name
-    negative: bool = False                           # "none of the cans", "neither ... nor"
+    facts: list[str] = field(default_factory=list)  # facts its own words name
+    negative: bool = False  # "none of the cans", "neither ... nor"
 
 
 def aggregate(nps: list[NounPhrase]) -> Phrase:
@@ -69,9 +69,10 @@ def agent_class(np: NounPhrase) -> str | None:
 
 def substitute(preds: list[Predicate], old: str, new: str) -> list[Predicate]:
     """``preds`` with the variable ``old`` renamed ``new``."""
-    return [Predicate(p.name, tuple(new if a == old else a for a in p.args), p.tense,
-                      p.negated) for p in preds]
-
+    return [
+        Predicate(p.name, tuple(new if a == old else a for a in p.args), p.tense, p.negated)
+        for p in preds
+    ]
 
 
 class NounPhrases:
@@ -125,22 +126,30 @@ class NounPhrases:
 
     # ---- agents ---------------------------------------------------------------------
     def agent(self, tree: Tree) -> NounPhrase:
-        """"I", "you", "the person", "the robot", "a man"."""
+        """ "I", "you", "the person", "the robot", "a man"."""
         v = self._new_var()
         last = tree.children[-1]
         default = "Human" if last.type == "PERS" else "Object"
-        return NounPhrase(v, [Predicate(self._entry(last).name or default, (v,))],
-                          Phrase("NP", self._own_words(tree.children), var=v))
+        return NounPhrase(
+            v,
+            [Predicate(self._entry(last).name or default, (v,))],
+            Phrase("NP", self._own_words(tree.children), var=v),
+        )
 
     def _known(self, tok: Token) -> Entry:
         """The entry of a word that must be in the lexicon (else ParseError naming it)."""
         e = self._entry(tok)
         if e.category == "UNK":
-            unknown = [w for w, x in zip(self.words, self.entries, strict=True)
-                       if x.category == "UNK" and x.form is None]
+            unknown = [
+                w
+                for w, x in zip(self.words, self.entries, strict=True)
+                if x.category == "UNK" and x.form is None
+            ]
             names = ", ".join(f'"{w}"' for w in dict.fromkeys(unknown))
-            raise ParseError(f'cannot parse "{" ".join(self.words)}": unknown word'
-                             f'{"s" if len(set(unknown)) > 1 else ""} {names}')
+            raise ParseError(
+                f'cannot parse "{" ".join(self.words)}": unknown word'
+                f"{'s' if len(set(unknown)) > 1 else ''} {names}"
+            )
         return e
 
     # ---- noun phrases ------------------------------------------------------------------
@@ -160,7 +169,7 @@ class NounPhrases:
                 return self._pronoun(core, postmods)
             if core.type == "MINE":
                 return self._mine(core)
-            return self._nominal([core], postmods)          # a bare noun: "cups"
+            return self._nominal([core], postmods)  # a bare noun: "cups"
         return self._nominal(list(core.children), postmods)
 
     def _pronoun(self, tok: Token, postmods: list[Tree]) -> NounPhrase:
@@ -170,18 +179,18 @@ class NounPhrases:
             self._plural(v)
         phrase = Phrase("PRO", (self._word(tok),), var=v)
         before, after = self._postmods(v, postmods, phrase)
-        return NounPhrase(v, before + [Predicate("Anaphor", (v,))] + after, phrase,
-                          e.form == "pl")
+        return NounPhrase(v, before + [Predicate("Anaphor", (v,))] + after, phrase, e.form == "pl")
 
     def _mine(self, tok: Token) -> NounPhrase:
-        """"mine" as a noun phrase: "mine is the red one", "pick up mine"."""
+        """ "mine" as a noun phrase: "mine is the red one", "pick up mine"."""
         v = self._new_var()
         name = self._entry(tok).name or "Mine"
-        return NounPhrase(v, [Predicate(name, (v,))], Phrase("NP", (self._word(tok),), var=v),
-                          facts=[name])
+        return NounPhrase(
+            v, [Predicate(name, (v,))], Phrase("NP", (self._word(tok),), var=v), facts=[name]
+        )
 
     def _nominal(self, children: list, postmods: list[Tree]) -> NounPhrase:
-        """"the red cup", "my snack", "the oldest", "one of the boxes" with its
+        """ "the red cup", "my snack", "the oldest", "one of the boxes" with its
         modifiers after it."""
         v = self._new_var()
         det_names: list[str] = []
@@ -204,19 +213,24 @@ class NounPhrases:
                 elif c.type == "NOUN":
                     head = c
         if head is None and mods:
-            self._known(mods[-1])            # "the zorp": an unknown word is no object
+            self._known(mods[-1])  # "the zorp": an unknown word is no object
         own_words = det_words + [self._word(t) for t in mods]
         if head is not None:
             own_words.append(self._word(head))
         mod_names = [n for n in (self._entry(t).name for t in mods) if n is not None]
 
         # pronoun-like: "that one", "this one", "the other one", "the other (two)"
-        if head is not None and self._is_one(head) and not mods and \
-                any(w in ("this", "that") for w in det_words):
+        if (
+            head is not None
+            and self._is_one(head)
+            and not mods
+            and any(w in ("this", "that") for w in det_words)
+        ):
             return self._anaphor(v, "Anaphor", own_words, postmods)
         if mod_names == ["Other"] and (head is None or self._is_one(head)):
             if any(self._entry(t).form == "pl" for t in mods) or (
-                    head is not None and self._entry(head).form == "pl"):
+                head is not None and self._entry(head).form == "pl"
+            ):
                 self._plural(v)
             return self._anaphor(v, "Other", own_words, postmods)
 
@@ -226,7 +240,7 @@ class NounPhrases:
         head_class = head_entry is not None and not is_fact(head_entry.name or "Object")
         for tok in mods:
             e = self._entry(tok)
-            if e.category == "UNK":          # "the cracker box": part of a name, dropped
+            if e.category == "UNK":  # "the cracker box": part of a name, dropped
                 self.dropped.append(self._word(tok))
                 continue
             plural = plural or e.form == "pl"
@@ -250,14 +264,13 @@ class NounPhrases:
         if one_of:
             plural = False
         partitive = [m for m in postmods if m.data == "partitive"]
-        if partitive:                    # "the biggest of the red boxes": one of them
+        if partitive:  # "the biggest of the red boxes": one of them
             if head is not None:
                 raise ParseError(f'"{self._word(head)} of ..." is not understood')
             inner = self.np(partitive[0].children[-1])
             if inner.var in self._clause_plural:
                 self._clause_plural.remove(inner.var)
-            own = [p for p in own if p.name != "Object"] + substitute(
-                inner.preds, inner.var, v)
+            own = [p for p in own if p.name != "Object"] + substitute(inner.preds, inner.var, v)
             facts += inner.facts
             own_words += ["of", *inner.phrase.words]
             postmods = [m for m in postmods if m.data != "partitive"]
@@ -268,14 +281,14 @@ class NounPhrases:
             self._plural(v)
         return NounPhrase(v, before + own + after, phrase, plural, facts, negative)
 
-    def _anaphor(self, v: str, name: str, words: list[str], postmods: list[Tree]
-                 ) -> NounPhrase:
+    def _anaphor(self, v: str, name: str, words: list[str], postmods: list[Tree]) -> NounPhrase:
         phrase = Phrase("PRO", tuple(words), var=v)
         before, after = self._postmods(v, postmods, phrase)
         return NounPhrase(v, before + [Predicate(name, (v,))] + after, phrase)
 
-    def _postmods(self, v: str, postmods: list, phrase: Phrase
-                  ) -> tuple[list[Predicate], list[Predicate]]:
+    def _postmods(
+        self, v: str, postmods: list, phrase: Phrase
+    ) -> tuple[list[Predicate], list[Predicate]]:
         """Predicates a noun's modifiers add: (before its own, after its own)."""
         before: list[Predicate] = []
         after: list[Predicate] = []
@@ -287,13 +300,12 @@ class NounPhrases:
                 np = self.np(m.children[-1])
                 after.append(Predicate(self._prep_name(prep), (v, np.var)))
                 after.extend(np.preds)
-                phrase.children.append(Phrase("PP", self._own_words(prep.children),
-                                              [np.phrase]))
+                phrase.children.append(Phrase("PP", self._own_words(prep.children), [np.phrase]))
             elif m.data == "region":
                 tok = m.children[0]
                 after.append(Predicate(self._entry(tok).name or "Middle", (v,)))
                 words.append(self._word(tok))
-            elif m.data == "sup_ref":            # "the can farthest from me"
+            elif m.data == "sup_ref":  # "the can farthest from me"
                 tok = m.children[0]
                 name = self._known(tok).name
                 if name is not None:

@@ -34,12 +34,13 @@ from tgg_cli.language.lexicon import (
 from tgg_cli.language.semantics import Semantics
 from tgg_cli.language.tokens import tokenise
 
-MAX_WORDS = 64          # longer "utterances" are not speech: refuse them early
-CACHE_SIZE = 4096       # parse trees kept, by category sequence
+MAX_WORDS = 64  # longer "utterances" are not speech: refuse them early
+CACHE_SIZE = 4096  # parse trees kept, by category sequence
 
 _APOSTROPHES = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "\u00b4": "'"})
 _CONTRACTIONS: tuple[tuple[re.Pattern[str], str], ...] = tuple(
-    (re.compile(p), r) for p, r in (
+    (re.compile(p), r)
+    for p, r in (
         (r"\bcan'?t\b|\bcannot\b", "can not"),
         (r"\bwon'?t\b", "will not"),
         (r"\bshan't\b", "shall not"),
@@ -57,7 +58,8 @@ _CONTRACTIONS: tuple[tuple[re.Pattern[str], str], ...] = tuple(
         (r"\bthank you\b|\bthanks\b", " "),
         (r"\bright now\b", " "),
         (r"\bafter that\b", "then"),
-    ))
+    )
+)
 _SENTENCE_END = re.compile(r"[.!?;:]+")
 _WORD = re.compile(r"[^\W_]+(?:[-'][^\W_]+)*|[.,]")
 _CLAUSE_LINKS = frozenset({".", ",", "and", "then"})
@@ -87,7 +89,7 @@ def robust_words(text: str) -> tuple[list[str], list[str]]:
     s = _SENTENCE_END.sub(" . ", s)
     words: list[str] = []
     for w in _WORD.findall(s):
-        if "-" in w:                      # "left-most" -> leftmost; "pick-up" -> pick up
+        if "-" in w:  # "left-most" -> leftmost; "pick-up" -> pick up
             joined = w.replace("-", "").replace("'", "")
             words.extend([joined] if joined in LEXICON else w.replace("'", "").split("-"))
         else:
@@ -118,14 +120,13 @@ def _match(words: list[str], i: int, phrases: tuple[tuple[str, ...], ...]) -> in
     if i >= len(words):
         return 0
     for p in _by_first_word(phrases).get(words[i], ()):
-        if tuple(words[i:i + len(p)]) == p:
+        if tuple(words[i : i + len(p)]) == p:
             return len(p)
     return 0
 
 
 @cache
-def _by_first_word(phrases: tuple[tuple[str, ...], ...]
-                   ) -> dict[str, tuple[tuple[str, ...], ...]]:
+def _by_first_word(phrases: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
     """``phrases`` indexed by their first word, longest first."""
     out: dict[str, list[tuple[str, ...]]] = {}
     for p in phrases:
@@ -139,7 +140,7 @@ def _drop_everywhere(words: list[str], skipped: list[str]) -> list[str]:
     while i < len(words):
         k = _match(words, i, ADVERB_PHRASES)
         if k:
-            skipped.append(" ".join(words[i:i + k]))
+            skipped.append(" ".join(words[i : i + k]))
             i += k
             continue
         if words[i] in SKIPPED_EVERYWHERE:
@@ -176,14 +177,15 @@ def _trim(clause: list[str], skipped: list[str]) -> list[str]:
         changed = False
         k = _match(clause[:end], start, REQUEST_START)
         if k:
-            skipped.append(" ".join(clause[start:start + k]))
+            skipped.append(" ".join(clause[start : start + k]))
             start += k
             changed = True
         elif (k := _match(clause[:end], start, REQUEST_GIVE)) and (
-                start + k >= end or clause[start + k] not in _NOT_AN_OBJECT):
+            start + k >= end or clause[start + k] not in _NOT_AN_OBJECT
+        ):
             # "can I have the banana": a request for an object is "give me"
-            skipped.append(" ".join(clause[start:start + k]))
-            clause = clause[:start] + ["give", "me"] + clause[start + k:end]
+            skipped.append(" ".join(clause[start : start + k]))
+            clause = clause[:start] + ["give", "me"] + clause[start + k : end]
             end = len(clause)
             changed = True
         elif clause[start] in DISCOURSE_START:
@@ -193,7 +195,7 @@ def _trim(clause: list[str], skipped: list[str]) -> list[str]:
         if start >= end:
             break
         for p in REQUEST_END:
-            if end - start >= len(p) and tuple(clause[end - len(p):end]) == p:
+            if end - start >= len(p) and tuple(clause[end - len(p) : end]) == p:
                 skipped.append(" ".join(p))
                 end -= len(p)
                 changed = True
@@ -211,7 +213,7 @@ def _trim(clause: list[str], skipped: list[str]) -> list[str]:
         if clause[i] in ("and", "then"):
             k = _match(clause[:end], i + 1, REQUEST_START)
             if k and i + 1 + k < end:
-                skipped.append(" ".join(clause[i + 1:i + 1 + k]))
+                skipped.append(" ".join(clause[i + 1 : i + 1 + k]))
                 i += k
         i += 1
     return out
@@ -234,8 +236,13 @@ def grammar() -> Lark:
     """The Lark parser for ``grammar.lark``, built on first use."""
     global _PARSER
     if _PARSER is None:
-        _PARSER = Lark.open("grammar.lark", rel_to=__file__, parser="earley",
-                            lexer=_TokenStream, ambiguity="resolve")
+        _PARSER = Lark.open(
+            "grammar.lark",
+            rel_to=__file__,
+            parser="earley",
+            lexer=_TokenStream,
+            ambiguity="resolve",
+        )
     return _PARSER
 
 
@@ -260,8 +267,7 @@ def parse(text: str, *, cache: bool = True) -> ParsedUtterance:
     if not [w for w in words if w not in ".,"]:
         raise ParseError(f"nothing to parse in {text.strip()[:60]!r}")
     if len(words) > MAX_WORDS:
-        raise ParseError(f"utterance too long to parse ({len(words)} words; at most "
-                         f"{MAX_WORDS})")
+        raise ParseError(f"utterance too long to parse ({len(words)} words; at most {MAX_WORDS})")
     if "," in words:
         # a comma may separate clauses or list items ("the box, the can and the
         # cup"); elsewhere speech-to-text puts them anywhere: then parse without
@@ -272,8 +278,7 @@ def parse(text: str, *, cache: bool = True) -> ParsedUtterance:
     return _parse_words(words, text, cache, skipped)
 
 
-def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]
-                 ) -> ParsedUtterance:
+def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]) -> ParsedUtterance:
     toks = tokenise(words)
     categories = tuple(c for c, _, _ in toks)
     norm_words = [w for _, w, _ in toks]
@@ -281,16 +286,18 @@ def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]
         if cache:
             tree = _parse_categories(categories)
         else:
-            tree = grammar().parse([Token(c, c, start_pos=i)
-                                    for i, c in enumerate(categories)])
+            tree = grammar().parse([Token(c, c, start_pos=i) for i, c in enumerate(categories)])
     except UnexpectedInput as e:
         unknown = [w for _, w, e in toks if e.category == "UNK" and e.form is None]
         msg = _describe(e, norm_words)
         if unknown:
-            msg += "; unknown word" + ("s " if len(unknown) > 1 else " ") + \
-                ", ".join(f'"{w}"' for w in _unique(unknown))
+            msg += (
+                "; unknown word"
+                + ("s " if len(unknown) > 1 else " ")
+                + ", ".join(f'"{w}"' for w in _unique(unknown))
+            )
         raise ParseError(msg) from None
-    except LarkError as e:                     # pragma: no cover - grammar bug guard
+    except LarkError as e:  # pragma: no cover - grammar bug guard
         raise ParseError(f"cannot parse {' '.join(norm_words)!r}: {e}") from None
     parsed = Semantics(norm_words, [e for _, _, e in toks]).utterance(tree, text)
     parsed.skipped = list(skipped)
@@ -299,19 +306,47 @@ def _parse_words(words: list[str], text: str, cache: bool, skipped: list[str]
 
 # ---- error messages ----------------------------------------------------------------------
 _EXPECTED_HINTS = {
-    "NOUN": "a noun (cup, box, fruit...)", "ADJ": "an adjective (red, small, oldest...)",
-    "DET": "a determiner (the, my...)", "UNK": "a noun",
-    "PREP": "a preposition (on, next to...)", "REGION": "a position (on the right...)",
-    "V_LIFT": "a verb (pick up, lift, grab...)", "V_PLACE": "a verb (put, place, set...)", "V_SLIDE": "'slide'", "V_MOVE": "'move'",
-    "V_APPROACH": "'approach'", "V_POINT": "'point'", "V_SHOW": "'show'",
-    "V_PACK": "'pack'", "AUX": "an auxiliary (will, did...)", "BE": "'is'/'are'",
-    "NOT": "'not'", "AND": "'and'", "THEN": "'then'", "SEP": "the end of a sentence",
-    "PERS": "a person (I, me, you, he...)", "PRON": "a pronoun (it, them...)",
-    "THAT": "'that'", "WHICH": "'which'",
-    "MINE": "'mine'", "MIDDLE": "'middle'", "LEFT": "'left'", "RIGHT": "'right'",
-    "UP": "'up'", "DOWN": "'down'", "AWAY": "'away'", "BACK": "'back'", "OUT": "'out'",
-    "FROM": "'from'", "TOWARD": "'toward'", "AT": "'at'", "TO": "'to'", "OF": "'of'",
-    "BY": "'by'", "FOR": "'for'", "COMMA": "a comma",
+    "NOUN": "a noun (cup, box, fruit...)",
+    "ADJ": "an adjective (red, small, oldest...)",
+    "DET": "a determiner (the, my...)",
+    "UNK": "a noun",
+    "PREP": "a preposition (on, next to...)",
+    "REGION": "a position (on the right...)",
+    "V_LIFT": "a verb (pick up, lift, grab...)",
+    "V_PLACE": "a verb (put, place, set...)",
+    "V_SLIDE": "'slide'",
+    "V_MOVE": "'move'",
+    "V_APPROACH": "'approach'",
+    "V_POINT": "'point'",
+    "V_SHOW": "'show'",
+    "V_PACK": "'pack'",
+    "AUX": "an auxiliary (will, did...)",
+    "BE": "'is'/'are'",
+    "NOT": "'not'",
+    "AND": "'and'",
+    "THEN": "'then'",
+    "SEP": "the end of a sentence",
+    "PERS": "a person (I, me, you, he...)",
+    "PRON": "a pronoun (it, them...)",
+    "THAT": "'that'",
+    "WHICH": "'which'",
+    "MINE": "'mine'",
+    "MIDDLE": "'middle'",
+    "LEFT": "'left'",
+    "RIGHT": "'right'",
+    "UP": "'up'",
+    "DOWN": "'down'",
+    "AWAY": "'away'",
+    "BACK": "'back'",
+    "OUT": "'out'",
+    "FROM": "'from'",
+    "TOWARD": "'toward'",
+    "AT": "'at'",
+    "TO": "'to'",
+    "OF": "'of'",
+    "BY": "'by'",
+    "FOR": "'for'",
+    "COMMA": "a comma",
 }
 _HINT_ORDER = list(_EXPECTED_HINTS)
 
@@ -319,13 +354,16 @@ _HINT_ORDER = list(_EXPECTED_HINTS)
 def _describe(e: UnexpectedInput, words: list[str]) -> str:
     """One line: the words around the failure, the unexpected word, what was expected."""
     text = " ".join(words)
-    if isinstance(e, UnexpectedToken) and isinstance(e.token, Token) and \
-            isinstance(e.token.start_pos, int) and e.token.type != "$END":
+    if (
+        isinstance(e, UnexpectedToken)
+        and isinstance(e.token, Token)
+        and isinstance(e.token.start_pos, int)
+        and e.token.type != "$END"
+    ):
         i = e.token.start_pos
-        before = " ".join(words[max(0, i - 4):i])
-        after = " ".join(words[i + 1:i + 3])
-        where = f'unexpected "{words[i]}"' + (f' after "{before}"' if before else
-                                             " at the start")
+        before = " ".join(words[max(0, i - 4) : i])
+        after = " ".join(words[i + 1 : i + 3])
+        where = f'unexpected "{words[i]}"' + (f' after "{before}"' if before else " at the start")
         if after:
             where += f' (before "{after}")'
         expected = set(e.expected)

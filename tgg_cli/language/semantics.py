@@ -37,8 +37,13 @@ from tgg_cli.language.nounphrases import agent_class as _agent_class
 __all__ = ["Semantics", "fact_name", "singular", "variable_name"]
 
 # robot actions by command alias
-ACTIONS = {"pickup": "PickUp", "point": "Point", "packup": "PackUp", "place": "Place",
-           "slide": "Slide"}
+ACTIONS = {
+    "pickup": "PickUp",
+    "point": "Point",
+    "packup": "PackUp",
+    "place": "Place",
+    "slide": "Slide",
+}
 _NAMES = "xyzwvutsrqponmlkjihgfedcba"
 # the direction of a slide command, by position name
 _DIRECTION_OF = {"Leftmost": "left", "Rightmost": "right", "Middle": "middle"}
@@ -55,7 +60,7 @@ def _move(direction: str, goal_class: str | None) -> str | None:
     tracker's and the paper's: MoveToward = toward the robot / the camera)."""
     if goal_class == "Robot":
         return "MoveToward" if direction == "toward" else "MoveAwayFrom"
-    if goal_class == "Human":           # toward the person = away from the robot
+    if goal_class == "Human":  # toward the person = away from the robot
         return "MoveAwayFrom" if direction == "toward" else "MoveToward"
     return None
 
@@ -70,7 +75,7 @@ class Semantics(Copula):
     # ---- utterance and clauses ----------------------------------------------------------
     def utterance(self, tree: Tree, text: str) -> ParsedUtterance:
         clauses: list[Clause] = []
-        for sentence in tree.children:              # start: SEP* sentence (SEP+ sentence)*
+        for sentence in tree.children:  # start: SEP* sentence (SEP+ sentence)*
             if not isinstance(sentence, Tree):
                 continue
             kids = [c for c in sentence.children if isinstance(c, Tree)]
@@ -98,7 +103,7 @@ class Semantics(Copula):
     # ---- commands -------------------------------------------------------------------
     def command(self, tree: Tree) -> Clause:
         clause = self._command(tree.children[0])
-        for excl in self._excluded:              # "..., not the red one"
+        for excl in self._excluded:  # "..., not the red one"
             for np in self.nps(excl.children[-1]):
                 clause.predicates.extend(np.preds)
                 clause.excluded.append(np.var)
@@ -113,7 +118,7 @@ class Semantics(Copula):
         direction: str | None = None
         for c in tree.children:
             if isinstance(c, Token):
-                verb_words.append(self._word(c))   # the verb, its particles, "me"
+                verb_words.append(self._word(c))  # the verb, its particles, "me"
             elif c.data in ("nps", "nps_neither"):
                 targets = self.nps(c)
             elif c.data == "where_np":
@@ -126,18 +131,22 @@ class Semantics(Copula):
             elif c.data == "push_dir":
                 direction = self._push_direction(c)
         action = ACTIONS[tree.data]
-        if dest is not None and action in ("Place", "PackUp") and \
-                _agent_class(dest) == "Bin":
-            action, dest = "PackUp", None       # "put it in the bin": pack it up
+        if dest is not None and action in ("Place", "PackUp") and _agent_class(dest) == "Bin":
+            action, dest = "PackUp", None  # "put it in the bin": pack it up
         preds = [p for np in targets for p in np.preds] + src_preds
         children: list[Phrase] = [aggregate(targets)]
         if dest is not None and dest_phrase is not None:
             preds += dest.preds
             children.append(dest_phrase)
-        return Clause(mood="imperative", predicates=preds, action=action,
-                      target=[np.var for np in targets],
-                      destination=dest.var if dest is not None else None,
-                      tree=Phrase("VP", tuple(verb_words), children), direction=direction)
+        return Clause(
+            mood="imperative",
+            predicates=preds,
+            action=action,
+            target=[np.var for np in targets],
+            destination=dest.var if dest is not None else None,
+            tree=Phrase("VP", tuple(verb_words), children),
+            direction=direction,
+        )
 
     pickup = point = packup = place = slide = _command
 
@@ -148,12 +157,16 @@ class Semantics(Copula):
         return "away" if tok.type == "AWAY" else "aside"
 
     def where(self, tree: Tree) -> Clause:
-        """"where is the lime?" asks the robot to point at it."""
+        """ "where is the lime?" asks the robot to point at it."""
         where_np = tree.children[0]
         targets = self.nps(next(t for t in where_np.children if isinstance(t, Tree)))
-        return Clause(mood="imperative", predicates=[p for np in targets for p in np.preds],
-                      action="Point", target=[np.var for np in targets],
-                      tree=Phrase("VP", ("where",), [aggregate(targets)]))
+        return Clause(
+            mood="imperative",
+            predicates=[p for np in targets for p in np.preds],
+            action="Point",
+            target=[np.var for np in targets],
+            tree=Phrase("VP", ("where",), [aggregate(targets)]),
+        )
 
     def dest(self, tree: Tree) -> tuple[NounPhrase, Phrase]:
         prep_words: list[str] = []
@@ -172,7 +185,7 @@ class Semantics(Copula):
 
     # ---- statements: events as declaratives ------------------------------------------
     def active(self, tree: Tree) -> list[Clause]:
-        """"I lifted the can and put it down": one clause per verb phrase, the agent
+        """ "I lifted the can and put it down": one clause per verb phrase, the agent
         shared; "I'm keeping the lime for later", "I own the tin" state a fact."""
         agent_t, *rest = [c for c in tree.children if isinstance(c, Tree)]
         clauses: list[Clause] = []
@@ -190,18 +203,22 @@ class Semantics(Copula):
         return clauses
 
     def _kept_or_owned(self, agent_t: Tree, vgroup_t: Tree, event_t: Tree) -> Clause:
-        """"I'm keeping the lime for later" asserts Later; "I own the tin" Mine."""
-        nps_t = next(c for c in event_t.children if isinstance(c, Tree)
-                     and c.data in ("nps", "nps_neither"))
+        """ "I'm keeping the lime for later" asserts Later; "I own the tin" Mine."""
+        nps_t = next(
+            c for c in event_t.children if isinstance(c, Tree) and c.data in ("nps", "nps_neither")
+        )
         subjects = self.nps(nps_t)
         negated = any(t.type == "NOT" for t in vgroup_t.children)
         if event_t.data == "own":
             names = [self._owner(agent_t.children[-1])]
         else:
             names = self._purpose(event_t.children[-1])
-        return Clause(mood="declarative", predicates=[p for s in subjects for p in s.preds],
-                      asserts=[Assertion(n, (s.var,), negated) for n in names
-                               for s in subjects], tree=aggregate(subjects))
+        return Clause(
+            mood="declarative",
+            predicates=[p for s in subjects for p in s.preds],
+            asserts=[Assertion(n, (s.var,), negated) for n in names for s in subjects],
+            tree=aggregate(subjects),
+        )
 
     def patient_subject(self, tree: Tree) -> Clause:
         nps_t, vgroup_t, event_t = tree.children
@@ -219,20 +236,33 @@ class Semantics(Copula):
                 rest.append(c)
         return patients, rest
 
-    def _event(self, event_t: Tree, vgroup_t: Tree, agent: NounPhrase | None,
-               patients: list[NounPhrase], ev_children: list) -> list[Predicate]:
+    def _event(
+        self,
+        event_t: Tree,
+        vgroup_t: Tree,
+        agent: NounPhrase | None,
+        patients: list[NounPhrase],
+        ev_children: list,
+    ) -> list[Predicate]:
         """Predicates of an event clause: agent, then per patient the event and the
         patient's own predicates, then where the patients ended up."""
         name, tense, negated, agent, after, _ = self._event_parts(
-            event_t, vgroup_t, agent, [p.var for p in patients], ev_children)
+            event_t, vgroup_t, agent, [p.var for p in patients], ev_children
+        )
         preds = list(agent.preds)
         for p in patients:
             preds.append(Predicate(name, (agent.var, p.var), tense, negated))
             preds.extend(p.preds)
         return preds + after
 
-    def _event_parts(self, event_t: Tree, vgroup_t: Tree, agent: NounPhrase | None,
-                     patient_vars: list[str], ev_children: list):
+    def _event_parts(
+        self,
+        event_t: Tree,
+        vgroup_t: Tree,
+        agent: NounPhrase | None,
+        patient_vars: list[str],
+        ev_children: list,
+    ):
         """Name, tense, negation, agent, trailing predicates and child phrases of an
         event verb with its auxiliaries, particles and trailing phrases (``epp``)."""
         name = "Approach"
@@ -240,7 +270,7 @@ class Semantics(Copula):
         by_agent: NounPhrase | None = None
         after: list[Predicate] = []
         phrases: list[Phrase] = []
-        toward: tuple[str, str | None] | None = None   # (toward|away, goal class or None)
+        toward: tuple[str, str | None] | None = None  # (toward|away, goal class or None)
         for c in ev_children:
             if isinstance(c, Token):
                 if c.type.startswith("V_") or c.type == "LEFT":
@@ -274,20 +304,20 @@ class Semantics(Copula):
                 toward = ("toward", "Robot" if who == "you" else "Human")
             elif kind == "ev_degree":
                 adj = self._known(c.children[0]).name
-                if adj in ("Nearest", "Farthest"):      # "brought closer", "pushed further"
+                if adj in ("Nearest", "Farthest"):  # "brought closer", "pushed further"
                     if toward is None or toward[1] is None:
                         toward = ("toward" if adj == "Nearest" else "away", None)
                 else:
                     self.dropped.append(self._word(c.children[0]))
             elif kind == "ev_region":
                 tok = c.children[-1]
-                if name in ("PutDown", "PickUp"):   # where it ended up: a position
+                if name in ("PutDown", "PickUp"):  # where it ended up: a position
                     region = self._entry(tok).name or "Middle"
                     after.extend(Predicate(region, (v,)) for v in patient_vars)
                 # a slide's direction ("to the left") says which way, not which object
         if agent is None:
             agent = by_agent
-        if agent is None:                            # "the cup that was slid"
+        if agent is None:  # "the cup that was slid"
             v = self._new_var()
             agent = NounPhrase(v, [Predicate("Human", (v,))], Phrase("NP", (), var=v))
         if toward is not None and name == "Slide":
@@ -360,7 +390,8 @@ class Semantics(Copula):
         agent = agents[0] if agents else None
         explicit_agent = agent is not None
         name, tense, negated, agent, after, phrases = self._event_parts(
-            event_t, vgroup_t, agent, [head_var], list(event_t.children))
+            event_t, vgroup_t, agent, [head_var], list(event_t.children)
+        )
         words.extend(self._own_words(event_t.children))
         before = list(agent.preds) + [Predicate(name, (agent.var, head_var), tense, negated)]
         children = ([agent.phrase] if explicit_agent else []) + phrases
@@ -380,7 +411,7 @@ def _excluded_by_command(kids: list[Tree]) -> dict[int, list[Tree]]:
         before = [j for j in commands if j < i]
         after = [j for j in commands if j > i]
         if not before and not after:
-            raise ParseError("\"not ...\" needs a command to go with")
+            raise ParseError('"not ..." needs a command to go with')
         out.setdefault(before[-1] if before else after[0], []).append(k)
     return out
 
@@ -409,15 +440,20 @@ def _rename(clause: Clause) -> Clause:
     def phrase(p: Phrase | None) -> Phrase | None:
         if p is None:
             return None
-        return Phrase(p.kind, p.words, [phrase(c) for c in p.children],  # type: ignore[misc]
-                      m(p.var) if p.var is not None else None)
+        return Phrase(
+            p.kind,
+            p.words,
+            [phrase(c) for c in p.children],  # type: ignore[misc]
+            m(p.var) if p.var is not None else None,
+        )
 
     return Clause(
         mood=clause.mood,
-        predicates=[Predicate(p.name, tuple(m(a) for a in p.args), p.tense, p.negated)
-                    for p in clause.predicates],
-        asserts=[Assertion(a.name, tuple(m(v) for v in a.args), a.negated)
-                 for a in clause.asserts],
+        predicates=[
+            Predicate(p.name, tuple(m(a) for a in p.args), p.tense, p.negated)
+            for p in clause.predicates
+        ],
+        asserts=[Assertion(a.name, tuple(m(v) for v in a.args), a.negated) for a in clause.asserts],
         action=clause.action,
         target=[m(v) for v in clause.target],
         destination=m(clause.destination) if clause.destination is not None else None,
@@ -427,4 +463,3 @@ def _rename(clause: Clause) -> Clause:
         excluded=[m(v) for v in clause.excluded],
         direction=clause.direction,
     )
-

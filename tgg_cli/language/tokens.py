@@ -45,15 +45,24 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
         w = words[i]
         nxt = words[i + 1] if i + 1 < n else None
         if w in _QUANTIFIERS and nxt is not None:
-            span = 2 if nxt in _DET_WORDS else 3 if (
-                nxt == "of" and i + 2 < n and words[i + 2] in _DET_WORDS) else 0
-            if span:                            # "all the", "both of my": one DET
+            span = (
+                2
+                if nxt in _DET_WORDS
+                else 3
+                if (nxt == "of" and i + 2 < n and words[i + 2] in _DET_WORDS)
+                else 0
+            )
+            if span:  # "all the", "both of my": one DET
                 last = lookup(words[i + span - 1])
-                out.append(("DET", " ".join(words[i:i + span]), Entry("DET", last.name, "pl")))
+                out.append(("DET", " ".join(words[i : i + span]), Entry("DET", last.name, "pl")))
                 i += span
                 continue
-        if w in _GET and nxt is not None and lookup(nxt).category.startswith("V_") and \
-                lookup(nxt).form in ("part", "past", "past_part", "base_past"):
+        if (
+            w in _GET
+            and nxt is not None
+            and lookup(nxt).category.startswith("V_")
+            and lookup(nxt).form in ("part", "past", "past_part", "base_past")
+        ):
             # "the tin that got pushed": a passive with "get"
             out.append(("BE", w, Entry("BE", None, _GET[w])))
             i += 1
@@ -72,12 +81,16 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
             i += 2
             continue
         for span in range(min(MAX_MULTI, n - i), 1, -1):
-            e = MULTIWORD.get(tuple(words[i:i + span]))
-            if e is not None and e.category == "REGION" and i + span < n and \
-                    lookup(words[i + span]).category in _NOMINAL:
-                e = None                    # "at the middle one": not a position
+            e = MULTIWORD.get(tuple(words[i : i + span]))
+            if (
+                e is not None
+                and e.category == "REGION"
+                and i + span < n
+                and lookup(words[i + span]).category in _NOMINAL
+            ):
+                e = None  # "at the middle one": not a position
             if e is not None:
-                out.append((e.category, " ".join(words[i:i + span]), e))
+                out.append((e.category, " ".join(words[i : i + span]), e))
                 i += span
                 break
         else:
@@ -106,28 +119,42 @@ def tokenise(words: list[str]) -> list[tuple[str, str, Entry]]:
                 out.append(("BE", w, Entry("BE", None, "present")))
             i += 1
             continue
-        elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
-                out[-1][0] == "DET" and _before_noun(words, i + 1) and e.name in EVENTS:
+        elif (
+            cat.startswith("V_")
+            and e.form in _PARTICIPLES
+            and out
+            and out[-1][0] == "DET"
+            and _before_noun(words, i + 1)
+            and e.name in EVENTS
+        ):
             # "the slid box" is a reduced relative, "the box that was slid": the
             # adjectives and the noun first, then the passive clause
             j = i + 1
             while lookup(words[j]).category == "ADJ":
                 j += 1
-            out += tokenise(words[i + 1:j + 1])
-            out += [("THAT", "that", Entry("THAT")), ("BE", "was", Entry("BE", None, "past")),
-                    (cat, w, e)]
+            out += tokenise(words[i + 1 : j + 1])
+            out += [
+                ("THAT", "that", Entry("THAT")),
+                ("BE", "was", Entry("BE", None, "past")),
+                (cat, w, e),
+            ]
             i = j + 1
             continue
-        elif cat.startswith("V_") and e.form in _PARTICIPLES and out and \
-                out[-1][0] == "DET" and _before_noun(words, i + 1):
+        elif (
+            cat.startswith("V_")
+            and e.form in _PARTICIPLES
+            and out
+            and out[-1][0] == "DET"
+            and _before_noun(words, i + 1)
+        ):
             # a participle of no person's event before a noun: a modifier, dropped
             # like an unknown one
             cat, e = "UNK", Entry("UNK", None, "participle")
         elif w in NOUN_READINGS and out and out[-1][0] in ("DET", "ADJ"):
-            cat = "NOUN"                    # "in the bin": the noun, not "to bin"
+            cat = "NOUN"  # "in the bin": the noun, not "to bin"
             e = NOUN_READINGS[w]
         elif cat == "WHICH" and out and out[-1][0] in ("NOUN", "ADJ", "PRON"):
-            cat = "THAT"                    # "the cup which I ...": a relative pronoun
+            cat = "THAT"  # "the cup which I ...": a relative pronoun
         if cat == "UNK":
             # an unknown word can only be a modifier ("the cracker box"); the grammar
             # reads it as an adjective, the interpreter drops it or refuses it
@@ -141,7 +168,7 @@ _AUXILIARIES = frozenset({"AUX", "BE", "NOT"})
 
 
 def _embedded_seeing(toks: list[tuple[str, str, Entry]]) -> list[tuple[str, str, Entry]]:
-    """"you saw me pick up the apple" states what the person did: the seer and the
+    """ "you saw me pick up the apple" states what the person did: the seer and the
     verb of seeing go, the one seen takes their auxiliaries ("you didn't see me ..."
     -> "me didn't ..."; "the crate you watched me nudge" -> "the crate me nudge")."""
     out = list(toks)
@@ -155,8 +182,8 @@ def _embedded_seeing(toks: list[tuple[str, str, Entry]]) -> list[tuple[str, str,
             continue
         start = j - 1
         if out[start][0] == "NOUN" and start > 0 and out[start - 1][0] == "DET":
-            start -= 1                      # "the robot saw me ..."
-        out[start:k + 2] = [out[k + 1], *out[j:k]]
+            start -= 1  # "the robot saw me ..."
+        out[start : k + 2] = [out[k + 1], *out[j:k]]
     return out
 
 

@@ -30,12 +30,12 @@ import numpy as np
 
 from tgg_cli.recording.types import COLOUR_NAMES
 
-ACHROMATIC_CHROMA = 11.0     # CIELAB chroma under which a pixel has no hue
-MIN_WEIGHT = 0.15            # the vote of a pixel of no chroma against a vivid one's
-FLOOR = 1e-3                 # every name keeps this much (the detector knows all of them)
+ACHROMATIC_CHROMA = 11.0  # CIELAB chroma under which a pixel has no hue
+MIN_WEIGHT = 0.15  # the vote of a pixel of no chroma against a vivid one's
+FLOOR = 1e-3  # every name keeps this much (the detector knows all of them)
 WHITE_L, BLACK_L = 72.0, 28.0  # lightness of white (above) and black (below)
 BRIGHT_L, NEAR_NEUTRAL, MAX_GAIN = 60.0, 20.0, 1.25  # white balance: reference pixels, cap
-ADAPTATION = 0.5             # share of the measured tint taken out (partial adaptation)
+ADAPTATION = 0.5  # share of the measured tint taken out (partial adaptation)
 
 
 def lab_of(rgb: np.ndarray, gains: np.ndarray | None = None) -> np.ndarray:
@@ -72,8 +72,15 @@ def white_balance(rgb: np.ndarray) -> np.ndarray:
 
 
 # hue sectors (CIELAB hue angle, degrees): (start, name), each up to the next start
-_SECTORS = ((15.0, "red"), (48.0, "orange"), (75.0, "yellow"), (118.0, "green"),
-            (205.0, "blue"), (313.0, "purple"), (335.0, "red"))
+_SECTORS = (
+    (15.0, "red"),
+    (48.0, "orange"),
+    (75.0, "yellow"),
+    (118.0, "green"),
+    (205.0, "blue"),
+    (313.0, "purple"),
+    (335.0, "red"),
+)
 
 
 def pixel_names(lab: np.ndarray) -> np.ndarray:
@@ -82,7 +89,7 @@ def pixel_names(lab: np.ndarray) -> np.ndarray:
     C = np.hypot(a, b)
     h = np.degrees(np.arctan2(b, a)) % 360.0
     idx = {n: COLOUR_NAMES.index(n) for n in COLOUR_NAMES}
-    out = np.full(len(lab), idx["red"], np.int64)        # hue 335..15: red or pink
+    out = np.full(len(lab), idx["red"], np.int64)  # hue 335..15: red or pink
     for start, name in _SECTORS:
         out[h >= start] = idx[name]
     out[h < _SECTORS[0][0]] = idx["red"]

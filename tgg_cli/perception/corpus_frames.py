@@ -23,11 +23,11 @@ from tgg_cli.perception.training import LabelledFrame, LabelledObject
 
 TEST_EVERY = 5
 SPLITS = frozenset({"train", "test", "all"})
-HAND_EXTENT = (0.085, 0.075, 0.026)   # the corpus palm box (corpus.world.HAND_SIZE) [m]
+HAND_EXTENT = (0.085, 0.075, 0.026)  # the corpus palm box (corpus.world.HAND_SIZE) [m]
 
 
 def split_of(rec_id: str) -> str:
-    """"test" for one in TEST_EVERY recording ids (by CRC32), else "train"."""
+    """ "test" for one in TEST_EVERY recording ids (by CRC32), else "train"."""
     return "test" if zlib.crc32(rec_id.encode()) % TEST_EVERY == 0 else "train"
 
 
@@ -45,13 +45,20 @@ def corpus_recordings(corpus_dir, split: str = "all") -> list[tuple[str, Path, P
         if rec_id in mcaps and (split == "all" or split_of(rec_id) == split):
             out.append((rec_id, mcaps[rec_id], lab))
     if not out:
-        raise InputError(f"{root}: no labelled recordings (labels/<id>.npz beside <id>.mcap)"
-                         + ("" if split == "all" else f" in the {split} split"))
+        raise InputError(
+            f"{root}: no labelled recordings (labels/<id>.npz beside <id>.mcap)"
+            + ("" if split == "all" else f" in the {split} split")
+        )
     return out
 
 
-def corpus_label_frames(corpus_dir, split: str = "train", seed: int = 0, frame_stride: int = 3,
-                        max_recordings: int | None = None) -> Iterator[LabelledFrame]:
+def corpus_label_frames(
+    corpus_dir,
+    split: str = "train",
+    seed: int = 0,
+    frame_stride: int = 3,
+    max_recordings: int | None = None,
+) -> Iterator[LabelledFrame]:
     """Stream the labelled frames of a corpus split.
 
     frame_stride : keep every ``frame_stride``-th frame (offset drawn from ``seed``
@@ -84,16 +91,32 @@ def corpus_label_frames(corpus_dir, split: str = "train", seed: int = 0, frame_s
                 if not np.all(np.isfinite(b)) or b[2] <= b[0] or b[3] <= b[1]:
                     continue
                 m = meta.get(oid, {})
-                objects.append(LabelledObject(
-                    tuple(float(v) for v in b), str(m.get("class", "object")), m.get("colour"),
-                    m.get("size"), tuple(float(v) for v in lab.positions[oid][f]),
-                    tuple(float(v) for v in lab.extents[oid]),
-                    float(lab.visible_fraction[oid][f]), oid, _support(lab, oid, f)))
+                objects.append(
+                    LabelledObject(
+                        tuple(float(v) for v in b),
+                        str(m.get("class", "object")),
+                        m.get("colour"),
+                        m.get("size"),
+                        tuple(float(v) for v in lab.positions[oid][f]),
+                        tuple(float(v) for v in lab.extents[oid]),
+                        float(lab.visible_fraction[oid][f]),
+                        oid,
+                        _support(lab, oid, f),
+                    )
+                )
             hb = lab.boxes["hand"][f]
             if np.all(np.isfinite(hb)) and np.all(np.isfinite(lab.hand[f])):
-                objects.append(LabelledObject(tuple(float(v) for v in hb), "hand", None, None,
-                                              tuple(float(v) for v in lab.hand[f]), HAND_EXTENT,
-                                              1.0))
+                objects.append(
+                    LabelledObject(
+                        tuple(float(v) for v in hb),
+                        "hand",
+                        None,
+                        None,
+                        tuple(float(v) for v in lab.hand[f]),
+                        HAND_EXTENT,
+                        1.0,
+                    )
+                )
             yield LabelledFrame(fr.color, fr.depth_mm, Kf, T, objects, rec_id, fr.t)
 
 

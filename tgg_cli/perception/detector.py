@@ -45,8 +45,12 @@ DEFAULT_MODEL = Path(__file__).resolve().parent.parent / "models" / "detector.js
 FEATURE_NAMES = {"rgbd": RGBD_NAMES, "rgb": RGB_NAMES}
 # "object:<c>": windows of class c vs background (P(object) is their max: one linear
 # boundary for hands and objects alike is too crude); the others over positive windows
-HEAD_GROUPS = {"object": DETECTOR_CLASSES, "class": DETECTOR_CLASSES, "colour": COLOURS,
-               "size": SIZES}
+HEAD_GROUPS = {
+    "object": DETECTOR_CLASSES,
+    "class": DETECTOR_CLASSES,
+    "colour": COLOURS,
+    "size": SIZES,
+}
 PROPERTY_GROUPS = ("class", "colour", "size")
 
 
@@ -77,18 +81,27 @@ class HeadSet:
     def to_json(self) -> dict[str, Any]:
         return {
             "feature_names": list(self.feature_names),
-            "mean": self.mean_.tolist(), "scale": self.scale_.tolist(),
-            "heads": {n: {"coef": self.W_[:, i].tolist(), "intercept": float(self.b_[i]),
-                          "A": float(self.A_[i]), "B": float(self.B_[i])}
-                      for i, n in enumerate(self.names_)},
+            "mean": self.mean_.tolist(),
+            "scale": self.scale_.tolist(),
+            "heads": {
+                n: {
+                    "coef": self.W_[:, i].tolist(),
+                    "intercept": float(self.b_[i]),
+                    "A": float(self.A_[i]),
+                    "B": float(self.B_[i]),
+                }
+                for i, n in enumerate(self.names_)
+            },
         }
 
     @classmethod
     def from_json(cls, d: dict[str, Any], mode: str) -> HeadSet:
         names = tuple(d["feature_names"])
         if names != FEATURE_NAMES[mode]:
-            raise ModelError(f"detector model's {mode} features do not match this code; "
-                             "retrain with `tgg train detector`")
+            raise ModelError(
+                f"detector model's {mode} features do not match this code; "
+                "retrain with `tgg train detector`"
+            )
         heads = d["heads"]
         needed = [f"{g}:{v}" for g, vals in HEAD_GROUPS.items() for v in vals]
         missing = [h for h in needed if h not in heads]
@@ -97,10 +110,16 @@ class HeadSet:
         W = np.array([heads[h]["coef"] for h in needed], np.float64).T
         if W.shape[0] != len(names):
             raise ModelError("detector model's weights do not match its feature list")
-        return cls(names, np.asarray(d["mean"], float), np.asarray(d["scale"], float), needed, W,
-                   np.array([heads[h]["intercept"] for h in needed], float),
-                   np.array([heads[h]["A"] for h in needed], float),
-                   np.array([heads[h]["B"] for h in needed], float))
+        return cls(
+            names,
+            np.asarray(d["mean"], float),
+            np.asarray(d["scale"], float),
+            needed,
+            W,
+            np.array([heads[h]["intercept"] for h in needed], float),
+            np.array([heads[h]["A"] for h in needed], float),
+            np.array([heads[h]["B"] for h in needed], float),
+        )
 
 
 class Detector:
@@ -121,10 +140,17 @@ class Detector:
         one; ``False`` turns it off).
     """
 
-    def __init__(self, heads: dict[str, HeadSet], centre_model: CentreModel | None = None,
-                 min_score: float = 0.5, nms_iou: float = 0.45, containment: float = 0.7,
-                 search: WindowSearch | None = None, info: dict[str, Any] | None = None,
-                 stack: StackTest | bool | None = None):
+    def __init__(
+        self,
+        heads: dict[str, HeadSet],
+        centre_model: CentreModel | None = None,
+        min_score: float = 0.5,
+        nms_iou: float = 0.45,
+        containment: float = 0.7,
+        search: WindowSearch | None = None,
+        info: dict[str, Any] | None = None,
+        stack: StackTest | bool | None = None,
+    ):
         if set(heads) != set(FEATURE_NAMES):
             raise ModelError(f"detector needs heads for modes {sorted(FEATURE_NAMES)}")
         self.heads = heads
@@ -152,28 +178,38 @@ class Detector:
         if not isinstance(d, dict) or d.get("format") != MODEL_FORMAT:
             raise ModelError(f"{p} is not a tgg detector model")
         if d.get("version") != MODEL_VERSION:
-            raise ModelError(f"{p} has model version {d.get('version')}, this code reads "
-                             f"{MODEL_VERSION}; retrain with `tgg train detector`")
+            raise ModelError(
+                f"{p} has model version {d.get('version')}, this code reads "
+                f"{MODEL_VERSION}; retrain with `tgg train detector`"
+            )
         try:
             heads = {m: HeadSet.from_json(d["modes"][m], m) for m in FEATURE_NAMES}
         except (KeyError, TypeError, ValueError) as e:
             raise ModelError(f"detector model {p} is incomplete: {e}") from None
         params = d.get("params", {})
         search = WindowSearch(min_height=float(params.get("min_height", 0.012)))
-        return cls(heads, CentreModel.from_json(d.get("centre_model", {})),
-                   min_score=float(params.get("min_score", 0.5)),
-                   nms_iou=float(params.get("nms_iou", 0.45)),
-                   containment=float(params.get("containment", 0.7)), search=search,
-                   info=d.get("training", {}))
+        return cls(
+            heads,
+            CentreModel.from_json(d.get("centre_model", {})),
+            min_score=float(params.get("min_score", 0.5)),
+            nms_iou=float(params.get("nms_iou", 0.45)),
+            containment=float(params.get("containment", 0.7)),
+            search=search,
+            info=d.get("training", {}),
+        )
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "format": MODEL_FORMAT, "version": MODEL_VERSION,
+            "format": MODEL_FORMAT,
+            "version": MODEL_VERSION,
             "modes": {m: h.to_json() for m, h in self.heads.items()},
             "centre_model": self.centre_model.to_json(),
-            "params": {"min_score": self.min_score, "nms_iou": self.nms_iou,
-                       "containment": self.containment,
-                       "min_height": self.search.min_height},
+            "params": {
+                "min_score": self.min_score,
+                "nms_iou": self.nms_iou,
+                "containment": self.containment,
+                "min_height": self.search.min_height,
+            },
             "training": self.info,
         }
 
@@ -182,8 +218,13 @@ class Detector:
         return write_json_atomic(path, self.to_json(), indent=1)
 
     # ------------------------------------------------------------------ detection
-    def detect(self, color_rgb: np.ndarray, depth_mm: np.ndarray | None,
-               intrinsics: Intrinsics, world_from_camera: np.ndarray | None) -> list[Detection]:
+    def detect(
+        self,
+        color_rgb: np.ndarray,
+        depth_mm: np.ndarray | None,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray | None,
+    ) -> list[Detection]:
         """Detect objects and the hand in one frame.
 
         color_rgb : array, shape (H, W, 3), uint8 RGB.
@@ -220,9 +261,15 @@ class Detector:
         crop = fs.crop_boxes(fs.boxes) if len(fs.boxes) else fs.boxes
         if fs.mode == "rgbd" and fs.height is not None and self.stack is not None:
             stacked = self._stacked_test(fs, crop)
-        keep = non_max_suppression(fs.boxes.astype(float), obj, self.nms_iou, self.min_score,
-                                   labels=label, containment=self.containment,
-                                   nested_ok=stacked)
+        keep = non_max_suppression(
+            fs.boxes.astype(float),
+            obj,
+            self.nms_iou,
+            self.min_score,
+            labels=label,
+            containment=self.containment,
+            nested_ok=stacked,
+        )
         if len(keep) == 0:
             return []
         layers = None
@@ -241,21 +288,36 @@ class Detector:
         out: list[Detection] = []
         vbs = [None] * len(keep)
         if fs.mode == "rgbd" and fs.plane is not None:
-            vbs = visible_boxes(crop[keep], fs.fg, fs.z_m, fs.plane, fs.intrinsics, T,
-                                table_z=table_height(fs.plane, T), height=fs.height,
-                                layers=layers)
+            vbs = visible_boxes(
+                crop[keep],
+                fs.fg,
+                fs.z_m,
+                fs.plane,
+                fs.intrinsics,
+                T,
+                table_z=table_height(fs.plane, T),
+                height=fs.height,
+                layers=layers,
+            )
         for n_kept, (i, vb) in enumerate(zip(keep.tolist(), vbs, strict=True)):
-            dist = {g: dict(zip(HEAD_GROUPS[g], dists[g][n_kept], strict=True))
-                    for g in PROPERTY_GROUPS}
+            dist = {
+                g: dict(zip(HEAD_GROUPS[g], dists[g][n_kept], strict=True)) for g in PROPERTY_GROUPS
+            }
             if vb is not None:
                 centre, extent = self.centre_model.apply(vb, DETECTOR_CLASSES[cls_of[n_kept]])
             else:
                 centre, extent = locate_without_depth(crop[i], fs.intrinsics, T, fs.plane)
-            out.append(Detection(
-                box=tuple(map(float, fs.boxes[i].tolist())), cls=dist["class"],
-                colour=dist["colour"], size=dist["size"],
-                centre=tuple(np.asarray(centre, float).tolist()),
-                extent=tuple(np.maximum(extent, 0.0).tolist()), score=float(obj[i])))
+            out.append(
+                Detection(
+                    box=tuple(map(float, fs.boxes[i].tolist())),
+                    cls=dist["class"],
+                    colour=dist["colour"],
+                    size=dist["size"],
+                    centre=tuple(np.asarray(centre, float).tolist()),
+                    extent=tuple(np.maximum(extent, 0.0).tolist()),
+                    score=float(obj[i]),
+                )
+            )
         return out
 
     def _head_index(self, mode: str) -> dict[str, np.ndarray]:
@@ -263,8 +325,9 @@ class Detector:
         key = (mode, id(self.heads[mode]))
         if key not in self._head_index_cache:
             col = {n: i for i, n in enumerate(self.heads[mode].names_)}
-            self._head_index_cache[key] = {g: np.array([col[f"{g}:{v}"] for v in vals])
-                                      for g, vals in HEAD_GROUPS.items()}
+            self._head_index_cache[key] = {
+                g: np.array([col[f"{g}:{v}"] for v in vals]) for g, vals in HEAD_GROUPS.items()
+            }
         return self._head_index_cache[key]
 
     def _stacked_test(self, fs: FrameSearch, crop: np.ndarray):

@@ -50,12 +50,14 @@ class DetectionScore:
     per_class_misses: dict[str, int] = field(default_factory=dict)
     per_class_objects: dict[str, int] = field(default_factory=dict)
     confusion: dict[str, dict[str, int]] = field(default_factory=dict)
-    n_called: dict[str, int] = field(default_factory=dict)     # detections by argmax class
+    n_called: dict[str, int] = field(default_factory=dict)  # detections by argmax class
     # stacked objects: role ("upper", "support") -> [n, hits, class ok, colour ok]
     stack_counts: dict[str, list[int]] = field(
-        default_factory=lambda: {"upper": [0, 0, 0, 0], "support": [0, 0, 0, 0]})
+        default_factory=lambda: {"upper": [0, 0, 0, 0], "support": [0, 0, 0, 0]}
+    )
     stack_errors: dict[str, list[float]] = field(
-        default_factory=lambda: {"upper": [], "support": []})
+        default_factory=lambda: {"upper": [], "support": []}
+    )
     n_stacks: int = 0
     n_stacks_both: int = 0
 
@@ -129,8 +131,7 @@ class DetectionScore:
             c[1] += 1
             c[2] += max(d.cls, key=d.cls.get) == o.cls
             c[3] += max(d.colour, key=d.colour.get) == o.colour
-            self.stack_errors[role].append(float(np.linalg.norm(np.subtract(d.centre,
-                                                                            o.centre))))
+            self.stack_errors[role].append(float(np.linalg.norm(np.subtract(d.centre, o.centre))))
 
     def stack_figures(self) -> dict[str, dict[str, float]]:
         """Figures of stacked objects: per role ``upper`` / ``support``, recall, class and
@@ -139,15 +140,17 @@ class DetectionScore:
         out: dict[str, dict[str, float]] = {}
         for role, (n, hit, cls_ok, col_ok) in self.stack_counts.items():
             err = self.stack_errors[role]
-            out[role] = {"n_objects": n,
-                         "recall": hit / n if n else float("nan"),
-                         "class_accuracy": cls_ok / hit if hit else float("nan"),
-                         "colour_accuracy": col_ok / hit if hit else float("nan"),
-                         "centre_error_cm": 100.0 * float(np.median(err)) if err
-                         else float("nan")}
-        out["both"] = {"n_stacks": self.n_stacks,
-                       "recall": self.n_stacks_both / self.n_stacks if self.n_stacks
-                       else float("nan")}
+            out[role] = {
+                "n_objects": n,
+                "recall": hit / n if n else float("nan"),
+                "class_accuracy": cls_ok / hit if hit else float("nan"),
+                "colour_accuracy": col_ok / hit if hit else float("nan"),
+                "centre_error_cm": 100.0 * float(np.median(err)) if err else float("nan"),
+            }
+        out["both"] = {
+            "n_stacks": self.n_stacks,
+            "recall": self.n_stacks_both / self.n_stacks if self.n_stacks else float("nan"),
+        }
         return out
 
     def class_figures(self, cls: str) -> dict[str, float]:
@@ -155,10 +158,12 @@ class DetectionScore:
         n = self.per_class_objects.get(cls, 0)
         row = self.confusion.get(cls, {})
         matched = sum(row.values())
-        return {"n_objects": n,
-                "recall": (n - self.per_class_misses.get(cls, 0)) / n if n else float("nan"),
-                "class_accuracy": row.get(cls, 0) / matched if matched else float("nan"),
-                "confusion": dict(sorted(row.items()))}
+        return {
+            "n_objects": n,
+            "recall": (n - self.per_class_misses.get(cls, 0)) / n if n else float("nan"),
+            "class_accuracy": row.get(cls, 0) / matched if matched else float("nan"),
+            "confusion": dict(sorted(row.items())),
+        }
 
     def figures(self) -> dict[str, float]:
         hits = max(self.n_hits, 1)
@@ -169,7 +174,8 @@ class DetectionScore:
             "colour_accuracy": self.n_colour_ok / hits,
             "size_accuracy": self.n_size_ok / hits,
             "centre_error_cm": 100.0 * float(np.median(self.centre_errors))
-            if self.centre_errors else float("nan"),
+            if self.centre_errors
+            else float("nan"),
             "hand_recall": self.n_hand_found / max(self.n_hand_frames, 1),
             "n_objects": self.n_objects,
             "n_hand_frames": self.n_hand_frames,

@@ -37,14 +37,32 @@ N_HIST = N_HUE * 2 + 3
 _GRID = 3
 
 HIST_NAMES = tuple(f"hist{i}" for i in range(N_HIST))
-RGBD_NAMES = HIST_NAMES + (
-    "fill", "spill", "log_aspect", "width_m", "height_m", "mean_h", "std_h", "top_h",
-    "std_z", "std_x", "log_width_m", "log_top_h",
-) + tuple(f"occ{i}" for i in range(_GRID * _GRID)) + tuple(
-    f"prof{i}" for i in range(_GRID * _GRID)) + ("lid_v", "mean_v", "lid_side_v")
-LID_NAMES = ("lid_v", "mean_v", "lid_side_v")   # the lid cues (rgbd only; see module doc)
-RGB_NAMES = HIST_NAMES + ("fill", "spill", "log_aspect", "rel_w", "rel_h") + tuple(
-    f"occ{i}" for i in range(_GRID * _GRID))
+RGBD_NAMES = (
+    HIST_NAMES
+    + (
+        "fill",
+        "spill",
+        "log_aspect",
+        "width_m",
+        "height_m",
+        "mean_h",
+        "std_h",
+        "top_h",
+        "std_z",
+        "std_x",
+        "log_width_m",
+        "log_top_h",
+    )
+    + tuple(f"occ{i}" for i in range(_GRID * _GRID))
+    + tuple(f"prof{i}" for i in range(_GRID * _GRID))
+    + ("lid_v", "mean_v", "lid_side_v")
+)
+LID_NAMES = ("lid_v", "mean_v", "lid_side_v")  # the lid cues (rgbd only; see module doc)
+RGB_NAMES = (
+    HIST_NAMES
+    + ("fill", "spill", "log_aspect", "rel_w", "rel_h")
+    + tuple(f"occ{i}" for i in range(_GRID * _GRID))
+)
 
 
 _HUE_BIN = (((np.arange(180) + 5) % 180) * N_HUE // 180).astype(np.uint8)  # hue -> hue bin
@@ -66,8 +84,8 @@ def pixel_bins(hsv: np.ndarray) -> np.ndarray:
     # needed; results written into two reused buffers (fresh arrays are cold in cache)
     chroma = cv2.LUT(h, _LUT_H2)
     t = cv2.threshold(s, SAT_SPLIT - 1, 1, cv2.THRESH_BINARY)[1]
-    cv2.add(chroma, t, dst=chroma)                                 # hue bin * 2 + high
-    achrom = cv2.compare(s, ACHROMATIC_SAT, cv2.CMP_LT)            # 0 / 255
+    cv2.add(chroma, t, dst=chroma)  # hue bin * 2 + high
+    achrom = cv2.compare(s, ACHROMATIC_SAT, cv2.CMP_LT)  # 0 / 255
     cv2.bitwise_or(achrom, cv2.compare(v, _DARK_V, cv2.CMP_LT, dst=t), dst=achrom)
     cv2.bitwise_and(chroma, cv2.bitwise_not(achrom, dst=t), dst=chroma)
     cv2.bitwise_and(cv2.LUT(v, _LUT_V_BIN, dst=t), achrom, dst=t)
@@ -93,23 +111,29 @@ class FrameFeatures:
     Build with :meth:`build`; ``features(boxes)`` gives the matrix.
     """
 
-    bins: np.ndarray          # (H, W) uint8 histogram bin, 255 = background
+    bins: np.ndarray  # (H, W) uint8 histogram bin, 255 = background
     integs: tuple[np.ndarray, ...]  # per moment channel (fg, h, h^2, z, z^2, x, x^2, v;
-                                    # fg only without depth): (H+1, W+1) integral (int32
-                                    # for the fg count and the value v, else float32)
+    # fg only without depth): (H+1, W+1) integral (int32
+    # for the fg count and the value v, else float32)
     shape: tuple[int, int]
     fx: float
     fy: float
     has_depth: bool
-    image_shape: tuple[int, int]   # the full image's (H, W) (the arrays may be a crop)
-    z_ref: float = 0.0             # the z and x channels hold z - z_ref, x - x_ref [m]
+    image_shape: tuple[int, int]  # the full image's (H, W) (the arrays may be a crop)
+    z_ref: float = 0.0  # the z and x channels hold z - z_ref, x - x_ref [m]
     x_ref: float = 0.0
 
     @classmethod
-    def build(cls, hsv: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
-              height: np.ndarray | None, intrinsics: Intrinsics,
-              image_shape: tuple[int, int] | None = None,
-              bins: np.ndarray | None = None) -> FrameFeatures:
+    def build(
+        cls,
+        hsv: np.ndarray,
+        fg: np.ndarray,
+        z_m: np.ndarray | None,
+        height: np.ndarray | None,
+        intrinsics: Intrinsics,
+        image_shape: tuple[int, int] | None = None,
+        bins: np.ndarray | None = None,
+    ) -> FrameFeatures:
         """hsv (H, W, 3) uint8; fg (H, W) bool; z_m, height (H, W) float32 [m] or None
         (finite everywhere: 0 depth for no reading).
 
@@ -129,15 +153,16 @@ class FrameFeatures:
             # small; depth and lateral position are taken relative to their frame means
             # (z_ref, x_ref), so that the window variances do not cancel out
             # few, reused temporaries: fresh full-crop arrays are cold in the cache
-            x_ray = ((np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx))
-                     / np.float32(intrinsics.fx))
+            x_ray = (np.arange(W, dtype=np.float32) - np.float32(intrinsics.cx)) / np.float32(
+                intrinsics.fx
+            )
             z_ref = float(cv2.mean(z_m, mask=fg8)[0])
             xx = z_m * x_ray[None, :]
             x_ref = float(cv2.mean(xx, mask=fg8)[0])
-            c = cv2.bitwise_and(height, height, mask=fg8)     # 0 off the foreground
+            c = cv2.bitwise_and(height, height, mask=fg8)  # 0 off the foreground
             sq = np.empty_like(c)
             for i in range(3):
-                if i == 1:      # masked writes into c leave its zeros off the foreground
+                if i == 1:  # masked writes into c leave its zeros off the foreground
                     cv2.subtract(z_m, z_ref, dst=c, mask=fg8, dtype=cv2.CV_32F)
                 elif i == 2:
                     cv2.subtract(xx, x_ref, dst=c, mask=fg8, dtype=cv2.CV_32F)
@@ -147,9 +172,17 @@ class FrameFeatures:
             v = cv2.extractChannel(np.ascontiguousarray(hsv), 2)
             integs.append(cv2.integral(cv2.bitwise_and(v, v, mask=fg8)))
         integs = tuple(integs)
-        return cls(hist_bins(hsv, fg, bins), integs, (H, W), float(intrinsics.fx),
-                   float(intrinsics.fy), z_m is not None,
-                   image_shape if image_shape is not None else (H, W), z_ref, x_ref)
+        return cls(
+            hist_bins(hsv, fg, bins),
+            integs,
+            (H, W),
+            float(intrinsics.fx),
+            float(intrinsics.fy),
+            z_m is not None,
+            image_shape if image_shape is not None else (H, W),
+            z_ref,
+            x_ref,
+        )
 
     @property
     def bins_capped(self) -> np.ndarray:
@@ -196,9 +229,11 @@ class FrameFeatures:
         gx[:, _GRID], gy[:, _GRID] = x1, y1
         xs, ys = gx[:, :_GRID], gy[:, :_GRID]
         xe, ye = np.maximum(gx[:, 1:], xs + 1), np.maximum(gy[:, 1:], ys + 1)
-        cell = (n, _GRID, _GRID)                        # window, row, column
-        cx0, cy0, cx1, cy1 = (np.broadcast_to(a, cell).ravel() for a in (
-            xs[:, None, :], ys[:, :, None], xe[:, None, :], ye[:, :, None]))
+        cell = (n, _GRID, _GRID)  # window, row, column
+        cx0, cy0, cx1, cy1 = (
+            np.broadcast_to(a, cell).ravel()
+            for a in (xs[:, None, :], ys[:, :, None], xe[:, None, :], ye[:, :, None])
+        )
         # foreground just outside the window: the window should hold the whole object
         # (np.minimum / np.maximum: np.clip's values at a fraction of its overhead)
         mx = np.ceil(w * 0.25).astype(np.int64)
@@ -206,17 +241,17 @@ class FrameFeatures:
         ex0, ey0 = np.maximum(x0 - mx, 0), np.maximum(y0 - my, 0)
         ex1, ey1 = np.minimum(x1 + mx, W), np.minimum(y1 + my, H)
         rects = [[x0, cx0, ex0], [y0, cy0, ey0], [x1, cx1, ex1], [y1, cy1, ey1]]
-        a = 0                                           # where the windows start
+        a = 0  # where the windows start
         if self.has_depth:
             # lid cues: the top-centre cell (rows [y0, y0 + h/3), columns
             # [x0 + w/4, x1 - w/4)) and the lower half of each window
             qx = (w // 4).astype(np.int64)
             lx0, lx1 = x0 + qx, np.minimum(np.maximum(x1 - qx, x0 + qx + 1), W)
             ly1 = np.minimum(y0 + np.maximum((h // 3).astype(np.int64), 1), H)
-            sy0 = np.minimum(np.maximum(y0 + (h // 2).astype(np.int64), 0),
-                             np.maximum(y1 - 1, 0))
-            for r, (lid, side) in zip(rects, ((lx0, x0), (y0, sy0), (lx1, x1), (ly1, y1)),
-                                      strict=True):
+            sy0 = np.minimum(np.maximum(y0 + (h // 2).astype(np.int64), 0), np.maximum(y1 - 1, 0))
+            for r, (lid, side) in zip(
+                rects, ((lx0, x0), (y0, sy0), (lx1, x1), (ly1, y1)), strict=True
+            ):
                 r[:0] = [lid, side]
             a = 2 * n
         idx = self._corners(*(np.concatenate(r) for r in rects))
@@ -226,10 +261,11 @@ class FrameFeatures:
         safe = np.maximum(cnt, 1.0)
         hist = np.sqrt(hist / safe[:, None])
         fill = cnt / (w * h)
-        spill = np.minimum(np.maximum((count[a + 10 * n:] - cnt) / safe, 0), 3)
+        spill = np.minimum(np.maximum((count[a + 10 * n :] - cnt) / safe, 0), 3)
         log_aspect = np.log(w / h)
-        area = np.maximum(np.diff(gy, axis=1)[:, :, None] * np.diff(gx, axis=1)[:, None, :],
-                          1).reshape(n, -1)
+        area = np.maximum(
+            np.diff(gy, axis=1)[:, :, None] * np.diff(gx, axis=1)[:, None, :], 1
+        ).reshape(n, -1)
         cells = count[c_cells].reshape(n, -1)
         occ = cells / area
         if not self.has_depth:
@@ -237,38 +273,64 @@ class FrameFeatures:
             return np.column_stack([hist, fill, spill, log_aspect, w / IW, h / IH, occ])
         # the height channel over windows and cells; the others over the windows; the
         # value channel over the lid rectangles and the windows
-        hs = self._corner_sums(idx[:, a:a + 10 * n], 1).astype(np.float64)
-        S = [hs[:n]] + [self._corner_sums(idx[:, c_win], c).astype(np.float64)
-                        for c in range(2, 7)]
-        vs = self._corner_sums(idx[:, :3 * n], 7).astype(np.float64)
+        hs = self._corner_sums(idx[:, a : a + 10 * n], 1).astype(np.float64)
+        S = [hs[:n]] + [self._corner_sums(idx[:, c_win], c).astype(np.float64) for c in range(2, 7)]
+        vs = self._corner_sums(idx[:, : 3 * n], 7).astype(np.float64)
         prof_sum = np.where(cells > 0, hs[n:].reshape(n, -1) / np.maximum(cells, 1), 0)
         mean_h = S[0] / safe
-        std_h = np.sqrt(np.maximum(S[1] / safe - mean_h ** 2, 0))
+        std_h = np.sqrt(np.maximum(S[1] / safe - mean_h**2, 0))
         mean_dz = S[2] / safe
-        std_z = np.sqrt(np.maximum(S[3] / safe - mean_dz ** 2, 0))
+        std_z = np.sqrt(np.maximum(S[3] / safe - mean_dz**2, 0))
         mean_z = mean_dz + self.z_ref
         mean_dx = S[4] / safe
-        std_x = np.sqrt(np.maximum(S[5] / safe - mean_dx ** 2, 0))
+        std_x = np.sqrt(np.maximum(S[5] / safe - mean_dx**2, 0))
         width_m = w * mean_z / self.fx
         height_m = h * mean_z / self.fy
         top_h = mean_h + 1.7 * std_h
         prof = np.minimum(np.maximum(prof_sum / np.maximum(top_h, 0.005)[:, None], 0), 2)
         # lid cues: mean value (HSV V / 255) of the foreground in the top-centre cell and
         # in the lower half
-        mean_v = vs[2 * n:] / (255.0 * safe)
-        lid_n, side_n = count[:n], count[n:2 * n]
+        mean_v = vs[2 * n :] / (255.0 * safe)
+        lid_n, side_n = count[:n], count[n : 2 * n]
         lid_v = np.where(lid_n > 0, vs[:n] / (255.0 * np.maximum(lid_n, 1)), mean_v)
-        side_v = np.where(side_n > 0, vs[n:2 * n] / (255.0 * np.maximum(side_n, 1)), mean_v)
+        side_v = np.where(side_n > 0, vs[n : 2 * n] / (255.0 * np.maximum(side_n, 1)), mean_v)
         lid_side_v = np.log((lid_v + 0.02) / (side_v + 0.02))
         empty = cnt < 1
-        for arr in (mean_h, std_h, top_h, std_z, std_x, width_m, height_m, mean_v, lid_v,
-                    lid_side_v):
+        for arr in (
+            mean_h,
+            std_h,
+            top_h,
+            std_z,
+            std_x,
+            width_m,
+            height_m,
+            mean_v,
+            lid_v,
+            lid_side_v,
+        ):
             arr[empty] = 0
-        return np.column_stack([
-            hist, fill, spill, log_aspect, width_m, height_m, mean_h, std_h, top_h, std_z,
-            std_x, np.log(np.maximum(width_m, 0.005)), np.log(np.maximum(top_h, 0.005)),
-            occ, prof, lid_v, mean_v, lid_side_v,
-        ])
+        return np.column_stack(
+            [
+                hist,
+                fill,
+                spill,
+                log_aspect,
+                width_m,
+                height_m,
+                mean_h,
+                std_h,
+                top_h,
+                std_z,
+                std_x,
+                np.log(np.maximum(width_m, 0.005)),
+                np.log(np.maximum(top_h, 0.005)),
+                occ,
+                prof,
+                lid_v,
+                mean_v,
+                lid_side_v,
+            ]
+        )
 
     def _histograms(self, x0, y0, x1, y1) -> np.ndarray:
         """Colour histogram counts of the foreground pixels of each window, shape (n, N_HIST).
@@ -282,11 +344,14 @@ class FrameFeatures:
         n = len(x0)
         n_bins = (N_HIST + 1) * n
         bins = self.bins_capped
-        parts = [bins[a:b, c:d].ravel() for a, b, c, d in
-                 zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)]
-        sizes = (np.maximum(np.minimum(y1, H) - np.minimum(y0, H), 0)
-                 * np.maximum(np.minimum(x1, W) - np.minimum(x0, W), 0))
-        if n_bins >= 2 ** 16 or sizes.sum() >= 2 ** 24 or sizes.sum() == 0:
+        parts = [
+            bins[a:b, c:d].ravel()
+            for a, b, c, d in zip(y0.tolist(), y1.tolist(), x0.tolist(), x1.tolist(), strict=True)
+        ]
+        sizes = np.maximum(np.minimum(y1, H) - np.minimum(y0, H), 0) * np.maximum(
+            np.minimum(x1, W) - np.minimum(x0, W), 0
+        )
+        if n_bins >= 2**16 or sizes.sum() >= 2**24 or sizes.sum() == 0:
             flat = np.concatenate(parts).astype(np.int64)
             flat += np.repeat(np.arange(n, dtype=np.int64) * (N_HIST + 1), sizes)
             hist = np.bincount(flat, minlength=n_bins)

@@ -35,8 +35,14 @@ def pixel_rays(intrinsics: Intrinsics, shape: tuple[int, int] | None = None) -> 
     rays : array, shape (height, width, 3), float32 — (x/z, y/z, 1); read-only, cached.
     """
     h, w = shape if shape is not None else (intrinsics.height, intrinsics.width)
-    return _rays(float(intrinsics.fx), float(intrinsics.fy), float(intrinsics.cx),
-                 float(intrinsics.cy), int(w), int(h))
+    return _rays(
+        float(intrinsics.fx),
+        float(intrinsics.fy),
+        float(intrinsics.cx),
+        float(intrinsics.cy),
+        int(w),
+        int(h),
+    )
 
 
 def scaled_intrinsics(intrinsics: Intrinsics, width: int, height: int) -> Intrinsics:
@@ -46,8 +52,14 @@ def scaled_intrinsics(intrinsics: Intrinsics, width: int, height: int) -> Intrin
     if intrinsics.width <= 0 or intrinsics.height <= 0:
         raise InputError("intrinsics have no image size")
     sx, sy = width / intrinsics.width, height / intrinsics.height
-    return Intrinsics(intrinsics.fx * sx, intrinsics.fy * sy, (intrinsics.cx + 0.5) * sx - 0.5,
-                      (intrinsics.cy + 0.5) * sy - 0.5, int(width), int(height))
+    return Intrinsics(
+        intrinsics.fx * sx,
+        intrinsics.fy * sy,
+        (intrinsics.cx + 0.5) * sx - 0.5,
+        (intrinsics.cy + 0.5) * sy - 0.5,
+        int(width),
+        int(height),
+    )
 
 
 def depth_to_metres(depth_mm: np.ndarray) -> np.ndarray:
@@ -60,8 +72,9 @@ def depth_to_metres(depth_mm: np.ndarray) -> np.ndarray:
     return z
 
 
-def back_project(us: np.ndarray, vs: np.ndarray, z_m: np.ndarray,
-                 intrinsics: Intrinsics) -> np.ndarray:
+def back_project(
+    us: np.ndarray, vs: np.ndarray, z_m: np.ndarray, intrinsics: Intrinsics
+) -> np.ndarray:
     """Pixels with depth -> camera-frame points.
 
     us, vs, z_m : arrays, shape (n,) — column, row, depth [m].
@@ -80,8 +93,13 @@ def transform(T: np.ndarray, points: np.ndarray) -> np.ndarray:
 def project(points_cam: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
     """Camera-frame points (n, 3) -> pixel coordinates (n, 2) (u, v)."""
     z = points_cam[:, 2]
-    return np.stack([points_cam[:, 0] / z * intrinsics.fx + intrinsics.cx,
-                     points_cam[:, 1] / z * intrinsics.fy + intrinsics.cy], axis=-1)
+    return np.stack(
+        [
+            points_cam[:, 0] / z * intrinsics.fx + intrinsics.cx,
+            points_cam[:, 1] / z * intrinsics.fy + intrinsics.cy,
+        ],
+        axis=-1,
+    )
 
 
 _EYE3 = np.eye(3)

@@ -42,12 +42,20 @@ class Hand:
 class HandFinder:
     """Finds the person's hand (module doc); lengths in metres, angles in degrees."""
 
-    def __init__(self, min_height: float = 0.03, max_height: float = 0.8,
-                 min_outside: float = 0.15, min_inside: float = 0.1, min_skin: float = 0.25,
-                 min_hand: float = 0.04, max_hand: float = 0.3,
-                 skin_hue: tuple[float, float] = (20.0, 80.0),
-                 skin_chroma: tuple[float, float] = (10.0, 45.0), skin_lightness: float = 35.0,
-                 min_pixels: int = 30):
+    def __init__(
+        self,
+        min_height: float = 0.03,
+        max_height: float = 0.8,
+        min_outside: float = 0.15,
+        min_inside: float = 0.1,
+        min_skin: float = 0.25,
+        min_hand: float = 0.04,
+        max_hand: float = 0.3,
+        skin_hue: tuple[float, float] = (20.0, 80.0),
+        skin_chroma: tuple[float, float] = (10.0, 45.0),
+        skin_lightness: float = 35.0,
+        min_pixels: int = 30,
+    ):
         self.min_height = min_height
         self.max_height = max_height
         self.min_outside = min_outside
@@ -65,11 +73,23 @@ class HandFinder:
         L, a, b = lab[..., 0], lab[..., 1], lab[..., 2]
         C = np.hypot(a, b)
         h = np.degrees(np.arctan2(b, a)) % 360.0
-        return ((h >= self.skin_hue[0]) & (h <= self.skin_hue[1]) & (C >= self.skin_chroma[0])
-                & (C <= self.skin_chroma[1]) & (L >= self.skin_lightness))
+        return (
+            (h >= self.skin_hue[0])
+            & (h <= self.skin_hue[1])
+            & (C >= self.skin_chroma[0])
+            & (C <= self.skin_chroma[1])
+            & (L >= self.skin_lightness)
+        )
 
-    def find(self, points: np.ndarray, height: np.ndarray, lab: np.ndarray, table: Table,
-             fx: float, feet: np.ndarray | None = None) -> list[Hand]:
+    def find(
+        self,
+        points: np.ndarray,
+        height: np.ndarray,
+        lab: np.ndarray,
+        table: Table,
+        fx: float,
+        feet: np.ndarray | None = None,
+    ) -> list[Hand]:
         """The hands in one work image.
 
         points : array, shape (h, w, 3) camera frame; height : array, shape (h, w) [m];

@@ -29,19 +29,19 @@ from tgg_cli.perception.stacking import FULL, Layer
 from tgg_cli.recording.types import DETECTOR_CLASSES
 from tgg_cli.scene import Intrinsics
 
-ON_TABLE_TOLERANCE = 0.035   # lowest visible point this close to the table: stands on it [m]
+ON_TABLE_TOLERANCE = 0.035  # lowest visible point this close to the table: stands on it [m]
 
 
 @dataclass
 class VisibleBox:
     """Robust extent of an object's visible points, in the view-aligned world frame."""
 
-    lo: np.ndarray          # (3,) forward, lateral, up minima [m]
-    hi: np.ndarray          # (3,) maxima [m]
-    forward: np.ndarray     # (3,) world unit vector (horizontal viewing direction)
-    lateral: np.ndarray     # (3,) world unit vector (up x forward: to the camera's left)
-    table_z: float          # world height of what the object stands on (the table, or
-                            # the top face of the object under it) [m]
+    lo: np.ndarray  # (3,) forward, lateral, up minima [m]
+    hi: np.ndarray  # (3,) maxima [m]
+    forward: np.ndarray  # (3,) world unit vector (horizontal viewing direction)
+    lateral: np.ndarray  # (3,) world unit vector (up x forward: to the camera's left)
+    table_z: float  # world height of what the object stands on (the table, or
+    # the top face of the object under it) [m]
     n_points: int
 
 
@@ -55,9 +55,11 @@ class CentreModel:
     """
 
     centre_k_: dict[str, list[float]] = field(
-        default_factory=lambda: {c: [0.0, 0.0, 0.0] for c in DETECTOR_CLASSES})
+        default_factory=lambda: {c: [0.0, 0.0, 0.0] for c in DETECTOR_CLASSES}
+    )
     extent_s_: dict[str, list[float]] = field(
-        default_factory=lambda: {c: [1.0, 1.0, 1.0] for c in DETECTOR_CLASSES})
+        default_factory=lambda: {c: [1.0, 1.0, 1.0] for c in DETECTOR_CLASSES}
+    )
 
     def to_json(self) -> dict:
         return {"centre_k": self.centre_k_, "extent_s": self.extent_s_}
@@ -69,8 +71,14 @@ class CentreModel:
         m.extent_s_.update({k: [float(x) for x in v] for k, v in d.get("extent_s", {}).items()})
         return m
 
-    def fit(self, boxes: list[VisibleBox], classes: list[str], centres: np.ndarray,
-            extents: np.ndarray, min_examples: int = 10) -> CentreModel:
+    def fit(
+        self,
+        boxes: list[VisibleBox],
+        classes: list[str],
+        centres: np.ndarray,
+        extents: np.ndarray,
+        min_examples: int = 10,
+    ) -> CentreModel:
         """Least-squares fit per class.
 
         centres, extents : arrays, shape (n, 3), world frame, ground truth.
@@ -90,13 +98,13 @@ class CentreModel:
                 res.append(true_c - mid)
                 wid.append(vb.hi[1] - vb.lo[1])
                 ext_v.append(vb.hi - vb.lo)
-                true_e = np.abs(basis[:2, :2]) @ extents[i][:2]   # rotate footprint extent
+                true_e = np.abs(basis[:2, :2]) @ extents[i][:2]  # rotate footprint extent
                 ext_t.append([true_e[0], true_e[1], extents[i][2]])
             res, wid = np.asarray(res), np.maximum(np.asarray(wid), 1e-3)
             ext_v, ext_t = np.maximum(np.asarray(ext_v), 1e-3), np.asarray(ext_t)
             # k = argmin sum (res - k w)^2 per axis; s = argmin sum (t - s v)^2 per axis
-            k = (res * wid[:, None]).sum(0) / (wid ** 2).sum()
-            s = (ext_t * ext_v).sum(0) / (ext_v ** 2).sum(0)
+            k = (res * wid[:, None]).sum(0) / (wid**2).sum()
+            s = (ext_t * ext_v).sum(0) / (ext_v**2).sum(0)
             self.centre_k_[c] = [float(k[0]), float(k[1]), 0.0]
             self.extent_s_[c] = [float(s[0]), float(s[1]), float(s[2])]
         return self
@@ -119,8 +127,9 @@ class CentreModel:
         e2 = (hi2 - lo2) * (1.0 if lo2 == vb.table_z else s2)
         f0, f1, f2 = vb.forward.tolist()
         l0, l1, l2 = vb.lateral.tolist()
-        centre = np.array([c0 * f0 + c1 * l0 + 0.0, c0 * f1 + c1 * l1 + 0.0,
-                           c0 * f2 + c1 * l2 + c2])
+        centre = np.array(
+            [c0 * f0 + c1 * l0 + 0.0, c0 * f1 + c1 * l1 + 0.0, c0 * f2 + c1 * l2 + c2]
+        )
         # extent along world axes of the view-aligned box
         fx, fy = abs(f0), abs(f1)
         return centre, np.array([e0 * fx + e1 * fy, e0 * fy + e1 * fx, e2])
@@ -134,7 +143,7 @@ def view_axes(world_from_camera: np.ndarray, point: np.ndarray) -> tuple[np.ndar
     if n < 1e-6:
         fx, fy, n = 1.0, 0.0, 1.0
     fx, fy = fx / n, fy / n
-    return np.array([fx, fy, 0.0]), np.array([-fy, fx, 0.0])     # lateral = up x forward
+    return np.array([fx, fy, 0.0]), np.array([-fy, fx, 0.0])  # lateral = up x forward
 
 
 def table_height(plane: TablePlane, world_from_camera: np.ndarray) -> float:
@@ -143,11 +152,18 @@ def table_height(plane: TablePlane, world_from_camera: np.ndarray) -> float:
     return float(transform(world_from_camera, p0[None])[0, 2])
 
 
-def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePlane,
-                intrinsics: Intrinsics, world_from_camera: np.ndarray,
-                cluster: float = 0.05, table_z: float | None = None,
-                height: np.ndarray | None = None, layer: Layer | None = None
-                ) -> VisibleBox | None:
+def visible_box(
+    box: np.ndarray,
+    fg: np.ndarray,
+    z_m: np.ndarray,
+    plane: TablePlane,
+    intrinsics: Intrinsics,
+    world_from_camera: np.ndarray,
+    cluster: float = 0.05,
+    table_z: float | None = None,
+    height: np.ndarray | None = None,
+    layer: Layer | None = None,
+) -> VisibleBox | None:
     """The visible box of the object in a window (None when it has no depth pixels).
 
     box : (4,) x0, y0, x1, y1; fg, z_m : arrays, shape (H, W) (z_m in metres, 0 = none).
@@ -159,15 +175,32 @@ def visible_box(box: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePl
 
     One window of :func:`visible_boxes`.
     """
-    return visible_boxes(np.asarray(box)[None], fg, z_m, plane, intrinsics, world_from_camera,
-                         cluster, table_z, height, None if layer is None else [layer])[0]
+    return visible_boxes(
+        np.asarray(box)[None],
+        fg,
+        z_m,
+        plane,
+        intrinsics,
+        world_from_camera,
+        cluster,
+        table_z,
+        height,
+        None if layer is None else [layer],
+    )[0]
 
 
-def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: TablePlane,
-                  intrinsics: Intrinsics, world_from_camera: np.ndarray,
-                  cluster: float = 0.05, table_z: float | None = None,
-                  height: np.ndarray | None = None, layers: list[Layer] | None = None
-                  ) -> list[VisibleBox | None]:
+def visible_boxes(
+    boxes: np.ndarray,
+    fg: np.ndarray,
+    z_m: np.ndarray,
+    plane: TablePlane,
+    intrinsics: Intrinsics,
+    world_from_camera: np.ndarray,
+    cluster: float = 0.05,
+    table_z: float | None = None,
+    height: np.ndarray | None = None,
+    layers: list[Layer] | None = None,
+) -> list[VisibleBox | None]:
     """:func:`visible_box` of every window of a frame, boxes (n, 4) (``layers``: one per
     window, or None).
 
@@ -179,10 +212,11 @@ def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: Tab
     if table_z is None:
         table_z = table_height(plane, world_from_camera)
     out: list[VisibleBox | None] = [None] * len(boxes)
-    sel, bases = [], []            # per window with points: (index, us, vs, z), base height
+    sel, bases = [], []  # per window with points: (index, us, vs, z), base height
     for k, box in enumerate(np.asarray(boxes, np.int64).reshape(-1, 4).tolist()):
-        pts = _window_points(box, fg, z_m, height, None if layers is None else layers[k],
-                             cluster, intrinsics.fx)
+        pts = _window_points(
+            box, fg, z_m, height, None if layers is None else layers[k], cluster, intrinsics.fx
+        )
         if pts is not None:
             sel.append((k, *pts[:3]))
             bases.append(table_z + pts[3])
@@ -212,7 +246,7 @@ def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: Tab
     flat = norm < 1e-6
     f = np.where(flat, np.array([[1.0], [0.0]]), f / np.where(flat, 1.0, norm))
     fx, fy = np.repeat(f[0], counts), np.repeat(f[1], counts)
-    V = np.empty_like(P)                   # (forward, lateral, up) of every point
+    V = np.empty_like(P)  # (forward, lateral, up) of every point
     np.multiply(P[0], fx, out=V[0])
     V[0] += P[1] * fy
     np.multiply(P[1], fx, out=V[1])
@@ -221,7 +255,7 @@ def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: Tab
     # the 2 % and 98 % order statistics of each window's rows (sorting the rows is
     # several times faster than numpy's partition with two kth values)
     for s0, c in zip(starts.tolist(), counts.tolist(), strict=True):
-        V[:, s0:s0 + c].sort(axis=1)
+        V[:, s0 : s0 + c].sort(axis=1)
     k_lo = starts + (0.02 * (counts - 1)).astype(np.int64)
     k_hi = starts + np.round(0.98 * (counts - 1)).astype(np.int64)
     lo, hi = V[:, k_lo].T, V[:, k_hi].T
@@ -233,9 +267,15 @@ def visible_boxes(boxes: np.ndarray, fg: np.ndarray, z_m: np.ndarray, plane: Tab
     return out
 
 
-def _window_points(box: list[int], fg: np.ndarray, z_m: np.ndarray, height: np.ndarray | None,
-                   layer: Layer | None, cluster: float, fx: float
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | None:
+def _window_points(
+    box: list[int],
+    fg: np.ndarray,
+    z_m: np.ndarray,
+    height: np.ndarray | None,
+    layer: Layer | None,
+    cluster: float,
+    fx: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | None:
     """The pixels of one window that belong to its object: (us, vs, z, base), image
     columns, rows and depths [m] of the foreground pixels with a reading (in ``layer``
     when it holds at least 4 of them; ``base`` is then the layer's support height, else
@@ -268,9 +308,12 @@ def _window_points(box: list[int], fg: np.ndarray, z_m: np.ndarray, height: np.n
     return us + x0, vs + y0, z, base
 
 
-def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
-                         world_from_camera: np.ndarray,
-                         plane: TablePlane | None = None) -> tuple[np.ndarray, np.ndarray]:
+def locate_without_depth(
+    box: np.ndarray,
+    intrinsics: Intrinsics,
+    world_from_camera: np.ndarray,
+    plane: TablePlane | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """Centre and extent of a window assumed to stand on the table (no depth).
 
     The bottom-centre pixel's ray meets the table plane at the object's front foot.
@@ -278,8 +321,9 @@ def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
     plane = plane or scene_plane(world_from_camera)
     x0, y0, x1, y1 = (float(v) for v in box)
     n = np.asarray(plane.normal)
-    ray = np.array([((x0 + x1) / 2 - intrinsics.cx) / intrinsics.fx,
-                    (y1 - intrinsics.cy) / intrinsics.fy, 1.0])
+    ray = np.array(
+        [((x0 + x1) / 2 - intrinsics.cx) / intrinsics.fx, (y1 - intrinsics.cy) / intrinsics.fy, 1.0]
+    )
     denom = float(n @ ray)
     # n.(t ray) + d = 0  ->  t = -d / (n.ray); only rays that go down onto the table
     t = -plane.offset / denom if denom < -1e-6 else 2.0
@@ -292,4 +336,3 @@ def locate_without_depth(box: np.ndarray, intrinsics: Intrinsics,
     centre = foot + fwd * width / 2
     centre[2] = table_z + tall / 2
     return centre, np.array([width, width, tall])
-

@@ -20,10 +20,10 @@ from tgg_cli.scene import TABLE_TOP_Z, Intrinsics
 class TablePlane:
     """A plane in the camera frame: ``n . p + d = 0``, n unit, pointing up."""
 
-    normal: tuple[float, float, float]   # unit normal, camera frame
-    offset: float                        # d [m]; the camera's height above the plane
-    inlier_fraction: float = 1.0         # share of sampled depth points on the plane
-    source: str = "ransac"               # "ransac" or "scene" (the default table height)
+    normal: tuple[float, float, float]  # unit normal, camera frame
+    offset: float  # d [m]; the camera's height above the plane
+    inlier_fraction: float = 1.0  # share of sampled depth points on the plane
+    source: str = "ransac"  # "ransac" or "scene" (the default table height)
 
     def height_map(self, z_m: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
         """Height of every pixel's 3-D point above the plane.
@@ -41,8 +41,9 @@ class TablePlane:
         crop's heights are ``z * ray_dot_normal[crop] + d``."""
         return _n_dot_ray(pixel_rays(intrinsics, shape), np.asarray(self.normal, np.float32))
 
-    def depth_band_mm(self, intrinsics: Intrinsics, shape: tuple[int, int], min_height: float,
-                      max_height: float) -> tuple[np.ndarray, np.ndarray]:
+    def depth_band_mm(
+        self, intrinsics: Intrinsics, shape: tuple[int, int], min_height: float, max_height: float
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Per-pixel depth band [mm] in which a reading stands min..max_height above the plane.
 
         For a pixel whose ray meets the table (``n . ray < 0``), height decreases with
@@ -77,7 +78,7 @@ class TablePlane:
     def from_world_z(cls, z: float, world_from_camera: np.ndarray) -> TablePlane:
         """The horizontal world plane at height ``z``, expressed in the camera frame."""
         R, t = world_from_camera[:3, :3], world_from_camera[:3, 3]
-        n_cam = R.T @ np.array([0.0, 0.0, 1.0])     # world up in camera coordinates
+        n_cam = R.T @ np.array([0.0, 0.0, 1.0])  # world up in camera coordinates
         # world z of camera point p: (R p + t)_z = n_cam . p + t_z
         return cls(tuple(float(v) for v in n_cam), float(t[2] - z), 1.0, "scene")
 
@@ -111,8 +112,15 @@ class TablePlaneFitter:
     seed : random seed (the fit is deterministic for a given image).
     """
 
-    def __init__(self, n_iter: int = 200, inlier_threshold: float = 0.008, stride: int = 4,
-                 max_tilt_deg: float = 20.0, min_inlier_fraction: float = 0.2, seed: int = 0):
+    def __init__(
+        self,
+        n_iter: int = 200,
+        inlier_threshold: float = 0.008,
+        stride: int = 4,
+        max_tilt_deg: float = 20.0,
+        min_inlier_fraction: float = 0.2,
+        seed: int = 0,
+    ):
         self.n_iter = n_iter
         self.inlier_threshold = inlier_threshold
         self.stride = stride
@@ -120,8 +128,12 @@ class TablePlaneFitter:
         self.min_inlier_fraction = min_inlier_fraction
         self.seed = seed
 
-    def fit(self, depth_mm: np.ndarray, intrinsics: Intrinsics,
-            world_from_camera: np.ndarray | None = None) -> TablePlane | None:
+    def fit(
+        self,
+        depth_mm: np.ndarray,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray | None = None,
+    ) -> TablePlane | None:
         """Fit the table plane.
 
         depth_mm : array, shape (H, W), uint16 millimetres, 0 = no reading.
@@ -133,7 +145,7 @@ class TablePlaneFitter:
         ok = np.isfinite(z)
         if ok.sum() < 50:
             return None
-        P = (rays[ok] * z[ok, None]).astype(np.float64)       # (n, 3) camera frame
+        P = (rays[ok] * z[ok, None]).astype(np.float64)  # (n, 3) camera frame
         rng = np.random.default_rng(self.seed)
         n_pts = len(P)
         up_cam = None
@@ -170,7 +182,7 @@ class TablePlaneFitter:
             mu = Q.mean(axis=0)
             _, _, vt = np.linalg.svd(Q - mu, full_matrices=False)
             n = vt[-1]
-            if n @ (-mu) < 0:                   # camera (origin) on the positive side
+            if n @ (-mu) < 0:  # camera (origin) on the positive side
                 n = -n
             dd = -float(n @ mu)
         frac = float((np.abs(P @ n + dd) < self.inlier_threshold).mean())
@@ -181,12 +193,19 @@ class TablePlaneFitter:
         return TablePlane(tuple(float(v) for v in n), float(dd), frac, "ransac")
 
 
-def pose_key(intrinsics: Intrinsics, world_from_camera: np.ndarray | None,
-             shape: tuple[int, int]) -> tuple:
+def pose_key(
+    intrinsics: Intrinsics, world_from_camera: np.ndarray | None, shape: tuple[int, int]
+) -> tuple:
     """A hashable key for one fixed camera (intrinsics, image size, pose to 1 mm / 1 mrad)."""
     pose = () if world_from_camera is None else tuple(np.round(world_from_camera[:3], 3).ravel())
-    return (round(intrinsics.fx, 2), round(intrinsics.fy, 2), round(intrinsics.cx, 2),
-            round(intrinsics.cy, 2), shape, pose)
+    return (
+        round(intrinsics.fx, 2),
+        round(intrinsics.fy, 2),
+        round(intrinsics.cx, 2),
+        round(intrinsics.cy, 2),
+        shape,
+        pose,
+    )
 
 
 class PlaneCache:
@@ -202,8 +221,9 @@ class PlaneCache:
         self.max_entries = max_entries
         self.planes_: dict[tuple, tuple[TablePlane, float]] = {}  # key -> (plane, share)
 
-    def get(self, depth_mm: np.ndarray, intrinsics: Intrinsics,
-            world_from_camera: np.ndarray | None) -> TablePlane | None:
+    def get(
+        self, depth_mm: np.ndarray, intrinsics: Intrinsics, world_from_camera: np.ndarray | None
+    ) -> TablePlane | None:
         """The table plane for this frame's camera, or None when there is none."""
         key = pose_key(intrinsics, world_from_camera, depth_mm.shape)
         entry = self.planes_.get(key)
@@ -218,8 +238,9 @@ class PlaneCache:
         return plane
 
     @staticmethod
-    def _still_fits(entry: tuple[TablePlane, float], depth_mm: np.ndarray,
-                    intrinsics: Intrinsics) -> bool:
+    def _still_fits(
+        entry: tuple[TablePlane, float], depth_mm: np.ndarray, intrinsics: Intrinsics
+    ) -> bool:
         """Is a good part of the table still where it was at fit time?
 
         Objects and the person's arm may cover some of it, so the share of pixels on

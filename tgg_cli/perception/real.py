@@ -44,7 +44,7 @@ from tgg_cli.scene import Intrinsics
 
 log = logging.getLogger("tgg.perception")
 
-LARGE = 0.12     # an object whose height or length passes this is "large" [m]
+LARGE = 0.12  # an object whose height or length passes this is "large" [m]
 
 
 class RealDetector:
@@ -59,45 +59,60 @@ class RealDetector:
 
     kind = "real-camera"
 
-    def __init__(self, finder: TableFinder | None = None,
-                 segmenter: ObjectSegmenter | None = None, hands: HandFinder | None = None,
-                 refit_share: float = 0.6):
+    def __init__(
+        self,
+        finder: TableFinder | None = None,
+        segmenter: ObjectSegmenter | None = None,
+        hands: HandFinder | None = None,
+        refit_share: float = 0.6,
+    ):
         self.finder = finder or TableFinder()
         self.segmenter = segmenter or ObjectSegmenter()
         self.hands = hands or HandFinder()
         self.refit_share = refit_share
         self.last_note_: str | None = None
         self.last_table_: Table | None = None
-        self._fixed: tuple[tuple, Table, float] | None = None   # (camera key, table, share)
-        self._moved = False      # a pose derived from the table has seen the table move
+        self._fixed: tuple[tuple, Table, float] | None = None  # (camera key, table, share)
+        self._moved = False  # a pose derived from the table has seen the table move
 
     @property
     def last_plane_(self):
         """The table plane of the last frame (camera frame), or None."""
         return None if self.last_table_ is None else self.last_table_.plane
 
-    def table(self, depth_mm: np.ndarray, intrinsics: Intrinsics,
-              world_from_camera: np.ndarray | None, pose_known: bool
-              ) -> tuple[Table | None, bool]:
+    def table(
+        self,
+        depth_mm: np.ndarray,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray | None,
+        pose_known: bool,
+    ) -> tuple[Table | None, bool]:
         """The table of a frame (refitted only when the camera moved; module doc), and
         whether it moved since the fit."""
-        key = (intrinsics, depth_mm.shape,
-               None if world_from_camera is None else tuple(np.round(world_from_camera, 3).ravel()))
+        key = (
+            intrinsics,
+            depth_mm.shape,
+            None if world_from_camera is None else tuple(np.round(world_from_camera, 3).ravel()),
+        )
         moved = False
         if self._fixed is not None and self._fixed[0] == key:
             share = _on_plane_share(self._fixed[1], depth_mm, intrinsics, self.finder)
             if np.isnan(share) or share >= self.refit_share * self._fixed[2]:
                 return self._fixed[1], False
             moved = True
-        table = self.finder.find(depth_mm, intrinsics,
-                                 world_from_camera if pose_known else None)
+        table = self.finder.find(depth_mm, intrinsics, world_from_camera if pose_known else None)
         if table is not None:
             self._fixed = (key, table, _on_plane_share(table, depth_mm, intrinsics, self.finder))
         return table, moved
 
-    def detect(self, color_rgb: np.ndarray, depth_mm: np.ndarray | None, intrinsics: Intrinsics,
-               world_from_camera: np.ndarray | None, pose_known: bool = False
-               ) -> list[Detection]:
+    def detect(
+        self,
+        color_rgb: np.ndarray,
+        depth_mm: np.ndarray | None,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray | None,
+        pose_known: bool = False,
+    ) -> list[Detection]:
         """Detect objects and the hand in one frame.
 
         color_rgb : array, shape (H, W, 3), uint8 RGB; depth_mm : array, shape (H, W),
@@ -127,16 +142,17 @@ class RealDetector:
             return []
         self.last_table_ = table
         if self._moved:
-            self.last_note_ = ("the camera moved: the world frame derived from the first "
-                               "frame's table does not hold for the later frames (a moving "
-                               "camera needs its poses in /tf)")
+            self.last_note_ = (
+                "the camera moved: the world frame derived from the first "
+                "frame's table does not hold for the later frames (a moving "
+                "camera needs its poses in /tf)"
+            )
         if T is None:
             T = derived_pose(table)
         prep = self.segmenter.prepare(color, depth, K, table)
         gains = white_balance(prep.rgb[::2, ::2])
         lab = lab_of(prep.rgb, gains)
-        hands = self.hands.find(prep.points, prep.height, lab, table, prep.intrinsics.fx,
-                                prep.feet)
+        hands = self.hands.find(prep.points, prep.height, lab, table, prep.intrinsics.fx, prep.feet)
         exclude = None
         for h in hands:
             exclude = h.mask if exclude is None else exclude | h.mask
@@ -149,9 +165,17 @@ class RealDetector:
             out.append(self._hand(h.mask, h.score, seg, table, T, depth.shape))
         return out
 
-    def _object(self, sl: tuple[slice, slice], mask: np.ndarray, seg: Segmentation,
-                normals: np.ndarray, lab: np.ndarray, table: Table, T: np.ndarray,
-                shape: tuple[int, int]) -> Detection:
+    def _object(
+        self,
+        sl: tuple[slice, slice],
+        mask: np.ndarray,
+        seg: Segmentation,
+        normals: np.ndarray,
+        lab: np.ndarray,
+        table: Table,
+        T: np.ndarray,
+        shape: tuple[int, int],
+    ) -> Detection:
         """One object's detection; ``mask`` its pixels inside the work-image slices ``sl``."""
         pts = seg.points[sl]
         s = measure(mask, pts, seg.height[sl], normals[sl], table)
@@ -161,28 +185,45 @@ class RealDetector:
         p_large = 1.0 / (1.0 + np.exp(-(max(s.height, s.length) - LARGE) / 0.02))
         centre, extent = _world_box(pts[mask], table, T, s)
         score = float(1.0 / (1.0 + np.exp(-(s.height - 0.02) / 0.005)))
-        return Detection(box=seg.image_box(mask, shape, (sl[0].start, sl[1].start)),
-                         cls=cls_dist, colour={c: float(colour[c]) for c in COLOUR_NAMES},
-                         size=dict(zip(SIZES, (1.0 - p_large, p_large), strict=True)),
-                         centre=centre, extent=extent, score=score)
+        return Detection(
+            box=seg.image_box(mask, shape, (sl[0].start, sl[1].start)),
+            cls=cls_dist,
+            colour={c: float(colour[c]) for c in COLOUR_NAMES},
+            size=dict(zip(SIZES, (1.0 - p_large, p_large), strict=True)),
+            centre=centre,
+            extent=extent,
+            score=score,
+        )
 
-    def _hand(self, mask: np.ndarray, score: float, seg: Segmentation, table: Table,
-              T: np.ndarray, shape: tuple[int, int]) -> Detection:
+    def _hand(
+        self,
+        mask: np.ndarray,
+        score: float,
+        seg: Segmentation,
+        table: Table,
+        T: np.ndarray,
+        shape: tuple[int, int],
+    ) -> Detection:
         cls = dict.fromkeys(CLASS_NAMES, 0.0)
         cls["hand"] = 1.0
         pts = seg.points[mask]
         pts = pts[np.isfinite(pts).all(axis=1)]
         W = transform(T, pts.astype(np.float64)) if len(pts) else np.zeros((1, 3))
         lo, hi = np.percentile(W, 2, axis=0), np.percentile(W, 98, axis=0)
-        return Detection(box=seg.image_box(mask, shape), cls=cls,
-                         colour={c: 1.0 / len(COLOUR_NAMES) for c in COLOUR_NAMES},
-                         size={"small": 1.0, "large": 0.0},
-                         centre=tuple(((lo + hi) / 2).tolist()),
-                         extent=tuple((hi - lo).tolist()), score=score)
+        return Detection(
+            box=seg.image_box(mask, shape),
+            cls=cls,
+            colour={c: 1.0 / len(COLOUR_NAMES) for c in COLOUR_NAMES},
+            size={"small": 1.0, "large": 0.0},
+            centre=tuple(((lo + hi) / 2).tolist()),
+            extent=tuple((hi - lo).tolist()),
+            score=score,
+        )
 
 
-def _world_box(pts: np.ndarray, table: Table, T: np.ndarray, s
-               ) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+def _world_box(
+    pts: np.ndarray, table: Table, T: np.ndarray, s
+) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
     """Centre and extent (world x, y, z) of an object from its camera-frame points
     (n, 3): from the table to its top, over its feet; a round object's depth along the
     view is at least its fitted diameter."""
@@ -212,8 +253,9 @@ def _world_box(pts: np.ndarray, table: Table, T: np.ndarray, s
     return (float(xy[0]), float(xy[1]), float(cz)), (float(ex), float(ey), float(s.height))
 
 
-def _on_plane_share(table: Table, depth_mm: np.ndarray, intrinsics: Intrinsics,
-                    finder: TableFinder) -> float:
+def _on_plane_share(
+    table: Table, depth_mm: np.ndarray, intrinsics: Intrinsics, finder: TableFinder
+) -> float:
     """Share of sampled depth readings on the table's plane (NaN when there are few)."""
     z = depth_to_metres(depth_mm[::8, ::8])
     ok = np.isfinite(z)

@@ -43,17 +43,17 @@ from tgg_cli.perception.windows import box_iou
 from tgg_cli.recording.types import Detection
 from tgg_cli.scene import Intrinsics
 
-LABEL_CLASSES = frozenset({"fruit", "cup", "box", "can"})   # scored for class accuracy
-LABEL_COLOURS = frozenset({"red", "green", "yellow"})       # scored for colour accuracy
+LABEL_CLASSES = frozenset({"fruit", "cup", "box", "can"})  # scored for class accuracy
+LABEL_COLOURS = frozenset({"red", "green", "yellow"})  # scored for colour accuracy
 
 
 @dataclass
 class RealObject:
     """One labelled object standing on the table (or on another object)."""
 
-    box: tuple[int, int, int, int]   # x0, y0, x1, y1 (exclusive) [px]
-    cls: str                         # fruit, cup, box, can or other
-    colour: str                      # red, green, yellow or other
+    box: tuple[int, int, int, int]  # x0, y0, x1, y1 (exclusive) [px]
+    cls: str  # fruit, cup, box, can or other
+    colour: str  # red, green, yellow or other
     name: str
     on: str = "table"
     difficult: bool = False
@@ -63,7 +63,7 @@ class RealObject:
 class RealFrame:
     """One labelled frame; images are read on demand (:meth:`images`)."""
 
-    source: str                      # the folder it comes from ("ucn_tabletop", "tum_desk")
+    source: str  # the folder it comes from ("ucn_tabletop", "tum_desk")
     color_path: Path
     depth_path: Path
     intrinsics: Intrinsics
@@ -94,17 +94,28 @@ def load_real_frames(data_dir: str | Path) -> list[RealFrame]:
         frames = []
         for f in doc["frames"]:
             fx, fy, cx, cy = (float(v) for v in f["intrinsics"])
-            frames.append(RealFrame(
-                source=str(f["set"]), color_path=root / f["file"],
-                depth_path=root / f["depth_file"],
-                intrinsics=Intrinsics(fx, fy, cx, cy, int(f["width"]), int(f["height"])),
-                table_visible=bool(f.get("table_visible", True)),
-                hand=tuple(f["hand"]) if f.get("hand") else None,
-                ignore=[tuple(g["box"]) for g in f.get("ignore", [])],
-                objects=[RealObject(tuple(o["box"]), str(o["class"]), str(o["colour"]),
-                                    str(o.get("name", "")), str(o.get("on", "table")),
-                                    bool(o.get("difficult", False)))
-                         for o in f["objects"]]))
+            frames.append(
+                RealFrame(
+                    source=str(f["set"]),
+                    color_path=root / f["file"],
+                    depth_path=root / f["depth_file"],
+                    intrinsics=Intrinsics(fx, fy, cx, cy, int(f["width"]), int(f["height"])),
+                    table_visible=bool(f.get("table_visible", True)),
+                    hand=tuple(f["hand"]) if f.get("hand") else None,
+                    ignore=[tuple(g["box"]) for g in f.get("ignore", [])],
+                    objects=[
+                        RealObject(
+                            tuple(o["box"]),
+                            str(o["class"]),
+                            str(o["colour"]),
+                            str(o.get("name", "")),
+                            str(o.get("on", "table")),
+                            bool(o.get("difficult", False)),
+                        )
+                        for o in f["objects"]
+                    ],
+                )
+            )
     except (KeyError, TypeError, ValueError, json.JSONDecodeError) as e:
         raise InputError(f"{path}: not a realdata label file ({e})") from None
     return frames
@@ -115,8 +126,9 @@ def top(d: dict[str, float]) -> str:
     return max(d, key=d.get)
 
 
-def plane_under_objects(frame: RealFrame, depth_mm: np.ndarray, plane, band: int = 6,
-                        tolerance: float = 0.025) -> float:
+def plane_under_objects(
+    frame: RealFrame, depth_mm: np.ndarray, plane, band: int = 6, tolerance: float = 0.025
+) -> float:
     """Share of the labelled objects standing on the table whose feet the plane meets.
 
     For each such object, the depth pixels in a ``band``-pixel strip just below its
@@ -185,8 +197,9 @@ class RealScore:
         match_d = np.full(len(objs), -1)
         match_g = np.full(len(gts), -1)
         if objs and gts:
-            iou = box_iou(np.array([d.box for d in objs], float),
-                          np.array([o.box for o in gts], float))
+            iou = box_iou(
+                np.array([d.box for d in objs], float), np.array([o.box for o in gts], float)
+            )
             for flat in np.argsort(-iou, axis=None, kind="stable"):
                 i, j = np.unravel_index(flat, iou.shape)
                 if iou[i, j] < self.iou:

@@ -24,8 +24,9 @@ def detector_for(rec, model=None):
     return Detector.load(model)
 
 
-def detect_recording(rec, detector: Detector | None = None, *, progress: bool = False,
-                     use_cache: bool = True) -> list:
+def detect_recording(
+    rec, detector: Detector | None = None, *, progress: bool = False, use_cache: bool = True
+) -> list:
     """Detections for every frame of a recording.
 
     rec : a :class:`tgg_cli.recording.Recording` (or a path to one).
@@ -47,7 +48,7 @@ def detect_recording(rec, detector: Detector | None = None, *, progress: bool = 
     pose_known = rec.scene_info().get("camera_pose", "given") == "given"
     K0 = rec.calibration()
     T0 = rec.camera_pose()
-    dynamic_pose = rec.count(TF_TOPIC) > 1            # follow a moving camera
+    dynamic_pose = rec.count(TF_TOPIC) > 1  # follow a moving camera
     dynamic_calib = rec.count(CALIBRATION_TOPIC) > 1
     warned: set[str] = set()
     out: list[FrameDetections] = []
@@ -62,9 +63,15 @@ def detect_recording(rec, detector: Detector | None = None, *, progress: bool = 
             K = default_intrinsics(w, h)
             _warn_once(warned, "no calibration: assuming the default camera intrinsics")
         if T is None:
-            _warn_once(warned, "no world->camera transform: " + (
-                "a world frame derived from the table" if real else
-                "assuming the default camera pose"))
+            _warn_once(
+                warned,
+                "no world->camera transform: "
+                + (
+                    "a world frame derived from the table"
+                    if real
+                    else "assuming the default camera pose"
+                ),
+            )
         if real:
             dets = det.detect(frame.color, frame.depth_mm, K, T, pose_known=pose_known)
         else:

@@ -39,19 +39,19 @@ class FrameSearch:
     crop's (principal point shifted), so crop pixels back-project exactly.
     """
 
-    mode: str                        # "rgbd" or "rgb"
-    boxes: np.ndarray                # (n, 4) int64 candidate windows, image coordinates
-    X: np.ndarray                    # (n, d) raw features
-    origin: tuple[int, int]          # (x, y) of the crop in the image
-    fg: np.ndarray                   # (h, w) bool foreground, crop
-    z_m: np.ndarray | None           # (h, w) float32 depth [m], 0 = no reading, crop
-    height: np.ndarray | None        # (h, w) float32 height above the table [m] (valid
-                                     # where fg), crop
+    mode: str  # "rgbd" or "rgb"
+    boxes: np.ndarray  # (n, 4) int64 candidate windows, image coordinates
+    X: np.ndarray  # (n, d) raw features
+    origin: tuple[int, int]  # (x, y) of the crop in the image
+    fg: np.ndarray  # (h, w) bool foreground, crop
+    z_m: np.ndarray | None  # (h, w) float32 depth [m], 0 = no reading, crop
+    height: np.ndarray | None  # (h, w) float32 height above the table [m] (valid
+    # where fg), crop
     plane: TablePlane | None
-    intrinsics: Intrinsics           # of the crop
+    intrinsics: Intrinsics  # of the crop
     features: FrameFeatures | None = None  # integral images (crop), to featurise other windows
-    note: str | None = None          # why the frame fell back (for a warning), else None
-    scale: int = 1                   # image pixels per search pixel (large images shrink)
+    note: str | None = None  # why the frame fell back (for a warning), else None
+    scale: int = 1  # image pixels per search pixel (large images shrink)
 
     def crop_boxes(self, boxes: np.ndarray) -> np.ndarray:
         """Image boxes (n, 4) -> crop coordinates (at the search resolution)."""
@@ -62,8 +62,9 @@ class FrameSearch:
         return b - np.array([ox, oy, ox, oy])
 
 
-def check_images(color_rgb: np.ndarray, depth_mm: np.ndarray | None) -> tuple[np.ndarray,
-                                                                             np.ndarray | None]:
+def check_images(
+    color_rgb: np.ndarray, depth_mm: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray | None]:
     """Validate shapes and types; resize depth to the colour image if they differ."""
     color = np.asarray(color_rgb)
     if color.ndim == 2:
@@ -87,8 +88,7 @@ def check_images(color_rgb: np.ndarray, depth_mm: np.ndarray | None) -> tuple[np
     if depth.dtype != np.uint16:
         depth = np.clip(np.nan_to_num(depth.astype(np.float64)), 0, 65535).astype(np.uint16)
     if depth.shape != color.shape[:2]:
-        depth = cv2.resize(depth, (color.shape[1], color.shape[0]),
-                           interpolation=cv2.INTER_NEAREST)
+        depth = cv2.resize(depth, (color.shape[1], color.shape[0]), interpolation=cv2.INTER_NEAREST)
     return color, depth
 
 
@@ -107,9 +107,15 @@ class WindowSearch:
     planes : the :class:`PlaneCache` (one fit per fixed camera).
     """
 
-    def __init__(self, min_height: float = 0.012, max_height: float = 0.6,
-                 min_valid_depth: float = 0.05, max_width: int = 320,
-                 proposer: WindowProposer | None = None, planes: PlaneCache | None = None):
+    def __init__(
+        self,
+        min_height: float = 0.012,
+        max_height: float = 0.6,
+        min_valid_depth: float = 0.05,
+        max_width: int = 320,
+        proposer: WindowProposer | None = None,
+        planes: PlaneCache | None = None,
+    ):
         self.min_height = min_height
         self.max_height = max_height
         self.min_valid_depth = min_valid_depth
@@ -117,8 +123,14 @@ class WindowSearch:
         self.proposer = proposer or WindowProposer()
         self.planes = planes or PlaneCache()
 
-    def run(self, color_rgb: np.ndarray, depth_mm: np.ndarray | None, intrinsics: Intrinsics,
-            world_from_camera: np.ndarray | None, mode: str | None = None) -> FrameSearch:
+    def run(
+        self,
+        color_rgb: np.ndarray,
+        depth_mm: np.ndarray | None,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray | None,
+        mode: str | None = None,
+    ) -> FrameSearch:
         """Search one frame.  ``mode`` forces "rgb" or "rgbd" (default: by the data)."""
         if mode is not None and mode not in MODES:
             raise InputError(f"mode must be one of {sorted(MODES)}, got {mode!r}")
@@ -132,9 +144,15 @@ class WindowSearch:
             W, H = W0 // scale, H0 // scale
             color = cv2.resize(color, (W, H), interpolation=cv2.INTER_AREA)
             if depth is not None:
-                depth = np.ascontiguousarray(depth[: H * scale: scale, : W * scale: scale])
-            K = Intrinsics(K0.fx / scale, K0.fy / scale, (K0.cx + 0.5) / scale - 0.5,
-                           (K0.cy + 0.5) / scale - 0.5, W, H)
+                depth = np.ascontiguousarray(depth[: H * scale : scale, : W * scale : scale])
+            K = Intrinsics(
+                K0.fx / scale,
+                K0.fy / scale,
+                (K0.cx + 0.5) / scale - 0.5,
+                (K0.cy + 0.5) / scale - 0.5,
+                W,
+                H,
+            )
         else:
             scale, H, W, K = 1, H0, W0, K0
         note = None
@@ -155,7 +173,7 @@ class WindowSearch:
         if plane is not None and depth is not None:
             near, far = plane.depth_band_mm(K, (H, W), self.min_height, self.max_height)
             lo, hi = _inclusive_band(near, far)
-            fg_full = _open(cv2.inRange(depth, lo, hi))          # near < depth < far
+            fg_full = _open(cv2.inRange(depth, lo, hi))  # near < depth < far
             used = "rgbd"
         else:
             hsv_full = cv2.cvtColor(color, cv2.COLOR_RGB2HSV)
@@ -167,28 +185,37 @@ class WindowSearch:
         mx, my = int(0.15 * w) + 6, int(0.15 * h) + 6
         x0, y0, x1, y1 = max(0, x - mx), max(0, y - my), min(W, x + w + mx), min(H, y + h + my)
         fg = fg_full[y0:y1, x0:x1]
-        hsv = (hsv_full[y0:y1, x0:x1] if hsv_full is not None
-               else cv2.cvtColor(np.ascontiguousarray(color[y0:y1, x0:x1]), cv2.COLOR_RGB2HSV))
+        hsv = (
+            hsv_full[y0:y1, x0:x1]
+            if hsv_full is not None
+            else cv2.cvtColor(np.ascontiguousarray(color[y0:y1, x0:x1]), cv2.COLOR_RGB2HSV)
+        )
         Kc = Intrinsics(K.fx, K.fy, K.cx - x0, K.cy - y0, x1 - x0, y1 - y0)
         z_m = height = None
         if used == "rgbd":
             # 0 = no reading (no NaNs: they would poison the integral images); every
             # foreground pixel has a reading, and only foreground pixels are used
             z_m = depth[y0:y1, x0:x1].astype(np.float32)
-            z_m *= np.float32(0.001)                  # in place: no second temporary
+            z_m *= np.float32(0.001)  # in place: no second temporary
             height = z_m * plane.ray_dot_normal(K, (H, W))[y0:y1, x0:x1]
             height += np.float32(plane.offset)
         bins = pixel_bins(hsv)
         feats = FrameFeatures.build(hsv, fg, z_m, height, Kc, image_shape=(H, W), bins=bins)
-        boxes = self.proposer.propose(fg, None, z_m, image_shape=(H, W), focal=K.fx,
-                                      height=height, classes=colour_classes(bins=bins),
-                                      fg_integral=feats.integs[0])
+        boxes = self.proposer.propose(
+            fg,
+            None,
+            z_m,
+            image_shape=(H, W),
+            focal=K.fx,
+            height=height,
+            classes=colour_classes(bins=bins),
+            fg_integral=feats.integs[0],
+        )
         X = feats.features(boxes)
         boxes = (boxes + np.array([x0, y0, x0, y0], np.int64)) * scale
         boxes[:, [0, 2]] = np.minimum(boxes[:, [0, 2]], W0)
         boxes[:, [1, 3]] = np.minimum(boxes[:, [1, 3]], H0)
-        return FrameSearch(used, boxes, X, (x0, y0), fg, z_m, height, plane, Kc, feats, note,
-                           scale)
+        return FrameSearch(used, boxes, X, (x0, y0), fg, z_m, height, plane, Kc, feats, note, scale)
 
 
 _KERNEL3 = np.ones((3, 3), np.uint8)

@@ -43,7 +43,7 @@ from tgg_cli.perception.table import Table
 from tgg_cli.scene import Intrinsics
 
 _CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
-LIGHTNESS_WEIGHT = 0.4   # of CIELAB lightness in colour differences (see _lab)
+LIGHTNESS_WEIGHT = 0.4  # of CIELAB lightness in colour differences (see _lab)
 
 
 @dataclass
@@ -89,16 +89,21 @@ class Segmentation:
                 out.append((sl, self.labels[sl] == k))
         return out
 
-    def image_box(self, mask: np.ndarray, image_shape: tuple[int, int],
-                  origin: tuple[int, int] = (0, 0)) -> tuple[float, float, float, float]:
+    def image_box(
+        self, mask: np.ndarray, image_shape: tuple[int, int], origin: tuple[int, int] = (0, 0)
+    ) -> tuple[float, float, float, float]:
         """The image box (x0, y0, x1, y1; exclusive) of a work-resolution mask (whose
         top-left pixel is ``origin`` = (row, column) of the work image)."""
         ys, xs = np.nonzero(mask)
         ys, xs = ys + origin[0], xs + origin[1]
         s = self.scale
         H, W = image_shape
-        return (float(xs.min() * s), float(ys.min() * s), float(min(W, (xs.max() + 1) * s)),
-                float(min(H, (ys.max() + 1) * s)))
+        return (
+            float(xs.min() * s),
+            float(ys.min() * s),
+            float(min(W, (xs.max() + 1) * s)),
+            float(min(H, (ys.max() + 1) * s)),
+        )
 
 
 class ObjectSegmenter:
@@ -136,17 +141,30 @@ class ObjectSegmenter:
     stack : the :class:`StackTest` for a piece standing on another.
     """
 
-    def __init__(self, max_width: int = 320, min_height_base: float = 0.008,
-                 min_height_quadratic: float = 0.004, max_height: float = 0.6,
-                 margin: float = 0.03, depth_jump_base: float = 0.005,
-                 depth_jump_slope: float = 0.012, colour_edge: float | None = None,
-                 near_base: float = 0.012, near_slope: float = 0.01,
-                 similar_colour: float = 10.0, similar_hue: float = 25.0,
-                 chromatic: float = 12.0, support_height: float = 0.025,
-                 foot_share: float = 0.3, round_foot: float = 0.3,
-                 reach: float = 0.04, min_object_height: float = 0.025,
-                 min_size: float = 0.025, part_size: float = 0.04,
-                 stack: StackTest | None = None):
+    def __init__(
+        self,
+        max_width: int = 320,
+        min_height_base: float = 0.008,
+        min_height_quadratic: float = 0.004,
+        max_height: float = 0.6,
+        margin: float = 0.03,
+        depth_jump_base: float = 0.005,
+        depth_jump_slope: float = 0.012,
+        colour_edge: float | None = None,
+        near_base: float = 0.012,
+        near_slope: float = 0.01,
+        similar_colour: float = 10.0,
+        similar_hue: float = 25.0,
+        chromatic: float = 12.0,
+        support_height: float = 0.025,
+        foot_share: float = 0.3,
+        round_foot: float = 0.3,
+        reach: float = 0.04,
+        min_object_height: float = 0.025,
+        min_size: float = 0.025,
+        part_size: float = 0.04,
+        stack: StackTest | None = None,
+    ):
         self.max_width = max_width
         self.min_height_base = min_height_base
         self.min_height_quadratic = min_height_quadratic
@@ -170,52 +188,76 @@ class ObjectSegmenter:
         self.stack = stack or StackTest()
 
     # ---------------------------------------------------------------------------------
-    def segment(self, color_rgb: np.ndarray, depth_mm: np.ndarray, intrinsics: Intrinsics,
-                table: Table) -> Segmentation:
+    def segment(
+        self, color_rgb: np.ndarray, depth_mm: np.ndarray, intrinsics: Intrinsics, table: Table
+    ) -> Segmentation:
         """Segment one frame: colour (H, W, 3) uint8 RGB, depth (H, W) uint16 mm."""
         return self.objects(self.prepare(color_rgb, depth_mm, intrinsics, table), table)
 
-    def prepare(self, color_rgb: np.ndarray, depth_mm: np.ndarray, intrinsics: Intrinsics,
-                table: Table) -> Segmentation:
+    def prepare(
+        self, color_rgb: np.ndarray, depth_mm: np.ndarray, intrinsics: Intrinsics, table: Table
+    ) -> Segmentation:
         """Step 1: the work images and the standing points (no objects yet: ``n`` 0)."""
         H0, W0 = depth_mm.shape
         s = max(1, -(-W0 // self.max_width)) if self.max_width else 1
         h, w = H0 // s, W0 // s
-        depth = np.ascontiguousarray(depth_mm[: h * s: s, : w * s: s])
+        depth = np.ascontiguousarray(depth_mm[: h * s : s, : w * s : s])
         rgb = color_rgb if s == 1 else cv2.resize(color_rgb, (w, h), interpolation=cv2.INTER_AREA)
         rgb = np.ascontiguousarray(rgb[:h, :w])
-        K = Intrinsics(intrinsics.fx / s, intrinsics.fy / s, (intrinsics.cx + 0.5) / s - 0.5,
-                       (intrinsics.cy + 0.5) / s - 0.5, w, h)
+        K = Intrinsics(
+            intrinsics.fx / s,
+            intrinsics.fy / s,
+            (intrinsics.cx + 0.5) / s - 0.5,
+            (intrinsics.cy + 0.5) / s - 0.5,
+            w,
+            h,
+        )
         z = depth_to_metres(depth)
         P = pixel_rays(K, (h, w)) * z[..., None]
         n = np.asarray(table.plane.normal, np.float32)
         height = P @ n + np.float32(table.plane.offset)
         zf = np.nan_to_num(z, nan=0.0)
         with np.errstate(invalid="ignore"):
-            standing = ((height > self.min_height_base + self.min_height_quadratic * zf * zf)
-                        & (height < self.max_height))
+            standing = (height > self.min_height_base + self.min_height_quadratic * zf * zf) & (
+                height < self.max_height
+            )
         standing &= np.isfinite(z)
         feet = table.plane_coords(P).astype(np.float32)
         standing &= table.on_table(P, margin=self.margin, feet=feet)
         standing = cv2.morphologyEx(standing.view(np.uint8), cv2.MORPH_OPEN, _CROSS).astype(bool)
-        return Segmentation(np.zeros((h, w), np.int32), 0, s, K, z, P, height, _lab(rgb), rgb,
-                            standing, feet)
+        return Segmentation(
+            np.zeros((h, w), np.int32), 0, s, K, z, P, height, _lab(rgb), rgb, standing, feet
+        )
 
-    def objects(self, prep: Segmentation, table: Table,
-                exclude: np.ndarray | None = None) -> Segmentation:
+    def objects(
+        self, prep: Segmentation, table: Table, exclude: np.ndarray | None = None
+    ) -> Segmentation:
         """Steps 2-4 on a :meth:`prepare`-d frame; ``exclude`` (h, w) bool: pixels that are
         no object's (the person's hand)."""
         standing = prep.standing if exclude is None else prep.standing & ~exclude
         zf = np.nan_to_num(prep.z, nan=0.0)
         comps, pieces = self._pieces(standing, zf, prep.lab)
-        labels, n_obj = self._merge(comps, pieces, prep.points, zf, prep.height, prep.lab,
-                                    prep.intrinsics)
-        return Segmentation(labels, n_obj, prep.scale, prep.intrinsics, prep.z, prep.points,
-                            prep.height, prep.lab, prep.rgb, standing, prep.feet)
+        labels, n_obj = self._merge(
+            comps, pieces, prep.points, zf, prep.height, prep.lab, prep.intrinsics
+        )
+        return Segmentation(
+            labels,
+            n_obj,
+            prep.scale,
+            prep.intrinsics,
+            prep.z,
+            prep.points,
+            prep.height,
+            prep.lab,
+            prep.rgb,
+            standing,
+            prep.feet,
+        )
 
     # ---------------------------------------------------------------------------------
-    def _pieces(self, standing: np.ndarray, zf: np.ndarray, lab: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray]:
+    def _pieces(
+        self, standing: np.ndarray, zf: np.ndarray, lab: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Step 2: ``(components, pieces)``, label images (h, w) int32 (0 off the standing
         points): the components cut by depth alone, and the pieces cut by depth and colour
         (every piece inside one component)."""
@@ -258,8 +300,16 @@ class ObjectSegmenter:
         return comps, pieces
 
     # ---------------------------------------------------------------------------------
-    def _merge(self, comps: np.ndarray, pieces: np.ndarray, P: np.ndarray, zf: np.ndarray,
-               height: np.ndarray, lab: np.ndarray, K: Intrinsics) -> tuple[np.ndarray, int]:
+    def _merge(
+        self,
+        comps: np.ndarray,
+        pieces: np.ndarray,
+        P: np.ndarray,
+        zf: np.ndarray,
+        height: np.ndarray,
+        lab: np.ndarray,
+        K: Intrinsics,
+    ) -> tuple[np.ndarray, int]:
         """Step 3 and 4: the object label image (h, w) and the number of objects."""
         ids = np.unique(pieces)
         ids = ids[ids > 0]
@@ -287,8 +337,9 @@ class ObjectSegmenter:
             ra, rb = groups.find(a), groups.find(b)
             if ra == rb:
                 continue
-            alone = all(groups.supported[r] and groups.extent(r) >= self.part_size
-                        for r in (ra, rb))
+            alone = all(
+                groups.supported[r] and groups.extent(r) >= self.part_size for r in (ra, rb)
+            )
             if alone:
                 if np.linalg.norm(pc.colour[a] - pc.colour[b]) >= self.similar_colour:
                     continue
@@ -297,13 +348,29 @@ class ObjectSegmenter:
             groups.union(ra, rb)
         # (b) an unsupported group rests on the near neighbour it shares the longest
         # boundary with, unless it stands on a plateau of it (a stack)
-        self._absorb(groups, pairs, lengths, near, lab_img, height,
-                     lambda g: not groups.supported[g], stack_test=True)
+        self._absorb(
+            groups,
+            pairs,
+            lengths,
+            near,
+            lab_img,
+            height,
+            lambda g: not groups.supported[g],
+            stack_test=True,
+        )
         # (c) what is left small or unsupported in a depth component joins the neighbour in
         # it it shares the longest boundary with, else the component's largest group
-        self._absorb(groups, pairs, lengths, same, lab_img, height,
-                     lambda g: groups.extent(g) < self.part_size or not groups.supported[g],
-                     stack_test=True, comp_of=comp_of)
+        self._absorb(
+            groups,
+            pairs,
+            lengths,
+            same,
+            lab_img,
+            height,
+            lambda g: groups.extent(g) < self.part_size or not groups.supported[g],
+            stack_test=True,
+            comp_of=comp_of,
+        )
         # (d) groups still unsupported or small join the nearest group within reach;
         # unsupported ones that do not are dropped
         roots = groups.roots()
@@ -312,8 +379,10 @@ class ObjectSegmenter:
             root_of = np.array([groups.find(k) for k in range(m + 1)])
             g_img = root_of[lab_img]
             samples = {g: _sample(P, (g_img == g) & (lab_img > 0)) for g in roots}
-            bounds = {g: (None if v is None else (v.min(axis=0), v.max(axis=0)))
-                      for g, v in samples.items()}
+            bounds = {
+                g: (None if v is None else (v.min(axis=0), v.max(axis=0)))
+                for g, v in samples.items()
+            }
             for g in loose:
                 best, best_d = None, self.reach
                 if bounds[g] is None:
@@ -323,7 +392,7 @@ class ObjectSegmenter:
                         continue
                     lo = np.maximum(bounds[g][0], bounds[other][0])
                     hi = np.minimum(bounds[g][1], bounds[other][1])
-                    if np.any(lo - hi > best_d):           # their boxes are too far apart
+                    if np.any(lo - hi > best_d):  # their boxes are too far apart
                         continue
                     d = _min_distance(samples[g], samples[other])
                     if d < best_d:
@@ -347,9 +416,19 @@ class ObjectSegmenter:
             out[mask] = n_obj
         return out, n_obj
 
-    def _absorb(self, groups: _Groups, pairs: np.ndarray, lengths: np.ndarray,
-                allowed: np.ndarray, lab_img: np.ndarray, height: np.ndarray, needs, *,
-                stack_test: bool, comp_of: np.ndarray | None = None) -> None:
+    def _absorb(
+        self,
+        groups: _Groups,
+        pairs: np.ndarray,
+        lengths: np.ndarray,
+        allowed: np.ndarray,
+        lab_img: np.ndarray,
+        height: np.ndarray,
+        needs,
+        *,
+        stack_test: bool,
+        comp_of: np.ndarray | None = None,
+    ) -> None:
         """Merge every group for which ``needs(g)`` into the neighbour (over ``allowed``
         boundaries) it shares the longest boundary with — or, with ``comp_of``, else into
         the largest other group of its component — unless it stands on that neighbour's
@@ -399,8 +478,9 @@ class ObjectSegmenter:
         g[lab_img == 0] = 0
         return self._stacked(g, upper, lower, height)
 
-    def _supported(self, lab_img: np.ndarray, zf: np.ndarray, height: np.ndarray,
-                   m: int) -> np.ndarray:
+    def _supported(
+        self, lab_img: np.ndarray, zf: np.ndarray, height: np.ndarray, m: int
+    ) -> np.ndarray:
         """Per piece (index 0..m): does it stand on the table?
 
         Its *foot* is its lowest pixel in each image column it covers (a camera looks
@@ -417,7 +497,7 @@ class ObjectSegmenter:
             return out
         k = lab_img[ys, xs]
         key = k.astype(np.int64) * w + xs
-        order = np.lexsort((-ys, key))                 # per (piece, column), lowest first
+        order = np.lexsort((-ys, key))  # per (piece, column), lowest first
         first = np.ones(len(order), bool)
         first[1:] = key[order][1:] != key[order][:-1]
         sel = order[first]
@@ -455,8 +535,9 @@ def _lab(rgb: np.ndarray) -> np.ndarray:
 def _components(mask: np.ndarray) -> np.ndarray:
     """4-connected components of a mask, int32 labels; pieces under 4 pixels (noise along
     the cuts) are left unlabelled."""
-    n, lab = cv2.connectedComponents(mask.view(np.uint8) if mask.dtype == bool
-                                     else mask.astype(np.uint8), connectivity=4)
+    n, lab = cv2.connectedComponents(
+        mask.view(np.uint8) if mask.dtype == bool else mask.astype(np.uint8), connectivity=4
+    )
     lab = lab.astype(np.int32)
     tiny = np.bincount(lab.ravel(), minlength=n) < 4
     tiny[0] = False
@@ -464,8 +545,12 @@ def _components(mask: np.ndarray) -> np.ndarray:
     return lab
 
 
-def _grow(labels: np.ndarray, mask: np.ndarray, max_iter: int = 6,
-          inside: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+def _grow(
+    labels: np.ndarray,
+    mask: np.ndarray,
+    max_iter: int = 6,
+    inside: tuple[np.ndarray, np.ndarray] | None = None,
+) -> np.ndarray:
     """Give the unlabelled pixels of ``mask`` the label of a labelled 4-neighbour,
     repeatedly (up to ``max_iter`` pixels away); what stays unlabelled stays 0.
     ``inside`` = (region labels, region of each label): grow a label only into its own
@@ -528,8 +613,15 @@ def _boundaries(labels: np.ndarray, P: np.ndarray, lab: np.ndarray):
 class _PieceStats:
     """Per piece (index 1..m): pixel count, median colour, image bounds, median depth."""
 
-    def __init__(self, labels: np.ndarray, m: int, height: np.ndarray, lab: np.ndarray,
-                 zf: np.ndarray, fx: float):
+    def __init__(
+        self,
+        labels: np.ndarray,
+        m: int,
+        height: np.ndarray,
+        lab: np.ndarray,
+        zf: np.ndarray,
+        fx: float,
+    ):
         flat = labels.ravel()
         self.fx = fx
         self.count = np.bincount(flat, minlength=m + 1).astype(float)
@@ -550,7 +642,7 @@ class _PieceStats:
         self.colour = np.zeros((m + 1, 3))
         self.z = np.zeros(m + 1)
         for k in range(1, m + 1):
-            idx = order[starts[k]:starts[k + 1]]
+            idx = order[starts[k] : starts[k + 1]]
             self.colour[k] = np.median(labf[idx], axis=0)
             self.z[k] = np.median(zr[idx])
 
@@ -580,8 +672,7 @@ class _Groups:
         self.parent[rb] = ra
         self.supported[ra] |= self.supported[rb]
         ba, bb = self.box[ra], self.box[rb]
-        self.box[ra] = [min(ba[0], bb[0]), min(ba[1], bb[1]), max(ba[2], bb[2]),
-                        max(ba[3], bb[3])]
+        self.box[ra] = [min(ba[0], bb[0]), min(ba[1], bb[1]), max(ba[2], bb[2]), max(ba[3], bb[3])]
         n = self.count[ra] + self.count[rb]
         self.z[ra] = (self.z[ra] * self.count[ra] + self.z[rb] * self.count[rb]) / max(n, 1)
         self.count[ra] = n

@@ -44,17 +44,17 @@ class Shape:
     """Shape measurements of one object (see the module doc); lengths in metres."""
 
     height: float
-    length: float           # the footprint's longer side
-    width: float            # and its shorter side
-    boxness: float          # 0..1
-    side_share: float       # share of the points on near-vertical surfaces
-    circle_radius: float    # NaN when there are too few side points
+    length: float  # the footprint's longer side
+    width: float  # and its shorter side
+    boxness: float  # 0..1
+    side_share: float  # share of the points on near-vertical surfaces
+    circle_radius: float  # NaN when there are too few side points
     circle_residual: float  # RMS / radius, NaN likewise
-    hollow: float           # 0..1
-    flat_top: float         # 0..1
-    oblique: float          # 0..1: share of points on surfaces neither upright nor level
+    hollow: float  # 0..1
+    flat_top: float  # 0..1
+    oblique: float  # 0..1: share of points on surfaces neither upright nor level
     n_points: int
-    depth: float = 1.0      # median distance from the camera [m]
+    depth: float = 1.0  # median distance from the camera [m]
 
 
 def surface_normals(points: np.ndarray) -> np.ndarray:
@@ -69,13 +69,14 @@ def surface_normals(points: np.ndarray) -> np.ndarray:
     norm = np.linalg.norm(n, axis=-1, keepdims=True)
     with np.errstate(invalid="ignore", divide="ignore"):
         n = n / norm
-    flip = (n * P).sum(-1) > 0                           # towards the camera (origin)
+    flip = (n * P).sum(-1) > 0  # towards the camera (origin)
     n[flip] *= -1
     return n
 
 
-def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: np.ndarray,
-            table: Table) -> Shape:
+def measure(
+    mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: np.ndarray, table: Table
+) -> Shape:
     """The :class:`Shape` of one object.
 
     mask : array, shape (h, w), bool — its pixels; points, normals : arrays, shape
@@ -89,10 +90,21 @@ def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: n
     N = N[ok]
     n_pts = len(Q)
     if n_pts < 5:
-        return Shape(float(np.max(hh)) if n_pts else 0.0, 0.0, 0.0, 0.0, 0.0, np.nan, np.nan,
-                     0.0, 0.0, 0.0, n_pts)
+        return Shape(
+            float(np.max(hh)) if n_pts else 0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            np.nan,
+            np.nan,
+            0.0,
+            0.0,
+            0.0,
+            n_pts,
+        )
     top = float(np.percentile(hh, 95))
-    feet = table.plane_coords(Q)                                     # (n, 2)
+    feet = table.plane_coords(Q)  # (n, 2)
     length, width = _footprint(feet)
     up = np.asarray(table.plane.normal, float)
     nvalid = np.isfinite(N).all(axis=1)
@@ -115,8 +127,20 @@ def measure(mask: np.ndarray, points: np.ndarray, height: np.ndarray, normals: n
     deep = hh < top - max(0.02, 0.3 * top)
     n_facing = int(facing.sum())
     hollow = float((facing & deep).sum()) / n_facing if n_facing >= 5 else 0.0
-    return Shape(top, float(length), float(width), boxness, side_share, radius, residual,
-                 hollow, flat_top, oblique, n_pts, float(np.median(Q[:, 2])))
+    return Shape(
+        top,
+        float(length),
+        float(width),
+        boxness,
+        side_share,
+        radius,
+        residual,
+        hollow,
+        flat_top,
+        oblique,
+        n_pts,
+        float(np.median(Q[:, 2])),
+    )
 
 
 def _footprint(feet: np.ndarray) -> tuple[float, float]:
@@ -160,7 +184,7 @@ def _between(x: float, lo: float, hi: float, soft: float) -> float:
 # P(a shape of no class-like kind is still one of the classes' objects): the weight of
 # ``object`` against a class whose every test passes
 OBJECT_WEIGHT = 0.15
-DEPTH_NOISE = 0.003      # depth noise [m] at 1 m; it grows with the square of the distance
+DEPTH_NOISE = 0.003  # depth noise [m] at 1 m; it grows with the square of the distance
 
 
 def class_scores(s: Shape) -> dict[str, float]:
@@ -189,9 +213,13 @@ def class_scores(s: Shape) -> dict[str, float]:
     boxy = _sig((s.boxness - 0.45) / 0.05)
     # a circle fits the feet of a cylinder's sides to the depth's noise, which grows with
     # the square of the distance (about 3 mm at 1 m for structured light and stereo)
-    fit = 0.3 + DEPTH_NOISE * s.depth ** 2 / max(r, 0.01)
-    cylinder = (_sig((0.3 - s.boxness) / 0.05) * _sig((s.side_share - 0.3) / 0.05)
-                * _sig((fit - res) / 0.05) * _sig((0.4 - s.oblique) / 0.05))
+    fit = 0.3 + DEPTH_NOISE * s.depth**2 / max(r, 0.01)
+    cylinder = (
+        _sig((0.3 - s.boxness) / 0.05)
+        * _sig((s.side_share - 0.3) / 0.05)
+        * _sig((fit - res) / 0.05)
+        * _sig((0.4 - s.oblique) / 0.05)
+    )
     aspect = H / max(2 * r, 1e-3)
     lid = _sig((s.flat_top - 0.08) / 0.03)
     inside = _sig((s.hollow - 0.07) / 0.02)
@@ -203,13 +231,15 @@ def class_scores(s: Shape) -> dict[str, float]:
     prism = _sig((s.flat_top - 0.3) / 0.05) * (1.0 - cylinder) * _sig((r - 0.07) / 0.01)
     score = {
         "box": max(boxy, prism) * _between(max(H, L), 0.03, 0.45, 0.01),
-        "can": cylinder * _between(r, 0.02, 0.07, 0.005) * _between(H, 0.04, 0.25, 0.01)
-        * closed,
-        "cup": cylinder * _between(r, 0.025, 0.065, 0.005) * _between(H, 0.04, 0.16, 0.01)
-        * opened,
-        "fruit": _sig((0.12 - L) / 0.01) * _sig((0.12 - H) / 0.01)
-        * _between(H / max(L, 1e-3), 0.6, 1.4, 0.1) * (1.0 - boxy) * (1.0 - cylinder)
-        * _sig((s.oblique - 0.35) / 0.05) * _sig((0.55 - s.side_share) / 0.05),
+        "can": cylinder * _between(r, 0.02, 0.07, 0.005) * _between(H, 0.04, 0.25, 0.01) * closed,
+        "cup": cylinder * _between(r, 0.025, 0.065, 0.005) * _between(H, 0.04, 0.16, 0.01) * opened,
+        "fruit": _sig((0.12 - L) / 0.01)
+        * _sig((0.12 - H) / 0.01)
+        * _between(H / max(L, 1e-3), 0.6, 1.4, 0.1)
+        * (1.0 - boxy)
+        * (1.0 - cylinder)
+        * _sig((s.oblique - 0.35) / 0.05)
+        * _sig((0.55 - s.side_share) / 0.05),
         "object": OBJECT_WEIGHT,
     }
     total = sum(score.values())

@@ -65,10 +65,18 @@ class StackTest:
     split_margin : the lower object owns heights up to ``h_p + split_margin`` [m].
     """
 
-    def __init__(self, plateau_quantile: float = 0.9, plateau_band: float = 0.01,
-                 min_plateau_px: int = 8, min_plateau_share: float = 0.1, rise: float = 0.015,
-                 min_rise_share: float = 0.4, min_top: float = 0.025,
-                 min_plateau_height: float = 0.02, split_margin: float = 0.01):
+    def __init__(
+        self,
+        plateau_quantile: float = 0.9,
+        plateau_band: float = 0.01,
+        min_plateau_px: int = 8,
+        min_plateau_share: float = 0.1,
+        rise: float = 0.015,
+        min_rise_share: float = 0.4,
+        min_top: float = 0.025,
+        min_plateau_height: float = 0.02,
+        split_margin: float = 0.01,
+    ):
         self.plateau_quantile = plateau_quantile
         self.plateau_band = plateau_band
         self.min_plateau_px = min_plateau_px
@@ -79,8 +87,9 @@ class StackTest:
         self.min_plateau_height = min_plateau_height
         self.split_margin = split_margin
 
-    def plateau_under(self, outer: np.ndarray, inner: np.ndarray, fg: np.ndarray,
-                      height: np.ndarray) -> float | None:
+    def plateau_under(
+        self, outer: np.ndarray, inner: np.ndarray, fg: np.ndarray, height: np.ndarray
+    ) -> float | None:
         """The plateau height ``h_p`` [m] the inner window's object stands on, or None.
 
         outer, inner : (4,) int windows x0, y0, x1, y1 (crop coordinates), the inner
@@ -98,7 +107,7 @@ class StackTest:
         f = fg[oy0:oy1, ox0:ox1]
         h = height[oy0:oy1, ox0:ox1]
         ring = f.copy()
-        ring[iy0 - oy0:iy1 - oy0, ix0 - ox0:ix1 - ox0] = False
+        ring[iy0 - oy0 : iy1 - oy0, ix0 - ox0 : ix1 - ox0] = False
         hr = h[ring]
         if len(hr) < self.min_plateau_px:
             return None
@@ -112,8 +121,9 @@ class StackTest:
         n_on = int(np.count_nonzero(on))
         if n_on < max(self.min_plateau_px, self.min_plateau_share * len(hr)):
             return None
-        hi = h[iy0 - oy0:iy1 - oy0, ix0 - ox0:ix1 - ox0][f[iy0 - oy0:iy1 - oy0,
-                                                           ix0 - ox0:ix1 - ox0]]
+        hi = h[iy0 - oy0 : iy1 - oy0, ix0 - ox0 : ix1 - ox0][
+            f[iy0 - oy0 : iy1 - oy0, ix0 - ox0 : ix1 - ox0]
+        ]
         if len(hi) < self.min_plateau_px:
             return None
         if np.count_nonzero(hi > h_p + self.rise) < self.min_rise_share * len(hi):
@@ -123,8 +133,9 @@ class StackTest:
             return None
         return h_p
 
-    def layers(self, boxes: np.ndarray, fg: np.ndarray, height: np.ndarray,
-               containment: float = 0.5) -> list[Layer]:
+    def layers(
+        self, boxes: np.ndarray, fg: np.ndarray, height: np.ndarray, containment: float = 0.5
+    ) -> list[Layer]:
         """The :class:`Layer` of each detection, from the stacks among them.
 
         boxes : array, shape (n, 4), int, the kept detections' windows (crop

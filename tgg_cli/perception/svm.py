@@ -34,8 +34,9 @@ class LinearSVM:
         self.balanced = balanced
         self.max_iter = max_iter
 
-    def fit(self, X: np.ndarray, y: np.ndarray, sample_weight: np.ndarray | None = None
-            ) -> LinearSVM:
+    def fit(
+        self, X: np.ndarray, y: np.ndarray, sample_weight: np.ndarray | None = None
+    ) -> LinearSVM:
         """X : array, shape (n, d) (already standardised); y : array, shape (n,), 0/1;
         sample_weight : array, shape (n,), non-negative, or None (all 1)."""
         X = np.asarray(X, np.float64)
@@ -62,13 +63,18 @@ class LinearSVM:
             act = m > 0
             ma = m * act
             f = 0.5 * w @ w + float(Cc @ (ma * ma))
-            g_marg = -2.0 * Cc * ma * s          # d f / d (w.x + b)
+            g_marg = -2.0 * Cc * ma * s  # d f / d (w.x + b)
             gw = w + X.T @ g_marg
             gb = g_marg.sum()
             return f, np.append(gw, gb)
 
-        res = minimize(loss, np.zeros(d + 1), jac=True, method="L-BFGS-B",
-                       options={"maxiter": self.max_iter, "gtol": 1e-6})
+        res = minimize(
+            loss,
+            np.zeros(d + 1),
+            jac=True,
+            method="L-BFGS-B",
+            options={"maxiter": self.max_iter, "gtol": 1e-6},
+        )
         self.coef_ = res.x[:d]
         self.intercept_ = float(res.x[d])
         self.n_iter_ = int(res.nit)
@@ -104,7 +110,7 @@ class PlattScaler:
         cur = nll(A, B)
         for _ in range(self.max_iter):
             z = A * f + B
-            p = np.exp(-np.logaddexp(0, z))          # 1/(1+e^z)
+            p = np.exp(-np.logaddexp(0, z))  # 1/(1+e^z)
             q = 1 - p
             d2 = p * q
             h11 = sigma + float(np.sum(f * f * d2))

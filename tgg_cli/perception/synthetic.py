@@ -23,18 +23,24 @@ from tgg_cli.scene import (
 )
 
 # colours close to the corpus's (tgg_cli.corpus.catalogue)
-RGB = {"red": (204, 20, 18), "green": (26, 148, 38), "yellow": (242, 204, 20),
-       "skin": (219, 163, 133), "table": (148, 143, 135), "floor": (64, 64, 69)}
+RGB = {
+    "red": (204, 20, 18),
+    "green": (26, 148, 38),
+    "yellow": (242, 204, 20),
+    "skin": (219, 163, 133),
+    "table": (148, 143, 135),
+    "floor": (64, 64, 69),
+}
 
 
 @dataclass
 class SceneObject:
     """One primitive standing at ``centre`` (its bounding-box centre, world frame [m])."""
 
-    shape: str                          # "sphere", "cylinder" or "box"
+    shape: str  # "sphere", "cylinder" or "box"
     centre: tuple[float, float, float]
     extent: tuple[float, float, float]  # full size along world x, y, z [m]
-    colour: str                         # key of RGB
+    colour: str  # key of RGB
 
     def box(self, intrinsics: Intrinsics, world_from_camera: np.ndarray) -> tuple:
         """Image box (x0, y0, x1, y1) of the projected 3-D bounding box corners."""
@@ -47,9 +53,13 @@ class SceneObject:
         return (float(u.min()), float(v.min()), float(u.max()), float(v.max()))
 
 
-def render(objects: list[SceneObject], intrinsics: Intrinsics | None = None,
-           world_from_camera: np.ndarray | None = None, noise_mm: float = 1.0,
-           seed: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def render(
+    objects: list[SceneObject],
+    intrinsics: Intrinsics | None = None,
+    world_from_camera: np.ndarray | None = None,
+    noise_mm: float = 1.0,
+    seed: int = 0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Ray-cast the table and the objects.
 
     Returns
@@ -65,7 +75,7 @@ def render(objects: list[SceneObject], intrinsics: Intrinsics | None = None,
     u, v = np.meshgrid(np.arange(W), np.arange(H))
     rays_c = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u, float)], -1)
     R, o = T[:3, :3], T[:3, 3]
-    d = rays_c.reshape(-1, 3) @ R.T                      # world directions (unit camera z)
+    d = rays_c.reshape(-1, 3) @ R.T  # world directions (unit camera z)
     n_pix = d.shape[0]
     t_best = np.full(n_pix, np.inf)
     label = np.full(n_pix, -2)
@@ -82,8 +92,9 @@ def render(objects: list[SceneObject], intrinsics: Intrinsics | None = None,
     with np.errstate(divide="ignore", invalid="ignore"):
         t = (TABLE_TOP_Z - o[2]) / d[:, 2]
     hit = o + t[:, None] * d
-    on = (np.abs(hit[:, 0] - TABLE_CENTRE_XY[0]) <= TABLE_SIZE_XY[0] / 2) & \
-         (np.abs(hit[:, 1] - TABLE_CENTRE_XY[1]) <= TABLE_SIZE_XY[1] / 2)
+    on = (np.abs(hit[:, 0] - TABLE_CENTRE_XY[0]) <= TABLE_SIZE_XY[0] / 2) & (
+        np.abs(hit[:, 1] - TABLE_CENTRE_XY[1]) <= TABLE_SIZE_XY[1] / 2
+    )
     take(np.where(on, t, np.inf), -1, np.array([0.0, 0.0, 1.0]))
 
     for i, ob in enumerate(objects):
@@ -150,8 +161,14 @@ def render(objects: list[SceneObject], intrinsics: Intrinsics | None = None,
     return color, depth, label.reshape(H, W)
 
 
-def standing(shape: str, x: float, y: float, extent: tuple[float, float, float], colour: str,
-             base_z: float = TABLE_TOP_Z) -> SceneObject:
+def standing(
+    shape: str,
+    x: float,
+    y: float,
+    extent: tuple[float, float, float],
+    colour: str,
+    base_z: float = TABLE_TOP_Z,
+) -> SceneObject:
     """An object standing on a surface at height ``base_z``."""
     return SceneObject(shape, (x, y, base_z + extent[2] / 2), extent, colour)
 
@@ -166,8 +183,9 @@ SYNTHETIC_KINDS = {
 HAND_EXTENT = (0.085, 0.075, 0.03)
 
 
-def random_scene(rng: np.random.Generator, n_objects: int = 4, hand: bool = True
-                 ) -> list[tuple[SceneObject, str, str | None, str | None]]:
+def random_scene(
+    rng: np.random.Generator, n_objects: int = 4, hand: bool = True
+) -> list[tuple[SceneObject, str, str | None, str | None]]:
     """A random non-overlapping tabletop: (object, class, colour, size) tuples; the hand last."""
     from tgg_cli.scene import WORKSPACE_X, WORKSPACE_Y
 
@@ -197,10 +215,13 @@ def random_scene(rng: np.random.Generator, n_objects: int = 4, hand: bool = True
     return out
 
 
-def labelled_frame(scene: list[tuple[SceneObject, str, str | None, str | None]],
-                   intrinsics: Intrinsics | None = None,
-                   world_from_camera: np.ndarray | None = None, seed: int = 0,
-                   episode: str = ""):
+def labelled_frame(
+    scene: list[tuple[SceneObject, str, str | None, str | None]],
+    intrinsics: Intrinsics | None = None,
+    world_from_camera: np.ndarray | None = None,
+    seed: int = 0,
+    episode: str = "",
+):
     """Render a scene and label it: visible-pixel boxes, visible fractions, 3-D truth.
 
     Returns a :class:`tgg_cli.perception.training.LabelledFrame`.
@@ -218,7 +239,15 @@ def labelled_frame(scene: list[tuple[SceneObject, str, str | None, str | None]],
             continue
         _, _, alone = render([ob], K, T, seed=seed)
         visible = len(us) / max(1, int((alone == 0).sum()))
-        out.append(LabelledObject((float(us.min()), float(vs.min()), float(us.max() + 1),
-                                   float(vs.max() + 1)), cls, colour, size, ob.centre,
-                                  ob.extent, float(min(visible, 1.0))))
+        out.append(
+            LabelledObject(
+                (float(us.min()), float(vs.min()), float(us.max() + 1), float(vs.max() + 1)),
+                cls,
+                colour,
+                size,
+                ob.centre,
+                ob.extent,
+                float(min(visible, 1.0)),
+            )
+        )
     return LabelledFrame(color, depth, K, T, out, episode)

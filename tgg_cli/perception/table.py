@@ -74,8 +74,9 @@ class Table:
         (..., 2) [m]."""
         return (points - self.origin) @ self.axes.T
 
-    def footprint_mask(self, cell: float = 0.01, margin: float = 0.03
-                       ) -> tuple[np.ndarray, np.ndarray]:
+    def footprint_mask(
+        self, cell: float = 0.01, margin: float = 0.03
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The hull rasterised on a grid of ``cell`` metres, grown by ``margin``:
         ``(mask (gh, gw) bool, corner (2,))``; plane point q is on it when
         ``mask[floor((q - corner) / cell)[::-1]]``."""
@@ -87,12 +88,18 @@ class Table:
         cv2.fillConvexPoly(grid, pts, 1)
         r = int(np.ceil(margin / cell))
         if r > 0:
-            grid = cv2.dilate(grid, cv2.getStructuringElement(cv2.MORPH_ELLIPSE,
-                                                              (2 * r + 1, 2 * r + 1)))
+            grid = cv2.dilate(
+                grid, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+            )
         return grid.astype(bool), lo
 
-    def on_table(self, points: np.ndarray, cell: float = 0.01, margin: float = 0.03,
-                 feet: np.ndarray | None = None) -> np.ndarray:
+    def on_table(
+        self,
+        points: np.ndarray,
+        cell: float = 0.01,
+        margin: float = 0.03,
+        feet: np.ndarray | None = None,
+    ) -> np.ndarray:
         """Whether each camera-frame point (..., 3) stands over the table (within
         ``margin`` of its visible hull); NaN points are not.  ``feet`` : their
         :meth:`plane_coords` when already computed (``points`` is then not read)."""
@@ -102,7 +109,7 @@ class Table:
         with np.errstate(invalid="ignore"):
             fx = (q[..., 0] - np.float32(lo[0])) * np.float32(1.0 / cell)
             fy = (q[..., 1] - np.float32(lo[1])) * np.float32(1.0 / cell)
-            ok = (fx >= 0) & (fx < gw) & (fy >= 0) & (fy < gh)     # False for NaN
+            ok = (fx >= 0) & (fx < gw) & (fy >= 0) & (fy < gh)  # False for NaN
         ix = np.where(ok, fx, 0).astype(np.int32)
         iy = np.where(ok, fy, 0).astype(np.int32)
         return grid.ravel()[iy * gw + ix] & ok
@@ -125,11 +132,21 @@ class TableFinder:
     seed : the fit is deterministic for a given image.
     """
 
-    def __init__(self, stride: int = 4, n_iter: int = 120, neighbourhood: int = 10,
-                 inlier_base: float = 0.006, inlier_quadratic: float = 0.003,
-                 max_planes: int = 3, max_view_tilt_deg: float = 75.0,
-                 max_tilt_deg: float = 20.0, parallel_deg: float = 15.0,
-                 min_region_share: float = 0.5, min_region: float = 0.05, seed: int = 0):
+    def __init__(
+        self,
+        stride: int = 4,
+        n_iter: int = 120,
+        neighbourhood: int = 10,
+        inlier_base: float = 0.006,
+        inlier_quadratic: float = 0.003,
+        max_planes: int = 3,
+        max_view_tilt_deg: float = 75.0,
+        max_tilt_deg: float = 20.0,
+        parallel_deg: float = 15.0,
+        min_region_share: float = 0.5,
+        min_region: float = 0.05,
+        seed: int = 0,
+    ):
         if stride < 1 or n_iter < 1 or max_planes < 1:
             raise InputError("stride, n_iter and max_planes must be >= 1")
         self.stride = stride
@@ -149,8 +166,12 @@ class TableFinder:
         """The inlier band [m] at depth z [m]."""
         return self.inlier_base + self.inlier_quadratic * z * z
 
-    def find(self, depth_mm: np.ndarray, intrinsics: Intrinsics,
-             world_from_camera: np.ndarray | None = None) -> Table | None:
+    def find(
+        self,
+        depth_mm: np.ndarray,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray | None = None,
+    ) -> Table | None:
         """The table, or None when the depth shows no plane a camera looks down on.
 
         depth_mm : array, shape (H, W), uint16 millimetres, 0 = no reading.
@@ -161,7 +182,7 @@ class TableFinder:
         H, W = depth_mm.shape
         z = depth_to_metres(depth_mm[::s, ::s])
         rays = pixel_rays(intrinsics, (H, W))[::s, ::s]
-        P = rays * z[..., None]                                   # (h, w, 3), NaN: none
+        P = rays * z[..., None]  # (h, w, 3), NaN: none
         valid = np.isfinite(z)
         n_valid = int(valid.sum())
         if n_valid < 100:
@@ -175,7 +196,7 @@ class TableFinder:
         band = self.band(np.where(valid, z, 0.0))
         rng = np.random.default_rng(self.seed)
         free = valid.copy()
-        planes: list[tuple[np.ndarray, float, np.ndarray]] = []   # (n, d, region mask)
+        planes: list[tuple[np.ndarray, float, np.ndarray]] = []  # (n, d, region mask)
         for _ in range(self.max_planes):
             if free.sum() < 100:
                 break
@@ -192,18 +213,23 @@ class TableFinder:
         sizes = np.array([int(r.sum()) for _, _, r in planes])
         ref = planes[int(np.argmax(sizes))][0]
         cos_par = np.cos(np.radians(self.parallel_deg))
-        ok = [k for k, (n, _, _) in enumerate(planes)
-              if n @ ref >= cos_par and sizes[k] >= self.min_region_share * sizes.max()
-              and sizes[k] >= self.min_region * n_valid]
+        ok = [
+            k
+            for k, (n, _, _) in enumerate(planes)
+            if n @ ref >= cos_par
+            and sizes[k] >= self.min_region_share * sizes.max()
+            and sizes[k] >= self.min_region * n_valid
+        ]
         if not ok:
             return None
-        k = min(ok, key=lambda k: planes[k][1])       # the highest: nearest the camera
+        k = min(ok, key=lambda k: planes[k][1])  # the highest: nearest the camera
         n, d, region = planes[k]
         n, d = _refine(P[region], n)
         if n @ up < min_up:
             return None
-        plane = TablePlane(tuple(float(v) for v in n), float(d), float(region.sum()) / n_valid,
-                           "ransac")
+        plane = TablePlane(
+            tuple(float(v) for v in n), float(d), float(region.sum()) / n_valid, "ransac"
+        )
         return _table(plane, P[region], float(region.sum()) / n_valid)
 
     def _ransac(self, P, free, band, up, min_up, rng) -> tuple[np.ndarray, float] | None:
@@ -214,7 +240,7 @@ class TableFinder:
         first = rng.integers(0, m, self.n_iter)
         r = self.neighbourhood
         cand = []
-        for _ in range(2):                               # two more pixels near the first
+        for _ in range(2):  # two more pixels near the first
             dy = rng.integers(-r, r + 1, self.n_iter)
             dx = rng.integers(-r, r + 1, self.n_iter)
             cand.append((np.clip(ys[first] + dy, 0, h - 1), np.clip(xs[first] + dx, 0, w - 1)))
@@ -274,17 +300,17 @@ def _table(plane: TablePlane, region_pts: np.ndarray, share: float) -> Table:
     n = np.asarray(plane.normal, float)
     view = np.array([0.0, 0.0, 1.0])
     x = view - (view @ n) * n
-    if np.linalg.norm(x) < 1e-6:                    # looking straight down: image up
+    if np.linalg.norm(x) < 1e-6:  # looking straight down: image up
         x = np.array([0.0, -1.0, 0.0]) - (-n[1]) * n
     x /= np.linalg.norm(x)
     y = np.cross(n, x)
     axes = np.stack([x, y])
     Q = region_pts.astype(np.float64)
-    foot = Q - np.outer(Q @ n + plane.offset, n)                # onto the plane
+    foot = Q - np.outer(Q @ n + plane.offset, n)  # onto the plane
     q = foot @ axes.T
     hull = cv2.convexHull(q.astype(np.float32)).reshape(-1, 2).astype(np.float64)
     centre = _polygon_centroid(hull)
-    origin = centre @ axes - n * plane.offset                    # on the plane
+    origin = centre @ axes - n * plane.offset  # on the plane
     return Table(plane, axes, origin, hull - centre, share)
 
 
@@ -302,7 +328,7 @@ def table_frame(table: Table) -> np.ndarray:
     """4x4 ``table_from_camera``: z along the normal, origin at the middle of the visible
     table top, x along the camera's view projected on the table."""
     n = np.asarray(table.plane.normal, float)
-    R = np.stack([table.axes[0], table.axes[1], n])      # rows: table axes in camera frame
+    R = np.stack([table.axes[0], table.axes[1], n])  # rows: table axes in camera frame
     T = np.eye(4)
     T[:3, :3] = R
     T[:3, 3] = -R @ table.origin
@@ -322,13 +348,15 @@ def world_from_table(robot_pose: tuple[float, float, float]) -> np.ndarray:
     ``scene.TABLE_TOP_Z``)."""
     x, y, yaw = (float(v) for v in robot_pose)
     c, s = np.cos(np.radians(yaw)), np.sin(np.radians(yaw))
-    table_from_world = np.array([[c, -s, 0.0, x], [s, c, 0.0, y],
-                                 [0.0, 0.0, 1.0, -TABLE_TOP_Z], [0.0, 0.0, 0.0, 1.0]])
+    table_from_world = np.array(
+        [[c, -s, 0.0, x], [s, c, 0.0, y], [0.0, 0.0, 1.0, -TABLE_TOP_Z], [0.0, 0.0, 0.0, 1.0]]
+    )
     return np.linalg.inv(table_from_world)
 
 
-def world_from_camera(table: Table,
-                      robot_pose: tuple[float, float, float] | None = None) -> np.ndarray:
+def world_from_camera(
+    table: Table, robot_pose: tuple[float, float, float] | None = None
+) -> np.ndarray:
     """The camera pose in the world (robot base) frame derived from the table (the robot
     at ``robot_pose``, default :func:`default_robot_pose`)."""
     pose = default_robot_pose(table) if robot_pose is None else robot_pose
@@ -346,9 +374,11 @@ def parse_robot_pose(value: str) -> tuple[float, float, float]:
     return parts[0], parts[1], parts[2]
 
 
-def derived_camera_pose(depth_mm: np.ndarray, intrinsics: Intrinsics,
-                        robot_pose: tuple[float, float, float] | None = None
-                        ) -> tuple[np.ndarray, dict[str, str]] | None:
+def derived_camera_pose(
+    depth_mm: np.ndarray,
+    intrinsics: Intrinsics,
+    robot_pose: tuple[float, float, float] | None = None,
+) -> tuple[np.ndarray, dict[str, str]] | None:
     """``tgg ingest``'s camera pose for a recording without one: ``(world_from_camera,
     scene info)`` derived from the table in a depth image, or None when it shows none.
 
@@ -360,7 +390,9 @@ def derived_camera_pose(depth_mm: np.ndarray, intrinsics: Intrinsics,
         return None
     robot_pose = default_robot_pose(table) if robot_pose is None else robot_pose
     n, d = table.plane.normal, table.plane.offset
-    info = {"camera_pose": "table",
-            "table": ",".join(f"{v:.5f}" for v in (*n, d)),
-            "robot_pose": ",".join(f"{v:.3f}" for v in robot_pose)}
+    info = {
+        "camera_pose": "table",
+        "table": ",".join(f"{v:.5f}" for v in (*n, d)),
+        "robot_pose": ",".join(f"{v:.3f}" for v in robot_pose),
+    }
     return world_from_camera(table, robot_pose), info

@@ -44,37 +44,37 @@ from tgg_cli.scene import Intrinsics
 
 log = logging.getLogger("tgg.perception")
 
-TRAIN_FRAME_STRIDE = 5   # every 5th corpus frame (neighbours are nearly identical)
+TRAIN_FRAME_STRIDE = 5  # every 5th corpus frame (neighbours are nearly identical)
 
 
 @dataclass
 class LabelledObject:
     """Ground truth for one object (or the hand) in one frame."""
 
-    box: tuple[float, float, float, float]   # image box x0, y0, x1, y1 [px] of the visible part
-    cls: str                                 # one of DETECTOR_CLASSES
-    colour: str | None                       # one of COLOURS (None for the hand)
-    size: str | None                         # one of SIZES (None for the hand)
-    centre: tuple[float, float, float]       # bounding-box centre, world [m]
-    extent: tuple[float, float, float]       # bounding-box size along world x, y, z [m]
-    visible: float = 1.0                     # visible fraction in [0, 1]
-    oid: str = ""                            # object symbol ("" for the hand / unknown)
-    on: str | None = None                    # what it stands on: an object id, "table", or
-                                             # None (held, or unknown)
+    box: tuple[float, float, float, float]  # image box x0, y0, x1, y1 [px] of the visible part
+    cls: str  # one of DETECTOR_CLASSES
+    colour: str | None  # one of COLOURS (None for the hand)
+    size: str | None  # one of SIZES (None for the hand)
+    centre: tuple[float, float, float]  # bounding-box centre, world [m]
+    extent: tuple[float, float, float]  # bounding-box size along world x, y, z [m]
+    visible: float = 1.0  # visible fraction in [0, 1]
+    oid: str = ""  # object symbol ("" for the hand / unknown)
+    on: str | None = None  # what it stands on: an object id, "table", or
+    # None (held, or unknown)
 
 
 @dataclass
 class LabelledFrame:
     """One RGB-D frame with its ground truth."""
 
-    color: np.ndarray                 # (H, W, 3) uint8 RGB
-    depth_mm: np.ndarray | None       # (H, W) uint16 mm
+    color: np.ndarray  # (H, W, 3) uint8 RGB
+    depth_mm: np.ndarray | None  # (H, W) uint16 mm
     intrinsics: Intrinsics
-    world_from_camera: np.ndarray     # (4, 4)
+    world_from_camera: np.ndarray  # (4, 4)
     objects: list[LabelledObject]
-    episode: str = ""                 # split unit (frames of one episode stay together)
+    episode: str = ""  # split unit (frames of one episode stay together)
     t: float = 0.0
-    source: str = ""                  # the corpus folder it came from (calibration split per source)
+    source: str = ""  # the corpus folder it came from (calibration split per source)
 
 
 @dataclass
@@ -87,8 +87,9 @@ class WindowSet:
     colour: list[str | None] = field(default_factory=list)
     size: list[str | None] = field(default_factory=list)
 
-    def add(self, X: np.ndarray, pos_of: np.ndarray, neg: np.ndarray,
-            objects: list[LabelledObject]) -> None:
+    def add(
+        self, X: np.ndarray, pos_of: np.ndarray, neg: np.ndarray, objects: list[LabelledObject]
+    ) -> None:
         for i in range(len(X)):
             if pos_of[i] >= 0:
                 o = objects[pos_of[i]]
@@ -106,8 +107,13 @@ class WindowSet:
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         X = np.asarray(self.X, np.float64)
-        return (X, np.asarray(self.obj, bool), np.asarray(self.cls, object),
-                np.asarray(self.colour, object), np.asarray(self.size, object))
+        return (
+            X,
+            np.asarray(self.obj, bool),
+            np.asarray(self.cls, object),
+            np.asarray(self.colour, object),
+            np.asarray(self.size, object),
+        )
 
 
 class DetectorTrainer:
@@ -134,12 +140,22 @@ class DetectorTrainer:
         windows that are kept as they were without them.
     """
 
-    def __init__(self, C: float = 1.0, pos_iou: float = 0.6, neg_iou: float = 0.45,
-                 min_best_iou: float = 0.5, min_visible: float = 0.3,
-                 merge_cover: float = 0.6, merge_iou: float = 0.8,
-                 calib_fraction: float = 0.25, max_negatives_per_frame: int = 40, seed: int = 0,
-                 search: WindowSearch | None = None, class_weighted: bool = False,
-                 property_only: tuple[str, ...] = LID_NAMES):
+    def __init__(
+        self,
+        C: float = 1.0,
+        pos_iou: float = 0.6,
+        neg_iou: float = 0.45,
+        min_best_iou: float = 0.5,
+        min_visible: float = 0.3,
+        merge_cover: float = 0.6,
+        merge_iou: float = 0.8,
+        calib_fraction: float = 0.25,
+        max_negatives_per_frame: int = 40,
+        seed: int = 0,
+        search: WindowSearch | None = None,
+        class_weighted: bool = False,
+        property_only: tuple[str, ...] = LID_NAMES,
+    ):
         self.C = C
         self.pos_iou = pos_iou
         self.neg_iou = neg_iou
@@ -155,8 +171,9 @@ class DetectorTrainer:
         self.property_only = tuple(property_only)
 
     # ----------------------------------------------------------------- windows
-    def label_windows(self, boxes: np.ndarray, objects: list[LabelledObject],
-                      rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    def label_windows(
+        self, boxes: np.ndarray, objects: list[LabelledObject], rng: np.random.Generator
+    ) -> tuple[np.ndarray, np.ndarray]:
         """For each window: index of the object it is a positive of (-1 none), negative mask."""
         n = len(boxes)
         pos_of = np.full(n, -1)
@@ -164,7 +181,7 @@ class DetectorTrainer:
         if n == 0 or not objects:
             return pos_of, self._subsample(neg, rng)
         gt = np.array([o.box for o in objects], float)
-        iou = box_iou(boxes.astype(float), gt)                 # (n, m)
+        iou = box_iou(boxes.astype(float), gt)  # (n, m)
         usable = np.array([o.visible >= self.min_visible for o in objects])
         best_gt = iou.argmax(1)
         best = iou.max(1)
@@ -178,8 +195,12 @@ class DetectorTrainer:
         pos_of[is_pos] = best_gt[is_pos]
         for j in np.nonzero(usable)[0]:
             k = int(np.argmax(iou[:, j]))
-            if (iou[k, j] >= self.min_best_iou and pos_of[k] < 0 and best_gt[k] == j
-                    and not merge[k]):
+            if (
+                iou[k, j] >= self.min_best_iou
+                and pos_of[k] < 0
+                and best_gt[k] == j
+                and not merge[k]
+            ):
                 pos_of[k] = j
                 neg[k] = False
         return pos_of, self._subsample(neg, rng)
@@ -192,8 +213,9 @@ class DetectorTrainer:
             neg[keep] = True
         return neg
 
-    def collect(self, frames: Iterable[LabelledFrame], calib_episodes: set[str]
-                ) -> tuple[dict[str, WindowSet], dict[str, WindowSet], dict]:
+    def collect(
+        self, frames: Iterable[LabelledFrame], calib_episodes: set[str]
+    ) -> tuple[dict[str, WindowSet], dict[str, WindowSet], dict]:
         """Featurise every frame in both modes; returns fit and calibration window sets."""
         rng = np.random.default_rng(self.seed)
         fit = {m: WindowSet() for m in FEATURE_NAMES}
@@ -204,8 +226,13 @@ class DetectorTrainer:
             n_frames += 1
             target = cal if fr.episode in calib_episodes else fit
             for mode in FEATURE_NAMES:
-                fs = self.search.run(fr.color, fr.depth_mm if mode == "rgbd" else None,
-                                     fr.intrinsics, fr.world_from_camera, mode=mode)
+                fs = self.search.run(
+                    fr.color,
+                    fr.depth_mm if mode == "rgbd" else None,
+                    fr.intrinsics,
+                    fr.world_from_camera,
+                    mode=mode,
+                )
                 if fs.mode != mode:
                     continue
                 pos_of, neg = self.label_windows(fs.boxes, fr.objects, rng)
@@ -213,9 +240,14 @@ class DetectorTrainer:
                 if mode == "rgbd" and target is fit and fs.plane is not None:
                     for i in np.nonzero(pos_of >= 0)[0]:
                         o = fr.objects[pos_of[i]]
-                        vb = visible_box(fs.crop_boxes(fs.boxes[i][None])[0], fs.fg, fs.z_m,
-                                         fs.plane, fs.intrinsics,
-                                         fr.world_from_camera)
+                        vb = visible_box(
+                            fs.crop_boxes(fs.boxes[i][None])[0],
+                            fs.fg,
+                            fs.z_m,
+                            fs.plane,
+                            fs.intrinsics,
+                            fr.world_from_camera,
+                        )
                         if vb is not None and o.visible >= 0.7:
                             geo["boxes"].append(vb)
                             geo["cls"].append(o.cls)
@@ -233,23 +265,38 @@ class DetectorTrainer:
         """Train on the frames (their episodes are split into fit / calibration)."""
         frames = list(frames) if not isinstance(frames, list) else frames
         calib: set[str] = set()
-        for src in sorted({f.source for f in frames}):       # per corpus folder, so a small
-            calib |= self.split_episodes(sorted({f.episode for f in frames  # folder (the cans)
-                                                 if f.source == src}))    # is held out too
+        for src in sorted({f.source for f in frames}):  # per corpus folder, so a small
+            calib |= self.split_episodes(
+                sorted(
+                    {
+                        f.episode
+                        for f in frames  # folder (the cans)
+                        if f.source == src
+                    }
+                )
+            )  # is held out too
         fit, cal, geo = self.collect(frames, calib)
         self.untrained_heads_: dict[str, list[str]] = {}
         heads = {m: self.fit_heads(fit[m], cal[m], m) for m in FEATURE_NAMES}
         cm = CentreModel()
         if geo["boxes"]:
-            cm.fit(geo["boxes"], geo["cls"], np.asarray(geo["centre"], float),
-                   np.asarray(geo["extent"], float))
-        info = {"seed": self.seed, "C": self.C, "class_weighted": self.class_weighted,
-                "property_only": list(self.property_only),
-                "frames": geo["n_frames"],
-                "episodes": len({f.episode for f in frames}),
-                "calibration_episodes": len(calib),
-                "windows": {m: len(fit[m].X) + len(cal[m].X) for m in FEATURE_NAMES},
-                "untrained_heads": self.untrained_heads_}
+            cm.fit(
+                geo["boxes"],
+                geo["cls"],
+                np.asarray(geo["centre"], float),
+                np.asarray(geo["extent"], float),
+            )
+        info = {
+            "seed": self.seed,
+            "C": self.C,
+            "class_weighted": self.class_weighted,
+            "property_only": list(self.property_only),
+            "frames": geo["n_frames"],
+            "episodes": len({f.episode for f in frames}),
+            "calibration_episodes": len(calib),
+            "windows": {m: len(fit[m].X) + len(cal[m].X) for m in FEATURE_NAMES},
+            "untrained_heads": self.untrained_heads_,
+        }
         return Detector(heads, cm, search=self.search, info=info)
 
     def split_episodes(self, episodes: list[str]) -> set[str]:
@@ -263,13 +310,12 @@ class DetectorTrainer:
     def fit_heads(self, fit: WindowSet, cal: WindowSet, mode: str) -> HeadSet:
         """Standardise, train every binary SVM, and Platt-calibrate it on ``cal``."""
         X, y_obj, cls, colour, size = fit.arrays()
-        if len(cal.X) == 0:      # no held-out episodes: calibrate on the fit windows
+        if len(cal.X) == 0:  # no held-out episodes: calibrate on the fit windows
             Xc, yc_obj, ccls, ccol, csize = X, y_obj, cls, colour, size
         else:
             Xc, yc_obj, ccls, ccol, csize = cal.arrays()
         if len(X) == 0 or y_obj.all() or not y_obj.any():
-            raise InputError(f"not enough {mode} windows to train on (need objects and "
-                             "background)")
+            raise InputError(f"not enough {mode} windows to train on (need objects and background)")
         mean = X.mean(0)
         scale = X.std(0)
         scale[scale < 1e-6] = 1.0
@@ -287,9 +333,15 @@ class DetectorTrainer:
 
         untrained: list[str] = []
 
-        def head(name: str, rows: np.ndarray, y: np.ndarray, rows_c: np.ndarray,
-                 y_c: np.ndarray, weight: np.ndarray | None = None,
-                 objectness: bool = False) -> None:
+        def head(
+            name: str,
+            rows: np.ndarray,
+            y: np.ndarray,
+            rows_c: np.ndarray,
+            y_c: np.ndarray,
+            weight: np.ndarray | None = None,
+            objectness: bool = False,
+        ) -> None:
             names.append(name)
             if not y.any():
                 # nothing of this value in the training frames (the corpus has no cans):
@@ -305,7 +357,7 @@ class DetectorTrainer:
             Zf, Zfc = (Zo, Zoc) if objectness else (Z, Zc)
             svm = LinearSVM(C=self.C).fit(Zf[rows], y, sample_weight=weight)
             fc = svm.decision_function(Zfc[rows_c])
-            if y_c.all() or not y_c.any():        # calibration set lacks a side: use fit set
+            if y_c.all() or not y_c.any():  # calibration set lacks a side: use fit set
                 fc, y_c = svm.decision_function(Zf[rows]), y
             platt = PlattScaler().fit(fc, y_c)
             W.append(svm.coef_)
@@ -317,20 +369,28 @@ class DetectorTrainer:
         for c in HEAD_GROUPS["object"]:
             rows = ~y_obj | (cls == c)
             rows_c = ~yc_obj | (ccls == c)
-            head(f"object:{c}", rows, cls[rows] == c, rows_c, ccls[rows_c] == c,
-                 objectness=True)
+            head(f"object:{c}", rows, cls[rows] == c, rows_c, ccls[rows_c] == c, objectness=True)
         for group in PROPERTY_GROUPS:
             values = HEAD_GROUPS[group]
-            lab, lab_c = {"class": (cls, ccls), "colour": (colour, ccol),
-                          "size": (size, csize)}[group]
+            lab, lab_c = {"class": (cls, ccls), "colour": (colour, ccol), "size": (size, csize)}[
+                group
+            ]
             rows = y_obj & np.array([v is not None for v in lab])
             rows_c = yc_obj & np.array([v is not None for v in lab_c])
             weight = _class_weights(cls[rows]) if self.class_weighted else None
             for v in values:
                 head(f"{group}:{v}", rows, lab[rows] == v, rows_c, lab_c[rows_c] == v, weight)
         self.untrained_heads_[mode] = untrained
-        return HeadSet(FEATURE_NAMES[mode], mean, scale, names, np.array(W).T, np.array(b),
-                       np.array(A), np.array(B))
+        return HeadSet(
+            FEATURE_NAMES[mode],
+            mean,
+            scale,
+            names,
+            np.array(W).T,
+            np.array(b),
+            np.array(A),
+            np.array(B),
+        )
 
 
 def _class_weights(cls: np.ndarray) -> np.ndarray:
@@ -341,22 +401,31 @@ def _class_weights(cls: np.ndarray) -> np.ndarray:
 
 def _covered(windows: np.ndarray, gt: np.ndarray) -> np.ndarray:
     """Fraction of each labelled box inside each window, shape (n_windows, n_gt)."""
-    ix = np.clip(np.minimum(windows[:, None, 2], gt[None, :, 2])
-                 - np.maximum(windows[:, None, 0], gt[None, :, 0]), 0, None)
-    iy = np.clip(np.minimum(windows[:, None, 3], gt[None, :, 3])
-                 - np.maximum(windows[:, None, 1], gt[None, :, 1]), 0, None)
+    ix = np.clip(
+        np.minimum(windows[:, None, 2], gt[None, :, 2])
+        - np.maximum(windows[:, None, 0], gt[None, :, 0]),
+        0,
+        None,
+    )
+    iy = np.clip(
+        np.minimum(windows[:, None, 3], gt[None, :, 3])
+        - np.maximum(windows[:, None, 1], gt[None, :, 1]),
+        0,
+        None,
+    )
     area = np.maximum((gt[:, 2] - gt[:, 0]) * (gt[:, 3] - gt[:, 1]), 1e-9)
     return ix * iy / area[None, :]
 
 
 DEFAULT_CORPUS_DIRS = (Path("recordings/corpus"), Path("recordings/detector-cans"))
-CANS_SPEC = Path("corpus/detector/cans.yaml")   # builds recordings/detector-cans
-SMALL_FOLDER = 100        # a folder with fewer training recordings than this is supplementary:
-SMALL_FOLDER_STRIDE = 2   # every 2nd frame of it is read, so its few objects weigh more
+CANS_SPEC = Path("corpus/detector/cans.yaml")  # builds recordings/detector-cans
+SMALL_FOLDER = 100  # a folder with fewer training recordings than this is supplementary:
+SMALL_FOLDER_STRIDE = 2  # every 2nd frame of it is read, so its few objects weigh more
 
 
-def ensure_can_scenes(out_dir: str | Path = DEFAULT_CORPUS_DIRS[1],
-                      spec: str | Path = CANS_SPEC, workers: int = 1) -> Path:
+def ensure_can_scenes(
+    out_dir: str | Path = DEFAULT_CORPUS_DIRS[1], spec: str | Path = CANS_SPEC, workers: int = 1
+) -> Path:
     """Build the detector's can scenes (``corpus/detector/cans.yaml``) if ``out_dir`` lacks them.
 
     Returns ``out_dir``.  The built-in corpus has no cans; these 24 short clips
@@ -368,8 +437,10 @@ def ensure_can_scenes(out_dir: str | Path = DEFAULT_CORPUS_DIRS[1],
     if (out / "index.json").is_file():
         return out
     if not Path(spec).is_file():
-        raise InputError(f"{out}: missing, and its spec {spec} is not here to build it from "
-                         "(run from the repository root)")
+        raise InputError(
+            f"{out}: missing, and its spec {spec} is not here to build it from "
+            "(run from the repository root)"
+        )
     log.warning("%s is missing: building it from %s (the detector's can scenes)", out, spec)
     build_corpus(out, spec=spec, workers=workers, progress=False)
     return out
@@ -408,7 +479,7 @@ def train_detector(corpus_dirs=None, out=None, seed: int = 0) -> Path:
         strides[str(d)] = stride
         for fr in corpus_label_frames(d, split="train", seed=seed, frame_stride=stride):
             fr.source = str(d)
-            fr.episode = f"{d.name}/{fr.episode}"    # ids may repeat across folders
+            fr.episode = f"{d.name}/{fr.episode}"  # ids may repeat across folders
             frames.append(fr)
         log.info("%s: %d training recordings, every %d-th frame", d, n_train, stride)
     det = DetectorTrainer(seed=seed).fit(frames)

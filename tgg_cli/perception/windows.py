@@ -39,17 +39,17 @@ _CLASS_LUT = np.zeros(256, np.uint8)
 for _hue in range(18):
     for _high in (0, 1):
         if _hue in (0, 17):
-            _c = 1                                   # red
+            _c = 1  # red
         elif _hue == 1:
-            _c = 2                                   # orange / skin
+            _c = 2  # orange / skin
         elif _hue in (2, 3):
-            _c = 3 if _high else 2                   # yellow, or pale warm (skin)
+            _c = 3 if _high else 2  # yellow, or pale warm (skin)
         elif _hue <= 8:
-            _c = 4                                   # green
+            _c = 4  # green
         else:
-            _c = 5                                   # blue / purple (the sleeve)
+            _c = 5  # blue / purple (the sleeve)
         _CLASS_LUT[_hue * 2 + _high] = _c
-_CLASS_LUT[38] = 2                                   # bright grey: skin highlights
+_CLASS_LUT[38] = 2  # bright grey: skin highlights
 
 
 def colour_classes(hsv: np.ndarray | None = None, bins: np.ndarray | None = None) -> np.ndarray:
@@ -88,13 +88,13 @@ def segment_edges(classes: np.ndarray, z_m: np.ndarray | None, depth_jump: float
         buf, jb = np.empty(H * W, np.float32), np.empty(H * W, np.uint8)
         for d, a, b in ((dx, z[:, 1:], z[:, :-1]), (dy, z[1:, :], z[:-1, :])):
             diff = cv2.absdiff(a, b, dst=buf[: d.size].reshape(d.shape))
-            cv2.bitwise_or(d, cv2.compare(diff, jump, cv2.CMP_GT,
-                                          dst=jb[: d.size].reshape(d.shape)), dst=d)
+            cv2.bitwise_or(
+                d, cv2.compare(diff, jump, cv2.CMP_GT, dst=jb[: d.size].reshape(d.shape)), dst=d
+            )
     # both sides of every edge: with one side only, 8-connected components leak across
     # the cut diagonally (the hand stayed joined to the sleeve)
     edge = np.zeros(c.shape, np.uint8)
-    for dst, src in ((edge[:, 1:], dx), (edge[:, :-1], dx), (edge[1:, :], dy),
-                     (edge[:-1, :], dy)):
+    for dst, src in ((edge[:, 1:], dx), (edge[:, :-1], dx), (edge[1:, :], dy), (edge[:-1, :], dy)):
         cv2.bitwise_or(dst, src, dst=dst)
     return cv2.min(edge, 1, dst=edge)
 
@@ -109,8 +109,11 @@ def _components(mask: np.ndarray, min_area: int, area: bool = True) -> np.ndarra
     kept without measuring it (its estimate is at least its length) and its area
     column is 0.
     """
-    contours, _ = cv2.findContours(mask.view(np.uint8) if mask.dtype == bool else mask,
-                                   cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    contours, _ = cv2.findContours(
+        mask.view(np.uint8) if mask.dtype == bool else mask,
+        cv2.RETR_EXTERNAL,
+        cv2.CHAIN_APPROX_SIMPLE,
+    )
     out = []
     for c in contours:
         x, y, w, h = cv2.boundingRect(c)
@@ -130,8 +133,12 @@ def _components(mask: np.ndarray, min_area: int, area: bool = True) -> np.ndarra
 
 def _owner(inner: np.ndarray, outer: np.ndarray) -> np.ndarray:
     """For each inner box (n, >=4), the index of the smallest outer box (m, >=4) holding it."""
-    ins = ((outer[None, :, 0] <= inner[:, None, 0]) & (outer[None, :, 1] <= inner[:, None, 1])
-           & (outer[None, :, 2] >= inner[:, None, 2]) & (outer[None, :, 3] >= inner[:, None, 3]))
+    ins = (
+        (outer[None, :, 0] <= inner[:, None, 0])
+        & (outer[None, :, 1] <= inner[:, None, 1])
+        & (outer[None, :, 2] >= inner[:, None, 2])
+        & (outer[None, :, 3] >= inner[:, None, 3])
+    )
     area = ((outer[:, 2] - outer[:, 0]) * (outer[:, 3] - outer[:, 1])).astype(float)
     cost = np.where(ins, area[None, :], np.inf)
     own = np.argmin(cost, axis=1)
@@ -165,14 +172,23 @@ class WindowProposer:
     max_windows : hard cap on windows per frame.
     """
 
-    def __init__(self, min_area_frac: float = 0.0003, max_regions: int = 24,
-                 scales: tuple[float, ...] = (0.35, 0.5, 0.7), stride: float = 0.5,
-                 large_region_frac: float = 0.3, max_object_m: float = 0.24,
-                 sub_window_m: tuple[float, ...] = (0.09, 0.13, 0.19),
-                 sub_window_stride: float = 1.0,
-                 min_sub_fill: float = 0.45, depth_jump: float = 0.025,
-                 levels: tuple[float, ...] = (0.045, 0.075, 0.11), max_windows: int = 160,
-                 min_lower_margin: float = 0.25, min_lower_margin_px: int = 3):
+    def __init__(
+        self,
+        min_area_frac: float = 0.0003,
+        max_regions: int = 24,
+        scales: tuple[float, ...] = (0.35, 0.5, 0.7),
+        stride: float = 0.5,
+        large_region_frac: float = 0.3,
+        max_object_m: float = 0.24,
+        sub_window_m: tuple[float, ...] = (0.09, 0.13, 0.19),
+        sub_window_stride: float = 1.0,
+        min_sub_fill: float = 0.45,
+        depth_jump: float = 0.025,
+        levels: tuple[float, ...] = (0.045, 0.075, 0.11),
+        max_windows: int = 160,
+        min_lower_margin: float = 0.25,
+        min_lower_margin_px: int = 3,
+    ):
         self.min_area_frac = min_area_frac
         self.max_regions = max_regions
         self.scales = scales
@@ -188,10 +204,17 @@ class WindowProposer:
         self.min_lower_margin = min_lower_margin
         self.min_lower_margin_px = min_lower_margin_px
 
-    def propose(self, fg: np.ndarray, hsv: np.ndarray | None, z_m: np.ndarray | None = None,
-                image_shape: tuple[int, int] | None = None, focal: float | None = None,
-                height: np.ndarray | None = None, classes: np.ndarray | None = None,
-                fg_integral: np.ndarray | None = None) -> np.ndarray:
+    def propose(
+        self,
+        fg: np.ndarray,
+        hsv: np.ndarray | None,
+        z_m: np.ndarray | None = None,
+        image_shape: tuple[int, int] | None = None,
+        focal: float | None = None,
+        height: np.ndarray | None = None,
+        classes: np.ndarray | None = None,
+        fg_integral: np.ndarray | None = None,
+    ) -> np.ndarray:
         """Candidate windows.
 
         fg : array, shape (H, W), bool — foreground (above the table).
@@ -217,8 +240,9 @@ class WindowProposer:
         if classes is None:
             classes = colour_classes(hsv)
         # the foreground off the edges: fg (0/1) - edge (0/1), saturated at 0
-        cut = cv2.subtract(np.ascontiguousarray(fg).view(np.uint8),
-                           segment_edges(classes, z_m, self.depth_jump)).view(bool)
+        cut = cv2.subtract(
+            np.ascontiguousarray(fg).view(np.uint8), segment_edges(classes, z_m, self.depth_jump)
+        ).view(bool)
         segs = _components(cut, max(4, min_area // 2), area=False)
         boxes = [regions[:, :4]]
         if len(segs):
@@ -238,8 +262,9 @@ class WindowProposer:
             for members in groups.values():
                 if len(members) > 1:
                     b = segs[members, :4]
-                    boxes.append(np.array([[b[:, 0].min(), b[:, 1].min(),
-                                            b[:, 2].max(), b[:, 3].max()]]))
+                    boxes.append(
+                        np.array([[b[:, 0].min(), b[:, 1].min(), b[:, 2].max(), b[:, 3].max()]])
+                    )
         if height is not None:
             boxes += self._level_windows(fg, height, regions, max(4, min_area // 2))
         boxes += self._large_region_windows(regions, fg, z_m, focal, IH, IW, fg_integral)
@@ -251,9 +276,9 @@ class WindowProposer:
             out = out[np.sort(np.argsort(-area, kind="stable")[: self.max_windows])]
         return out
 
-
-    def _level_windows(self, fg: np.ndarray, height: np.ndarray, regions: np.ndarray,
-                       min_area: int) -> list[np.ndarray]:
+    def _level_windows(
+        self, fg: np.ndarray, height: np.ndarray, regions: np.ndarray, min_area: int
+    ) -> list[np.ndarray]:
         """Windows from the level sets of the height (``levels``): each component above a
         level, the same extended down by a quarter of its height (the part below the
         level, hidden by the cut), and the lower layer it stands on (:meth:`_lower_layers`)."""
@@ -272,9 +297,16 @@ class WindowProposer:
                 out += [b, ext, self._lower_layers(above, regions, cv2.subtract(fg8, mask))]
         return out
 
-    def _large_region_windows(self, regions: np.ndarray, fg: np.ndarray,
-                              z_m: np.ndarray | None, focal: float | None, IH: int, IW: int,
-                              fg_integral: np.ndarray | None) -> list[np.ndarray]:
+    def _large_region_windows(
+        self,
+        regions: np.ndarray,
+        fg: np.ndarray,
+        z_m: np.ndarray | None,
+        focal: float | None,
+        IH: int,
+        IW: int,
+        fg_integral: np.ndarray | None,
+    ) -> list[np.ndarray]:
         """Multi-scale sub-windows inside the regions too large to be one object."""
         z_hi = float(z_m.max()) if z_m is not None and z_m.size else np.inf
         large = regions
@@ -292,8 +324,7 @@ class WindowProposer:
                 out.append(self._sub_windows(reg, sides, fg_integral, stride))
         return out
 
-    def _lower_layers(self, above: np.ndarray, regions: np.ndarray,
-                      low: np.ndarray) -> np.ndarray:
+    def _lower_layers(self, above: np.ndarray, regions: np.ndarray, low: np.ndarray) -> np.ndarray:
         """Windows on what an object above a level stands on: the rest of its region
         below the level, where the region reaches out beside it (the support's top face
         around a box, a cup or a fruit standing on it).
@@ -306,19 +337,27 @@ class WindowProposer:
         own = _owner(above, regions)
         reg = regions[np.maximum(own, 0), :4]
         margin = (above[:, 0] - reg[:, 0]) + (reg[:, 2] - above[:, 2])
-        need = np.maximum(self.min_lower_margin_px,
-                          self.min_lower_margin * (above[:, 2] - above[:, 0]))
+        need = np.maximum(
+            self.min_lower_margin_px, self.min_lower_margin * (above[:, 2] - above[:, 0])
+        )
         out = []
         for r in own[(own >= 0) & (margin >= need)].tolist():
             rx0, ry0, rx1, ry1 = (int(v) for v in regions[r, :4])
-            x, y, w, h = cv2.boundingRect(low[ry0:ry1, rx0:rx1])   # of its non-zero pixels
+            x, y, w, h = cv2.boundingRect(low[ry0:ry1, rx0:rx1])  # of its non-zero pixels
             if w > 0:
                 out.append((rx0 + x, ry0 + y, rx0 + x + w, ry0 + y + h))
         return np.array(out, np.int64).reshape(-1, 4)
 
-    def _sub_window_sides(self, reg: np.ndarray, fg: np.ndarray, z_m: np.ndarray | None,
-                          focal: float | None, IH: int, IW: int,
-                          z_hi: float = np.inf) -> list[int]:
+    def _sub_window_sides(
+        self,
+        reg: np.ndarray,
+        fg: np.ndarray,
+        z_m: np.ndarray | None,
+        focal: float | None,
+        IH: int,
+        IW: int,
+        z_hi: float = np.inf,
+    ) -> list[int]:
         """Square sub-window sides [px] for a region too large to be one object, else [].
 
         z_hi : an upper bound of the depth [m] (a region too small at that depth is
@@ -344,8 +383,9 @@ class WindowProposer:
             sides = [int(round(s * max(w, h))) for s in self.scales]
         return sorted({s for s in sides if 4 <= s < max(w, h)})
 
-    def _sub_windows(self, reg: np.ndarray, sides: list[int], integ: np.ndarray,
-                     stride: float) -> np.ndarray:
+    def _sub_windows(
+        self, reg: np.ndarray, sides: list[int], integ: np.ndarray, stride: float
+    ) -> np.ndarray:
         """Square windows of the given sides on a grid over the region, mostly foreground.
 
         All sides at once: window k of side s sits at ``(x0 + i step_s, y0 + j step_s)``.
@@ -376,7 +416,7 @@ def _unique_boxes(boxes: np.ndarray) -> np.ndarray:
     if len(boxes) == 0:
         return boxes.reshape(0, 4)
     b = boxes.astype(np.int64)
-    key = ((b[:, 0] << 48) | (b[:, 1] << 32) | (b[:, 2] << 16) | b[:, 3])
+    key = (b[:, 0] << 48) | (b[:, 1] << 32) | (b[:, 2] << 16) | b[:, 3]
     u = np.unique(key)
     return np.stack([u >> 48, (u >> 32) & 0xFFFF, (u >> 16) & 0xFFFF, u & 0xFFFF], 1)
 
@@ -397,10 +437,12 @@ def _overlap(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.n
     a = np.asarray(a, np.float64).reshape(-1, 4)
     b = np.asarray(b, np.float64).reshape(-1, 4)
     # np.maximum(x, 0) rather than np.clip: the same values, without clip's overhead
-    ix = np.maximum(np.minimum(a[:, None, 2], b[None, :, 2])
-                    - np.maximum(a[:, None, 0], b[None, :, 0]), 0.0)
-    iy = np.maximum(np.minimum(a[:, None, 3], b[None, :, 3])
-                    - np.maximum(a[:, None, 1], b[None, :, 1]), 0.0)
+    ix = np.maximum(
+        np.minimum(a[:, None, 2], b[None, :, 2]) - np.maximum(a[:, None, 0], b[None, :, 0]), 0.0
+    )
+    iy = np.maximum(
+        np.minimum(a[:, None, 3], b[None, :, 3]) - np.maximum(a[:, None, 1], b[None, :, 1]), 0.0
+    )
     area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
     area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
     return ix * iy, area_a, area_b
@@ -426,10 +468,15 @@ def box_containment(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return _containment(*_overlap(a, b))
 
 
-def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: float = 0.45,
-                        min_score: float = 0.5, labels: np.ndarray | None = None,
-                        containment: float = 0.7,
-                        nested_ok: Callable[[int, int], bool] | None = None) -> np.ndarray:
+def non_max_suppression(
+    boxes: np.ndarray,
+    scores: np.ndarray,
+    iou_threshold: float = 0.45,
+    min_score: float = 0.5,
+    labels: np.ndarray | None = None,
+    containment: float = 0.7,
+    nested_ok: Callable[[int, int], bool] | None = None,
+) -> np.ndarray:
     """Greedy NMS.  Returns the indices kept, best first.
 
     boxes : array, shape (n, 4); scores : array, shape (n,).
@@ -452,8 +499,7 @@ def non_max_suppression(boxes: np.ndarray, scores: np.ndarray, iou_threshold: fl
     nested = None
     if labels is not None:
         lab = np.asarray(labels)[order]
-        nested = ((_containment(*overlap) > containment) & (lab[:, None] == lab[None, :])
-                  & ~suppress)
+        nested = (_containment(*overlap) > containment) & (lab[:, None] == lab[None, :]) & ~suppress
         suppress |= nested
     if nested_ok is None:
         nested = None

@@ -8,8 +8,9 @@ from collections.abc import Sequence
 from tgg_cli.recording.types import FrameDetections, WorldObject
 
 
-def world_model_from_detections(frames: Sequence[FrameDetections], min_score: float = 0.5
-                                ) -> list[WorldObject]:
+def world_model_from_detections(
+    frames: Sequence[FrameDetections], min_score: float = 0.5
+) -> list[WorldObject]:
     """One symbol per object detected in the first frame that has any (``o1``, ``o2``, ...
     from left to right in the image): its most probable class, colour and size, its
     3-D centre and extent (world frame), on the table — or on the object whose top it
@@ -18,18 +19,32 @@ def world_model_from_detections(frames: Sequence[FrameDetections], min_score: fl
     boxes overlap (a detection's box is only an estimate of the hidden back) are shrunk
     until they touch (:func:`_separate`): symbols are solid.
     """
-    first = next((f for f in sorted(frames, key=lambda f: f.t)
-                  if any(_is_object(d, min_score) for d in f.detections)), None)
+    first = next(
+        (
+            f
+            for f in sorted(frames, key=lambda f: f.t)
+            if any(_is_object(d, min_score) for d in f.detections)
+        ),
+        None,
+    )
     if first is None:
         return []
-    dets = sorted((d for d in first.detections if _is_object(d, min_score)),
-                  key=lambda d: (d.box[0] + d.box[2]) / 2)
+    dets = sorted(
+        (d for d in first.detections if _is_object(d, min_score)),
+        key=lambda d: (d.box[0] + d.box[2]) / 2,
+    )
     out: list[WorldObject] = []
     for k, d in enumerate(dets):
-        out.append(WorldObject(
-            id=f"o{k + 1}", cls=max(d.cls, key=d.cls.get), colour=max(d.colour, key=d.colour.get),
-            size=max(d.size, key=d.size.get), position=tuple(float(v) for v in d.centre),
-            extent=tuple(float(v) for v in d.extent)))
+        out.append(
+            WorldObject(
+                id=f"o{k + 1}",
+                cls=max(d.cls, key=d.cls.get),
+                colour=max(d.colour, key=d.colour.get),
+                size=max(d.size, key=d.size.get),
+                position=tuple(float(v) for v in d.centre),
+                extent=tuple(float(v) for v in d.extent),
+            )
+        )
     _separate(out)
     for o in out:
         base = o.position[2] - o.extent[2] / 2
@@ -37,8 +52,9 @@ def world_model_from_detections(frames: Sequence[FrameDetections], min_score: fl
             if other is o:
                 continue
             top = other.position[2] + other.extent[2] / 2
-            inside = all(abs(o.position[i] - other.position[i]) < other.extent[i] / 2
-                         for i in (0, 1))
+            inside = all(
+                abs(o.position[i] - other.position[i]) < other.extent[i] / 2 for i in (0, 1)
+            )
             if inside and abs(base - top) < 0.03 and other.position[2] < o.position[2]:
                 o.on = other.id
     return out
@@ -53,16 +69,19 @@ def _separate(objects: list[WorldObject]) -> None:
     that interpenetrate: along the axis (world x or y) of the smaller overlap, each gives
     up half of it on the side facing the other."""
     for i, a in enumerate(objects):
-        for b in objects[i + 1:]:
+        for b in objects[i + 1 :]:
             pa, pb = list(a.position), list(b.position)
             ea, eb = list(a.extent), list(b.extent)
-            over = [min(pa[k] + ea[k] / 2, pb[k] + eb[k] / 2)
-                    - max(pa[k] - ea[k] / 2, pb[k] - eb[k] / 2) for k in range(3)]
+            over = [
+                min(pa[k] + ea[k] / 2, pb[k] + eb[k] / 2)
+                - max(pa[k] - ea[k] / 2, pb[k] - eb[k] / 2)
+                for k in range(3)
+            ]
             if min(over) <= 0:
                 continue
             k = 0 if over[0] < over[1] else 1
             half = over[k] / 2 + 1e-3
-            sign = 1.0 if pa[k] < pb[k] else -1.0       # a's side facing b
+            sign = 1.0 if pa[k] < pb[k] else -1.0  # a's side facing b
             for p, e, s in ((pa, ea, sign), (pb, eb, -sign)):
                 cut = min(half, e[k] * 0.45)
                 e[k] -= cut

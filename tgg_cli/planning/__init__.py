@@ -10,5 +10,16 @@ from .plan import ACTIONS, Plan, PlannerConfig, example_objects, example_plan, m
 from .robot import link_poses, robot_visual_meshes
 from .sim import SimConfig, SimResult, simulate
 
-__all__ = ["ACTIONS", "Plan", "PlannerConfig", "SimConfig", "SimResult", "example_objects",
-           "example_plan", "link_poses", "make_plan", "robot_visual_meshes", "simulate"]
+__all__ = [
+    "ACTIONS",
+    "Plan",
+    "PlannerConfig",
+    "SimConfig",
+    "SimResult",
+    "example_objects",
+    "example_plan",
+    "link_poses",
+    "make_plan",
+    "robot_visual_meshes",
+    "simulate",
+]

@@ -36,8 +36,8 @@ from tgg_cli.recording.types import ROBOT_ACTIONS, WorldObject
 from . import robot as R
 
 ACTIONS = frozenset(ROBOT_ACTIONS)
-MAX_DURATION_S = 120.0    # a PLAN.json longer than this is refused (the longest pack-up: ~40 s)
-GRIPPER_OPEN = 0.020833   # finger joint value, fully open [m]
+MAX_DURATION_S = 120.0  # a PLAN.json longer than this is refused (the longest pack-up: ~40 s)
+GRIPPER_OPEN = 0.020833  # finger joint value, fully open [m]
 GRIPPER_CLOSED = 0.0
 
 
@@ -47,20 +47,20 @@ class PlannerConfig:
 
     tilts_deg: tuple[float, ...] = (0.0, 20.0, 40.0, 60.0)  # approach tilts from vertical to try
     point_elevations_deg: tuple[float, ...] = (45.0, 30.0, 60.0)  # pointing axis below horizontal
-    point_distance: float = 0.25       # gripper to object centre when pointing [m]
-    pregrasp_offset: float = 0.10      # pre-grasp distance back along the approach axis [m]
-    grasp_depth: float = 0.03          # grasp point below the object's top (at most half its height) [m]
-    lift_height: float = 0.15          # lift and carry height of the object's base [m]
-    clearance: float = 0.03            # carried object's base above every other object's top [m]
-    release_height: float = 0.005      # object base above the destination when the gripper opens [m]
-    segment_step: float = 0.05         # straight segments are solved every this many metres
+    point_distance: float = 0.25  # gripper to object centre when pointing [m]
+    pregrasp_offset: float = 0.10  # pre-grasp distance back along the approach axis [m]
+    grasp_depth: float = 0.03  # grasp point below the object's top (at most half its height) [m]
+    lift_height: float = 0.15  # lift and carry height of the object's base [m]
+    clearance: float = 0.03  # carried object's base above every other object's top [m]
+    release_height: float = 0.005  # object base above the destination when the gripper opens [m]
+    segment_step: float = 0.05  # straight segments are solved every this many metres
     position_tolerance: float = 0.005  # largest IK position error accepted [m]
     axis_tolerance: float = np.radians(3.0)  # largest IK axis error accepted [rad]
-    velocity_fraction: float = 0.6     # peak joint speed as a fraction of the URDF limit
-    gripper_time: float = 0.4          # time to open or close the gripper [s]
-    hold_time: float = 0.5             # time the final pose is held [s]
-    dt: float = 0.02                   # trajectory sample period [s]
-    max_reach: float = 1.15            # farther from both shoulders than this is out of reach [m]
+    velocity_fraction: float = 0.6  # peak joint speed as a fraction of the URDF limit
+    gripper_time: float = 0.4  # time to open or close the gripper [s]
+    hold_time: float = 0.5  # time the final pose is held [s]
+    dt: float = 0.02  # trajectory sample period [s]
+    max_reach: float = 1.15  # farther from both shoulders than this is out of reach [m]
 
     def __post_init__(self):
         if not self.tilts_deg or self.dt <= 0 or not 0 < self.velocity_fraction <= 1:
@@ -89,15 +89,19 @@ class Plan:
     targets: list[WorldObject]
     objects: list[WorldObject]
     destination: tuple[float, float, float] | None = None
-    arm: str = "left"               # the arm that moves: "left", "right" or "both"
+    arm: str = "left"  # the arm that moves: "left", "right" or "both"
     joint_names: list[str] = field(default_factory=list)
     times: np.ndarray = field(default_factory=lambda: np.zeros(0))
     q: np.ndarray = field(default_factory=lambda: np.zeros((0, 8)))
     waypoints: list[dict[str, Any]] = field(default_factory=list)
     events: list[dict[str, Any]] = field(default_factory=list)
     ik_error_m: float = 0.0
-    ik_ms: list[float] = field(default_factory=list)      # IK wall time per waypoint [ms] (not serialised)
-    ik_cpu_ms: list[float] = field(default_factory=list)  # IK CPU time per waypoint [ms] (not serialised)
+    ik_ms: list[float] = field(
+        default_factory=list
+    )  # IK wall time per waypoint [ms] (not serialised)
+    ik_cpu_ms: list[float] = field(
+        default_factory=list
+    )  # IK CPU time per waypoint [ms] (not serialised)
 
     @property
     def duration(self) -> float:
@@ -106,9 +110,18 @@ class Plan:
     def to_json(self) -> dict[str, Any]:
         return {
             "action": self.action,
-            "targets": [{"id": o.id, "class": o.cls, "position": [float(v) for v in o.position],
-                         "size": [float(v) for v in o.extent]} for o in self.targets],
-            "destination": None if self.destination is None else [float(v) for v in self.destination],
+            "targets": [
+                {
+                    "id": o.id,
+                    "class": o.cls,
+                    "position": [float(v) for v in o.position],
+                    "size": [float(v) for v in o.extent],
+                }
+                for o in self.targets
+            ],
+            "destination": None
+            if self.destination is None
+            else [float(v) for v in self.destination],
             "objects": [o.to_json() for o in self.objects],
             "arm": self.arm,
             "joint_names": list(self.joint_names),
@@ -136,25 +149,39 @@ class Plan:
                     targets.append(by_id[t["id"]])
                     continue
                 size = t.get("size")
-                extent = size if isinstance(size, list | tuple) else \
-                    (by_id[t["id"]].extent if t.get("id") in by_id else (0.06, 0.06, 0.06))
+                extent = (
+                    size
+                    if isinstance(size, list | tuple)
+                    else (by_id[t["id"]].extent if t.get("id") in by_id else (0.06, 0.06, 0.06))
+                )
                 base = by_id.get(t.get("id"))
-                targets.append(WorldObject(
-                    id=str(t["id"]), cls=str(t.get("class", base.cls if base else "object")),
-                    colour=base.colour if base else None, size=base.size if base else None,
-                    position=tuple(float(v) for v in t["position"]),  # type: ignore[arg-type]
-                    extent=tuple(float(v) for v in extent),  # type: ignore[arg-type]
-                    on=base.on if base else "table"))
+                targets.append(
+                    WorldObject(
+                        id=str(t["id"]),
+                        cls=str(t.get("class", base.cls if base else "object")),
+                        colour=base.colour if base else None,
+                        size=base.size if base else None,
+                        position=tuple(float(v) for v in t["position"]),  # type: ignore[arg-type]
+                        extent=tuple(float(v) for v in extent),  # type: ignore[arg-type]
+                        on=base.on if base else "table",
+                    )
+                )
             dest = d.get("destination")
             destination = None if dest is None else tuple(float(v) for v in dest)
-            if destination is not None and (len(destination) != 3
-                                            or not np.all(np.isfinite(destination))):
+            if destination is not None and (
+                len(destination) != 3 or not np.all(np.isfinite(destination))
+            ):
                 raise ValueError("destination must be 3 finite numbers [x, y, z]")
             for o in targets + objects:
-                if len(o.position) != 3 or len(o.extent) != 3 or min(o.extent) <= 0 \
-                        or not np.all(np.isfinite((*o.position, *o.extent))):
-                    raise ValueError(f"object {o.id}: position and size need 3 values, finite, "
-                                     f"size > 0")
+                if (
+                    len(o.position) != 3
+                    or len(o.extent) != 3
+                    or min(o.extent) <= 0
+                    or not np.all(np.isfinite((*o.position, *o.extent)))
+                ):
+                    raise ValueError(
+                        f"object {o.id}: position and size need 3 values, finite, size > 0"
+                    )
         except (KeyError, TypeError, ValueError, AttributeError) as e:
             raise InputError(f"bad plan: {e}") from None
         if not targets:
@@ -168,17 +195,27 @@ class Plan:
             times = np.asarray(d["times"], float)
             names = [str(n) for n in d["joint_names"]]
             arm = str(d.get("arm", "left"))
-            if arm not in (*R.ARMS, "both") or q.ndim != 2 \
-                    or q.shape != (len(times), len(names)) or len(times) < 2 \
-                    or np.any(np.diff(times) <= 0) or not np.all(np.isfinite(q)):
+            if (
+                arm not in (*R.ARMS, "both")
+                or q.ndim != 2
+                or q.shape != (len(times), len(names))
+                or len(times) < 2
+                or np.any(np.diff(times) <= 0)
+                or not np.all(np.isfinite(q))
+            ):
                 raise ValueError("trajectory arrays do not match")
-            want = [n for a in (R.ARMS if arm == "both" else (arm,))
-                    for n in (*R.arm_joint_names(a), R.finger_joint(a))]
+            want = [
+                n
+                for a in (R.ARMS if arm == "both" else (arm,))
+                for n in (*R.arm_joint_names(a), R.finger_joint(a))
+            ]
             if names != want:
                 raise ValueError(f"joint_names must be {want}")
             if not np.all(np.isfinite(times)) or times[0] < 0 or times[-1] > MAX_DURATION_S:
-                raise ValueError(f"times must run from >= 0 s to at most {MAX_DURATION_S:g} s, "
-                                 f"got {times[0]:g} to {times[-1]:g} s")
+                raise ValueError(
+                    f"times must run from >= 0 s to at most {MAX_DURATION_S:g} s, "
+                    f"got {times[0]:g} to {times[-1]:g} s"
+                )
             events = _events(d.get("events", []), arm, float(times[-1]))
             waypoints = d.get("waypoints", [])
             if not isinstance(waypoints, list) or not all(isinstance(w, dict) for w in waypoints):
@@ -186,10 +223,19 @@ class Plan:
             ik_error = float(d.get("ik_error_m", 0.0))
         except (KeyError, TypeError, ValueError) as e:
             raise InputError(f"bad plan trajectory: {e}") from None
-        return cls(action=action, targets=targets, objects=objects,
-                   destination=destination,  # type: ignore[arg-type]
-                   arm=arm, joint_names=names, times=times, q=q,
-                   waypoints=list(waypoints), events=events, ik_error_m=ik_error)
+        return cls(
+            action=action,
+            targets=targets,
+            objects=objects,
+            destination=destination,  # type: ignore[arg-type]
+            arm=arm,
+            joint_names=names,
+            times=times,
+            q=q,
+            waypoints=list(waypoints),
+            events=events,
+            ik_error_m=ik_error,
+        )
 
 
 def _events(events: Any, arm: str, duration: float) -> list[dict[str, Any]]:
@@ -202,17 +248,20 @@ def _events(events: Any, arm: str, duration: float) -> list[dict[str, Any]]:
             raise ValueError(f"event {k} must be an object {{t, gripper, target, arm}}")
         t = e.get("t")
         if isinstance(t, bool) or not isinstance(t, int | float) or not 0 <= t <= duration:
-            raise ValueError(f"event {k}: t must be a time within the plan (0 to "
-                             f"{duration:g} s), got {t!r}")
+            raise ValueError(
+                f"event {k}: t must be a time within the plan (0 to {duration:g} s), got {t!r}"
+            )
         if e.get("gripper") not in ("open", "close"):
-            raise ValueError(f"event {k}: gripper must be 'open' or 'close', got "
-                             f"{e.get('gripper')!r}")
+            raise ValueError(
+                f"event {k}: gripper must be 'open' or 'close', got {e.get('gripper')!r}"
+            )
         if not isinstance(e.get("target"), str) or e.get("arm", arms[0]) not in arms:
             raise ValueError(f"event {k}: needs a target id and one of the arms {list(arms)}")
     return [dict(e) for e in events]
 
 
 # --- geometry of the waypoints --------------------------------------------------------
+
 
 def _radial(shoulder: np.ndarray, p: np.ndarray) -> np.ndarray:
     r = np.array([p[0] - shoulder[0], p[1] - shoulder[1], 0.0])
@@ -233,22 +282,24 @@ def _bottom(o: WorldObject) -> np.ndarray:
 class _Planner:
     """Solves the waypoint chain of one arm, keeping joint knots per move."""
 
-    def __init__(self, model: R.BaxterModel, arm: str, cfg: PlannerConfig,
-                 q_start: np.ndarray | None = None):
+    def __init__(
+        self, model: R.BaxterModel, arm: str, cfg: PlannerConfig, q_start: np.ndarray | None = None
+    ):
         self.model, self.arm, self.cfg = model, arm, cfg
         self.q = R.rest_posture(arm) if q_start is None else np.asarray(q_start, float).copy()
         self.p = model.gripper_pose(arm, self.q)[:3, 3]
-        self.moves: list[tuple[str, list[np.ndarray], float]] = []   # (kind, knots, finger)
+        self.moves: list[tuple[str, list[np.ndarray], float]] = []  # (kind, knots, finger)
         self.waypoints: list[dict[str, Any]] = []
         self.ik_err = 0.0
         self.ik_ms: list[float] = []
         self.ik_cpu_ms: list[float] = []
         self.finger = GRIPPER_OPEN
-        self.n_lines = 0               # Cartesian lines solved so far
-        self.events: list[tuple[int, str, str]] = []   # (move index, close|open, target id)
+        self.n_lines = 0  # Cartesian lines solved so far
+        self.events: list[tuple[int, str, str]] = []  # (move index, close|open, target id)
 
-    def line(self, name: str, target: np.ndarray, axis: np.ndarray,
-             orientation: np.ndarray | None = None) -> None:
+    def line(
+        self, name: str, target: np.ndarray, axis: np.ndarray, orientation: np.ndarray | None = None
+    ) -> None:
         """Move the gripper along a straight line to ``target`` with axis ``axis``
         (and, holding an object, the whole ``orientation``, 3x3)."""
         cfg = self.cfg
@@ -261,8 +312,7 @@ class _Planner:
         for k in range(1, n + 1):
             p = self.p + (target - self.p) * k / n
             steps, iters = (10, 15) if (first and k == 1) else (3, 8)
-            q, err, ang = self.model.solve(self.arm, knots[-1], p, axis, steps, iters,
-                                           orientation)
+            q, err, ang = self.model.solve(self.arm, knots[-1], p, axis, steps, iters, orientation)
             if err > cfg.position_tolerance or ang > cfg.axis_tolerance:
                 raise _Unreachable(name, err)
             self.ik_err = max(self.ik_err, err)
@@ -271,18 +321,30 @@ class _Planner:
         self.ik_cpu_ms.append((time.process_time() - c0) * 1e3 / n)
         self.moves.append(("line", knots, self.finger))
         self.q, self.p = knots[-1], target
-        self.waypoints.append({"name": name, "position": [round(float(v), 4) for v in target],
-                               "axis": [round(float(v), 4) for v in axis]})
+        self.waypoints.append(
+            {
+                "name": name,
+                "position": [round(float(v), 4) for v in target],
+                "axis": [round(float(v), 4) for v in axis],
+            }
+        )
 
     def joint_move(self, q_target: np.ndarray) -> None:
         """Move in joint space to ``q_target`` (shape (7,)), e.g. back to the rest posture."""
-        self.moves.append(("line", [self.q.copy(), np.asarray(q_target, float).copy()],
-                           self.finger))
+        self.moves.append(
+            ("line", [self.q.copy(), np.asarray(q_target, float).copy()], self.finger)
+        )
         self.q = np.asarray(q_target, float).copy()
         self.p = self.model.gripper_pose(self.arm, self.q)[:3, 3]
-        self.waypoints.append({"name": "rest", "position": [round(float(v), 4) for v in self.p],
-                               "axis": [round(float(v), 4) for v in
-                                        self.model.gripper_pose(self.arm, self.q)[:3, 2]]})
+        self.waypoints.append(
+            {
+                "name": "rest",
+                "position": [round(float(v), 4) for v in self.p],
+                "axis": [
+                    round(float(v), 4) for v in self.model.gripper_pose(self.arm, self.q)[:3, 2]
+                ],
+            }
+        )
 
     def gripper(self, action: str, target: str) -> None:
         self.finger = GRIPPER_CLOSED if action == "close" else GRIPPER_OPEN
@@ -293,8 +355,9 @@ class _Planner:
         self.moves.append(("hold", [self.q.copy(), self.q.copy()], self.finger))
 
     # --- actions --------------------------------------------------------------
-    def pick(self, obj: WorldObject, tilt: float, carry_z: float | None = None
-             ) -> tuple[np.ndarray, np.ndarray]:
+    def pick(
+        self, obj: WorldObject, tilt: float, carry_z: float | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Grasp ``obj`` and lift it; returns (gripper-minus-object-base offset,
         gripper orientation at the grasp, 3x3)."""
         cfg = self.cfg
@@ -307,13 +370,19 @@ class _Planner:
         self.gripper("close", obj.id)
         R_grasp = self.model.gripper_pose(self.arm, self.q)[:3, :3]
         lift = cfg.lift_height
-        if carry_z is not None:       # high enough to carry the object over the others
+        if carry_z is not None:  # high enough to carry the object over the others
             lift = max(lift, carry_z - _bottom(obj)[2])
         self.line(f"lift {obj.id}", grasp + np.array([0.0, 0.0, lift]), axis, R_grasp)
         return grasp - _bottom(obj), R_grasp
 
-    def put(self, obj: WorldObject, offset: np.ndarray, R_grasp: np.ndarray,
-            base: np.ndarray, carry_z: float | None = None) -> None:
+    def put(
+        self,
+        obj: WorldObject,
+        offset: np.ndarray,
+        R_grasp: np.ndarray,
+        base: np.ndarray,
+        carry_z: float | None = None,
+    ) -> None:
         """Carry the held ``obj`` so that its base comes to ``base``, release, retreat.
 
         The gripper keeps its grasp orientation up to a turn about the vertical (so
@@ -324,8 +393,9 @@ class _Planner:
         sh = self.model.shoulder(self.arm)
         r0, r1 = _radial(sh, self.p), _radial(sh, base)
         psi = np.arctan2(r0[0] * r1[1] - r0[1] * r1[0], r0 @ r1)
-        Rz = np.array([[np.cos(psi), -np.sin(psi), 0.0], [np.sin(psi), np.cos(psi), 0.0],
-                       [0.0, 0.0, 1.0]])
+        Rz = np.array(
+            [[np.cos(psi), -np.sin(psi), 0.0], [np.sin(psi), np.cos(psi), 0.0], [0.0, 0.0, 1.0]]
+        )
         R_put = Rz @ R_grasp
         axis = R_put[:, 2]
         lift_z = max(max(base[2], scene.TABLE_TOP_Z) + cfg.lift_height, carry_z or -np.inf)
@@ -343,7 +413,7 @@ class _Planner:
         p = c - self.cfg.point_distance * axis
         if p[2] < scene.TABLE_TOP_Z + 0.05:
             raise _Unreachable(f"point {obj.id}", np.inf)
-        self.gripper("close", "")      # a closed gripper points
+        self.gripper("close", "")  # a closed gripper points
         self.events.pop()
         self.line(f"point {obj.id}", p, axis)
         self.hold()
@@ -359,9 +429,9 @@ class _Planner:
         t = 0.0
         for i, (kind, knots, f_end) in enumerate(self.moves):
             K = np.asarray(knots)
-            seg = np.abs(np.diff(K, axis=0))                      # (n_seg, 7)
+            seg = np.abs(np.diff(K, axis=0))  # (n_seg, 7)
             lengths = seg.max(axis=1) + 1e-9
-            u = np.r_[0.0, np.cumsum(lengths)] / lengths.sum()   # path parameter at the knots
+            u = np.r_[0.0, np.cumsum(lengths)] / lengths.sum()  # path parameter at the knots
             # cosine profile s(t) = (1 - cos(pi t / T)) / 2: peak ds/dt = pi / (2 T)
             dq_du = seg / np.diff(u)[:, None]
             T = np.pi / 2 * float(np.max(dq_du / vmax)) if kind == "line" else 0.0
@@ -404,9 +474,13 @@ def _bin_slots(n: int) -> list[np.ndarray]:
     return [np.array([bx, by + o, bz]) for o in offs]
 
 
-def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject],
-              destination: tuple[float, float, float] | None = None,
-              config: PlannerConfig | None = None) -> Plan:
+def make_plan(
+    action: str,
+    targets: list[WorldObject],
+    objects: list[WorldObject],
+    destination: tuple[float, float, float] | None = None,
+    config: PlannerConfig | None = None,
+) -> Plan:
     """Plan ``action`` on ``targets`` for Baxter.
 
     Parameters
@@ -466,14 +540,15 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
         side = "left" if tgt.position[1] >= 0 else "right"
         arms = [side, "right" if side == "left" else "left"]
         if action == "pack-up" and segments:
-            arms.sort(key=lambda a: a != segments[-1].arm)   # keep the arm already moving
-        if action == "pack-up":       # the free place in the bin nearest to the target first
+            arms.sort(key=lambda a: a != segments[-1].arm)  # keep the arm already moving
+        if action == "pack-up":  # the free place in the bin nearest to the target first
             bases = sorted(free_slots, key=lambda b: float(np.hypot(*(b - tgt.position)[:2])))
         else:
             bases = [None if destination is None else np.asarray(destination, float)]
         others = [o for o in objects if o.id != tgt.id]
-        carry_z = max((o.position[2] + o.extent[2] / 2 for o in others),
-                      default=-np.inf) + cfg.clearance
+        carry_z = (
+            max((o.position[2] + o.extent[2] / 2 for o in others), default=-np.inf) + cfg.clearance
+        )
         seg, worst, base = None, None, bases[0]
         for base in bases:
             seg, worst = _task(model, cfg, action, tgt, base, arms, q_now, carry_z, worst)
@@ -490,8 +565,11 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
         if not new_segs:
             raise _beyond_reach(action, tgt, base, worst, dist)
         for seg in new_segs:
-            if segments and segments[-1].arm != seg.arm and \
-                    not np.allclose(q_now[segments[-1].arm], R.rest_posture(segments[-1].arm)):
+            if (
+                segments
+                and segments[-1].arm != seg.arm
+                and not np.allclose(q_now[segments[-1].arm], R.rest_posture(segments[-1].arm))
+            ):
                 # the IK of one arm assumes the other at rest: put it back there first
                 segments[-1].joint_move(R.rest_posture(segments[-1].arm))
                 q_now[segments[-1].arm] = segments[-1].q
@@ -502,18 +580,31 @@ def make_plan(action: str, targets: list[WorldObject], objects: list[WorldObject
     return _join(action, targets, objects, destination, segments)
 
 
-def _task(model, cfg: PlannerConfig, action: str, tgt: WorldObject, base, arms: list[str],
-          q_now: dict[str, np.ndarray], carry_z: float, worst=None):
+def _task(
+    model,
+    cfg: PlannerConfig,
+    action: str,
+    tgt: WorldObject,
+    base,
+    arms: list[str],
+    q_now: dict[str, np.ndarray],
+    carry_z: float,
+    worst=None,
+):
     """Plan one target's task with the first arm, start and tilt that reach.
 
     Returns (planner or None, worst failure (waypoint, error) so far)."""
-    starts = [(arm, from_rest) for arm in arms for from_rest in (False, True)
-              if not (from_rest and np.allclose(q_now[arm], R.rest_posture(arm)))]
+    starts = [
+        (arm, from_rest)
+        for arm in arms
+        for from_rest in (False, True)
+        if not (from_rest and np.allclose(q_now[arm], R.rest_posture(arm)))
+    ]
     options = cfg.point_elevations_deg if action == "point" else cfg.tilts_deg
     for (arm, from_rest), opt in itertools.product(starts, options):
         pl = _Planner(model, arm, cfg, q_now[arm])
         try:
-            if from_rest:          # back to the rest posture first, in joint space
+            if from_rest:  # back to the rest posture first, in joint space
                 pl.joint_move(R.rest_posture(arm))
             if action == "point":
                 pl.point(tgt, opt)
@@ -533,19 +624,36 @@ def _task(model, cfg: PlannerConfig, action: str, tgt: WorldObject, base, arms: 
 
 
 # where a relay may put an object down: the middle of the table, nearest first
-_RELAY_SPOTS = [(0.68, 0.05), (0.68, 0.15), (0.76, 0.05), (0.62, 0.0), (0.76, 0.15),
-                (0.68, -0.05), (0.62, 0.20), (0.80, 0.25)]
+_RELAY_SPOTS = [
+    (0.68, 0.05),
+    (0.68, 0.15),
+    (0.76, 0.05),
+    (0.62, 0.0),
+    (0.76, 0.15),
+    (0.68, -0.05),
+    (0.62, 0.20),
+    (0.80, 0.25),
+]
 
 
-def _relay(model, cfg, tgt: WorldObject, bases, others: list[WorldObject],
-           q_now: dict[str, np.ndarray], carry_z: float):
+def _relay(
+    model,
+    cfg,
+    tgt: WorldObject,
+    bases,
+    others: list[WorldObject],
+    q_now: dict[str, np.ndarray],
+    carry_z: float,
+):
     """Pack up ``tgt`` in two hand-offs: the arm that reaches it puts it down at a
     free spot in the middle of the table, the other arm carries it to the bin."""
     worst = None
     clear = max(tgt.extent[:2]) / 2 + 0.05
     for x, y in _RELAY_SPOTS:
-        if any(np.hypot(x - o.position[0], y - o.position[1]) < clear + max(o.extent[:2]) / 2
-               for o in others):
+        if any(
+            np.hypot(x - o.position[0], y - o.position[1]) < clear + max(o.extent[:2]) / 2
+            for o in others
+        ):
             continue
         spot = np.array([x, y, scene.TABLE_TOP_Z])
         for first in R.ARMS:
@@ -553,13 +661,20 @@ def _relay(model, cfg, tgt: WorldObject, bases, others: list[WorldObject],
             a, worst = _task(model, cfg, "place", tgt, spot, [first], q_now, carry_z, worst)
             if a is None:
                 continue
-            moved = WorldObject(tgt.id, tgt.cls, tgt.colour, tgt.size,
-                                (x, y, scene.TABLE_TOP_Z + tgt.extent[2] / 2), tgt.extent,
-                                "table")
+            moved = WorldObject(
+                tgt.id,
+                tgt.cls,
+                tgt.colour,
+                tgt.size,
+                (x, y, scene.TABLE_TOP_Z + tgt.extent[2] / 2),
+                tgt.extent,
+                "table",
+            )
             q_after = {**q_now, first: R.rest_posture(first)}
             for base in bases:
-                b, worst = _task(model, cfg, "pack-up", moved, base, [second], q_after,
-                                 carry_z, worst)
+                b, worst = _task(
+                    model, cfg, "pack-up", moved, base, [second], q_after, carry_z, worst
+                )
                 if b is not None:
                     return [a, b], worst
     return [], worst
@@ -591,19 +706,30 @@ def _join(action, targets, objects, destination, segments: list[_Planner]) -> Pl
         times.append(t0 + ts[1:])
         rows.append(block[1:])
         events += [{**e, "t": round(t0 + e["t"], 4), "arm": seg.arm} for e in evs]
-        waypoints += [{**w, "t": round(t0 + t, 4), "arm": seg.arm}
-                      for w, t in zip(seg.waypoints, wp_times, strict=True)]
+        waypoints += [
+            {**w, "t": round(t0 + t, 4), "arm": seg.arm}
+            for w, t in zip(seg.waypoints, wp_times, strict=True)
+        ]
         current = block[-1]
         t0 += float(ts[-1])
         ik_err = max(ik_err, seg.ik_err)
         ik_ms += seg.ik_ms
         ik_cpu_ms += seg.ik_cpu_ms
-    return Plan(action=action, targets=list(targets), objects=objects,
-                destination=None if destination is None else
-                tuple(float(v) for v in destination),  # type: ignore[arg-type]
-                arm=arms[0] if len(arms) == 1 else "both", joint_names=names,
-                times=np.concatenate(times), q=np.vstack(rows), waypoints=waypoints,
-                events=events, ik_error_m=ik_err, ik_ms=ik_ms, ik_cpu_ms=ik_cpu_ms)
+    return Plan(
+        action=action,
+        targets=list(targets),
+        objects=objects,
+        destination=None if destination is None else tuple(float(v) for v in destination),  # type: ignore[arg-type]
+        arm=arms[0] if len(arms) == 1 else "both",
+        joint_names=names,
+        times=np.concatenate(times),
+        q=np.vstack(rows),
+        waypoints=waypoints,
+        events=events,
+        ik_error_m=ik_err,
+        ik_ms=ik_ms,
+        ik_cpu_ms=ik_cpu_ms,
+    )
 
 
 def example_objects() -> list[WorldObject]:

@@ -29,7 +29,7 @@ from tgg_cli.atomic import write_text_atomic
 from tgg_cli.errors import PlanningError
 
 ARMS = ("left", "right")
-ARM_JOINTS = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")   # per arm, prefixed "left_"/"right_"
+ARM_JOINTS = ("s0", "s1", "e0", "e1", "w0", "w1", "w2")  # per arm, prefixed "left_"/"right_"
 _URDF_REL = "example-robot-data/robots/baxter_description/urdf/baxter.urdf"
 
 # Arm posture at the start and end of every plan (Baxter's "untucked" pose with the
@@ -38,14 +38,32 @@ _URDF_REL = "example-robot-data/robots/baxter_description/urdf/baxter.urdf"
 REST_POSTURE = {"s0": 0.68, "s1": -1.0, "e0": -1.19, "e1": 1.94, "w0": 0.67, "w1": 1.03, "w2": -0.5}
 # Posture the IK is drawn towards and seeded from: Baxter's untucked pose, gripper
 # over the near edge of the table.
-READY_POSTURE = {"s0": 0.08, "s1": -1.0, "e0": -1.19, "e1": 1.94, "w0": 0.67, "w1": 1.03, "w2": -0.5}
+READY_POSTURE = {
+    "s0": 0.08,
+    "s1": -1.0,
+    "e0": -1.19,
+    "e1": 1.94,
+    "w0": 0.67,
+    "w1": 1.03,
+    "w2": -0.5,
+}
 _MIRRORED = frozenset({"s0", "e0", "w0", "w2"})
 
 # finger links of each arm's electric gripper
-_FINGERS = {"left": ("l_gripper_l_finger", "l_gripper_r_finger", "l_gripper_l_finger_tip",
-                     "l_gripper_r_finger_tip"),
-            "right": ("r_gripper_l_finger", "r_gripper_r_finger", "r_gripper_l_finger_tip",
-                      "r_gripper_r_finger_tip")}
+_FINGERS = {
+    "left": (
+        "l_gripper_l_finger",
+        "l_gripper_r_finger",
+        "l_gripper_l_finger_tip",
+        "l_gripper_r_finger_tip",
+    ),
+    "right": (
+        "r_gripper_l_finger",
+        "r_gripper_r_finger",
+        "r_gripper_l_finger_tip",
+        "r_gripper_r_finger_tip",
+    ),
+}
 
 
 def arm_joint_names(arm: str) -> list[str]:
@@ -84,8 +102,14 @@ def share_dir() -> Path:
         if (cand / _URDF_REL).is_file():
             break
     else:
-        cand = Path(sys.prefix) / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}" \
-            / "site-packages" / "cmeel.prefix" / "share"
+        cand = (
+            Path(sys.prefix)
+            / "lib"
+            / f"python{sys.version_info.major}.{sys.version_info.minor}"
+            / "site-packages"
+            / "cmeel.prefix"
+            / "share"
+        )
         if not (cand / _URDF_REL).is_file():
             raise PlanningError("the Baxter URDF of example-robot-data is not installed")
     paths = [p for p in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p]
@@ -127,14 +151,19 @@ def scene_boxes() -> dict[str, list[tuple[tuple[float, float, float], tuple[floa
     """Collision boxes (centre, full size) of the table top and the bin walls, world frame."""
     tx, ty = scene.TABLE_CENTRE_XY
     sx, sy = scene.TABLE_SIZE_XY
-    table = [((tx, ty, scene.TABLE_TOP_Z - scene.TABLE_THICKNESS / 2),
-              (sx, sy, scene.TABLE_THICKNESS))]
+    table = [
+        ((tx, ty, scene.TABLE_TOP_Z - scene.TABLE_THICKNESS / 2), (sx, sy, scene.TABLE_THICKNESS))
+    ]
     bx, by, bz = scene.BIN_CENTRE
     ox, oy, h = scene.BIN_SIZE
     w = scene.BIN_WALL
     zc = bz + h / 2
-    walls = [((bx + (ox - w) / 2, by, zc), (w, oy, h)), ((bx - (ox - w) / 2, by, zc), (w, oy, h)),
-             ((bx, by + (oy - w) / 2, zc), (ox, w, h)), ((bx, by - (oy - w) / 2, zc), (ox, w, h))]
+    walls = [
+        ((bx + (ox - w) / 2, by, zc), (w, oy, h)),
+        ((bx - (ox - w) / 2, by, zc), (w, oy, h)),
+        ((bx, by + (oy - w) / 2, zc), (ox, w, h)),
+        ((bx, by - (oy - w) / 2, zc), (ox, w, h)),
+    ]
     return {"table": table, "bin": walls}
 
 
@@ -142,8 +171,11 @@ def scene_boxes() -> dict[str, list[tuple[tuple[float, float, float], tuple[floa
 def planner_urdf() -> Path:
     """The Baxter URDF with absolute mesh paths plus ``table`` and ``bin`` collision links."""
     share = share_dir()
-    text = urdf_path().read_text().replace("package://example-robot-data/",
-                                           f"{share}/example-robot-data/")
+    text = (
+        urdf_path()
+        .read_text()
+        .replace("package://example-robot-data/", f"{share}/example-robot-data/")
+    )
     root = ET.fromstring(text)
     for name, boxes in scene_boxes().items():
         link = ET.SubElement(root, "link", name=name)
@@ -176,8 +208,11 @@ def urdf_joint_limits() -> dict[str, tuple[float, float, float]]:
     for j in root.iter("joint"):
         lim = j.find("limit")
         if j.get("type") in ("revolute", "prismatic") and lim is not None:
-            out[j.get("name")] = (float(lim.get("lower")), float(lim.get("upper")),
-                                  float(lim.get("velocity")))
+            out[j.get("name")] = (
+                float(lim.get("lower")),
+                float(lim.get("upper")),
+                float(lim.get("velocity")),
+            )
     return out
 
 
@@ -188,9 +223,13 @@ def _origin(el: ET.Element | None) -> np.ndarray:
     xyz = [float(v) for v in el.get("xyz", "0 0 0").split()]
     r, p, y = (float(v) for v in el.get("rpy", "0 0 0").split())
     cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    T[:3, :3] = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                          [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                          [-sp, cp * sr, cp * cr]])
+    T[:3, :3] = np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
     T[:3, 3] = xyz
     return T
 
@@ -263,11 +302,13 @@ class BaxterModel:
         self.tasks_ = {}
         for arm in ARMS:
             with _quiet_stdout():
-                robot = placo.RobotWrapper(str(planner_urdf()),
-                                           int(placo.Flags.collision_as_visual))
-            pairs_path = write_cached(f"pairs_{arm}.json",
-                                      "[" + ",".join(f'["{a}","{b}"]' for a, b in
-                                                     collision_pairs(arm)) + "]")
+                robot = placo.RobotWrapper(
+                    str(planner_urdf()), int(placo.Flags.collision_as_visual)
+                )
+            pairs_path = write_cached(
+                f"pairs_{arm}.json",
+                "[" + ",".join(f'["{a}","{b}"]' for a, b in collision_pairs(arm)) + "]",
+            )
             robot.load_collision_pairs(str(pairs_path))
             self.robots_[arm] = robot
             self.set_posture(robot, {a: rest_posture(a) for a in ARMS})
@@ -282,17 +323,19 @@ class BaxterModel:
                         solver.mask_dof(j)
                 pos = solver.add_position_task(frame, robot.get_T_world_frame(frame)[:3, 3])
                 pos.configure("gripper_position", "soft", 1.0)
-                if mode == "axis":       # free gripper: only its axis is set
-                    ori = solver.add_axisalign_task(frame, np.array([0.0, 0.0, 1.0]),
-                                                    np.array([0.0, 0.0, -1.0]))
+                if mode == "axis":  # free gripper: only its axis is set
+                    ori = solver.add_axisalign_task(
+                        frame, np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, -1.0])
+                    )
                     ori.configure("gripper_axis", "soft", 1.0)
-                else:                    # holding an object: the whole orientation is set
+                else:  # holding an object: the whole orientation is set
                     ori = solver.add_orientation_task(frame, np.eye(3))
                     ori.configure("gripper_orientation", "soft", 1.0)
                 if posture_weight > 0:
                     posture = solver.add_joints_task()
-                    posture.set_joints(dict(zip(arm_joint_names(arm), ready_posture(arm),
-                                                strict=True)))
+                    posture.set_joints(
+                        dict(zip(arm_joint_names(arm), ready_posture(arm), strict=True))
+                    )
                     posture.configure("posture", "soft", posture_weight)
                 coll = solver.add_avoid_self_collisions_constraint()
                 coll.self_collisions_margin = collision_margin
@@ -319,9 +362,16 @@ class BaxterModel:
         self.set_posture(robot, {arm: q})
         return robot.get_T_world_frame(gripper_frame(arm)).copy()
 
-    def solve(self, arm: str, q_start: np.ndarray, position: np.ndarray, axis: np.ndarray,
-              steps: int = 1, iterations: int = 12, orientation: np.ndarray | None = None
-              ) -> tuple[np.ndarray, float, float]:
+    def solve(
+        self,
+        arm: str,
+        q_start: np.ndarray,
+        position: np.ndarray,
+        axis: np.ndarray,
+        steps: int = 1,
+        iterations: int = 12,
+        orientation: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, float, float]:
         """IK for one waypoint, from ``q_start`` (shape (7,)).
 
         The gripper frame goes to ``position`` (shape (3,)) with its z axis along
@@ -345,7 +395,7 @@ class BaxterModel:
             pos.target_world = p0 + (position - p0) * min(1.0, k / steps)
             try:
                 solver.solve(True)
-            except RuntimeError:   # placo's QPError: the collision constraint is infeasible
+            except RuntimeError:  # placo's QPError: the collision constraint is infeasible
                 return q_start.copy(), float("inf"), float("inf")
             robot.update_kinematics()
         T = robot.get_T_world_frame(frame)

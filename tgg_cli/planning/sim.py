@@ -51,19 +51,19 @@ _ARM, _STATIC, _OBJECT, _FINGER, _HELD = 1, 2, 4, 8, 16
 class SimConfig:
     """Hyper-parameters of the simulation and of its success checks."""
 
-    timestep: float = 0.004          # physics step [s]
-    settle_time: float = 0.3         # objects settle before the plan starts [s]
-    end_time: float = 0.8            # the last command is held this long after the plan [s]
-    kp_shoulder: float = 3000.0      # position gain of s0, s1, e0, e1 [N m / rad]
-    kp_wrist: float = 800.0          # position gain of w0, w1, w2 [N m / rad]
-    damping_ratio: float = 1.0       # joint damping as a fraction of critical (unit inertia)
-    grasp_slack: float = 0.015       # gripper tip may be this far outside the target's box [m]
-    lift_min: float = 0.10           # pick-up: object base this far above the table [m]
-    place_tolerance: float = 0.03    # place: base within this distance of the destination [m]
-    point_tolerance: float = 0.03    # point: axis within this distance of the centre [m]
-    rest_speed: float = 0.02         # placed objects must move slower than this [m/s]
+    timestep: float = 0.004  # physics step [s]
+    settle_time: float = 0.3  # objects settle before the plan starts [s]
+    end_time: float = 0.8  # the last command is held this long after the plan [s]
+    kp_shoulder: float = 3000.0  # position gain of s0, s1, e0, e1 [N m / rad]
+    kp_wrist: float = 800.0  # position gain of w0, w1, w2 [N m / rad]
+    damping_ratio: float = 1.0  # joint damping as a fraction of critical (unit inertia)
+    grasp_slack: float = 0.015  # gripper tip may be this far outside the target's box [m]
+    lift_min: float = 0.10  # pick-up: object base this far above the table [m]
+    place_tolerance: float = 0.03  # place: base within this distance of the destination [m]
+    point_tolerance: float = 0.03  # point: axis within this distance of the centre [m]
+    rest_speed: float = 0.02  # placed objects must move slower than this [m/s]
     table_penetration: float = 0.002  # robot-table contacts deeper than this count [m]
-    limit_tolerance: float = 0.01    # joint values beyond the URDF range by more count [rad]
+    limit_tolerance: float = 0.01  # joint values beyond the URDF range by more count [rad]
 
 
 @dataclass
@@ -92,19 +92,27 @@ class SimResult:
     times: np.ndarray
     q: np.ndarray
     message: str
-    object_poses: dict[str, np.ndarray] = field(default_factory=dict)  # id -> (n_samples, 7) pos+quat
-    sim_time: float = 0.0     # simulated seconds
-    wall_time: float = 0.0    # wall-clock seconds of the physics loop
-    cpu_time: float = 0.0     # CPU seconds of the physics loop
+    object_poses: dict[str, np.ndarray] = field(
+        default_factory=dict
+    )  # id -> (n_samples, 7) pos+quat
+    sim_time: float = 0.0  # simulated seconds
+    wall_time: float = 0.0  # wall-clock seconds of the physics loop
+    cpu_time: float = 0.0  # CPU seconds of the physics loop
 
     def to_json(self) -> dict:
-        return {"success": bool(self.success),
-                "checks": {k: (bool(v) if isinstance(v, bool | np.bool_) else round(float(v), 4))
-                           for k, v in self.checks.items()},
-                "ik_error_m": float(self.ik_error_m), "message": self.message}
+        return {
+            "success": bool(self.success),
+            "checks": {
+                k: (bool(v) if isinstance(v, bool | np.bool_) else round(float(v), 4))
+                for k, v in self.checks.items()
+            },
+            "ik_error_m": float(self.ik_error_m),
+            "message": self.message,
+        }
 
 
 # --- the robot model ---------------------------------------------------------------
+
 
 def _robot_urdf_text() -> str:
     root = ET.parse(R.urdf_path()).getroot()
@@ -118,8 +126,7 @@ def _robot_urdf_text() -> str:
         for el in root.findall(tag):
             root.remove(el)
     mj = ET.SubElement(root, "mujoco")
-    ET.SubElement(mj, "compiler", fusestatic="false", discardvisual="false",
-                  balanceinertia="true")
+    ET.SubElement(mj, "compiler", fusestatic="false", discardvisual="false", balanceinertia="true")
     return ET.tostring(root, encoding="unicode")
 
 
@@ -157,16 +164,28 @@ def _visual_meshes(spec, cell: float = 0.008) -> None:
         if len(mesh.triangles) == 0:
             continue
         name = f"visual_{i}_{link}"
-        spec.add_mesh(name=name, uservert=mesh.vertices.astype(float).ravel().tolist(),
-                      userface=mesh.triangles.astype(int).ravel().tolist())
+        spec.add_mesh(
+            name=name,
+            uservert=mesh.vertices.astype(float).ravel().tolist(),
+            userface=mesh.triangles.astype(int).ravel().tolist(),
+        )
         rgba = [c / 255 for c in mesh.colour] if mesh.colour else [0.75, 0.1, 0.1, 1.0]
-        spec.body(link).add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name,
-                                 pos=M[:3, 3].tolist(), quat=_quat_from_matrix(M[:3, :3]).tolist(),
-                                 contype=0, conaffinity=0, group=1, rgba=rgba, mass=0.0)
+        spec.body(link).add_geom(
+            type=mujoco.mjtGeom.mjGEOM_MESH,
+            meshname=name,
+            pos=M[:3, 3].tolist(),
+            quat=_quat_from_matrix(M[:3, :3]).tolist(),
+            contype=0,
+            conaffinity=0,
+            group=1,
+            rgba=rgba,
+            mass=0.0,
+        )
 
 
-def build_model(objects: list[WorldObject], cfg: SimConfig | None = None,
-                visual_meshes: bool = False):
+def build_model(
+    objects: list[WorldObject], cfg: SimConfig | None = None, visual_meshes: bool = False
+):
     """The MuJoCo model of Baxter, the table, the bin and ``objects`` (mujoco.MjModel).
 
     ``visual_meshes`` adds Baxter's DAE meshes for rendering (about 2 s more)."""
@@ -179,8 +198,13 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None,
     spec.visual.global_.offwidth = 640
     spec.visual.global_.offheight = 480
     fingers = {n for arm in R.ARMS for n in R._FINGERS[arm]}
-    head_spheres = {"collision_head_link_1", "collision_head_link_2", "head", "sonar_ring",
-                    "screen"}
+    head_spheres = {
+        "collision_head_link_1",
+        "collision_head_link_2",
+        "head",
+        "sonar_ring",
+        "screen",
+    }
     for body in spec.bodies:
         if body.name == "world":
             continue
@@ -195,13 +219,31 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None,
             else:
                 g.contype, g.conaffinity = _ARM, _STATIC | _OBJECT
     torso = spec.body("torso")
-    torso.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.13, 0.15, 0.30], pos=[-0.06, 0, 0.25],
-                   rgba=[0.75, 0.1, 0.1, 1], contype=0, conaffinity=0)
-    torso.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.15, 0.35], pos=[-0.06, 0, -0.40],
-                   rgba=[0.2, 0.2, 0.2, 1], contype=0, conaffinity=0)
+    torso.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[0.13, 0.15, 0.30],
+        pos=[-0.06, 0, 0.25],
+        rgba=[0.75, 0.1, 0.1, 1],
+        contype=0,
+        conaffinity=0,
+    )
+    torso.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[0.15, 0.35],
+        pos=[-0.06, 0, -0.40],
+        rgba=[0.2, 0.2, 0.2, 1],
+        contype=0,
+        conaffinity=0,
+    )
     head = spec.body("head")
-    head.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.01, 0.11, 0.08], pos=[0.12, 0, 0.0],
-                  rgba=[0.1, 0.1, 0.1, 1], contype=0, conaffinity=0)
+    head.add_geom(
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[0.01, 0.11, 0.08],
+        pos=[0.12, 0, 0.0],
+        rgba=[0.1, 0.1, 0.1, 1],
+        contype=0,
+        conaffinity=0,
+    )
     if visual_meshes:
         _visual_meshes(spec)
     limits = R.urdf_joint_limits()
@@ -216,34 +258,63 @@ def build_model(objects: list[WorldObject], cfg: SimConfig | None = None,
         a.set_to_position(kp=kp, kv=_kv(j.name, cfg))
     world = spec.worldbody
     world.add_light(pos=[0.5, 0, 2.0], dir=[0, 0, -1], castshadow=False)
-    world.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[3, 3, 0.1],
-                   pos=[0, 0, -0.93], rgba=[0.6, 0.6, 0.6, 1], contype=0, conaffinity=0)
+    world.add_geom(
+        name="floor",
+        type=mujoco.mjtGeom.mjGEOM_PLANE,
+        size=[3, 3, 0.1],
+        pos=[0, 0, -0.93],
+        rgba=[0.6, 0.6, 0.6, 1],
+        contype=0,
+        conaffinity=0,
+    )
     boxes = R.scene_boxes()
     for name, rgba in (("table", [0.55, 0.4, 0.25, 1]), ("bin", [0.2, 0.3, 0.6, 1])):
         for i, (c, s) in enumerate(boxes[name]):
-            world.add_geom(name=f"{name}_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
-                           size=[v / 2 for v in s], pos=list(c), rgba=rgba,
-                           contype=_STATIC, conaffinity=_ARM | _OBJECT | _FINGER | _HELD,
-                           friction=[1.0, 0.005, 0.0001])
+            world.add_geom(
+                name=f"{name}_{i}",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[v / 2 for v in s],
+                pos=list(c),
+                rgba=rgba,
+                contype=_STATIC,
+                conaffinity=_ARM | _OBJECT | _FINGER | _HELD,
+                friction=[1.0, 0.005, 0.0001],
+            )
     for o in objects:
         b = world.add_body(name=f"obj_{o.id}", pos=list(o.position))
         b.add_freejoint(name=f"obj_{o.id}")
         ex = np.asarray(o.extent, float) / 2
-        rgba = {"red": [0.85, 0.15, 0.1, 1], "green": [0.1, 0.7, 0.2, 1],
-                "yellow": [0.95, 0.85, 0.1, 1]}.get(o.colour or "", [0.7, 0.7, 0.7, 1])
+        rgba = {
+            "red": [0.85, 0.15, 0.1, 1],
+            "green": [0.1, 0.7, 0.2, 1],
+            "yellow": [0.95, 0.85, 0.1, 1],
+        }.get(o.colour or "", [0.7, 0.7, 0.7, 1])
         if o.cls == "fruit":
             gt, size = mujoco.mjtGeom.mjGEOM_ELLIPSOID, list(ex)
         elif o.cls in ("cup", "can"):
             gt, size = mujoco.mjtGeom.mjGEOM_CYLINDER, [float(min(ex[:2])), float(ex[2]), 0]
         else:
             gt, size = mujoco.mjtGeom.mjGEOM_BOX, list(ex)
-        b.add_geom(name=f"obj_{o.id}", type=gt, size=size, rgba=rgba, mass=0.15,
-                   contype=_OBJECT, conaffinity=_ARM | _STATIC | _OBJECT | _HELD,
-                   friction=[1.0, 0.01, 0.01], condim=6)
+        b.add_geom(
+            name=f"obj_{o.id}",
+            type=gt,
+            size=size,
+            rgba=rgba,
+            mass=0.15,
+            contype=_OBJECT,
+            conaffinity=_ARM | _STATIC | _OBJECT | _HELD,
+            friction=[1.0, 0.01, 0.01],
+            condim=6,
+        )
         for arm in R.ARMS:
-            spec.add_equality(name=f"grasp_{arm}_{o.id}", type=mujoco.mjtEq.mjEQ_WELD,
-                              objtype=mujoco.mjtObj.mjOBJ_BODY, name1=R.gripper_frame(arm),
-                              name2=f"obj_{o.id}", active=False)
+            spec.add_equality(
+                name=f"grasp_{arm}_{o.id}",
+                type=mujoco.mjtEq.mjEQ_WELD,
+                objtype=mujoco.mjtObj.mjOBJ_BODY,
+                name1=R.gripper_frame(arm),
+                name2=f"obj_{o.id}",
+                active=False,
+            )
     try:
         return spec.compile()
     except Exception as e:  # mujoco raises ValueError for a bad model
@@ -266,6 +337,7 @@ def _gain(joint: str, cfg: SimConfig) -> float:
 
 # --- simulation ----------------------------------------------------------------------
 
+
 def _axis_distance(tip: np.ndarray, axis: np.ndarray, point: np.ndarray) -> float:
     """Distance [m] from ``point`` to the ray from ``tip`` along ``axis``."""
     v = point - tip
@@ -273,8 +345,13 @@ def _axis_distance(tip: np.ndarray, axis: np.ndarray, point: np.ndarray) -> floa
     return float(np.linalg.norm(v - along * axis))
 
 
-def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None = None,
-             video_size: tuple[int, int] = (320, 240)) -> SimResult:
+def simulate(
+    plan: Plan,
+    *,
+    video: Path | None = None,
+    config: SimConfig | None = None,
+    video_size: tuple[int, int] = (320, 240),
+) -> SimResult:
     """Run ``plan`` in MuJoCo and check the outcome from the final state.
 
     Checks: ``pick-up`` — the target's base at least 10 cm above the table and held;
@@ -290,8 +367,9 @@ def simulate(plan: Plan, *, video: Path | None = None, config: SimConfig | None 
         return _simulate(plan, tmp, config, video_size)
 
 
-def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
-              video_size: tuple[int, int]) -> SimResult:
+def _simulate(
+    plan: Plan, video: Path | None, config: SimConfig | None, video_size: tuple[int, int]
+) -> SimResult:
     import mujoco
 
     cfg = config or SimConfig()
@@ -309,8 +387,13 @@ def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
             data.ctrl[aid[n]] = v
     cols = [jid[n] for n in plan.joint_names]
     act_cols = [aid[n] for n in plan.joint_names]
-    mimic = [(plan.joint_names.index(R.finger_joint(a)),
-              aid[R.finger_joint(a).replace("_l_finger", "_r_finger")]) for a in arms]
+    mimic = [
+        (
+            plan.joint_names.index(R.finger_joint(a)),
+            aid[R.finger_joint(a).replace("_l_finger", "_r_finger")],
+        )
+        for a in arms
+    ]
     arm_cols = [c for c, n in zip(cols, plan.joint_names, strict=True) if "finger" not in n]
     for c, v in zip(cols, plan.q[0], strict=True):
         data.qpos[model.jnt_qposadr[c]] = v
@@ -331,7 +414,7 @@ def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
     next_frame = 0.0
 
     events = sorted(plan.events, key=lambda e: e["t"])
-    held: dict[str, str | None] = dict.fromkeys(arms)     # arm -> object it holds
+    held: dict[str, str | None] = dict.fromkeys(arms)  # arm -> object it holds
     grasp_ok: dict[str, bool] = {}
     max_pen, max_limit = 0.0, 0.0
     n_steps_plan = int(np.ceil(plan.duration / cfg.timestep))
@@ -341,7 +424,7 @@ def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
     out_t, out_q = [], []
     poses: dict[str, list[np.ndarray]] = {o.id: [] for o in plan.objects}
     t_plan = plan.times
-    qd_ref = np.diff(plan.q, axis=0) / np.diff(t_plan)[:, None]          # (n - 1, n_joints)
+    qd_ref = np.diff(plan.q, axis=0) / np.diff(t_plan)[:, None]  # (n - 1, n_joints)
     kv_over_kp = np.array([_kv(n, cfg) / _gain(n, cfg) for n in plan.joint_names])
     ff = np.vstack([qd_ref, qd_ref[-1:] * 0]) * kv_over_kp
     wall0, cpu0 = time.perf_counter(), time.process_time()
@@ -418,13 +501,17 @@ def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
             err = float(np.linalg.norm(base - np.asarray(plan.destination, float)))
             speed = float(np.linalg.norm(data.cvel[obj_body[oid]][3:]))
             checks[f"{oid}_place_error_m"] = err
-            checks[f"{oid}_placed"] = err <= cfg.place_tolerance and oid not in holding \
-                and speed < cfg.rest_speed
+            checks[f"{oid}_placed"] = (
+                err <= cfg.place_tolerance and oid not in holding and speed < cfg.rest_speed
+            )
         elif plan.action == "pack-up":
             bx, by, bz = scene.BIN_CENTRE
             inner = np.array(scene.BIN_SIZE[:2]) / 2 - scene.BIN_WALL
-            inside = bool(np.all(np.abs(pos[:2] - (bx, by)) <= inner) and base_z < bz + scene.BIN_SIZE[2]
-                          and oid not in holding)
+            inside = bool(
+                np.all(np.abs(pos[:2] - (bx, by)) <= inner)
+                and base_z < bz + scene.BIN_SIZE[2]
+                and oid not in holding
+            )
             checks[f"{oid}_in_bin"] = inside
         elif plan.action == "point":
             d = _axis_distance(tip, axis, pos)
@@ -440,13 +527,23 @@ def _simulate(plan: Plan, video: Path | None, config: SimConfig | None,
     failed = [k for k, v in checks.items() if isinstance(v, bool) and not v]
     success = not failed
     names = ", ".join(t.id for t in plan.targets)
-    message = (f"{plan.action} {names}: success" if success
-               else f"{plan.action} {names}: failed ({', '.join(failed)})")
-    return SimResult(success=success, checks=checks, ik_error_m=float(plan.ik_error_m),
-                     times=np.asarray(out_t), q=np.asarray(out_q), message=message,
-                     object_poses={k: np.asarray(v) for k, v in poses.items()},
-                     sim_time=(n_settle + n_steps_plan + n_end) * cfg.timestep, wall_time=wall,
-                     cpu_time=cpu)
+    message = (
+        f"{plan.action} {names}: success"
+        if success
+        else f"{plan.action} {names}: failed ({', '.join(failed)})"
+    )
+    return SimResult(
+        success=success,
+        checks=checks,
+        ik_error_m=float(plan.ik_error_m),
+        times=np.asarray(out_t),
+        q=np.asarray(out_q),
+        message=message,
+        object_poses={k: np.asarray(v) for k, v in poses.items()},
+        sim_time=(n_settle + n_steps_plan + n_end) * cfg.timestep,
+        wall_time=wall,
+        cpu_time=cpu,
+    )
 
 
 def _inside(tip: np.ndarray, plan: Plan, oid: str, data, obj_body: dict, slack: float) -> bool:
@@ -496,6 +593,7 @@ def _lowest_point(model, data, geom: int) -> float:
 
 # --- video ---------------------------------------------------------------------------
 
+
 def _open_video(model, path: Path, size: tuple[int, int]):
     import cv2
     import mujoco
@@ -503,14 +601,15 @@ def _open_video(model, path: Path, size: tuple[int, int]):
     try:
         renderer = mujoco.Renderer(model, height=size[1], width=size[0])
     except Exception as e:
-        raise TggError(f"offscreen rendering is not available (MUJOCO_GL="
-                       f"{os.environ.get('MUJOCO_GL')}): {e}") from None
+        raise TggError(
+            f"offscreen rendering is not available (MUJOCO_GL={os.environ.get('MUJOCO_GL')}): {e}"
+        ) from None
     writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), scene.CAMERA_FPS, size)
     if not writer.isOpened():
         renderer.close()
         raise TggError(f"cannot write video {path} (give it an .mp4 name)")
     cam = mujoco.MjvCamera()
-    cam.lookat[:] = (0.55, 0.05, -0.05)   # from the front-right, across the table
+    cam.lookat[:] = (0.55, 0.05, -0.05)  # from the front-right, across the table
     cam.distance, cam.azimuth, cam.elevation = 2.4, 150.0, -30.0
     renderer._tgg_camera = cam
     return renderer, writer

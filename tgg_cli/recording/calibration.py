@@ -56,8 +56,10 @@ def check_intrinsics(k: Intrinsics, where: str) -> Intrinsics:
     """Refuse intrinsics that are not finite or whose focal lengths are not > 0."""
     values = (k.fx, k.fy, k.cx, k.cy)
     if not all(math.isfinite(v) for v in values):
-        raise InputError(f"{where}: intrinsics must be finite numbers, got fx {k.fx} fy {k.fy} "
-                         f"cx {k.cx} cy {k.cy}")
+        raise InputError(
+            f"{where}: intrinsics must be finite numbers, got fx {k.fx} fy {k.fy} "
+            f"cx {k.cx} cy {k.cy}"
+        )
     if k.fx <= 0 or k.fy <= 0:
         raise InputError(f"{where}: focal lengths must be > 0, got fx {k.fx} fy {k.fy}")
     return k
@@ -92,8 +94,9 @@ def read_camera_info_yaml(path: Path, width: int, height: int) -> tuple[Intrinsi
     except (TypeError, ValueError):
         raise InputError(f"{path}: image_width / image_height must be whole numbers") from None
     if (w, h) != (width, height):
-        raise InputError(f"{path}: calibration is for {w}x{h} images, the frames are "
-                         f"{width}x{height}")
+        raise InputError(
+            f"{path}: calibration is for {w}x{h} images, the frames are {width}x{height}"
+        )
     dist = tuple(float(v) for v in D) if D is not None and D.size else (0.0,) * 5
     if not all(math.isfinite(v) for v in dist):
         raise InputError(f"{path}: distortion coefficients must be finite")
@@ -108,8 +111,10 @@ def parse_camera_pose(value: str) -> np.ndarray:
     if p.exists():
         data = read_yaml(p, "4x4 matrix (--camera-pose)")
         try:
-            T = np.asarray(data.get("world_from_camera", data) if isinstance(data, dict) else data,  # noqa: N806
-                           float)
+            T = np.asarray(
+                data.get("world_from_camera", data) if isinstance(data, dict) else data,  # noqa: N806
+                float,
+            )
         except (TypeError, ValueError):
             raise InputError(f"{p}: expected a 4x4 matrix (world_from_camera)") from None
     else:

@@ -11,8 +11,9 @@ from tgg_cli.recording.types import FrameDetections
 from tgg_cli.recording.writer import RecordingWriter
 
 
-def copy_with_detections(src, dst, detections: list[FrameDetections], *,
-                         force: bool = False) -> Path:
+def copy_with_detections(
+    src, dst, detections: list[FrameDetections], *, force: bool = False
+) -> Path:
     """Write ``dst`` = every message of ``src`` plus a ``/perception/detections`` channel.
 
     An existing detections channel in ``src`` is dropped.  Messages are copied as bytes
@@ -29,10 +30,14 @@ def copy_with_detections(src, dst, detections: list[FrameDetections], *,
             if ch.topic == S.DETECTIONS_TOPIC:
                 continue
             schema = schemas.get(ch.schema_id)
-            w.register_passthrough(ch.topic, ch.message_encoding,
-                                   schema.name if schema else "",
-                                   schema.encoding if schema else "",
-                                   schema.data if schema else b"", ch.metadata)
+            w.register_passthrough(
+                ch.topic,
+                ch.message_encoding,
+                schema.name if schema else "",
+                schema.encoding if schema else "",
+                schema.data if schema else b"",
+                ch.metadata,
+            )
         i = 0
         for topic, msg in rec.messages():
             if topic == S.DETECTIONS_TOPIC:

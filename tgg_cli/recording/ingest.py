@@ -42,29 +42,29 @@ PoseFromTable = Callable[..., tuple[np.ndarray, dict[str, str]] | None]
 class IngestConfig:
     """Options of ``tgg ingest`` (all optional)."""
 
-    fmt: str | None = None              # source kind (SOURCE_FORMATS); None = detect
-    color_dir: Path | None = None       # --color DIR (image-folder source)
-    depth_dir: Path | None = None       # --depth DIR (image-folder or video source)
-    fps: float | None = None            # frame rate when file names / the video have none
-    depth_scale: float | None = None    # depth image units per metre (TUM 5000, mm 1000)
-    color_topic: str | None = None      # ROS 2 bag topics
+    fmt: str | None = None  # source kind (SOURCE_FORMATS); None = detect
+    color_dir: Path | None = None  # --color DIR (image-folder source)
+    depth_dir: Path | None = None  # --depth DIR (image-folder or video source)
+    fps: float | None = None  # frame rate when file names / the video have none
+    depth_scale: float | None = None  # depth image units per metre (TUM 5000, mm 1000)
+    color_topic: str | None = None  # ROS 2 bag topics
     depth_topic: str | None = None
-    utterances: Path | None = None      # transcript file (SRT, WebVTT, JSONL, plain)
+    utterances: Path | None = None  # transcript file (SRT, WebVTT, JSONL, plain)
     transcript_format: str | None = None
-    say: list[str] = field(default_factory=list)   # "SECONDS:TEXT"
-    intrinsics: str | None = None       # "fx,fy,cx,cy" or camera_info YAML
-    camera_pose: str | None = None      # 16 numbers / file (--extrinsics); None = derived
-                                        # from the table (``pose_from_table``) or the default
+    say: list[str] = field(default_factory=list)  # "SECONDS:TEXT"
+    intrinsics: str | None = None  # "fx,fy,cx,cy" or camera_info YAML
+    camera_pose: str | None = None  # 16 numbers / file (--extrinsics); None = derived
+    # from the table (``pose_from_table``) or the default
     robot_pose: tuple[float, float, float] | None = None  # robot base in the table frame
-                                        # (x, y, yaw_deg) for a derived pose; None = default
+    # (x, y, yaw_deg) for a derived pose; None = default
     sync_tolerance: float | None = None  # colour-depth pairing tolerance [s] (bags, folders)
-    objects: Path | None = None         # JSON list of world objects with initial poses
-    png: bool = False                   # lossless colour
+    objects: Path | None = None  # JSON list of world objects with initial poses
+    png: bool = False  # lossless colour
     jpeg_quality: int = 90
-    force: bool = False                 # overwrite OUT
-    skip_bad: bool = False              # skip unreadable frames with a warning
-    max_frames: int | None = None       # stop after this many frames
-    workers: int = 1                    # threads decoding frames ahead of the writer
+    force: bool = False  # overwrite OUT
+    skip_bad: bool = False  # skip unreadable frames with a warning
+    max_frames: int | None = None  # stop after this many frames
+    workers: int = 1  # threads decoding frames ahead of the writer
 
     def __post_init__(self) -> None:
         if self.fps is not None and not 0 < self.fps < math.inf:
@@ -78,8 +78,10 @@ class IngestConfig:
         if self.sync_tolerance is not None and not self.sync_tolerance > 0:
             raise InputError(f"--sync-tolerance must be > 0, got {self.sync_tolerance}")
         if self.robot_pose is not None and self.camera_pose is not None:
-            raise InputError("--robot-pose places the robot in the frame derived from the table; "
-                             "with --extrinsics the camera pose is already in the world frame")
+            raise InputError(
+                "--robot-pose places the robot in the frame derived from the table; "
+                "with --extrinsics the camera pose is already in the world frame"
+            )
 
 
 def read_objects(path: Path) -> list[WorldObject]:
@@ -103,9 +105,15 @@ def read_objects(path: Path) -> list[WorldObject]:
     return out
 
 
-def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *,
-           progress: ProgressFn | None = None, warn: WarnFn | None = None,
-           pose_from_table: PoseFromTable | None = None) -> dict[str, Any]:
+def ingest(
+    source: Path | None,
+    out: Path,
+    config: IngestConfig | None = None,
+    *,
+    progress: ProgressFn | None = None,
+    warn: WarnFn | None = None,
+    pose_from_table: PoseFromTable | None = None,
+) -> dict[str, Any]:
     """Ingest ``source`` into the recording ``out``; returns a summary dict.
 
     The camera pose (``/tf``) is ``config.camera_pose`` when given; else, with
@@ -133,10 +141,18 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
     if source is not None and out.exists() and source.resolve() == out.resolve():
         raise InputError(f"{out}: the output would overwrite the source")
     fmt = cfg.fmt or detect_format(source, cfg.color_dir)
-    src = open_source(fmt, source, color_dir=cfg.color_dir, depth_dir=cfg.depth_dir,
-                      fps=cfg.fps, depth_scale=cfg.depth_scale, color_topic=cfg.color_topic,
-                      depth_topic=cfg.depth_topic, keep_png=cfg.png,
-                      sync_tolerance=cfg.sync_tolerance)
+    src = open_source(
+        fmt,
+        source,
+        color_dir=cfg.color_dir,
+        depth_dir=cfg.depth_dir,
+        fps=cfg.fps,
+        depth_scale=cfg.depth_scale,
+        color_topic=cfg.color_topic,
+        depth_topic=cfg.depth_topic,
+        keep_png=cfg.png,
+        sync_tolerance=cfg.sync_tolerance,
+    )
     for w in src.warnings():
         _warn(w)
     utterances: list[Utterance] = []
@@ -147,11 +163,14 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
     objects = read_objects(cfg.objects) if cfg.objects is not None else None
     pose = parse_camera_pose(cfg.camera_pose) if cfg.camera_pose else None
 
-    total = src.n_frames if cfg.max_frames is None else (
-        min(src.n_frames, cfg.max_frames) if src.n_frames is not None else cfg.max_frames)
+    total = (
+        src.n_frames
+        if cfg.max_frames is None
+        else (min(src.n_frames, cfg.max_frames) if src.n_frames is not None else cfg.max_frames)
+    )
     skipped: list[str] = []
-    offsets: list[int] = []               # depth minus colour capture time per frame [ns]
-    pose_note: str | None = None          # why the default camera pose was written
+    offsets: list[int] = []  # depth minus colour capture time per frame [ns]
+    pose_note: str | None = None  # why the default camera pose was written
     writer: RecordingWriter | None = None
     size: tuple[int, int] | None = None
     start_ns = 0
@@ -178,14 +197,22 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
             if writer is None:
                 size = shape
                 start_ns = sf.t_ns
-                writer = RecordingWriter(out, force=cfg.force, png=cfg.png,
-                                         jpeg_quality=cfg.jpeg_quality, start_ns=max(0, start_ns))
+                writer = RecordingWriter(
+                    out,
+                    force=cfg.force,
+                    png=cfg.png,
+                    jpeg_quality=cfg.jpeg_quality,
+                    start_ns=max(0, start_ns),
+                )
                 start_ns = writer.start_ns
-                pose_note = _write_header(writer, src, cfg, size, depth, pose, objects, _warn,
-                                          pose_from_table)
+                pose_note = _write_header(
+                    writer, src, cfg, size, depth, pose, objects, _warn, pose_from_table
+                )
             elif shape != size:
-                raise InputError(f"{sf.name}: frame is {shape[1]}x{shape[0]}, the first frame "
-                                 f"was {size[1]}x{size[0]}")
+                raise InputError(
+                    f"{sf.name}: frame is {shape[1]}x{shape[0]}, the first frame "
+                    f"was {size[1]}x{size[0]}"
+                )
             t = (sf.t_ns - start_ns) / 1e9
             if t < 0:
                 raise InputError(f"{sf.name}: time goes before the first frame")
@@ -220,18 +247,23 @@ def ingest(source: Path | None, out: Path, config: IngestConfig | None = None, *
         raise
     elapsed = time.perf_counter() - t0
     summary = Recording(out).summary()
-    summary.update({
-        "source": str(source if source is not None else cfg.color_dir),
-        "format": fmt,
-        "skipped": skipped,
-        "warnings": warnings,
-        "elapsed_s": round(elapsed, 3),
-        "ingest_fps": round(n / elapsed, 1) if elapsed > 0 else None,
-    })
+    summary.update(
+        {
+            "source": str(source if source is not None else cfg.color_dir),
+            "format": fmt,
+            "skipped": skipped,
+            "warnings": warnings,
+            "elapsed_s": round(elapsed, 3),
+            "ingest_fps": round(n / elapsed, 1) if elapsed > 0 else None,
+        }
+    )
     if offsets:
         a = np.abs(np.asarray(offsets, np.float64)) / 1e6
-        summary["depth_offset_ms"] = {"frames": len(offsets), "max": round(float(a.max()), 3),
-                                      "median": round(float(np.median(a)), 3)}
+        summary["depth_offset_ms"] = {
+            "frames": len(offsets),
+            "max": round(float(a.max()), 3),
+            "median": round(float(np.median(a)), 3),
+        }
     return summary
 
 
@@ -273,17 +305,26 @@ def _load_frames(frames: Iterator[SourceFrame], workers: int):
 
 def _frame_shape(color: np.ndarray | None, depth: np.ndarray | None, name: str) -> tuple[int, int]:
     if color is not None and depth is not None and color.shape[:2] != depth.shape:
-        raise InputError(f"{name}: depth {depth.shape[1]}x{depth.shape[0]} and colour "
-                         f"{color.shape[1]}x{color.shape[0]} differ in size")
+        raise InputError(
+            f"{name}: depth {depth.shape[1]}x{depth.shape[0]} and colour "
+            f"{color.shape[1]}x{color.shape[0]} differ in size"
+        )
     if color is None and depth is None:
         raise InputError(f"{name}: frame has neither colour nor depth")
     return color.shape[:2] if color is not None else depth.shape  # type: ignore[union-attr]
 
 
-def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[int, int],
-                  depth: np.ndarray | None, pose: np.ndarray | None,
-                  objects: list[WorldObject] | None, warn: WarnFn,
-                  pose_from_table: PoseFromTable | None) -> str | None:
+def _write_header(
+    writer: RecordingWriter,
+    src,
+    cfg: IngestConfig,
+    size: tuple[int, int],
+    depth: np.ndarray | None,
+    pose: np.ndarray | None,
+    objects: list[WorldObject] | None,
+    warn: WarnFn,
+    pose_from_table: PoseFromTable | None,
+) -> str | None:
     """Calibration, camera pose and world model at t = 0; the scene metadata.  Returns
     a warning for the end of the run when the default camera pose stands in."""
     h, w = size
@@ -295,8 +336,10 @@ def _write_header(writer: RecordingWriter, src, cfg: IngestConfig, size: tuple[i
             k, dist = found
         else:
             k, dist = default_intrinsics(w, h), (0.0,) * 5
-            warn(f"no intrinsics given; assuming a {w}x{h} pinhole with the scene's 60° "
-                 f"horizontal field of view (use --intrinsics)")
+            warn(
+                f"no intrinsics given; assuming a {w}x{h} pinhole with the scene's 60° "
+                f"horizontal field of view (use --intrinsics)"
+            )
     writer.write_calibration(0.0, k, dist)
     writer.set_info("frames", "camera")
     note = None

@@ -43,7 +43,7 @@ from mcap.records import (
 MAGIC = b"\x89MCAP0\r\n"
 FOOTER_AND_MAGIC = 1 + 8 + 8 + 8 + 4 + len(MAGIC)
 
-_MSG_HEAD = struct.Struct("<BQHIQQ")   # opcode, length, channel_id, sequence, log, publish
+_MSG_HEAD = struct.Struct("<BQHIQQ")  # opcode, length, channel_id, sequence, log, publish
 _MSG_FIXED = 2 + 4 + 8 + 8
 
 
@@ -70,8 +70,16 @@ class McapStreamWriter:
     profile, library : the Header record's fields
     """
 
-    def __init__(self, stream: IO[bytes], *, chunk_size: int = 4 << 20, zstd_level: int = 1,
-                 zstd_hash_log: int | None = 12, profile: str = "", library: str = "tgg") -> None:
+    def __init__(
+        self,
+        stream: IO[bytes],
+        *,
+        chunk_size: int = 4 << 20,
+        zstd_level: int = 1,
+        zstd_hash_log: int | None = 12,
+        profile: str = "",
+        library: str = "tgg",
+    ) -> None:
         self.chunk_size = chunk_size
         self.zstd_level = zstd_level
         self.zstd_hash_log = zstd_hash_log
@@ -83,7 +91,8 @@ class McapStreamWriter:
             self._compressor = zstandard.ZstdCompressor(level=zstd_level)
         else:
             params = zstandard.ZstdCompressionParameters.from_level(
-                zstd_level, source_size=chunk_size, hash_log=zstd_hash_log)
+                zstd_level, source_size=chunk_size, hash_log=zstd_hash_log
+            )
             self._compressor = zstandard.ZstdCompressor(compression_params=params)
         self._schemas: dict[int, Schema] = {}
         self._channels: dict[int, Channel] = {}
@@ -122,12 +131,22 @@ class McapStreamWriter:
         self._write_record(self._schemas[sid])
         return sid
 
-    def register_channel(self, topic: str, message_encoding: str, schema_id: int,
-                         metadata: dict[str, str] | None = None) -> int:
+    def register_channel(
+        self,
+        topic: str,
+        message_encoding: str,
+        schema_id: int,
+        metadata: dict[str, str] | None = None,
+    ) -> int:
         """Add a channel; returns its id (> 0)."""
         cid = len(self._channels) + 1
-        self._channels[cid] = Channel(id=cid, topic=topic, message_encoding=message_encoding,
-                                      schema_id=schema_id, metadata=dict(metadata or {}))
+        self._channels[cid] = Channel(
+            id=cid,
+            topic=topic,
+            message_encoding=message_encoding,
+            schema_id=schema_id,
+            metadata=dict(metadata or {}),
+        )
         self._write_record(self._channels[cid])
         return cid
 
@@ -141,8 +160,14 @@ class McapStreamWriter:
         self._metadata_indexes.append(MetadataIndex(offset=offset, length=len(raw), name=name))
 
     # --- messages ---------------------------------------------------------------------------
-    def add_message(self, channel_id: int, log_time: int, data,
-                    publish_time: int | None = None, sequence: int = 0) -> None:
+    def add_message(
+        self,
+        channel_id: int,
+        log_time: int,
+        data,
+        publish_time: int | None = None,
+        sequence: int = 0,
+    ) -> None:
         """Append one message to the current chunk (``log_time`` in ns).
 
         data : the message bytes, any contiguous buffer, or a tuple/list of such buffers
@@ -151,11 +176,13 @@ class McapStreamWriter:
         """
         if publish_time is None:
             publish_time = log_time
-        views = [_byte_view(p) for p in data] if isinstance(data, (tuple, list)) \
-            else [_byte_view(data)]
+        views = (
+            [_byte_view(p) for p in data] if isinstance(data, (tuple, list)) else [_byte_view(data)]
+        )
         size = sum(v.nbytes for v in views)
-        head = _MSG_HEAD.pack(Opcode.MESSAGE, _MSG_FIXED + size, channel_id, sequence,
-                              log_time, publish_time)
+        head = _MSG_HEAD.pack(
+            Opcode.MESSAGE, _MSG_FIXED + size, channel_id, sequence, log_time, publish_time
+        )
         if self._chunk_len == 0:
             self._chunk_start = self._chunk_end = log_time
         else:
@@ -167,10 +194,10 @@ class McapStreamWriter:
         buf = self._chunk_buf
         if end > len(buf):
             buf.extend(bytes(max(end - len(buf), len(buf) // 2)))
-        buf[pos:pos + len(head)] = head
+        buf[pos : pos + len(head)] = head
         pos += len(head)
         for v in views:
-            buf[pos:pos + v.nbytes] = v
+            buf[pos : pos + v.nbytes] = v
             pos += v.nbytes
         self._chunk_len = end
         if self._n_messages == 0:
@@ -192,11 +219,21 @@ class McapStreamWriter:
             crc = _crc32(raw)
         chunk_start = self._offset
         compression = b"zstd"
-        head = struct.pack("<BQQQQI", Opcode.CHUNK,
-                           8 + 8 + 8 + 4 + 4 + len(compression) + 8 + len(compressed),
-                           self._chunk_start, self._chunk_end, n_raw, crc)
-        self._write(head + struct.pack("<I", len(compression)) + compression
-                    + struct.pack("<Q", len(compressed)))
+        head = struct.pack(
+            "<BQQQQI",
+            Opcode.CHUNK,
+            8 + 8 + 8 + 4 + 4 + len(compression) + 8 + len(compressed),
+            self._chunk_start,
+            self._chunk_end,
+            n_raw,
+            crc,
+        )
+        self._write(
+            head
+            + struct.pack("<I", len(compression))
+            + compression
+            + struct.pack("<Q", len(compressed))
+        )
         self._write(compressed)
         chunk_length = self._offset - chunk_start
         offsets: dict[int, int] = {}
@@ -205,17 +242,24 @@ class McapStreamWriter:
         pos = index_start
         for cid, entries in self._chunk_index.items():
             arr = np.asarray(entries, dtype="<u8").tobytes()
-            rec = struct.pack("<BQHI", Opcode.MESSAGE_INDEX, 2 + 4 + len(arr), cid,
-                              len(arr)) + arr
+            rec = struct.pack("<BQHI", Opcode.MESSAGE_INDEX, 2 + 4 + len(arr), cid, len(arr)) + arr
             offsets[cid] = pos
             pos += len(rec)
             parts.append(rec)
         self._write(b"".join(parts))
-        self._chunk_indexes.append(ChunkIndex(
-            message_start_time=self._chunk_start, message_end_time=self._chunk_end,
-            chunk_start_offset=chunk_start, chunk_length=chunk_length,
-            message_index_offsets=offsets, message_index_length=self._offset - index_start,
-            compression="zstd", compressed_size=len(compressed), uncompressed_size=n_raw))
+        self._chunk_indexes.append(
+            ChunkIndex(
+                message_start_time=self._chunk_start,
+                message_end_time=self._chunk_end,
+                chunk_start_offset=chunk_start,
+                chunk_length=chunk_length,
+                message_index_offsets=offsets,
+                message_index_length=self._offset - index_start,
+                compression="zstd",
+                compressed_size=len(compressed),
+                uncompressed_size=n_raw,
+            )
+        )
         self._chunk_index = {}
         self._chunk_len = 0
 
@@ -230,12 +274,22 @@ class McapStreamWriter:
         groups: list[tuple[int, list]] = [
             (Opcode.SCHEMA, list(self._schemas.values())),
             (Opcode.CHANNEL, list(self._channels.values())),
-            (Opcode.STATISTICS, [Statistics(
-                message_count=self._n_messages, schema_count=len(self._schemas),
-                channel_count=len(self._channels), attachment_count=0,
-                metadata_count=len(self._metadata_indexes),
-                chunk_count=len(self._chunk_indexes), message_start_time=self._start,
-                message_end_time=self._end, channel_message_counts=dict(self._counts))]),
+            (
+                Opcode.STATISTICS,
+                [
+                    Statistics(
+                        message_count=self._n_messages,
+                        schema_count=len(self._schemas),
+                        channel_count=len(self._channels),
+                        attachment_count=0,
+                        metadata_count=len(self._metadata_indexes),
+                        chunk_count=len(self._chunk_indexes),
+                        message_start_time=self._start,
+                        message_end_time=self._end,
+                        channel_message_counts=dict(self._counts),
+                    )
+                ],
+            ),
             (Opcode.CHUNK_INDEX, self._chunk_indexes),
             (Opcode.METADATA_INDEX, self._metadata_indexes),
         ]
@@ -247,24 +301,34 @@ class McapStreamWriter:
             g0 = b.count
             for r in records:
                 r.write(b)
-            offsets.append(SummaryOffset(group_opcode=opcode, group_start=summary_start + g0,
-                                         group_length=b.count - g0))
+            offsets.append(
+                SummaryOffset(
+                    group_opcode=opcode, group_start=summary_start + g0, group_length=b.count - g0
+                )
+            )
         summary_offset_start = summary_start + b.count
         for o in offsets:
             o.write(b)
         summary = b.end()
         crc = zlib.crc32(summary)
-        crc = zlib.crc32(struct.pack("<BQQQ", Opcode.FOOTER, 8 + 8 + 4, summary_start,
-                                     summary_offset_start), crc)
+        crc = zlib.crc32(
+            struct.pack("<BQQQ", Opcode.FOOTER, 8 + 8 + 4, summary_start, summary_offset_start), crc
+        )
         self._write(summary)
-        self._write_record(Footer(summary_start=summary_start,
-                                  summary_offset_start=summary_offset_start, summary_crc=crc))
+        self._write_record(
+            Footer(
+                summary_start=summary_start,
+                summary_offset_start=summary_offset_start,
+                summary_crc=crc,
+            )
+        )
         self._write(MAGIC)
         self._finished = True
 
 
-def read_message_index_times(stream: IO[bytes], chunk_indexes: list[ChunkIndex],
-                             channel_ids: set[int]) -> np.ndarray:
+def read_message_index_times(
+    stream: IO[bytes], chunk_indexes: list[ChunkIndex], channel_ids: set[int]
+) -> np.ndarray:
     """log_time [ns] of every message on ``channel_ids``, from the message indexes.
 
     Reads only the small MessageIndex records after each chunk (16 bytes per message),
@@ -284,10 +348,10 @@ def read_message_index_times(stream: IO[bytes], chunk_indexes: list[ChunkIndex],
             if len(body) < n:
                 raise ValueError(f"message index at byte {offset} is truncated")
             times = np.frombuffer(body, dtype="<u8").reshape(-1, 2)[:, 0]
-            if len(times) and (int(times.min()) < ci.message_start_time
-                               or int(times.max()) > ci.message_end_time):
-                raise ValueError(f"message index at byte {offset} has times outside its "
-                                 f"chunk's")
+            if len(times) and (
+                int(times.min()) < ci.message_start_time or int(times.max()) > ci.message_end_time
+            ):
+                raise ValueError(f"message index at byte {offset} has times outside its chunk's")
             out.append(times)
     if not out:
         return np.zeros(0, dtype=np.int64)

@@ -60,13 +60,13 @@ def fields(data: bytes | memoryview) -> dict[int, list]:
             length, i = _varint(buf, i)
             if i + length > n:
                 raise RecordingError("protobuf field runs past the end of its message")
-            value = buf[i:i + length]
+            value = buf[i : i + length]
             i += length
         elif wire == _I64:
-            value = buf[i:i + 8]
+            value = buf[i : i + 8]
             i += 8
         elif wire == _I32:
-            value = buf[i:i + 4]
+            value = buf[i : i + 4]
             i += 4
         else:
             raise RecordingError(f"unsupported protobuf wire type {wire}")
@@ -129,8 +129,9 @@ class CompressedImageMsg:
 
 def decode_compressed_image(data: bytes) -> CompressedImageMsg:
     f = fields(data)
-    return CompressedImageMsg(_timestamp_ns(f), _str(f, 4), _last(f, 2, memoryview(b"")),
-                              _str(f, 3))
+    return CompressedImageMsg(
+        _timestamp_ns(f), _str(f, 4), _last(f, 2, memoryview(b"")), _str(f, 3)
+    )
 
 
 # --- foxglove.RawImage: 1 timestamp, 2 width, 3 height, 4 encoding, 5 step, 6 data, 7 frame_id
@@ -149,8 +150,15 @@ class RawImageMsg:
 
 def decode_raw_image(data: bytes) -> RawImageMsg:
     f = fields(data)
-    return RawImageMsg(_timestamp_ns(f), _str(f, 7), _fixed32(f, 2), _fixed32(f, 3),
-                       _str(f, 4), _fixed32(f, 5), _last(f, 6, memoryview(b"")))
+    return RawImageMsg(
+        _timestamp_ns(f),
+        _str(f, 7),
+        _fixed32(f, 2),
+        _fixed32(f, 3),
+        _str(f, 4),
+        _fixed32(f, 5),
+        _last(f, 6, memoryview(b"")),
+    )
 
 
 # --- foxglove.CameraCalibration: 1 timestamp, 2 width, 3 height, 4 distortion_model, 5 D,
@@ -172,9 +180,17 @@ class CameraCalibrationMsg:
 
 def decode_camera_calibration(data: bytes) -> CameraCalibrationMsg:
     f = fields(data)
-    return CameraCalibrationMsg(_timestamp_ns(f), _str(f, 9), _fixed32(f, 2), _fixed32(f, 3),
-                                _str(f, 4), _doubles(f, 5), _doubles(f, 6), _doubles(f, 7),
-                                _doubles(f, 8))
+    return CameraCalibrationMsg(
+        _timestamp_ns(f),
+        _str(f, 9),
+        _fixed32(f, 2),
+        _fixed32(f, 3),
+        _str(f, 4),
+        _doubles(f, 5),
+        _doubles(f, 6),
+        _doubles(f, 7),
+        _doubles(f, 8),
+    )
 
 
 # --- foxglove.FrameTransforms: 1 repeated FrameTransform --------------------------------------
@@ -202,12 +218,16 @@ def decode_frame_transforms(data: bytes) -> list[FrameTransformMsg]:
     out = []
     for sub in fields(data).get(1, ()):
         f = fields(sub)
-        out.append(FrameTransformMsg(
-            _timestamp_ns(f), _str(f, 2), _str(f, 3),
-            _vector(_last(f, 4), 3, (0.0, 0.0, 0.0)),  # type: ignore[arg-type]
-            # protobuf's default for a missing field is 0, also for w
-            _vector(_last(f, 5), 4, (0.0, 0.0, 0.0, 0.0)),  # type: ignore[arg-type]
-        ))
+        out.append(
+            FrameTransformMsg(
+                _timestamp_ns(f),
+                _str(f, 2),
+                _str(f, 3),
+                _vector(_last(f, 4), 3, (0.0, 0.0, 0.0)),  # type: ignore[arg-type]
+                # protobuf's default for a missing field is 0, also for w
+                _vector(_last(f, 5), 4, (0.0, 0.0, 0.0, 0.0)),  # type: ignore[arg-type]
+            )
+        )
     return out
 
 
@@ -255,8 +275,9 @@ def _fixed32_field(number: int, value: int) -> bytes:
 def _timestamp_field(ns: int) -> bytes:
     """Field 1, a ``google.protobuf.Timestamp`` (always written, as foxglove-sdk does)."""
     sec, nsec = divmod(int(ns), 1_000_000_000)
-    body = ((_key(1, _VARINT) + _put_varint(sec) if sec else b"")
-            + (_key(2, _VARINT) + _put_varint(nsec) if nsec else b""))
+    body = (_key(1, _VARINT) + _put_varint(sec) if sec else b"") + (
+        _key(2, _VARINT) + _put_varint(nsec) if nsec else b""
+    )
     return _key(1, _LEN) + _put_varint(len(body)) + body
 
 
@@ -272,10 +293,17 @@ def compressed_image_parts(ns: int, data, fmt: str, frame_id: str) -> tuple[byte
     return head, data, tail
 
 
-def raw_image_parts(ns: int, width: int, height: int, encoding: str, step: int, data,
-                    frame_id: str) -> tuple[bytes, object, bytes]:
+def raw_image_parts(
+    ns: int, width: int, height: int, encoding: str, step: int, data, frame_id: str
+) -> tuple[bytes, object, bytes]:
     """``foxglove.RawImage`` as (head, data, tail); data : contiguous buffer, rows packed."""
     n = memoryview(data).nbytes
-    head = (_timestamp_field(ns) + _fixed32_field(2, width) + _fixed32_field(3, height)
-            + _len_field(4, encoding.encode()) + _fixed32_field(5, step) + _data_head(6, n))
+    head = (
+        _timestamp_field(ns)
+        + _fixed32_field(2, width)
+        + _fixed32_field(3, height)
+        + _len_field(4, encoding.encode())
+        + _fixed32_field(5, step)
+        + _data_head(6, n)
+    )
     return head, data, _len_field(7, frame_id.encode())

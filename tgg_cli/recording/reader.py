@@ -33,8 +33,17 @@ from tgg_cli.recording.types import Annotation, FrameDetections, Utterance, Worl
 from tgg_cli.scene import Intrinsics
 
 # what the mcap package and the wire format raise on a damaged file
-_ERRORS = (McapError, CRCValidationError, ValueError, KeyError, struct.error, EOFError, OSError,
-           zstandard.ZstdError, RuntimeError)
+_ERRORS = (
+    McapError,
+    CRCValidationError,
+    ValueError,
+    KeyError,
+    struct.error,
+    EOFError,
+    OSError,
+    zstandard.ZstdError,
+    RuntimeError,
+)
 
 
 @dataclass
@@ -76,8 +85,9 @@ class Recording:
                 raise RecordingError(f"{p}: truncated ({size} bytes, no footer)")
             f.seek(-len(MAGIC), os.SEEK_END)
             if f.read(len(MAGIC)) != MAGIC:
-                raise RecordingError(f"{p}: truncated or unfinished (no end magic; the writer "
-                                     f"did not close it)")
+                raise RecordingError(
+                    f"{p}: truncated or unfinished (no end magic; the writer did not close it)"
+                )
             try:
                 f.seek(0)
                 summary = SeekingReader(f).get_summary()
@@ -94,7 +104,7 @@ class Recording:
         self.start_ns: int = self._read_start_ns()
         self.duration_s: float = max(0.0, (self._end_log - self.start_ns) / 1e9)
         self._frame_times_cache: np.ndarray | None = None
-        self._image_size: tuple[int, int] | None = None   # (width, height) every frame has
+        self._image_size: tuple[int, int] | None = None  # (width, height) every frame has
 
     def __repr__(self) -> str:
         return f"Recording({str(self.path)!r})"
@@ -102,7 +112,9 @@ class Recording:
     # --- low level ------------------------------------------------------------------------
     def _metadata(self) -> dict[str, str]:
         """The tgg metadata record (``{}`` when absent or unreadable)."""
-        for mi in self._summary.metadata_indexes if hasattr(self._summary, "metadata_indexes") else ():
+        for mi in (
+            self._summary.metadata_indexes if hasattr(self._summary, "metadata_indexes") else ()
+        ):
             if mi.name != S.METADATA_NAME:
                 continue
             try:
@@ -133,8 +145,7 @@ class Recording:
         "default": the scene's default), ``table`` (the plane "nx,ny,nz,d" in the camera
         frame) and ``robot_pose`` ("x,y,yaw_deg" of the robot base in the table frame);
         keys the writer did not set are absent."""
-        return {k: v for k, v in self._meta.items()
-                if k not in ("format", "version", "start_ns")}
+        return {k: v for k, v in self._meta.items() if k not in ("format", "version", "start_ns")}
 
     def _ns(self, t: float) -> int:
         return self.start_ns + round(float(t) * 1e9)
@@ -150,8 +161,12 @@ class Recording:
         cid = self._topic_ids.get(topic)
         return int(self._counts.get(cid, 0)) if cid is not None else 0
 
-    def messages(self, topics: list[str] | None = None, start_ns: int | None = None,
-                 end_ns: int | None = None) -> Iterator[tuple[str, Message]]:
+    def messages(
+        self,
+        topics: list[str] | None = None,
+        start_ns: int | None = None,
+        end_ns: int | None = None,
+    ) -> Iterator[tuple[str, Message]]:
         """``(topic, mcap Message)`` in log-time order; ``end_ns`` exclusive."""
         if topics is not None:
             topics = [t for t in topics if t in self._topic_ids]
@@ -162,7 +177,8 @@ class Recording:
             reader._summary = self._summary  # already read and validated in __init__
             try:
                 for _schema, channel, msg in reader.iter_messages(
-                        topics=topics, start_time=start_ns, end_time=end_ns):
+                    topics=topics, start_time=start_ns, end_time=end_ns
+                ):
                     yield channel.topic, msg
             except _ERRORS as e:
                 raise RecordingError(f"{self.path}: corrupt data ({e})") from None
@@ -170,8 +186,9 @@ class Recording:
     def _frame_times(self) -> np.ndarray:
         """Sorted unique log_times [ns] of all frames (colour ∪ depth), from the indexes."""
         if self._frame_times_cache is None:
-            ids = {self._topic_ids[t] for t in (S.COLOR_TOPIC, S.DEPTH_TOPIC)
-                   if t in self._topic_ids}
+            ids = {
+                self._topic_ids[t] for t in (S.COLOR_TOPIC, S.DEPTH_TOPIC) if t in self._topic_ids
+            }
             try:
                 with open(self.path, "rb") as f:
                     times = read_message_index_times(f, self._summary.chunk_indexes, ids)
@@ -219,16 +236,24 @@ class Recording:
     def _check_size(self, where: str, color: np.ndarray | None, depth: np.ndarray | None) -> None:
         """Every image of a recording has one size: the calibration's (else the first
         frame's); depth and colour of a frame agree."""
-        sizes = {name: (img.shape[1], img.shape[0]) for name, img in
-                 (("colour", color), ("depth", depth)) if img is not None}
+        sizes = {
+            name: (img.shape[1], img.shape[0])
+            for name, img in (("colour", color), ("depth", depth))
+            if img is not None
+        }
         if self._image_size is None:
             k = self.calibration()
-            self._image_size = (k.width, k.height) if k is not None and k.width > 0 \
-                and k.height > 0 else next(iter(sizes.values()))
+            self._image_size = (
+                (k.width, k.height)
+                if k is not None and k.width > 0 and k.height > 0
+                else next(iter(sizes.values()))
+            )
         for name, (w, h) in sizes.items():
             if (w, h) != self._image_size:
-                raise RecordingError(f"{where}: {name} image is {w}x{h}, the recording's "
-                                     f"frames are {self._image_size[0]}x{self._image_size[1]}")
+                raise RecordingError(
+                    f"{where}: {name} image is {w}x{h}, the recording's "
+                    f"frames are {self._image_size[0]}x{self._image_size[1]}"
+                )
 
     # --- small channels -------------------------------------------------------------------
     def utterances(self) -> list[Utterance]:
@@ -242,15 +267,17 @@ class Recording:
         try:
             return fn(msg.data)
         except (RecordingError, *_ERRORS) as e:
-            raise RecordingError(f"{self.path}: {what} at t={self._t(msg.log_time):.3f} s "
-                                 f"cannot be decoded ({e})") from None
+            raise RecordingError(
+                f"{self.path}: {what} at t={self._t(msg.log_time):.3f} s cannot be decoded ({e})"
+            ) from None
 
     def _json(self, msg: Message, what: str) -> Any:
         try:
             return json.loads(msg.data)
         except (ValueError, UnicodeDecodeError) as e:
-            raise RecordingError(f"{self.path}: {what} at t={self._t(msg.log_time):.3f} s is "
-                                 f"not valid JSON ({e})") from None
+            raise RecordingError(
+                f"{self.path}: {what} at t={self._t(msg.log_time):.3f} s is not valid JSON ({e})"
+            ) from None
 
     def calibration(self, at: float | None = None) -> Intrinsics | None:
         """Intrinsics in effect at time ``at`` (default: the first calibration), or None."""
@@ -258,19 +285,27 @@ class Recording:
 
     def distortion(self, at: float | None = None) -> np.ndarray | None:
         """Distortion coefficients D (plumb_bob: k1, k2, p1, p2, k3), or None."""
-        return self._latest(S.CALIBRATION_TOPIC, at, lambda m: np.asarray(
-            self._decode(pb.decode_camera_calibration, m, "calibration").D, float))
+        return self._latest(
+            S.CALIBRATION_TOPIC,
+            at,
+            lambda m: np.asarray(
+                self._decode(pb.decode_camera_calibration, m, "calibration").D, float
+            ),
+        )
 
     def _intrinsics(self, msg: Message) -> Intrinsics:
         c = self._decode(pb.decode_camera_calibration, msg, "calibration")
         if len(c.K) < 9:
-            raise RecordingError(f"{self.path}: calibration at t={self._t(msg.log_time):.3f} s "
-                                 f"has no 3x3 K")
+            raise RecordingError(
+                f"{self.path}: calibration at t={self._t(msg.log_time):.3f} s has no 3x3 K"
+            )
         K = c.K  # noqa: N806
         fx, fy, cx, cy = float(K[0]), float(K[4]), float(K[2]), float(K[5])
         if not all(np.isfinite((fx, fy, cx, cy))) or fx <= 0 or fy <= 0:
-            raise RecordingError(f"{self.path}: calibration at t={self._t(msg.log_time):.3f} s "
-                                 f"is not usable (fx {fx}, fy {fy}, cx {cx}, cy {cy})")
+            raise RecordingError(
+                f"{self.path}: calibration at t={self._t(msg.log_time):.3f} s "
+                f"is not usable (fx {fx}, fy {fy}, cx {cx}, cy {cy})"
+            )
         return Intrinsics(fx, fy, cx, cy, int(c.width), int(c.height))
 
     def camera_pose(self, at: float | None = None) -> np.ndarray | None:
@@ -284,8 +319,9 @@ class Recording:
                 T[:3, :3] = S.quaternion_to_rotation(*tf.rotation)
                 T[:3, 3] = tf.translation
                 if not np.all(np.isfinite(T)):
-                    raise RecordingError(f"{self.path}: camera pose at "
-                                         f"t={self._t(msg.log_time):.3f} s is not finite")
+                    raise RecordingError(
+                        f"{self.path}: camera pose at t={self._t(msg.log_time):.3f} s is not finite"
+                    )
                 return T
         return None
 
@@ -300,7 +336,7 @@ class Recording:
             found = value
             if at is None:
                 break
-        if found is None and at is not None:   # nothing before `at`: the first one after
+        if found is None and at is not None:  # nothing before `at`: the first one after
             for _, msg in self.messages([topic]):
                 value = convert(msg)
                 if value is not None:
@@ -345,9 +381,11 @@ class Recording:
         out = {}
         for cid, ch in sorted(self._summary.channels.items()):
             schema = self._summary.schemas.get(ch.schema_id)
-            out[ch.topic] = {"schema": schema.name if schema else "",
-                             "encoding": ch.message_encoding,
-                             "count": int(self._counts.get(cid, 0))}
+            out[ch.topic] = {
+                "schema": schema.name if schema else "",
+                "encoding": ch.message_encoding,
+                "count": int(self._counts.get(cid, 0)),
+            }
         return out
 
     def frame_size(self) -> tuple[int, int] | None:
@@ -384,12 +422,21 @@ class Recording:
             "fps": round(fps, 3) if fps is not None else None,
             "color_format": self.color_format(),
             "channels": self.channels(),
-            "calibration": None if k is None else {
-                "fx": k.fx, "fy": k.fy, "cx": k.cx, "cy": k.cy, "width": k.width,
-                "height": k.height},
+            "calibration": None
+            if k is None
+            else {
+                "fx": k.fx,
+                "fy": k.fy,
+                "cx": k.cx,
+                "cy": k.cy,
+                "width": k.width,
+                "height": k.height,
+            },
             "camera_pose": None if pose is None else np.round(pose, 6).tolist(),
-            "utterances": [{"t": round(u.t, 6), "text": u.text, "speaker": u.speaker}
-                           for u in self.utterances()],
+            "utterances": [
+                {"t": round(u.t, 6), "text": u.text, "speaker": u.speaker}
+                for u in self.utterances()
+            ],
             "objects": [o.to_json() for o in self.world_model()],
             "annotations": self.count(S.ANNOTATION_TOPIC),
             "detections": det,
@@ -421,8 +468,9 @@ def decode_color(data: bytes, where: str) -> np.ndarray:
     except cv2.error:
         img = None
     if img is None:
-        raise RecordingError(f"{where}: colour image ({msg.format or 'unknown format'}) "
-                             f"cannot be decoded")
+        raise RecordingError(
+            f"{where}: colour image ({msg.format or 'unknown format'}) cannot be decoded"
+        )
     return img
 
 
@@ -435,8 +483,9 @@ def decode_depth(data: bytes, where: str) -> np.ndarray:
     return raw_depth_to_mm(msg.data, msg.width, msg.height, msg.step, msg.encoding, where)
 
 
-def raw_depth_to_mm(data, width: int, height: int, step: int, encoding: str, where: str,
-                    big_endian: bool = False) -> np.ndarray:
+def raw_depth_to_mm(
+    data, width: int, height: int, step: int, encoding: str, where: str, big_endian: bool = False
+) -> np.ndarray:
     """Raw depth pixels (16UC1/mono16 mm or 32FC1 m) -> uint16 mm, shape (H, W)."""
     enc = encoding.upper()
     if enc in ("16UC1", "MONO16"):
@@ -447,10 +496,12 @@ def raw_depth_to_mm(data, width: int, height: int, step: int, encoding: str, whe
         raise RecordingError(f"{where}: unsupported depth encoding {encoding!r}")
     step = step or width * itemsize
     if width <= 0 or height <= 0 or step < width * itemsize or len(data) < step * height:
-        raise RecordingError(f"{where}: depth image {width}x{height} step {step} does not match "
-                             f"its {len(data)} bytes")
+        raise RecordingError(
+            f"{where}: depth image {width}x{height} step {step} does not match "
+            f"its {len(data)} bytes"
+        )
     buf = np.frombuffer(data, np.uint8, count=step * height).reshape(height, step)
-    arr = buf[:, :width * itemsize].copy().view(dtype).reshape(height, width)
+    arr = buf[:, : width * itemsize].copy().view(dtype).reshape(height, width)
     if enc == "32FC1":
         mm = np.nan_to_num(arr.astype(np.float64) * 1000.0, nan=0.0, posinf=0.0, neginf=0.0)
         return np.clip(np.rint(mm), 0, 65535).astype(np.uint16)

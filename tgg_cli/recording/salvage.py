@@ -70,23 +70,23 @@ class _Scan:
             opcode, length = struct.unpack_from("<BQ", data, i)
             if i + 9 + length > len(data):
                 break
-            self.record(opcode, data[i + 9:i + 9 + length])
+            self.record(opcode, data[i + 9 : i + 9 + length])
             i += 9 + length
 
     def chunk(self, body: bytes, offset: int, complete: bool) -> None:
         try:
             _start, _end, usize, crc, clen = struct.unpack_from("<QQQII", body, 0)
-            compression = body[32:32 + clen].decode()
+            compression = body[32 : 32 + clen].decode()
             (dlen,) = struct.unpack_from("<Q", body, 32 + clen)
         except (struct.error, UnicodeDecodeError):
             self.problems.append(f"chunk at byte {offset} has a broken header")
             return
-        payload = body[40 + clen:40 + clen + dlen]
+        payload = body[40 + clen : 40 + clen + dlen]
         if compression == "zstd":
             try:
                 if complete:
                     raw = zstandard.ZstdDecompressor().decompress(payload, max_output_size=usize)
-                else:   # cut off: decode the prefix the bytes allow
+                else:  # cut off: decode the prefix the bytes allow
                     raw = zstandard.ZstdDecompressor().decompressobj().decompress(payload)
             except zstandard.ZstdError:
                 self.problems.append(f"chunk at byte {offset} does not decompress (corrupt)")
@@ -147,9 +147,14 @@ def salvage(path) -> dict[str, Any]:
         "complete": complete,
         "frames": len(scan.frame_times),
         "duration_s": ((scan.last - start) / 1e9) if scan.last is not None else 0.0,
-        "channels": {ch.topic: {"schema": scan.schemas.get(ch.schema_id, ""),
-                                "count": scan.counts.get(cid, 0)}
-                     for cid, ch in scan.channels.items()},
-        "utterances": [{"t": (t - start) / 1e9, "text": m, "speaker": s}
-                       for t, m, s in sorted(scan.utterances)],
+        "channels": {
+            ch.topic: {
+                "schema": scan.schemas.get(ch.schema_id, ""),
+                "count": scan.counts.get(cid, 0),
+            }
+            for cid, ch in scan.channels.items()
+        },
+        "utterances": [
+            {"t": (t - start) / 1e9, "text": m, "speaker": s} for t, m, s in sorted(scan.utterances)
+        ],
     }

@@ -16,8 +16,9 @@ import numpy as np
 from tgg_cli.atomic import atomic_path, write_text_atomic
 
 
-def synthetic_frame(i: int, width: int, height: int, n_frames: int,
-                    rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+def synthetic_frame(
+    i: int, width: int, height: int, n_frames: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray]:
     """One frame: (RGB uint8 (H, W, 3), depth uint16 mm (H, W))."""
     yy, xx = np.mgrid[0:height, 0:width]
     color = np.empty((height, width, 3), np.uint8)
@@ -29,17 +30,26 @@ def synthetic_frame(i: int, width: int, height: int, n_frames: int,
     bw, bh = max(2, width // 8), max(2, height // 6)
     x0 = int((width - bw) * i / max(1, n_frames - 1))
     y0 = height // 2 - bh // 2
-    color[y0:y0 + bh, x0:x0 + bw] = (200, 30, 30)
-    depth[y0:y0 + bh, x0:x0 + bw] -= 80
-    color = np.clip(color.astype(np.int16) + rng.integers(-3, 4, color.shape), 0, 255).astype(np.uint8)
+    color[y0 : y0 + bh, x0 : x0 + bw] = (200, 30, 30)
+    depth[y0 : y0 + bh, x0 : x0 + bw] -= 80
+    color = np.clip(color.astype(np.int16) + rng.integers(-3, 4, color.shape), 0, 255).astype(
+        np.uint8
+    )
     depth += rng.normal(0.0, 2.0, depth.shape)
-    depth[:2, :] = 0   # a band with no reading, as real sensors have
+    depth[:2, :] = 0  # a band with no reading, as real sensors have
     return color, np.clip(depth, 0, 65535).astype(np.uint16)
 
 
-def make_tum_folder(folder, n_frames: int = 10, width: int = 64, height: int = 48,
-                    fps: float = 30.0, seed: int = 0, t0: float = 1305031102.175304,
-                    depth_offset_s: float = 0.004) -> Path:
+def make_tum_folder(
+    folder,
+    n_frames: int = 10,
+    width: int = 64,
+    height: int = 48,
+    fps: float = 30.0,
+    seed: int = 0,
+    t0: float = 1305031102.175304,
+    depth_offset_s: float = 0.004,
+) -> Path:
     """Write a TUM RGB-D style folder (rgb.txt, depth.txt, rgb/*.png, depth/*.png).
 
     Depth PNGs use TUM's scale (5000 per metre).  Returns the folder.
@@ -55,8 +65,10 @@ def make_tum_folder(folder, n_frames: int = 10, width: int = 64, height: int = 4
         tc = t0 + i / fps
         td = tc + depth_offset_s
         cname, dname = f"rgb/{tc:.6f}.png", f"depth/{td:.6f}.png"
-        for name, img in ((cname, cv2.cvtColor(color, cv2.COLOR_RGB2BGR)),
-                          (dname, (depth_mm.astype(np.uint32) * 5).clip(0, 65535).astype(np.uint16))):
+        for name, img in (
+            (cname, cv2.cvtColor(color, cv2.COLOR_RGB2BGR)),
+            (dname, (depth_mm.astype(np.uint32) * 5).clip(0, 65535).astype(np.uint16)),
+        ):
             with atomic_path(root / name) as tmp:
                 cv2.imwrite(str(tmp), img, [cv2.IMWRITE_PNG_COMPRESSION, 1])
         rgb_lines.append(f"{tc:.6f} {cname}")

@@ -24,10 +24,16 @@ from tgg_cli.inputs import parse_json, read_text
 from tgg_cli.recording.types import Utterance
 
 FORMATS = frozenset({"srt", "vtt", "jsonl", "plain"})
-MAX_SECONDS = 1e6          # an utterance time beyond this (11.6 days) is refused
+MAX_SECONDS = 1e6  # an utterance time beyond this (11.6 days) is refused
 
-_SUFFIXES = {".srt": "srt", ".vtt": "vtt", ".webvtt": "vtt", ".jsonl": "jsonl",
-             ".ndjson": "jsonl", ".txt": "plain"}
+_SUFFIXES = {
+    ".srt": "srt",
+    ".vtt": "vtt",
+    ".webvtt": "vtt",
+    ".jsonl": "jsonl",
+    ".ndjson": "jsonl",
+    ".txt": "plain",
+}
 
 _TS = r"(?:(\d+):)?(\d{1,2}):(\d{2})[.,](\d{1,3})"
 _CUE = re.compile(rf"^\s*{_TS}\s*-->\s*{_TS}(?:\s+.*)?$")
@@ -70,9 +76,11 @@ def read_transcript(path, fmt: str | None = None) -> list[Utterance]:
 
 def _check_time(t: float, where: str) -> float:
     if not math.isfinite(t) or not 0 <= t <= MAX_SECONDS:
-        raise InputError(f"{where}: time {t:g} must be a number of seconds from 0 to "
-                         f"{MAX_SECONDS:g} (the recording's start to {MAX_SECONDS / 86400:.0f} "
-                         f"days after it)")
+        raise InputError(
+            f"{where}: time {t:g} must be a number of seconds from 0 to "
+            f"{MAX_SECONDS:g} (the recording's start to {MAX_SECONDS / 86400:.0f} "
+            f"days after it)"
+        )
     return t
 
 
@@ -82,8 +90,9 @@ def _check_text(text: str, where: str) -> str:
         text.encode("utf-8")
     except UnicodeEncodeError as e:
         bad = text[e.start]
-        raise InputError(f"{where}: text holds {ascii(bad)}, a lone surrogate that is not a "
-                         f"character") from None
+        raise InputError(
+            f"{where}: text holds {ascii(bad)}, a lone surrogate that is not a character"
+        ) from None
     return text
 
 
@@ -114,8 +123,10 @@ def parse_srt(text: str, name: str = "<srt>") -> list[Utterance]:
             raise InputError(f"{name}:{start}: cue number without a time line")
         m = _CUE.match(lines[0])
         if not m:
-            raise InputError(f"{name}:{start}: expected 'HH:MM:SS,mmm --> HH:MM:SS,mmm', got "
-                             f"{lines[0].strip()!r}")
+            raise InputError(
+                f"{name}:{start}: expected 'HH:MM:SS,mmm --> HH:MM:SS,mmm', got "
+                f"{lines[0].strip()!r}"
+            )
         end = _seconds(*m.groups()[4:])
         words = " ".join(_TAG.sub("", ln).strip() for ln in lines[1:]).strip()
         if not words:
@@ -134,15 +145,16 @@ def parse_vtt(text: str, name: str = "<vtt>") -> list[Utterance]:
         if head.startswith(("NOTE", "STYLE", "REGION")):
             continue
         lines = block
-        if "-->" not in lines[0]:          # a cue identifier
+        if "-->" not in lines[0]:  # a cue identifier
             lines = lines[1:]
             start += 1
         if not lines:
             raise InputError(f"{name}:{start}: cue identifier without a time line")
         m = _CUE.match(lines[0])
         if not m:
-            raise InputError(f"{name}:{start}: expected 'MM:SS.mmm --> MM:SS.mmm', got "
-                             f"{lines[0].strip()!r}")
+            raise InputError(
+                f"{name}:{start}: expected 'MM:SS.mmm --> MM:SS.mmm', got {lines[0].strip()!r}"
+            )
         end = _seconds(*m.groups()[4:])
         body = " ".join(ln.strip() for ln in lines[1:])
         v = _VOICE.search(body)
@@ -169,8 +181,13 @@ def parse_jsonl(text: str, name: str = "<jsonl>") -> list[Utterance]:
             raise InputError(f"{where}: t={d['t']!r} is not a number") from None
         if not isinstance(d["text"], str) or not d["text"].strip():
             raise InputError(f"{where}: text must be a non-empty string")
-        out.append(Utterance(_check_time(t, where), _check_text(d["text"].strip(), where),
-                             _check_text(str(d.get("speaker") or "person"), where)))
+        out.append(
+            Utterance(
+                _check_time(t, where),
+                _check_text(d["text"].strip(), where),
+                _check_text(str(d.get("speaker") or "person"), where),
+            )
+        )
     return out
 
 

@@ -15,17 +15,16 @@ from typing import Any
 
 Vec3 = tuple[float, float, float]
 
-OBJECT_CLASSES = ("fruit", "cup", "box", "can")       # detector object classes
-DETECTOR_CLASSES = OBJECT_CLASSES + ("hand",)         # plus the person's hand
-OTHER_CLASS = "object"                                # anything else on a real table
+OBJECT_CLASSES = ("fruit", "cup", "box", "can")  # detector object classes
+DETECTOR_CLASSES = OBJECT_CLASSES + ("hand",)  # plus the person's hand
+OTHER_CLASS = "object"  # anything else on a real table
 # every class a detection may carry: the real-camera detector adds OTHER_CLASS (a
 # bowl, a bottle); the corpus detector's are DETECTOR_CLASSES
 CLASS_NAMES = OBJECT_CLASSES + (OTHER_CLASS, "hand")
-COLOURS = ("red", "green", "yellow")                  # the corpus's colours
+COLOURS = ("red", "green", "yellow")  # the corpus's colours
 # every colour a detection may name: the corpus's and the other basic colour terms
 # (the real-camera detector names all of them; the corpus detector only COLOURS)
-COLOUR_NAMES = COLOURS + ("white", "grey", "black", "blue", "orange", "brown", "pink",
-                          "purple")
+COLOUR_NAMES = COLOURS + ("white", "grey", "black", "blue", "orange", "brown", "pink", "purple")
 SIZES = ("small", "large")
 ROBOT_ACTIONS = ("pick-up", "point", "pack-up", "place")  # PLAN.json / annotation names
 
@@ -34,14 +33,14 @@ ROBOT_ACTIONS = ("pick-up", "point", "pack-up", "place")  # PLAN.json / annotati
 class WorldObject:
     """An object symbol with its initial pose, known a priori (paper §2)."""
 
-    id: str                 # unique symbol, e.g. "o3"
-    cls: str                # one of OBJECT_CLASSES (or another class name for real data)
-    colour: str | None      # one of COLOUR_NAMES, or None when unknown
-    size: str | None        # one of SIZES, or None when unknown
-    position: Vec3          # centre of the object's bounding box, world frame [m]
-    extent: Vec3            # full bounding-box size along world x, y, z [m]
+    id: str  # unique symbol, e.g. "o3"
+    cls: str  # one of OBJECT_CLASSES (or another class name for real data)
+    colour: str | None  # one of COLOUR_NAMES, or None when unknown
+    size: str | None  # one of SIZES, or None when unknown
+    position: Vec3  # centre of the object's bounding box, world frame [m]
+    extent: Vec3  # full bounding-box size along world x, y, z [m]
     on: str | None = "table"  # id of what it stands on ("table", another object's id) or None
-    name: str | None = None   # what people call it ("cracker box", "soup can"), if known
+    name: str | None = None  # what people call it ("cracker box", "soup can"), if known
 
     def to_json(self) -> dict[str, Any]:
         d = asdict(self)
@@ -64,8 +63,9 @@ class WorldObject:
         position = _vec3(d["position"], f"object {oid}: position")
         extent = _vec3(d.get("extent", (0.06, 0.06, 0.06)), f"object {oid}: extent")
         if min(extent) <= 0:
-            raise ValueError(f"object {oid}: extent must be > 0 along x, y and z, got "
-                             f"{list(extent)}")
+            raise ValueError(
+                f"object {oid}: extent must be > 0 along x, y and z, got {list(extent)}"
+            )
         return cls(
             id=oid,
             cls=str(d.get("class", d.get("cls", "object"))),
@@ -93,14 +93,14 @@ def _vec3(v: Any, what: str) -> Vec3:
 class Detection:
     """One detection in one frame (a sub-window with calibrated probabilities)."""
 
-    box: tuple[float, float, float, float]   # image box x0, y0, x1, y1 [px]
-    cls: dict[str, float]                    # P(class) over DETECTOR_CLASSES (corpus
-                                             # detector) or CLASS_NAMES (real), sums to 1
-    colour: dict[str, float]                 # P(colour) over COLOURS or COLOUR_NAMES
-    size: dict[str, float]                   # P(size) over SIZES
-    centre: Vec3                             # 3-D centre, world frame [m]
-    extent: Vec3                             # 3-D extent along world x, y, z [m]
-    score: float                             # P(this window is an object or the hand)
+    box: tuple[float, float, float, float]  # image box x0, y0, x1, y1 [px]
+    cls: dict[str, float]  # P(class) over DETECTOR_CLASSES (corpus
+    # detector) or CLASS_NAMES (real), sums to 1
+    colour: dict[str, float]  # P(colour) over COLOURS or COLOUR_NAMES
+    size: dict[str, float]  # P(size) over SIZES
+    centre: Vec3  # 3-D centre, world frame [m]
+    extent: Vec3  # 3-D extent along world x, y, z [m]
+    score: float  # P(this window is an object or the hand)
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -130,7 +130,7 @@ class Detection:
 class FrameDetections:
     """All detections of one frame."""
 
-    t: float                                   # seconds from the recording's start
+    t: float  # seconds from the recording's start
     detections: list[Detection] = field(default_factory=list)
 
     def to_json(self) -> dict[str, Any]:
@@ -145,7 +145,7 @@ class FrameDetections:
 class Utterance:
     """What a person said (or typed) and when it ended."""
 
-    t: float              # seconds from the recording's start (end of speech)
+    t: float  # seconds from the recording's start (end of speech)
     text: str
     speaker: str = "person"
 
@@ -154,12 +154,12 @@ class Utterance:
 class Annotation:
     """Corpus only: the expected robot action for one command."""
 
-    t: float                      # time of the command utterance [s]
+    t: float  # time of the command utterance [s]
     utterance: str
-    action: str                   # one of ROBOT_ACTIONS
-    targets: list[str]            # object ids, sorted
+    action: str  # one of ROBOT_ACTIONS
+    targets: list[str]  # object ids, sorted
     episode: str = ""
-    kind: str = ""                # "short" or "long"
+    kind: str = ""  # "short" or "long"
     construction: list[str] = field(default_factory=list)  # e.g. ["past-event", "pronoun"]
     destination: Vec3 | None = None
 
@@ -173,8 +173,12 @@ class Annotation:
     def from_json(cls, d: dict[str, Any]) -> Annotation:
         dest = d.get("destination")
         return cls(
-            t=float(d["t"]), utterance=str(d["utterance"]), action=str(d["action"]),
-            targets=[str(x) for x in d["targets"]], episode=str(d.get("episode", "")),
-            kind=str(d.get("kind", "")), construction=list(d.get("construction", [])),
+            t=float(d["t"]),
+            utterance=str(d["utterance"]),
+            action=str(d["action"]),
+            targets=[str(x) for x in d["targets"]],
+            episode=str(d.get("episode", "")),
+            kind=str(d.get("kind", "")),
+            construction=list(d.get("construction", [])),
             destination=tuple(dest) if dest is not None else None,  # type: ignore[arg-type]
         )

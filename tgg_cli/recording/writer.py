@@ -59,9 +59,18 @@ class RecordingWriter:
         the corpus, built once and kept, uses None for the smaller files
     """
 
-    def __init__(self, path, *, force: bool = False, png: bool = False, jpeg_quality: int = 90,
-                 start_ns: int = 0, chunk_size: int = 4 << 20, zstd_level: int = 1,
-                 zstd_hash_log: int | None = 12) -> None:
+    def __init__(
+        self,
+        path,
+        *,
+        force: bool = False,
+        png: bool = False,
+        jpeg_quality: int = 90,
+        start_ns: int = 0,
+        chunk_size: int = 4 << 20,
+        zstd_level: int = 1,
+        zstd_hash_log: int | None = 12,
+    ) -> None:
         if not 1 <= int(jpeg_quality) <= 100:
             raise InputError(f"jpeg quality must be 1..100, got {jpeg_quality}")
         if int(start_ns) < 0:
@@ -71,15 +80,21 @@ class RecordingWriter:
         self.png = png
         self.jpeg_quality = int(jpeg_quality)
         self.start_ns = int(start_ns)
-        self._size: tuple[int, int] | None = None   # (height, width) of the first frame
+        self._size: tuple[int, int] | None = None  # (height, width) of the first frame
         self._channels: dict[str, int] = {}
         self._closed = False
         self._info: dict[str, str] = {}
         self.n_frames = 0
         self._out = atomic_path(self.path, overwrite=force)
         self._file = open(self._out.open(), "wb", buffering=1 << 20)  # noqa: SIM115
-        self._mcap = McapStreamWriter(self._file, chunk_size=chunk_size, zstd_level=zstd_level,
-                                      zstd_hash_log=zstd_hash_log, profile="", library="tgg")
+        self._mcap = McapStreamWriter(
+            self._file,
+            chunk_size=chunk_size,
+            zstd_level=zstd_level,
+            zstd_hash_log=zstd_hash_log,
+            profile="",
+            library="tgg",
+        )
         try:
             self._mcap.start()
         except BaseException:
@@ -111,7 +126,7 @@ class RecordingWriter:
         ns = self.start_ns + round(t * 1e9)
         if ns < 0:
             raise InputError(f"time {t} s is before the recording's epoch")
-        if ns >= 2**63:          # MCAP log times are 64-bit nanoseconds
+        if ns >= 2**63:  # MCAP log times are 64-bit nanoseconds
             raise InputError(f"time {t:g} s is too far after the recording's epoch")
         return ns
 
@@ -125,8 +140,9 @@ class RecordingWriter:
             cid = self._mcap.register_channel(topic, "protobuf", sid)
         else:
             schema = S.JSON_SCHEMAS[topic]
-            sid = self._mcap.register_schema(schema["title"], "jsonschema",
-                                             S.json_schema_bytes(schema))
+            sid = self._mcap.register_schema(
+                schema["title"], "jsonschema", S.json_schema_bytes(schema)
+            )
             cid = self._mcap.register_channel(topic, "json", sid)
         self._channels[topic] = cid
         return cid
@@ -137,14 +153,23 @@ class RecordingWriter:
             raise InputError(f"{self.path}: writer is closed")
         self._mcap.add_message(self._channel(topic), ns, data)
 
-    def register_passthrough(self, topic: str, message_encoding: str, schema_name: str,
-                             schema_encoding: str, schema_data: bytes,
-                             metadata: dict[str, str] | None = None) -> None:
+    def register_passthrough(
+        self,
+        topic: str,
+        message_encoding: str,
+        schema_name: str,
+        schema_encoding: str,
+        schema_data: bytes,
+        metadata: dict[str, str] | None = None,
+    ) -> None:
         """Declare a channel copied from another file (its schema as it was there)."""
         if topic in self._channels:
             return
-        sid = self._mcap.register_schema(schema_name, schema_encoding, schema_data) \
-            if schema_name or schema_data else 0
+        sid = (
+            self._mcap.register_schema(schema_name, schema_encoding, schema_data)
+            if schema_name or schema_data
+            else 0
+        )
         self._channels[topic] = self._mcap.register_channel(topic, message_encoding, sid, metadata)
 
     def write_raw(self, topic: str, ns: int, data: bytes) -> None:
@@ -152,12 +177,25 @@ class RecordingWriter:
         self._put(topic, int(ns), data)
 
     # --- messages --------------------------------------------------------------------------
-    def write_calibration(self, t: float, intrinsics: Intrinsics, distortion=(0, 0, 0, 0, 0)) -> None:
+    def write_calibration(
+        self, t: float, intrinsics: Intrinsics, distortion=(0, 0, 0, 0, 0)
+    ) -> None:
         """Camera intrinsics (write at the start and whenever they change)."""
         k = intrinsics
-        self._put(S.CALIBRATION_TOPIC, ns := self._ns(t), S.encode_calibration(
-            ns, float(k.fx), float(k.fy), float(k.cx), float(k.cy), int(k.width), int(k.height),
-            distortion))
+        self._put(
+            S.CALIBRATION_TOPIC,
+            ns := self._ns(t),
+            S.encode_calibration(
+                ns,
+                float(k.fx),
+                float(k.fy),
+                float(k.cx),
+                float(k.cy),
+                int(k.width),
+                int(k.height),
+                distortion,
+            ),
+        )
 
     def write_transform(self, t: float, world_from_camera: np.ndarray) -> None:
         """4x4 pose of the camera: maps camera-frame points (X right, Y down, Z forward)
@@ -167,8 +205,13 @@ class RecordingWriter:
             raise InputError(f"world_from_camera must be a finite 4x4 matrix, got shape {T.shape}")
         self._put(S.TF_TOPIC, ns := self._ns(t), S.encode_transform(ns, T))
 
-    def write_frame(self, t: float, color: np.ndarray | EncodedColor | None,
-                    depth_mm: np.ndarray | None, depth_offset_ns: int = 0) -> None:
+    def write_frame(
+        self,
+        t: float,
+        color: np.ndarray | EncodedColor | None,
+        depth_mm: np.ndarray | None,
+        depth_offset_ns: int = 0,
+    ) -> None:
         """One camera frame.
 
         color : array, shape (H, W, 3), uint8, RGB — or an already encoded
@@ -193,18 +236,24 @@ class RecordingWriter:
         if depth_mm is not None:
             depth_mm = np.asarray(depth_mm)
             if depth_mm.dtype != np.uint16 or depth_mm.ndim != 2:
-                raise InputError(f"depth must be HxW uint16 millimetres, got {depth_mm.dtype} "
-                                 f"{depth_mm.shape}")
+                raise InputError(
+                    f"depth must be HxW uint16 millimetres, got {depth_mm.dtype} {depth_mm.shape}"
+                )
             if size is not None and depth_mm.shape != size:
-                raise InputError(f"depth {depth_mm.shape[1]}x{depth_mm.shape[0]} and colour "
-                                 f"{size[1]}x{size[0]} differ in size")
+                raise InputError(
+                    f"depth {depth_mm.shape[1]}x{depth_mm.shape[0]} and colour "
+                    f"{size[1]}x{size[0]} differ in size"
+                )
             size = depth_mm.shape
         ns = self._ns(t)
         # the image messages go to the chunk as (head, pixels, tail): the same bytes as
         # schemas.encode_compressed_image / encode_depth, without copying the pixels
         if isinstance(color, EncodedColor):
-            self._put(S.COLOR_TOPIC, ns, pb.compressed_image_parts(ns, color.data, color.format,
-                                                                   S.CAMERA_FRAME))
+            self._put(
+                S.COLOR_TOPIC,
+                ns,
+                pb.compressed_image_parts(ns, color.data, color.format, S.CAMERA_FRAME),
+            )
         elif color is not None:
             bgr = cv2.cvtColor(color, cv2.COLOR_RGB2BGR)
             if self.png:
@@ -216,12 +265,21 @@ class RecordingWriter:
             if not ok:
                 raise InputError(f"could not encode colour frame at t={t}")
             self._put(S.COLOR_TOPIC, ns, pb.compressed_image_parts(ns, buf, fmt, S.CAMERA_FRAME))
-        if depth_mm is not None:   # 16UC1, little-endian, rows packed (step = 2 * width)
+        if depth_mm is not None:  # 16UC1, little-endian, rows packed (step = 2 * width)
             h, w = depth_mm.shape
-            self._put(S.DEPTH_TOPIC, ns, pb.raw_image_parts(
-                max(0, ns + int(depth_offset_ns)), w, h, "16UC1", 2 * w,
-                np.ascontiguousarray(depth_mm, dtype="<u2"),
-                S.CAMERA_FRAME))
+            self._put(
+                S.DEPTH_TOPIC,
+                ns,
+                pb.raw_image_parts(
+                    max(0, ns + int(depth_offset_ns)),
+                    w,
+                    h,
+                    "16UC1",
+                    2 * w,
+                    np.ascontiguousarray(depth_mm, dtype="<u2"),
+                    S.CAMERA_FRAME,
+                ),
+            )
         if self._size is None:
             self._size = size
         self.n_frames += 1
@@ -255,12 +313,18 @@ class RecordingWriter:
         if self._closed:
             return self.path
         try:
-            self._mcap.add_metadata(S.METADATA_NAME, {
-                **self._info, "format": "tgg-recording", "version": S.FORMAT_VERSION,
-                "start_ns": str(self.start_ns)})
+            self._mcap.add_metadata(
+                S.METADATA_NAME,
+                {
+                    **self._info,
+                    "format": "tgg-recording",
+                    "version": S.FORMAT_VERSION,
+                    "start_ns": str(self.start_ns),
+                },
+            )
             self._mcap.finish()
             self._file.close()
-            self._out.commit()   # refuses a file that appeared meanwhile, unless force
+            self._out.commit()  # refuses a file that appeared meanwhile, unless force
         except BaseException:
             self.abort()
             raise

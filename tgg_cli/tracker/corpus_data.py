@@ -26,8 +26,13 @@ from tgg_cli.recording.types import COLOURS, FrameDetections, WorldObject
 from tgg_cli.tracker.synthetic import HAND_EXTENT, _detect
 
 TEST_EVERY = 5
-ACTION_EVENT = {"pick-up": "PickUp", "put-down": "PutDown", "slide": "Slide",
-                "move-toward": "MoveToward", "move-away-from": "MoveAwayFrom"}
+ACTION_EVENT = {
+    "pick-up": "PickUp",
+    "put-down": "PutDown",
+    "slide": "Slide",
+    "move-toward": "MoveToward",
+    "move-away-from": "MoveAwayFrom",
+}
 SOURCES = frozenset({"auto", "cache", "detector", "labels"})
 
 
@@ -35,9 +40,15 @@ def split_of(clip_id: str) -> str:
     return "test" if zlib.crc32(clip_id.encode()) % TEST_EVERY == 0 else "train"
 
 
-def detections_from_labels(labels: Any, world: list[WorldObject], *, seed: int = 0,
-                           noise: float = 0.01, miss_rate: float = 0.05,
-                           min_visible: float = 0.3) -> list[FrameDetections]:
+def detections_from_labels(
+    labels: Any,
+    world: list[WorldObject],
+    *,
+    seed: int = 0,
+    noise: float = 0.01,
+    miss_rate: float = 0.05,
+    min_visible: float = 0.3,
+) -> list[FrameDetections]:
     """Detector-like detections from a clip's ground truth (for when no detector
     is trained): every object at least ``min_visible`` visible, and the hand when
     seen, with 3-D noise, class/colour/size probabilities that favour the truth,
@@ -55,12 +66,25 @@ def detections_from_labels(labels: Any, world: list[WorldObject], *, seed: int =
             if vis is not None and vis[k] < min_visible or rng.random() < miss_rate:
                 continue
             colour = o.colour if o.colour in COLOURS else None
-            dets.append(_detect(o.cls, colour, o.size, np.asarray(labels.positions[oid][k], float),
-                                tuple(labels.extents[oid]), rng, noise, (0.55, 0.9)))
+            dets.append(
+                _detect(
+                    o.cls,
+                    colour,
+                    o.size,
+                    np.asarray(labels.positions[oid][k], float),
+                    tuple(labels.extents[oid]),
+                    rng,
+                    noise,
+                    (0.55, 0.9),
+                )
+            )
         h = labels.hand[k]
         if np.all(np.isfinite(h)) and rng.random() > miss_rate:
-            dets.append(_detect("hand", None, None, np.asarray(h, float), HAND_EXTENT, rng, noise,
-                                (0.55, 0.9)))
+            dets.append(
+                _detect(
+                    "hand", None, None, np.asarray(h, float), HAND_EXTENT, rng, noise, (0.55, 0.9)
+                )
+            )
         order = rng.permutation(len(dets))
         frames.append(FrameDetections(float(t), [dets[i] for i in order]))
     return frames
@@ -87,8 +111,9 @@ def caption_predicates(caption: str, clip: dict[str, Any]) -> list[Predicate]:
     return form
 
 
-def corpus_examples(corpus_dir: Path, *, seed: int = 0, split: str = "train",
-                    source: str = "auto") -> tuple[list, str]:
+def corpus_examples(
+    corpus_dir: Path, *, seed: int = 0, split: str = "train", source: str = "auto"
+) -> tuple[list, str]:
     """Training examples from a corpus's seed clips; returns (examples, source used)."""
     from tgg_cli.corpus.build import load_index, load_labels
     from tgg_cli.recording import Recording
@@ -131,8 +156,9 @@ def corpus_examples(corpus_dir: Path, *, seed: int = 0, split: str = "train",
             how = "labels"
         used.add(how)
         form = caption_predicates(clip.get("caption", ""), clip)
-        out.append(Example(frames, form, world, clip["id"], clip["object"],
-                           ACTION_EVENT[clip["action"]]))
+        out.append(
+            Example(frames, form, world, clip["id"], clip["object"], ACTION_EVENT[clip["action"]])
+        )
     if not out:
         raise InputError(f"{corpus_dir}: no captioned seed clips in the {split!r} split")
     return out, "+".join(sorted(used))
@@ -166,8 +192,16 @@ def _scan_clips(root: Path) -> list[dict[str, Any]]:
         if held:
             target = max(set(held), key=held.count)
         else:
-            target = max(labels.object_ids, key=lambda o: float(np.ptp(labels.positions[o], axis=0)
-                                                              .max()))
-        out.append({"id": cid, "caption": caption, "action": event_action[events[0]],
-                    "object": target, "recording": f"clips/{path.name}"})
+            target = max(
+                labels.object_ids, key=lambda o: float(np.ptp(labels.positions[o], axis=0).max())
+            )
+        out.append(
+            {
+                "id": cid,
+                "caption": caption,
+                "action": event_action[events[0]],
+                "object": target,
+                "recording": f"clips/{path.name}",
+            }
+        )
     return out

@@ -79,9 +79,24 @@ class DetectionLattice:
 
     def slice(self, t0: int, t1: int) -> DetectionLattice:
         """Frames t0..t1-1 (views, no copy)."""
-        return DetectionLattice(*(getattr(self, f)[t0:t1] for f in (
-            "t", "valid", "centre", "extent", "cls", "colour", "size", "score", "velocity",
-            "virtual", "held")))
+        return DetectionLattice(
+            *(
+                getattr(self, f)[t0:t1]
+                for f in (
+                    "t",
+                    "valid",
+                    "centre",
+                    "extent",
+                    "cls",
+                    "colour",
+                    "size",
+                    "score",
+                    "velocity",
+                    "virtual",
+                    "held",
+                )
+            )
+        )
 
     def gather(self, cand: np.ndarray) -> DetectionLattice:
         """The sub-lattice of candidate detections ``cand``, shape (T, k) (-1 = none):
@@ -93,14 +108,28 @@ class DetectionLattice:
             return a[rows, c]
 
         valid = g(self.valid) & (cand >= 0)
-        return DetectionLattice(self.t, valid, g(self.centre), g(self.extent), g(self.cls),
-                                g(self.colour), g(self.size), g(self.score), g(self.velocity),
-                                g(self.virtual), g(self.held))
+        return DetectionLattice(
+            self.t,
+            valid,
+            g(self.centre),
+            g(self.extent),
+            g(self.cls),
+            g(self.colour),
+            g(self.size),
+            g(self.score),
+            g(self.velocity),
+            g(self.virtual),
+            g(self.held),
+        )
 
     @classmethod
-    def from_frames(cls, frames: Sequence[FrameDetections] | DetectionLattice,
-                    velocity_lag: float = 0.25, coasting: int = 3, held: int = 0
-                    ) -> DetectionLattice:
+    def from_frames(
+        cls,
+        frames: Sequence[FrameDetections] | DetectionLattice,
+        velocity_lag: float = 0.25,
+        coasting: int = 3,
+        held: int = 0,
+    ) -> DetectionLattice:
         """Pad a sequence of frames (sorted by time) into a lattice, with up to
         ``coasting`` virtual slots per frame for missed detections and ``held``
         slots per frame for an object inside the hand (:func:`add_held`)."""
@@ -139,8 +168,17 @@ class DetectionLattice:
             return out
 
         centre = pad(flat_c, 0.0)
-        lat = cls(t, valid, centre, pad(flat_e, 0.0), pad(flat_cls, 0.0), pad(flat_col, 0.0),
-                  pad(flat_size, 0.0), pad(flat_s, 0.0), np.zeros_like(centre))
+        lat = cls(
+            t,
+            valid,
+            centre,
+            pad(flat_e, 0.0),
+            pad(flat_cls, 0.0),
+            pad(flat_col, 0.0),
+            pad(flat_size, 0.0),
+            pad(flat_s, 0.0),
+            np.zeros_like(centre),
+        )
         lat.velocity = estimate_velocity(lat, velocity_lag)
         lat = add_coasting(lat, coasting) if coasting else lat
         return add_held(lat, held) if held else lat
@@ -164,7 +202,7 @@ def add_held(lat: DetectionLattice, n_held: int = 1) -> DetectionLattice:
     H = int(n_held)
     hand = lat.valid & ~lat.virtual & (lat.cls[..., HAND] > 0.5)
     key = np.where(hand, lat.score, -np.inf)
-    src = np.argsort(-key, axis=1, kind="stable")[:, :H]                 # (T, H)
+    src = np.argsort(-key, axis=1, kind="stable")[:, :H]  # (T, H)
     ok = np.take_along_axis(hand, src, axis=1)
     rows = np.arange(T)[:, None]
 
@@ -174,17 +212,27 @@ def add_held(lat: DetectionLattice, n_held: int = 1) -> DetectionLattice:
     one_hot = np.zeros((T, H, lat.cls.shape[2]))
     one_hot[..., HAND] = 1.0
     return DetectionLattice(
-        lat.t, widen(lat.valid, ok), widen(lat.centre, lat.centre[rows, src]),
-        widen(lat.extent, lat.extent[rows, src]), widen(lat.cls, one_hot),
+        lat.t,
+        widen(lat.valid, ok),
+        widen(lat.centre, lat.centre[rows, src]),
+        widen(lat.extent, lat.extent[rows, src]),
+        widen(lat.cls, one_hot),
         widen(lat.colour, np.zeros((T, H, lat.colour.shape[2]))),
         widen(lat.size, np.zeros((T, H, lat.size.shape[2]))),
         widen(lat.score, np.where(ok, lat.score[rows, src], 0.0)),
         widen(lat.velocity, lat.velocity[rows, src]),
-        widen(lat.virtual, ok), widen(lat.held, ok))
+        widen(lat.virtual, ok),
+        widen(lat.held, ok),
+    )
 
 
-def add_coasting(lat: DetectionLattice, n_virtual: int = 3, max_age: int = 8,
-                 gate: float = 0.06, decay: float = 0.7) -> DetectionLattice:
+def add_coasting(
+    lat: DetectionLattice,
+    n_virtual: int = 3,
+    max_age: int = 8,
+    gate: float = 0.06,
+    decay: float = 0.7,
+) -> DetectionLattice:
     """Bridge missed detections with virtual "coasting" slots.
 
     A detection (real or coasting, younger than ``max_age`` frames) that has no
@@ -215,10 +263,10 @@ def add_coasting(lat: DetectionLattice, n_virtual: int = 3, max_age: int = 8,
     lost_real = np.zeros((T, D), bool)
     for a in range(1, T, 4096):
         b = min(T, a + 4096)
-        pred = lat.centre[a - 1:b - 1] + lat.velocity[a - 1:b - 1] * dts[a:b, None, None]
+        pred = lat.centre[a - 1 : b - 1] + lat.velocity[a - 1 : b - 1] * dts[a:b, None, None]
         d2 = ((pred[:, :, None, :] - lat.centre[a:b, None, :, :]) ** 2).sum(-1)
         d2 = np.where(lat.valid[a:b, None, :], d2, np.inf)
-        lost_real[a - 1:b - 1] = lat.valid[a - 1:b - 1] & (d2.min(axis=2) >= gate * gate)
+        lost_real[a - 1 : b - 1] = lat.valid[a - 1 : b - 1] & (d2.min(axis=2) >= gate * gate)
     need = lost_real.any(axis=1)
     for t in range(1, T):
         if not (need[t - 1] or virtual[t - 1].any()):
@@ -246,12 +294,14 @@ def add_coasting(lat: DetectionLattice, n_virtual: int = 3, max_age: int = 8,
         score[t, s] = score[t - 1, lost] * decay
         velocity[t, s] = velocity[t - 1, lost]
         age[t, s] = age[t - 1, lost] + 1
-    return DetectionLattice(lat.t, valid, centre, extent, cls_, colour, size, score, velocity,
-                            virtual)
+    return DetectionLattice(
+        lat.t, valid, centre, extent, cls_, colour, size, score, velocity, virtual
+    )
 
 
-def estimate_velocity(lat: DetectionLattice, lag: float = 0.25, gate: float = 0.25,
-                      appearance_weight: float = 0.15) -> np.ndarray:
+def estimate_velocity(
+    lat: DetectionLattice, lag: float = 0.25, gate: float = 0.25, appearance_weight: float = 0.15
+) -> np.ndarray:
     """Velocity of every detection by a central difference over +-``lag`` seconds.
 
     Each detection is matched to its most similar detection about ``lag`` s
@@ -276,13 +326,14 @@ def estimate_velocity(lat: DetectionLattice, lag: float = 0.25, gate: float = 0.
             c_now, c_o = lat.centre[a:b], lat.centre[p]
             dist = np.linalg.norm(c_now[:, :, None, :] - c_o[:, None, :, :], axis=-1)
             agree = np.einsum("tdc,tec->tde", lat.cls[a:b], lat.cls[p])
-            cost = np.where(lat.valid[p][:, None, :], dist + appearance_weight * (1.0 - agree),
-                            np.inf)
-            j = cost.argmin(axis=2)                                        # (Tc, D)
+            cost = np.where(
+                lat.valid[p][:, None, :], dist + appearance_weight * (1.0 - agree), np.inf
+            )
+            j = cost.argmin(axis=2)  # (Tc, D)
             best = np.take_along_axis(dist, j[:, :, None], axis=2)[..., 0]
             matched = np.take_along_axis(c_o, j[:, :, None].repeat(3, axis=2), axis=1)
             good = ok_t[a:b, None] & lat.valid[a:b] & (best < gate)
-            step = sign * (matched - c_now)                                # forward in time
+            step = sign * (matched - c_now)  # forward in time
             disp[a:b] += np.where(good[..., None], step, 0.0)
             dt[a:b] += np.where(good, np.abs(lat.t[p] - lat.t[a:b])[:, None], 0.0)
     return np.where(dt[..., None] > 0, disp / np.maximum(dt, 1e-9)[..., None], 0.0)

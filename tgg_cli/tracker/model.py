@@ -82,9 +82,12 @@ class TrackerResult:
     in_hand: dict[str, list[bool]] = field(default_factory=dict)
 
     def to_json(self) -> dict[str, Any]:
-        return {"distributions": self.distributions, "tracks": self.tracks,
-                "event_span": list(self.event_span) if self.event_span else None,
-                "log_score": self.log_score}
+        return {
+            "distributions": self.distributions,
+            "tracks": self.tracks,
+            "event_span": list(self.event_span) if self.event_span else None,
+            "log_score": self.log_score,
+        }
 
 
 @dataclass
@@ -93,7 +96,7 @@ class EventSlot:
 
     predicate: Predicate
     model: EventHMM
-    agent: str | None       # tracked variable, or None
+    agent: str | None  # tracked variable, or None
     patient: str
     component: int
 
@@ -102,19 +105,21 @@ class EventSlot:
 class Problem:
     """One grounding problem: the lattice, the factorial HMM and its bookkeeping."""
 
-    lat: DetectionLattice                    # all detections of frames 0..T-1
-    w0: int                                  # first frame of the window
-    variables: list[str]                     # every variable, in order of appearance
-    fixed: dict[str, str]                    # variable -> fixed symbol (table, robot, bin)
+    lat: DetectionLattice  # all detections of frames 0..T-1
+    w0: int  # first frame of the window
+    variables: list[str]  # every variable, in order of appearance
+    fixed: dict[str, str]  # variable -> fixed symbol (table, robot, bin)
     humans: set[str]
-    tracked: list[str]                       # variables with a tracker chain, in component order
+    tracked: list[str]  # variables with a tracker chain, in component order
     events: list[EventSlot]
     components: list[Component]
     factors: list[Factor]
-    identity: dict[str, np.ndarray]          # object variable -> (S_v, n_objects) tie scores
+    identity: dict[str, np.ndarray]  # object variable -> (S_v, n_objects) tie scores
     object_ids: list[str]
-    var_lat: dict[str, DetectionLattice] = field(default_factory=dict)  # candidates of each variable
-    candidates: dict[str, np.ndarray] = field(default_factory=dict)     # (T, k): detection indices
+    var_lat: dict[str, DetectionLattice] = field(
+        default_factory=dict
+    )  # candidates of each variable
+    candidates: dict[str, np.ndarray] = field(default_factory=dict)  # (T, k): detection indices
 
 
 class SentenceTracker:
@@ -161,21 +166,41 @@ class SentenceTracker:
         of :meth:`ground_present` (a description of the present, over its window)
     """
 
-    def __init__(self, events: dict[str, EventHMM] | None = None, *, motion_sigma: float = 0.015,
-                 max_speed: float = 0.15, max_speed_hand: float = 0.6, reacquire: float = -6.0,
-                 p_wide: float = 0.1, wide_sigma: float = 0.05,
-                 p_miss: float = 0.05, p_leave: float = 1e-6, continue_gate: float = 0.06,
-                 p_stay_unseen: float = 0.8,
-                 unseen_base: float = -1.5, unseen_per_attribute: float = -1.2,
-                 held_slots: int = 1, held_score: float = -0.5,
-                 identity_sigma: float = 0.06, identity_unseen: float = -3.0,
-                 identity_unseen_held: float = -0.5,
-                 attribute_mismatch: float = -2.3, static_weight: float = 5.0,
-                 relation_scale: float = 0.015, temperature: float = 1.0,
-                 velocity_lag: float = 0.25, coasting: int = 3, max_candidates: int = 4,
-                 max_candidates_generic: int = 8, present_reacquire: float = -30.0,
-                 present_identity_sigma: float = 0.01, identity_appearance: float = 1.0,
-                 appearance_floor: float = 0.02, coast_appearance: float = 1.0) -> None:
+    def __init__(
+        self,
+        events: dict[str, EventHMM] | None = None,
+        *,
+        motion_sigma: float = 0.015,
+        max_speed: float = 0.15,
+        max_speed_hand: float = 0.6,
+        reacquire: float = -6.0,
+        p_wide: float = 0.1,
+        wide_sigma: float = 0.05,
+        p_miss: float = 0.05,
+        p_leave: float = 1e-6,
+        continue_gate: float = 0.06,
+        p_stay_unseen: float = 0.8,
+        unseen_base: float = -1.5,
+        unseen_per_attribute: float = -1.2,
+        held_slots: int = 1,
+        held_score: float = -0.5,
+        identity_sigma: float = 0.06,
+        identity_unseen: float = -3.0,
+        identity_unseen_held: float = -0.5,
+        attribute_mismatch: float = -2.3,
+        static_weight: float = 5.0,
+        relation_scale: float = 0.015,
+        temperature: float = 1.0,
+        velocity_lag: float = 0.25,
+        coasting: int = 3,
+        max_candidates: int = 4,
+        max_candidates_generic: int = 8,
+        present_reacquire: float = -30.0,
+        present_identity_sigma: float = 0.01,
+        identity_appearance: float = 1.0,
+        appearance_floor: float = 0.02,
+        coast_appearance: float = 1.0,
+    ) -> None:
         from tgg_cli.tracker.priors import prior_events
 
         self.events = dict(events) if events is not None else prior_events()
@@ -211,13 +236,38 @@ class SentenceTracker:
         self.coast_appearance = coast_appearance
         self._lattice_cache: tuple[Any, int, DetectionLattice] | None = None
 
-    HYPER = ("motion_sigma", "max_speed", "max_speed_hand", "reacquire", "p_wide", "wide_sigma",
-             "p_miss", "p_leave", "continue_gate", "p_stay_unseen", "unseen_base",
-             "unseen_per_attribute", "held_slots", "held_score", "identity_sigma", "identity_unseen", "identity_unseen_held",
-             "attribute_mismatch",
-             "static_weight", "relation_scale", "temperature", "velocity_lag", "coasting", "max_candidates",
-             "max_candidates_generic", "present_reacquire", "present_identity_sigma",
-             "identity_appearance", "appearance_floor", "coast_appearance")
+    HYPER = (
+        "motion_sigma",
+        "max_speed",
+        "max_speed_hand",
+        "reacquire",
+        "p_wide",
+        "wide_sigma",
+        "p_miss",
+        "p_leave",
+        "continue_gate",
+        "p_stay_unseen",
+        "unseen_base",
+        "unseen_per_attribute",
+        "held_slots",
+        "held_score",
+        "identity_sigma",
+        "identity_unseen",
+        "identity_unseen_held",
+        "attribute_mismatch",
+        "static_weight",
+        "relation_scale",
+        "temperature",
+        "velocity_lag",
+        "coasting",
+        "max_candidates",
+        "max_candidates_generic",
+        "present_reacquire",
+        "present_identity_sigma",
+        "identity_appearance",
+        "appearance_floor",
+        "coast_appearance",
+    )
 
     # ------------------------------------------------------------------ io
     @classmethod
@@ -226,7 +276,7 @@ class SentenceTracker:
         p = Path(path) if path is not None else DEFAULT_PATH
         if not p.exists():
             if path is None:
-                return cls()                 # nothing shipped yet: the hand prior
+                return cls()  # nothing shipped yet: the hand prior
             raise ModelError(f"tracker parameters not found: {p}")
         try:
             doc = json.loads(p.read_text())
@@ -235,16 +285,20 @@ class SentenceTracker:
         if doc.get("format") != FORMAT:
             raise ModelError(f"{p}: not a {FORMAT} file")
         events = {n: EventHMM.from_json(n, d) for n, d in doc.get("events", {}).items()}
-        hyper: dict[str, Any] = {k: float(v) for k, v in doc.get("hyper", {}).items()
-                                 if k in cls.HYPER}
+        hyper: dict[str, Any] = {
+            k: float(v) for k, v in doc.get("hyper", {}).items() if k in cls.HYPER
+        }
         for k in ("coasting", "max_candidates", "max_candidates_generic", "held_slots"):
             if k in hyper:
                 hyper[k] = int(hyper[k])
         return cls(events or None, **hyper)
 
     def to_json(self) -> dict[str, Any]:
-        return {"format": FORMAT, "hyper": {k: getattr(self, k) for k in self.HYPER},
-                "events": {n: m.to_json() for n, m in sorted(self.events.items())}}
+        return {
+            "format": FORMAT,
+            "hyper": {k: getattr(self, k) for k in self.HYPER},
+            "events": {n: m.to_json() for n, m in sorted(self.events.items())},
+        }
 
     def save(self, path: str | Path, extra: dict[str, Any] | None = None) -> Path:
         """Write the parameters atomically (:func:`tgg_cli.atomic.write_json_atomic`)."""
@@ -263,14 +317,20 @@ class SentenceTracker:
         c = self._lattice_cache
         if c is not None and c[0] is frames and c[1] == len(frames):
             return c[2]
-        lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting,
-                                           held=self.held_slots)
+        lat = DetectionLattice.from_frames(
+            frames, self.velocity_lag, self.coasting, held=self.held_slots
+        )
         self._lattice_cache = (frames, len(frames), lat)
         return lat
 
-    def ground(self, frames: Sequence[FrameDetections] | DetectionLattice,
-               predicates: list[Predicate], world: list[WorldObject], *,
-               window: tuple[float, float] | None = None) -> TrackerResult:
+    def ground(
+        self,
+        frames: Sequence[FrameDetections] | DetectionLattice,
+        predicates: list[Predicate],
+        world: list[WorldObject],
+        *,
+        window: tuple[float, float] | None = None,
+    ) -> TrackerResult:
         """Ground the perceptual predicates of a form over ``frames``.
 
         frames : the accrued detections, from the recording's start (or a lattice)
@@ -283,9 +343,14 @@ class SentenceTracker:
         vit = factorial_viterbi(prob.components, prob.factors, prob.lat.n_frames)
         return self.result(prob, vit)
 
-    def ground_present(self, frames: Sequence[FrameDetections], predicates: list[Predicate],
-                       world: list[WorldObject], *, unseen: Collection[str] = ()
-                       ) -> TrackerResult:
+    def ground_present(
+        self,
+        frames: Sequence[FrameDetections],
+        predicates: list[Predicate],
+        world: list[WorldObject],
+        *,
+        unseen: Collection[str] = (),
+    ) -> TrackerResult:
         """Ground a description of the present ("the fruit on the table") over a window.
 
         ``frames`` are only the window's; ``world`` holds each object's pose at the
@@ -307,16 +372,24 @@ class SentenceTracker:
         trk = copy.copy(self)
         trk.reacquire, trk.identity_sigma = self.present_reacquire, self.present_identity_sigma
         trk._lattice_cache = None
-        lat = DetectionLattice.from_frames(frames, self.velocity_lag, self.coasting,
-                                           held=self.held_slots)
+        lat = DetectionLattice.from_frames(
+            frames, self.velocity_lag, self.coasting, held=self.held_slots
+        )
         hidden = set(unseen)
         world = [dataclasses.replace(o, on=None) if o.id in hidden else o for o in world]
         return trk.ground(lat, predicates, world, window=(frames[0].t, frames[-1].t))
 
-    def explain(self, frames: Sequence[FrameDetections] | DetectionLattice,
-                patient: list[Predicate], events: Sequence[str], world: list[WorldObject], *,
-                window: tuple[float, float] | None = None, tense: str = "past",
-                allowed: Collection[str] | None = None) -> dict[str, float]:
+    def explain(
+        self,
+        frames: Sequence[FrameDetections] | DetectionLattice,
+        patient: list[Predicate],
+        events: Sequence[str],
+        world: list[WorldObject],
+        *,
+        window: tuple[float, float] | None = None,
+        tense: str = "past",
+        allowed: Collection[str] | None = None,
+    ) -> dict[str, float]:
         """How well each of ``events`` explains what happened to the patient ``y``.
 
         ``patient`` describes ``y`` (e.g. ``[Object(y)]``); for each event name E the
@@ -344,9 +417,13 @@ class SentenceTracker:
             out[name] = float(s1 - s0) if np.isfinite(s1) and np.isfinite(s0) else -np.inf
         return out
 
-    def action_scores(self, frames: Sequence[FrameDetections] | DetectionLattice,
-                      world: list[WorldObject], *, window: tuple[float, float] | None = None
-                      ) -> dict[str, dict[str, float]]:
+    def action_scores(
+        self,
+        frames: Sequence[FrameDetections] | DetectionLattice,
+        world: list[WorldObject],
+        *,
+        window: tuple[float, float] | None = None,
+    ) -> dict[str, dict[str, float]]:
         """Event name -> object id -> log-score of "the person <event> the object".
 
         The five actions of the corpus; the best-scoring (event, object) pair is
@@ -355,15 +432,24 @@ class SentenceTracker:
         lat = self.lattice(frames)
         out: dict[str, dict[str, float]] = {}
         for name in ACTIONS:
-            form = [Predicate("Human", ("x",)), Predicate(name, ("x", "y"), "past"),
-                    Predicate("Object", ("y",))]
+            form = [
+                Predicate("Human", ("x",)),
+                Predicate(name, ("x", "y"), "past"),
+                Predicate("Object", ("y",)),
+            ]
             res = self.ground(lat, form, world, window=window)
             out[name] = res.scores.get("y", {})
         return out
 
     # ------------------------------------------------------------------ model
-    def build(self, lat_full: DetectionLattice, predicates: list[Predicate],
-              world: list[WorldObject], *, window: tuple[float, float] | None = None) -> Problem:
+    def build(
+        self,
+        lat_full: DetectionLattice,
+        predicates: list[Predicate],
+        world: list[WorldObject],
+        *,
+        window: tuple[float, float] | None = None,
+    ) -> Problem:
         """Assemble the factorial HMM of one form over the lattice."""
         preds = [p for p in predicates if p.name in PERCEPTUAL]
         T_all = lat_full.n_frames
@@ -385,8 +471,9 @@ class SentenceTracker:
             for v in p.args:
                 if v not in variables:
                     variables.append(v)
-        fixed = {p.args[0]: FIXED_SYMBOLS[p.name] for p in preds
-                 if p.name in FIXED_SYMBOLS and p.args}
+        fixed = {
+            p.args[0]: FIXED_SYMBOLS[p.name] for p in preds if p.name in FIXED_SYMBOLS and p.args
+        }
         humans = {p.args[0] for p in preds if p.name == "Human" and p.args}
         tracked = [v for v in variables if v not in fixed]
         comp = {v: k for k, v in enumerate(tracked)}
@@ -405,7 +492,9 @@ class SentenceTracker:
             unary_full, n_attr = self._unary(lat, v, preds, humans, wt)
             # candidate pruning: the variable's best detections in each frame
             k = lat.n_detections
-            limit = self.max_candidates if (n_attr > 1 or v in humans) else self.max_candidates_generic
+            limit = (
+                self.max_candidates if (n_attr > 1 or v in humans) else self.max_candidates_generic
+            )
             n_held = int(lat.held.any(axis=0).sum()) if v not in humans else 0
             if limit and limit + n_held < k:
                 k = int(limit) + n_held
@@ -434,8 +523,9 @@ class SentenceTracker:
                 continue
             a, b = p.args
             if a in comp and b in comp and a != b:
-                factors.append(self._relation_factor(var_lat[a], var_lat[b], p, comp[a], comp[b],
-                                                     wt))
+                factors.append(
+                    self._relation_factor(var_lat[a], var_lat[b], p, comp[a], comp[b], wt)
+                )
 
         events: list[EventSlot] = []
         for p in preds:
@@ -449,7 +539,7 @@ class SentenceTracker:
                 agent = None
             model = self.events[p.name]
             if T < model.n_states:
-                continue                     # too few frames to see the event at all
+                continue  # too few frames to see the event at all
             # the event's core and after states need n_states - 1 frames: a window
             # shorter than that ("now") lets the event start before it
             ev_w0 = max(0, min(w0, T - (model.n_states - 1)))
@@ -459,17 +549,40 @@ class SentenceTracker:
             if p.tense == "past" and T - ev_w0 >= model.n_states + model.min_duration:
                 done = int(model.min_duration)
             k = len(components)
-            components.append(Component(model.n_states, model.log_transmat, model.log_init,
-                                        model.log_final))
+            components.append(
+                Component(model.n_states, model.log_transmat, model.log_init, model.log_final)
+            )
             events.append(EventSlot(p, model, agent, patient, k))
-            factors.append(self._event_factor(
-                None if agent is None else var_lat[agent], var_lat[patient], model,
-                None if agent is None else comp[agent], comp[patient], k, ev_w0, T - done))
+            factors.append(
+                self._event_factor(
+                    None if agent is None else var_lat[agent],
+                    var_lat[patient],
+                    model,
+                    None if agent is None else comp[agent],
+                    comp[patient],
+                    k,
+                    ev_w0,
+                    T - done,
+                )
+            )
         if not components:
             # nothing to track (e.g. only "the table"): a trivial one-state chain
             components.append(Component(1, np.zeros((1, 1)), np.zeros(1), np.zeros(1)))
-        return Problem(lat, w0, variables, fixed, humans, tracked, events, components, factors,
-                       identity, object_ids, var_lat, candidates)
+        return Problem(
+            lat,
+            w0,
+            variables,
+            fixed,
+            humans,
+            tracked,
+            events,
+            components,
+            factors,
+            identity,
+            object_ids,
+            var_lat,
+            candidates,
+        )
 
     def result(self, prob: Problem, vit: ViterbiResult) -> TrackerResult:
         """Turn a Viterbi answer into distributions, tracks and the event span."""
@@ -485,8 +598,9 @@ class SentenceTracker:
             path = vit.path[:, k]
             kk = cand.shape[1]
             det = np.where(path < kk, cand[np.arange(len(path)), np.minimum(path, kk - 1)], -1)
-            det = np.where((det >= 0) & lat.virtual[np.arange(len(path)), np.maximum(det, 0)],
-                           -1, det)                                    # coasting = unseen
+            det = np.where(
+                (det >= 0) & lat.virtual[np.arange(len(path)), np.maximum(det, 0)], -1, det
+            )  # coasting = unseen
             tracks[v] = [None if d < 0 else int(d) for d in det[w0:]]
             slot = np.minimum(path, kk - 1)
             held = (path < kk) & prob.var_lat[v].held[np.arange(len(path)), slot]
@@ -498,14 +612,14 @@ class SentenceTracker:
             if ident.shape[1] == 0:
                 distributions[v] = {}
                 continue
-            Mk = mm.max(axis=tuple(a for a in range(K) if a != k))    # (S,)
+            Mk = mm.max(axis=tuple(a for a in range(K) if a != k))  # (S,)
             top = ident.max(axis=1)
             ok = np.isfinite(top) & np.isfinite(Mk)
             base = np.where(ok, Mk - np.where(ok, top, 0.0), -np.inf)
-            sc = base[:, None] + ident                                # (S, n_objects)
+            sc = base[:, None] + ident  # (S, n_objects)
             s = sc.max(axis=0)
             scores[v] = {o: float(x) for o, x in zip(prob.object_ids, s, strict=True)}
-            if not np.isfinite(s.max()):                              # nothing fits: no answer
+            if not np.isfinite(s.max()):  # nothing fits: no answer
                 p = np.full(len(s), 1.0 / len(s))
             else:
                 p = np.exp((s - s.max()) / self.temperature)
@@ -523,8 +637,16 @@ class SentenceTracker:
             if core.size:
                 s0, s1 = float(times[core[0]]), float(times[core[-1]])
                 span = (s0, s1) if span is None else (min(span[0], s0), max(span[1], s1))
-        return TrackerResult(distributions, tracks, span, vit.log_score, scores,
-                             [float(x) for x in times], states, in_hand)
+        return TrackerResult(
+            distributions,
+            tracks,
+            span,
+            vit.log_score,
+            scores,
+            [float(x) for x in times],
+            states,
+            in_hand,
+        )
 
     # ------------------------------------------------------------------ factors
     def _transitions(self, lat: DetectionLattice, max_speed: float):
@@ -541,7 +663,7 @@ class SentenceTracker:
             idx = np.arange(t0, t1)
             prev = np.maximum(idx - 1, 0)
             dt = np.maximum(lat.t[idx] - lat.t[prev], 1e-3)
-            sig2 = (self.motion_sigma ** 2 + (max_speed * dt) ** 2)[:, None, None]
+            sig2 = (self.motion_sigma**2 + (max_speed * dt) ** 2)[:, None, None]
             c_now = lat.centre[idx]
             # constant-velocity prediction from the previous detection
             c_pred = lat.centre[prev] + lat.velocity[prev] * dt[:, None, None]
@@ -551,25 +673,29 @@ class SentenceTracker:
             # heavy-tailed motion: a narrow Gaussian around the prediction mixed with
             # a wide one (fast starts and stops), normalised so a perfect match scores 0
             narrow = np.log1p(-self.p_wide) - 0.5 * d2 / sig2
-            wide = (np.log(self.p_wide) + 1.5 * np.log(sig2 / (sig2 + self.wide_sigma ** 2))
-                    - 0.5 * d2 / (sig2 + self.wide_sigma ** 2))
+            wide = (
+                np.log(self.p_wide)
+                + 1.5 * np.log(sig2 / (sig2 + self.wide_sigma**2))
+                - 0.5 * d2 / (sig2 + self.wide_sigma**2)
+            )
             A[:, :D, :D] = np.where(ok, log_keep + np.logaddexp(narrow, wide), -np.inf)
             if self.coast_appearance:
                 A[:, :D, :D] += self.coast_appearance * self._coast_appearance(lat, prev, idx)
-            goes_on = np.where(ok, d2, np.inf).min(axis=2) < self.continue_gate ** 2
+            goes_on = np.where(ok, d2, np.inf).min(axis=2) < self.continue_gate**2
             A[:, :D, D] = np.where(goes_on, log_leave, log_miss)
             held_now = lat.held[idx]
             if held_now.any():
                 # into the hand (onto a held slot) the object's own detection ends:
                 # like going unseen, it costs p_leave where a real detection goes on
                 real = ok & ~lat.virtual[idx][:, None, :]
-                real_on = np.where(real, d2, np.inf).min(axis=2) < self.continue_gate ** 2
+                real_on = np.where(real, d2, np.inf).min(axis=2) < self.continue_gate**2
                 enter = (~lat.held[prev])[:, :, None] & held_now[:, None, :]
-                cost = np.where(real_on, log_leave, log_miss) - log_keep        # (Tc, D)
+                cost = np.where(real_on, log_leave, log_miss) - log_keep  # (Tc, D)
                 A[:, :D, :D] += np.where(enter, cost[:, :, None], 0.0)
             n_now = np.maximum(lat.valid[idx].sum(axis=1), 1)
-            A[:, D, :D] = np.where(lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None],
-                                   -np.inf)
+            A[:, D, :D] = np.where(
+                lat.valid[idx], (self.reacquire + log_back - np.log(n_now))[:, None], -np.inf
+            )
             A[:, D, D] = log_stay
             # nor does an object appear in the hand from nowhere: it gets there from
             # where it was seen (unseen -> held is not a transition)
@@ -580,8 +706,14 @@ class SentenceTracker:
 
         return fn
 
-    def _unary(self, lat: DetectionLattice, v: str, preds: list[Predicate], humans: set[str],
-               wt: np.ndarray) -> tuple[np.ndarray, int]:
+    def _unary(
+        self,
+        lat: DetectionLattice,
+        v: str,
+        preds: list[Predicate],
+        humans: set[str],
+        wt: np.ndarray,
+    ) -> tuple[np.ndarray, int]:
         """Tracker emission of variable v, shape (T, S), and its number of attributes."""
         T, D = lat.n_frames, lat.n_detections
         seen = np.log(np.clip(lat.score, 1e-3, 1.0))
@@ -590,8 +722,12 @@ class SentenceTracker:
         for p in preds:
             if p.args != (v,):
                 continue
-            if p.name in CLASS_OF or p.name in COLOUR_OF or p.name in SIZE_OF or p.name in (
-                    "Object", "Tray"):
+            if (
+                p.name in CLASS_OF
+                or p.name in COLOUR_OF
+                or p.name in SIZE_OF
+                or p.name in ("Object", "Tray")
+            ):
                 lp = attribute_log_prob(lat, p.name, p.negated)
                 if lp is not None:
                     seen = seen + lp
@@ -603,8 +739,9 @@ class SentenceTracker:
             seen = seen + attribute_log_prob(lat, "Object")
             n_attr += 1
         # relations whose other argument is a fixed symbol (the table, the robot, the bin)
-        fixed_of = {p.args[0]: FIXED_SYMBOLS[p.name] for p in preds
-                    if p.name in FIXED_SYMBOLS and p.args}
+        fixed_of = {
+            p.args[0]: FIXED_SYMBOLS[p.name] for p in preds if p.name in FIXED_SYMBOLS and p.args
+        }
         box = {"centre": lat.centre, "extent": lat.extent}
         # an object in the hand: its appearance is not seen (the person is not held)
         held = np.full((T, D), -np.inf if v in humans else self.held_score)
@@ -616,8 +753,11 @@ class SentenceTracker:
             if other not in fixed_of:
                 continue
             fb = fixed_box(fixed_of[other])
-            ll = (relation_log_score(p.name, box, fb, self.relation_scale) if p.args[0] == v
-                  else relation_log_score(p.name, fb, box, self.relation_scale))
+            ll = (
+                relation_log_score(p.name, box, fb, self.relation_scale)
+                if p.args[0] == v
+                else relation_log_score(p.name, fb, box, self.relation_scale)
+            )
             if p.negated:
                 ll = np.log(np.clip(-np.expm1(ll), 1e-9, 1.0))
             seen = seen + wt[:, None] * ll
@@ -628,21 +768,23 @@ class SentenceTracker:
         out[:, D] = unseen
         return out, n_attr
 
-    def _identity(self, lat: DetectionLattice, v: str, preds: list[Predicate],
-                  world: list[WorldObject]) -> np.ndarray:
+    def _identity(
+        self, lat: DetectionLattice, v: str, preds: list[Predicate], world: list[WorldObject]
+    ) -> np.ndarray:
         """Tie scores of frame-0 states to object symbols, shape (S, n_objects)."""
         D = lat.n_detections
         if not world:
             return np.zeros((D + 1, 0))
-        pos = np.array([o.position for o in world], float)                # (O, 3)
-        d2 = ((lat.centre[0][:, None, :] - pos[None]) ** 2).sum(-1)        # (D, O)
+        pos = np.array([o.position for o in world], float)  # (O, 3)
+        d2 = ((lat.centre[0][:, None, :] - pos[None]) ** 2).sum(-1)  # (D, O)
         out = np.empty((D + 1, len(world)))
-        out[:D] = -0.5 * d2 / self.identity_sigma ** 2
+        out[:D] = -0.5 * d2 / self.identity_sigma**2
         if self.identity_appearance:
             out[:D] += self.identity_appearance * self._appearance_match(lat, world)
         out[:D][~lat.valid[0]] = -np.inf
-        out[D] = [self.identity_unseen_held if o.on is None else self.identity_unseen
-                  for o in world]
+        out[D] = [
+            self.identity_unseen_held if o.on is None else self.identity_unseen for o in world
+        ]
         # what the world model already knows about each object's class, colour, size
         prior = np.zeros(len(world))
         for p in preds:
@@ -657,8 +799,9 @@ class SentenceTracker:
                     prior[j] += self.attribute_mismatch
         return out + prior[None, :]
 
-    def _coast_appearance(self, lat: DetectionLattice, prev: np.ndarray,
-                          idx: np.ndarray) -> np.ndarray:
+    def _coast_appearance(
+        self, lat: DetectionLattice, prev: np.ndarray, idx: np.ndarray
+    ) -> np.ndarray:
         """Log-agreement of class and colour of a step onto a coasting slot: log of the
         probability sum_c P_i(c) P_j(c) that the two show the same class (colour), per
         property, floored at ``appearance_floor`` (about -0.1 onto a detection's own
@@ -690,26 +833,41 @@ class SentenceTracker:
         """
         out = np.zeros((lat.n_detections, len(world)))
         fl = np.log(self.appearance_floor)
-        for probs, names, attr in ((lat.cls[0], DETECTOR_CLASSES, "cls"),
-                                   (lat.colour[0], COLOUR_NAMES, "colour")):
-            logp = np.log(np.clip(probs, self.appearance_floor, 1.0))          # (D, C)
+        for probs, names, attr in (
+            (lat.cls[0], DETECTOR_CLASSES, "cls"),
+            (lat.colour[0], COLOUR_NAMES, "colour"),
+        ):
+            logp = np.log(np.clip(probs, self.appearance_floor, 1.0))  # (D, C)
             for j, o in enumerate(world):
                 val = getattr(o, attr, None)
                 if val in names:
                     out[:, j] += np.maximum(logp[:, names.index(val)], fl)
-        if lat.virtual is not None:     # a held slot shows the hand, not the object in it
+        if lat.virtual is not None:  # a held slot shows the hand, not the object in it
             out[lat.virtual[0]] = 0.0
         return out
 
-    def _relation_factor(self, lat_a: DetectionLattice, lat_b: DetectionLattice, p: Predicate,
-                         ka: int, kb: int, wt: np.ndarray) -> Factor:
+    def _relation_factor(
+        self,
+        lat_a: DetectionLattice,
+        lat_b: DetectionLattice,
+        p: Predicate,
+        ka: int,
+        kb: int,
+        wt: np.ndarray,
+    ) -> Factor:
         Da, Db = lat_a.n_detections, lat_b.n_detections
         scale = self.relation_scale
 
         def fn(t0: int, t1: int) -> np.ndarray:
-            a = {"centre": lat_a.centre[t0:t1, :, None, :], "extent": lat_a.extent[t0:t1, :, None, :]}
-            b = {"centre": lat_b.centre[t0:t1, None, :, :], "extent": lat_b.extent[t0:t1, None, :, :]}
-            ll = relation_log_score(p.name, a, b, scale)                # (Tc, Da, Db)
+            a = {
+                "centre": lat_a.centre[t0:t1, :, None, :],
+                "extent": lat_a.extent[t0:t1, :, None, :],
+            }
+            b = {
+                "centre": lat_b.centre[t0:t1, None, :, :],
+                "extent": lat_b.extent[t0:t1, None, :, :],
+            }
+            ll = relation_log_score(p.name, a, b, scale)  # (Tc, Da, Db)
             if p.negated:
                 ll = np.log(np.clip(-np.expm1(ll), 1e-9, 1.0))
             out = np.full((t1 - t0, Da + 1, Db + 1), np.log(0.5))
@@ -719,9 +877,17 @@ class SentenceTracker:
 
         return Factor((min(ka, kb), max(ka, kb)), fn)
 
-    def _event_factor(self, lat_a: DetectionLattice | None, lat_b: DetectionLattice,
-                      model: EventHMM, ka: int | None, kb: int, kq: int, w0: int,
-                      w_done: int | None = None) -> Factor:
+    def _event_factor(
+        self,
+        lat_a: DetectionLattice | None,
+        lat_b: DetectionLattice,
+        model: EventHMM,
+        ka: int | None,
+        kb: int,
+        kq: int,
+        w0: int,
+        w_done: int | None = None,
+    ) -> Factor:
         """Event HMM emission over (agent, patient, event state); from frame
         ``w_done`` on only the "after" state is allowed."""
 
@@ -735,13 +901,13 @@ class SentenceTracker:
             if lat_a is not None:
                 hid_a = np.ones((t1 - t0, lat_a.n_states), bool)
                 hid_a[:, :-1] = lat_a.virtual[t0:t1] | ~lat_a.valid[t0:t1]
-            ll = model.log_emission(pf, pair, own, hid, hid_a)                         # (Tc, Sa|1, Sb, Q)
+            ll = model.log_emission(pf, pair, own, hid, hid_a)  # (Tc, Sa|1, Sb, Q)
             if w0 > t0:
                 # the event happens inside the window: it may be under way when the
                 # window opens (its first core state: reaching, holding), no further
                 ll[: min(w0, t1) - t0, ..., model.base_of >= 2] = -np.inf
             if w_done is not None and w_done < t1:
-                ll[max(w_done, t0) - t0:, ..., model.base_of < model.n_base - 1] = -np.inf
+                ll[max(w_done, t0) - t0 :, ..., model.base_of < model.n_base - 1] = -np.inf
             if ka is None:
                 return ll[:, 0]
             return ll if ka < kb else np.swapaxes(ll, 1, 2)

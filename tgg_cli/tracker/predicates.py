@@ -30,16 +30,33 @@ from tgg_cli.recording.types import COLOUR_NAMES, COLOURS, DETECTOR_CLASSES, SIZ
 from tgg_cli.scene import BIN_CENTRE, BIN_SIZE, TABLE_TOP_Z
 from tgg_cli.tracker.lattice import HAND, DetectionLattice
 
-EVENT_FEATURES = ("height", "vz", "vx", "vy", "lateral", "distance", "closing",
-                  "hand_height", "hand_vz", "hand_vx", "hand_lateral")
-N_PATIENT = 5                                   # the first five read the patient alone
-N_PAIR = 2                                      # the next two read agent and patient
-N_AGENT = 4                                     # the last four read the agent alone
+EVENT_FEATURES = (
+    "height",
+    "vz",
+    "vx",
+    "vy",
+    "lateral",
+    "distance",
+    "closing",
+    "hand_height",
+    "hand_vz",
+    "hand_vx",
+    "hand_lateral",
+)
+N_PATIENT = 5  # the first five read the patient alone
+N_PAIR = 2  # the next two read agent and patient
+N_AGENT = 4  # the last four read the agent alone
 ACTIONS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom")
 
-CLASS_OF = {"Fruit": "fruit", "Cup": "cup", "Box": "box", "Block": "box", "Can": "can",
-            "Human": "hand"}
-COLOUR_OF = {c.capitalize(): c for c in COLOUR_NAMES}    # "Red" -> "red", "Grey" -> "grey"
+CLASS_OF = {
+    "Fruit": "fruit",
+    "Cup": "cup",
+    "Box": "box",
+    "Block": "box",
+    "Can": "can",
+    "Human": "hand",
+}
+COLOUR_OF = {c.capitalize(): c for c in COLOUR_NAMES}  # "Red" -> "red", "Grey" -> "grey"
 SIZE_OF = {"Small": "small", "Large": "large"}
 FIXED_SYMBOLS = {"Table": "table", "Robot": "robot", "Bin": "bin"}
 P_FLOOR = 1e-3
@@ -95,14 +112,19 @@ class EventHMM:
         self.stds_ = np.maximum(np.asarray(self.stds_, float), self.min_std)
         self.self_loop_ = np.asarray(self.self_loop_, float)
         Q, F = self.means_.shape
-        if (Q < 3 or F != len(EVENT_FEATURES) or self.stds_.shape != (Q, F)
-                or self.self_loop_.shape != (Q,) or self.hidden_.shape != (Q,)
-                or self.agent_hidden_.shape != (Q,)
-                or self.min_duration < 1):
+        if (
+            Q < 3
+            or F != len(EVENT_FEATURES)
+            or self.stds_.shape != (Q, F)
+            or self.self_loop_.shape != (Q,)
+            or self.hidden_.shape != (Q,)
+            or self.agent_hidden_.shape != (Q,)
+            or self.min_duration < 1
+        ):
             raise ModelError(f"event model {self.name}: parameter shapes do not match")
         m = int(self.min_duration)
         base = [0] + [q for q in range(1, Q - 1) for _ in range(m)] + [Q - 1]
-        self.base_of = np.array(base, dtype=np.int64)             # expanded -> base state
+        self.base_of = np.array(base, dtype=np.int64)  # expanded -> base state
         # the expanded state whose self-loop carries each base state's P(stay)
         self.loop_state = np.array([int(np.flatnonzero(self.base_of == q)[-1]) for q in range(Q)])
 
@@ -142,9 +164,14 @@ class EventHMM:
         v[-1] = 0.0
         return v
 
-    def log_emission(self, patient: np.ndarray, pair: np.ndarray | None,
-                     agent: np.ndarray | None = None, hidden: np.ndarray | None = None,
-                     agent_hidden: np.ndarray | None = None) -> np.ndarray:
+    def log_emission(
+        self,
+        patient: np.ndarray,
+        pair: np.ndarray | None,
+        agent: np.ndarray | None = None,
+        hidden: np.ndarray | None = None,
+        agent_hidden: np.ndarray | None = None,
+    ) -> np.ndarray:
         """Per-(expanded-)state log-likelihood ratio against the background state.
 
         patient : array, shape (..., Sb, 5) — NaN where unseen
@@ -183,20 +210,31 @@ class EventHMM:
         return out[..., self.base_of]
 
     def to_json(self) -> dict[str, Any]:
-        return {"states": self.state_names, "min_duration": int(self.min_duration),
-                "means": self.means_.round(6).tolist(), "stds": self.stds_.round(6).tolist(),
-                "self_loop": self.self_loop_.round(6).tolist(),
-                "hidden": self.hidden_.round(6).tolist(),
-                "agent_hidden": self.agent_hidden_.round(6).tolist()}
+        return {
+            "states": self.state_names,
+            "min_duration": int(self.min_duration),
+            "means": self.means_.round(6).tolist(),
+            "stds": self.stds_.round(6).tolist(),
+            "self_loop": self.self_loop_.round(6).tolist(),
+            "hidden": self.hidden_.round(6).tolist(),
+            "agent_hidden": self.agent_hidden_.round(6).tolist(),
+        }
 
     @classmethod
     def from_json(cls, name: str, d: dict[str, Any]) -> EventHMM:
         try:
-            return cls(name, list(d["states"]), np.array(d["means"]), np.array(d["stds"]),
-                       np.array(d["self_loop"]), int(d.get("min_duration", 3)),
-                       hidden_=None if d.get("hidden") is None else np.array(d["hidden"]),
-                       agent_hidden_=(None if d.get("agent_hidden") is None
-                                      else np.array(d["agent_hidden"])))
+            return cls(
+                name,
+                list(d["states"]),
+                np.array(d["means"]),
+                np.array(d["stds"]),
+                np.array(d["self_loop"]),
+                int(d.get("min_duration", 3)),
+                hidden_=None if d.get("hidden") is None else np.array(d["hidden"]),
+                agent_hidden_=(
+                    None if d.get("agent_hidden") is None else np.array(d["agent_hidden"])
+                ),
+            )
         except (KeyError, TypeError, ValueError) as e:
             raise ModelError(f"event model {name}: {e}") from None
 
@@ -225,14 +263,13 @@ def patient_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
     return out
 
 
-def pair_features(lat_a: DetectionLattice, lat_b: DetectionLattice, t0: int, t1: int
-                  ) -> np.ndarray:
+def pair_features(lat_a: DetectionLattice, lat_b: DetectionLattice, t0: int, t1: int) -> np.ndarray:
     """Agent x patient features, shape (t1-t0, Da+1, Db+1, 2): centre distance and
     its rate of change; NaN where either is unseen."""
     Da, Db = lat_a.n_detections, lat_b.n_detections
     ca, va = lat_a.centre[t0:t1], lat_a.velocity[t0:t1]
     cb, vb = lat_b.centre[t0:t1], lat_b.velocity[t0:t1]
-    diff = ca[:, :, None, :] - cb[:, None, :, :]                 # (Tc, Da, Db, 3)
+    diff = ca[:, :, None, :] - cb[:, None, :, :]  # (Tc, Da, Db, 3)
     dist = np.sqrt((diff * diff).sum(-1))
     dv = va[:, :, None, :] - vb[:, None, :, :]
     closing = (diff * dv).sum(-1) / np.maximum(dist, 1e-3)
@@ -255,13 +292,17 @@ def agent_features(lat: DetectionLattice, t0: int, t1: int) -> np.ndarray:
     return out
 
 
-def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
-                   agent: np.ndarray | None, patient: np.ndarray) -> np.ndarray:
+def features_along(
+    lat_a: DetectionLattice | None,
+    lat_b: DetectionLattice,
+    agent: np.ndarray | None,
+    patient: np.ndarray,
+) -> np.ndarray:
     """EVENT_FEATURES along given tracks (slot index per frame in each variable's
     lattice, the slot count = unseen), shape (T, 11), NaN where unseen."""
     T = lat_b.n_frames
     ts = np.arange(T)
-    pf = patient_features(lat_b, 0, T)[ts, patient]             # (T, 5)
+    pf = patient_features(lat_b, 0, T)[ts, patient]  # (T, 5)
     out = np.full((T, len(EVENT_FEATURES)), np.nan)
     out[:, :N_PATIENT] = pf
     if agent is not None and lat_a is not None:
@@ -274,7 +315,7 @@ def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
         closing = np.einsum("tk,tk->t", diff, dv) / np.maximum(dist, 1e-3)
         out[:, N_PATIENT] = np.where(seen, dist, np.nan)
         out[:, N_PATIENT + 1] = np.where(seen, closing, np.nan)
-        out[:, N_PATIENT + N_PAIR:] = agent_features(lat_a, 0, T)[ts, agent]
+        out[:, N_PATIENT + N_PAIR :] = agent_features(lat_a, 0, T)[ts, agent]
     return out
 
 
@@ -282,7 +323,9 @@ def features_along(lat_a: DetectionLattice | None, lat_b: DetectionLattice,
 # one-state (static) predicates
 
 
-def attribute_log_prob(lat: DetectionLattice, name: str, negated: bool = False) -> np.ndarray | None:
+def attribute_log_prob(
+    lat: DetectionLattice, name: str, negated: bool = False
+) -> np.ndarray | None:
     """log P(attribute) of every detection, shape (T, D); None if ``name`` is not
     a detector attribute (class, colour, size, "Object") — or is a colour beyond the
     corpus's three that no detection names (a detector that does not know a colour
@@ -292,7 +335,7 @@ def attribute_log_prob(lat: DetectionLattice, name: str, negated: bool = False) 
     elif name in COLOUR_OF:
         k = COLOUR_NAMES.index(COLOUR_OF[name])
         if COLOUR_OF[name] not in COLOURS and not lat.colour[..., k].any():
-            return None     # detections that never name this colour (the corpus detector's)
+            return None  # detections that never name this colour (the corpus detector's)
         p = lat.colour[..., k]
     elif name in SIZE_OF:
         p = lat.size[..., SIZES.index(SIZE_OF[name])]
@@ -330,7 +373,7 @@ def superlative_log_score(lat: DetectionLattice, name: str, scale: float) -> np.
         others[:, np.arange(D), np.arange(D)] = -np.inf
         best_other = others.max(axis=2)
         m = k - best_other
-        return np.where(np.isfinite(m), m, 1.0)                 # alone: trivially extreme
+        return np.where(np.isfinite(m), m, 1.0)  # alone: trivially extreme
 
     if name == "Middle":
         ll = _log_sigmoid(-margin(key) / scale) + _log_sigmoid(-margin(-key) / scale)
@@ -339,8 +382,9 @@ def superlative_log_score(lat: DetectionLattice, name: str, scale: float) -> np.
     return ll
 
 
-def relation_log_score(name: str, a: dict[str, np.ndarray], b: dict[str, np.ndarray],
-                       scale: float) -> np.ndarray:
+def relation_log_score(
+    name: str, a: dict[str, np.ndarray], b: dict[str, np.ndarray], scale: float
+) -> np.ndarray:
     """Per-frame log-score of a binary relation between two sets of boxes.
 
     a, b : dicts with "centre", "extent" arrays, shapes broadcastable to (..., 3)
@@ -361,7 +405,7 @@ def relation_log_score(name: str, a: dict[str, np.ndarray], b: dict[str, np.ndar
         return _log_sigmoid(d[..., 1] / scale)
     if name == "RightOf":
         return _log_sigmoid(-d[..., 1] / scale)
-    if name == "InFrontOf":                     # nearer the robot, which is at x = 0
+    if name == "InFrontOf":  # nearer the robot, which is at x = 0
         return _log_sigmoid(-d[..., 0] / scale)
     if name == "Behind":
         return _log_sigmoid(d[..., 0] / scale)
@@ -373,8 +417,10 @@ def fixed_box(symbol: str) -> dict[str, np.ndarray]:
     from tgg_cli.scene import TABLE_CENTRE_XY, TABLE_SIZE_XY, TABLE_TOP_Z
 
     if symbol == "table":
-        return {"centre": np.array([*TABLE_CENTRE_XY, TABLE_TOP_Z]),
-                "extent": np.array([*TABLE_SIZE_XY, 0.0])}
+        return {
+            "centre": np.array([*TABLE_CENTRE_XY, TABLE_TOP_Z]),
+            "extent": np.array([*TABLE_SIZE_XY, 0.0]),
+        }
     if symbol == "bin":
         return {"centre": np.array(BIN_CENTRE), "extent": np.array([*BIN_SIZE[:2], 0.0])}
     return {"centre": np.zeros(3), "extent": np.zeros(3)}

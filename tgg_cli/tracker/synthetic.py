@@ -27,10 +27,14 @@ from tgg_cli.scene import CAMERA_FPS, TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y
 
 SYNTH_ACTIONS = ("PickUp", "PutDown", "Slide", "MoveToward", "MoveAwayFrom", "Approach")
 EXTENTS = {
-    ("fruit", "small"): (0.06, 0.06, 0.06), ("fruit", "large"): (0.09, 0.09, 0.09),
-    ("cup", "small"): (0.07, 0.07, 0.08), ("cup", "large"): (0.09, 0.09, 0.12),
-    ("box", "small"): (0.08, 0.12, 0.05), ("box", "large"): (0.10, 0.18, 0.08),
-    ("can", "small"): (0.06, 0.06, 0.09), ("can", "large"): (0.08, 0.08, 0.12),
+    ("fruit", "small"): (0.06, 0.06, 0.06),
+    ("fruit", "large"): (0.09, 0.09, 0.09),
+    ("cup", "small"): (0.07, 0.07, 0.08),
+    ("cup", "large"): (0.09, 0.09, 0.12),
+    ("box", "small"): (0.08, 0.12, 0.05),
+    ("box", "large"): (0.10, 0.18, 0.08),
+    ("can", "small"): (0.06, 0.06, 0.09),
+    ("can", "large"): (0.08, 0.08, 0.12),
 }
 HAND_EXTENT = (0.09, 0.08, 0.05)
 HAND_HOME = np.array([1.30, 0.0, TABLE_TOP_Z + 0.30])
@@ -70,14 +74,29 @@ def random_world(rng: np.random.Generator, n_objects: int = 5) -> list[WorldObje
         y = rng.uniform(WORKSPACE_Y[0] + 0.05, WORKSPACE_Y[1] - 0.05)
         if any(np.hypot(x - o.position[0], y - o.position[1]) < 0.14 for o in objs):
             continue
-        objs.append(WorldObject(f"o{len(objs)}", cls, colour, size,
-                                (float(x), float(y), TABLE_TOP_Z + ext[2] / 2), ext, "table"))
+        objs.append(
+            WorldObject(
+                f"o{len(objs)}",
+                cls,
+                colour,
+                size,
+                (float(x), float(y), TABLE_TOP_Z + ext[2] / 2),
+                ext,
+                "table",
+            )
+        )
     return objs
 
 
-def _segment(action: str, p0: np.ndarray, ext: tuple[float, float, float], hand0: np.ndarray,
-             t: np.ndarray, rng: np.random.Generator, others: list[np.ndarray] | None = None
-             ) -> tuple[np.ndarray, np.ndarray]:
+def _segment(
+    action: str,
+    p0: np.ndarray,
+    ext: tuple[float, float, float],
+    hand0: np.ndarray,
+    t: np.ndarray,
+    rng: np.random.Generator,
+    others: list[np.ndarray] | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
     """Object and hand trajectories of one clip; t in [0, 1] (fraction of the clip).
     A slide goes to the side (+-y) whose end point is farther from ``others``."""
     grasp = np.array([0.0, 0.0, ext[2] / 2 + 0.03])
@@ -105,6 +124,7 @@ def _segment(action: str, p0: np.ndarray, ext: tuple[float, float, float], hand0
         hand = np.where(t[:, None] < 0.6, obj + grasp, retreat(0.6, 1.0, rest + grasp))
     elif action in ("Slide", "MoveToward", "MoveAwayFrom"):
         if action == "Slide":
+
             def clearance(dy: float) -> float:
                 end = p0[:2] + np.array([0.0, dy])
                 edge = WORKSPACE_Y[1] + 0.05 - abs(end[1])
@@ -119,8 +139,11 @@ def _segment(action: str, p0: np.ndarray, ext: tuple[float, float, float], hand0
         up = lift * np.sin(np.pi * np.clip((t - 0.35) / 0.35, 0, 1))[:, None]
         obj = p0[None] + u * move[None] + up * np.array([0.0, 0.0, 1.0])[None]
         end = p0 + move
-        hand = np.where(t[:, None] < 0.35, approach(0.0, 0.33),
-                        np.where(t[:, None] < 0.72, obj + grasp, retreat(0.72, 1.0, end + grasp)))
+        hand = np.where(
+            t[:, None] < 0.35,
+            approach(0.0, 0.33),
+            np.where(t[:, None] < 0.72, obj + grasp, retreat(0.72, 1.0, end + grasp)),
+        )
     elif action == "Approach":
         hand = np.where(t[:, None] < 0.6, approach(0.0, 0.55), (p0 + grasp + 0.02)[None])
     else:
@@ -128,9 +151,16 @@ def _segment(action: str, p0: np.ndarray, ext: tuple[float, float, float], hand0
     return obj, hand
 
 
-def _detect(cls: str, colour: str | None, size: str | None, centre: np.ndarray,
-            ext: tuple[float, float, float], rng: np.random.Generator, noise: float,
-            confidence: tuple[float, float]) -> Detection:
+def _detect(
+    cls: str,
+    colour: str | None,
+    size: str | None,
+    centre: np.ndarray,
+    ext: tuple[float, float, float],
+    rng: np.random.Generator,
+    noise: float,
+    confidence: tuple[float, float],
+) -> Detection:
     def probs(names: tuple[str, ...], true: str | None) -> dict[str, float]:
         if true is None:
             p = rng.dirichlet(np.ones(len(names)))
@@ -145,10 +175,15 @@ def _detect(cls: str, colour: str | None, size: str | None, centre: np.ndarray,
     u = 160 - 300 * (c[1] / max(c[0], 0.3))
     v = 120 + 300 * (0.3 - c[2]) / max(c[0], 0.3) - 100
     half = 300 * e[1] / max(c[0], 0.3) / 2
-    return Detection((float(u - half), float(v - half), float(u + half), float(v + half)),
-                     probs(DETECTOR_CLASSES, cls), probs(COLOURS, colour), probs(SIZES, size),
-                     tuple(float(x) for x in c), tuple(float(x) for x in e),  # type: ignore[arg-type]
-                     float(rng.uniform(0.6, 1.0)))
+    return Detection(
+        (float(u - half), float(v - half), float(u + half), float(v + half)),
+        probs(DETECTOR_CLASSES, cls),
+        probs(COLOURS, colour),
+        probs(SIZES, size),
+        tuple(float(x) for x in c),
+        tuple(float(x) for x in e),  # type: ignore[arg-type]
+        float(rng.uniform(0.6, 1.0)),
+    )
 
 
 def generate_clip(action: str, *, seed: int = 0, n_objects: int = 5, **kw) -> SyntheticClip:
@@ -156,12 +191,21 @@ def generate_clip(action: str, *, seed: int = 0, n_objects: int = 5, **kw) -> Sy
     return generate_episode([action], seed=seed, n_objects=n_objects, **kw)
 
 
-def generate_episode(actions: list[str], *, seed: int = 0, n_objects: int = 5,
-                     targets: list[int] | None = None, clip_seconds: float = 3.0,
-                     fps: float = CAMERA_FPS, noise: float = 0.008, miss_rate: float = 0.05,
-                     occluded_miss_rate: float = 0.3, false_rate: float = 0.05,
-                     confidence: tuple[float, float] = (0.55, 0.9),
-                     world: list[WorldObject] | None = None) -> SyntheticClip:
+def generate_episode(
+    actions: list[str],
+    *,
+    seed: int = 0,
+    n_objects: int = 5,
+    targets: list[int] | None = None,
+    clip_seconds: float = 3.0,
+    fps: float = CAMERA_FPS,
+    noise: float = 0.008,
+    miss_rate: float = 0.05,
+    occluded_miss_rate: float = 0.3,
+    false_rate: float = 0.05,
+    confidence: tuple[float, float] = (0.55, 0.9),
+    world: list[WorldObject] | None = None,
+) -> SyntheticClip:
     """Clips of ``actions`` one after another, the scene state carried over.
 
     A PutDown clip starts with its target held above its place (the world model's
@@ -183,10 +227,11 @@ def generate_episode(actions: list[str], *, seed: int = 0, n_objects: int = 5,
         oid = world[j].id
         if action == "PutDown":
             pos[oid] = pos[oid] + np.array([0.0, 0.0, LIFT])
-            if i == 0:                                        # starts held: the initial pose
+            if i == 0:  # starts held: the initial pose
                 o = world[j]
-                world[j] = WorldObject(o.id, o.cls, o.colour, o.size,
-                                       tuple(float(x) for x in pos[oid]), o.extent, None)  # type: ignore[arg-type]
+                world[j] = WorldObject(
+                    o.id, o.cls, o.colour, o.size, tuple(float(x) for x in pos[oid]), o.extent, None
+                )  # type: ignore[arg-type]
         u = np.arange(n_per) / (n_per - 1)
         others = [p for k, p in pos.items() if k != oid]
         obj, hand_seg = _segment(action, pos[oid], ext[oid], hand, u, rng, others)
@@ -197,7 +242,7 @@ def generate_episode(actions: list[str], *, seed: int = 0, n_objects: int = 5,
                 tracks[o.id].append(obj[k] if o.id == oid else pos[o.id].copy())
             hand_track.append(hand_seg[k])
         pos[oid] = obj[-1].copy()
-        if action == "PickUp":                                # put it back (off-screen cut)
+        if action == "PickUp":  # put it back (off-screen cut)
             pos[oid][2] = TABLE_TOP_Z + ext[oid][2] / 2
         hand = hand_seg[-1]
     T = len(hand_track)
@@ -214,12 +259,21 @@ def generate_episode(actions: list[str], *, seed: int = 0, n_objects: int = 5,
                 continue
             dets.append(_detect(o.cls, o.colour, o.size, P[k], o.extent, rng, noise, confidence))
         if rng.random() > miss_rate:
-            dets.append(_detect("hand", None, None, hand_arr[k], HAND_EXTENT, rng, noise,
-                                confidence))
+            dets.append(
+                _detect("hand", None, None, hand_arr[k], HAND_EXTENT, rng, noise, confidence)
+            )
         if rng.random() < false_rate:
             c = np.array([rng.uniform(*WORKSPACE_X), rng.uniform(*WORKSPACE_Y), TABLE_TOP_Z + 0.03])
-            fp = _detect(str(rng.choice(("fruit", "cup", "box", "can"))), None, None, c,
-                         (0.06, 0.06, 0.06), rng, noise, (0.2, 0.5))
+            fp = _detect(
+                str(rng.choice(("fruit", "cup", "box", "can"))),
+                None,
+                None,
+                c,
+                (0.06, 0.06, 0.06),
+                rng,
+                noise,
+                (0.2, 0.5),
+            )
             fp.score = float(rng.uniform(0.3, 0.6))
             dets.append(fp)
         order = rng.permutation(len(dets))
@@ -231,9 +285,14 @@ def caption_form(action: str, target: WorldObject):
     """The perceptual form of "the person <action> the <size> <colour> <class>"."""
     from tgg_cli.language.forms import Predicate
 
-    cls_name = {"fruit": "Fruit", "cup": "Cup", "box": "Box", "can": "Can"}.get(target.cls, "Object")
-    form = [Predicate("Human", ("x",)), Predicate(action, ("x", "y"), "past"),
-            Predicate(cls_name, ("y",))]
+    cls_name = {"fruit": "Fruit", "cup": "Cup", "box": "Box", "can": "Can"}.get(
+        target.cls, "Object"
+    )
+    form = [
+        Predicate("Human", ("x",)),
+        Predicate(action, ("x", "y"), "past"),
+        Predicate(cls_name, ("y",)),
+    ]
     if target.colour:
         form.append(Predicate(target.colour.capitalize(), ("y",)))
     if target.size:
@@ -241,8 +300,9 @@ def caption_form(action: str, target: WorldObject):
     return form
 
 
-def constant_frames(n_frames: int, n_detections: int, *, seed: int = 0, fps: float = CAMERA_FPS
-                    ) -> tuple[list[FrameDetections], list[WorldObject]]:
+def constant_frames(
+    n_frames: int, n_detections: int, *, seed: int = 0, fps: float = CAMERA_FPS
+) -> tuple[list[FrameDetections], list[WorldObject]]:
     """A long sequence with exactly ``n_detections`` per frame (benchmarks): the
     scene of :func:`generate_episode` repeated clip after clip, padded with false
     positives where detections were missed."""
@@ -251,13 +311,15 @@ def constant_frames(n_frames: int, n_detections: int, *, seed: int = 0, fps: flo
     per_clip = int(round(3.0 * fps))
     n_clips = -(-n_frames // per_clip)
     acts = [str(a) for a in rng.choice(SYNTH_ACTIONS[:5], size=n_clips)]
-    ep = generate_episode(acts, seed=seed, world=world, miss_rate=0.0, occluded_miss_rate=0.0,
-                          false_rate=0.0)
+    ep = generate_episode(
+        acts, seed=seed, world=world, miss_rate=0.0, occluded_miss_rate=0.0, false_rate=0.0
+    )
     frames = ep.frames[:n_frames]
     for f in frames:
         while len(f.detections) < n_detections:
             c = np.array([rng.uniform(*WORKSPACE_X), rng.uniform(*WORKSPACE_Y), TABLE_TOP_Z + 0.03])
-            f.detections.append(_detect("fruit", None, None, c, (0.06, 0.06, 0.06), rng, 0.01,
-                                        (0.2, 0.5)))
+            f.detections.append(
+                _detect("fruit", None, None, c, (0.06, 0.06, 0.06), rng, 0.01, (0.2, 0.5))
+            )
         del f.detections[n_detections:]
     return frames, ep.world

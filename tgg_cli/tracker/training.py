@@ -41,8 +41,8 @@ class Example:
     form: list[Predicate]
     world: list[WorldObject]
     name: str = ""
-    target: str | None = None      # evaluation only: the object the caption is about
-    action: str | None = None      # evaluation only: the clip's event
+    target: str | None = None  # evaluation only: the object the caption is about
+    action: str | None = None  # evaluation only: the clip's event
 
 
 class GaussianPrior:
@@ -53,9 +53,15 @@ class GaussianPrior:
     ``std_range`` times the prior std) so that training refines a state without
     letting it drift into describing generic, motionless frames."""
 
-    def __init__(self, mu0: np.ndarray, var0: np.ndarray, kappa0: float = 2.0,
-                 alpha0: float = 5.0, mean_radius: float = 0.1,
-                 std_range: tuple[float, float] = (0.6, 1.4)) -> None:
+    def __init__(
+        self,
+        mu0: np.ndarray,
+        var0: np.ndarray,
+        kappa0: float = 2.0,
+        alpha0: float = 5.0,
+        mean_radius: float = 0.1,
+        std_range: tuple[float, float] = (0.6, 1.4),
+    ) -> None:
         self.mu0, self.var0 = np.asarray(mu0, float), np.asarray(var0, float)
         self.kappa0, self.alpha0 = kappa0, alpha0
         self.beta0 = self.var0 * (2 * alpha0 + 3) / 2
@@ -65,9 +71,14 @@ class GaussianPrior:
         self.var_lo, self.var_hi = (std_range[0] * sd0) ** 2, (std_range[1] * sd0) ** 2
 
     def log_prob(self, mu: np.ndarray, var: np.ndarray) -> float:
-        return float((-0.5 * np.log(var / self.kappa0)
-                      - self.kappa0 * (mu - self.mu0) ** 2 / (2 * var)
-                      - (self.alpha0 + 1) * np.log(var) - self.beta0 / var).sum())
+        return float(
+            (
+                -0.5 * np.log(var / self.kappa0)
+                - self.kappa0 * (mu - self.mu0) ** 2 / (2 * var)
+                - (self.alpha0 + 1) * np.log(var)
+                - self.beta0 / var
+            ).sum()
+        )
 
     def map(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """MAP mean and variance from X, shape (n, F) (NaN = missing)."""
@@ -92,14 +103,23 @@ class EventPrior:
     describe the detector and occlusion, and fitted to the true captions alone
     they drift toward whatever lets an event happen unobserved."""
 
-    def __init__(self, model: EventHMM, kappa0: float = 10.0, alpha0: float = 20.0,
-                 stay_strength: float = 10.0, mean_radius: float = 0.1,
-                 std_range: tuple[float, float] = (1.0, 1.0)) -> None:
+    def __init__(
+        self,
+        model: EventHMM,
+        kappa0: float = 10.0,
+        alpha0: float = 20.0,
+        stay_strength: float = 10.0,
+        mean_radius: float = 0.1,
+        std_range: tuple[float, float] = (1.0, 1.0),
+    ) -> None:
         self.mask = (model.means_ != model.means_[:1]) | (model.stds_ != model.stds_[:1])
         self.mask[0] = self.mask[-1] = False
-        self.states = [GaussianPrior(model.means_[q], model.stds_[q] ** 2, kappa0, alpha0,
-                                     mean_radius, std_range)
-                       for q in range(model.n_base)]
+        self.states = [
+            GaussianPrior(
+                model.means_[q], model.stds_[q] ** 2, kappa0, alpha0, mean_radius, std_range
+            )
+            for q in range(model.n_base)
+        ]
         p = np.clip(model.self_loop_, 0.05, 0.95)
         self.stay_a = 1.0 + stay_strength * p
         self.stay_b = 1.0 + stay_strength * (1 - p)
@@ -111,8 +131,9 @@ class EventPrior:
             m = self.mask[q]
             g = self.states[q]
             lp += GaussianPrior(g.mu0[m], g.var0[m], g.kappa0, g.alpha0, 0.0).log_prob(
-                model.means_[q, m], model.stds_[q, m] ** 2)
-        p = np.clip(model.self_loop_[1:-1], 1e-6, 1 - 1e-6)          # core states
+                model.means_[q, m], model.stds_[q, m] ** 2
+            )
+        p = np.clip(model.self_loop_[1:-1], 1e-6, 1 - 1e-6)  # core states
         lp += ((self.stay_a[1:-1] - 1) * np.log(p) + (self.stay_b[1:-1] - 1) * np.log1p(-p)).sum()
         return float(lp)
 
@@ -127,20 +148,32 @@ class EventPrior:
             mu, var = self.states[s].map(Xa[qb == s])
             means[s, m], stds[s, m] = mu[m], np.sqrt(var[m])
         loop = model.self_loop_.copy()
-        for s in range(1, model.n_base - 1):      # "before" is the background: fixed
+        for s in range(1, model.n_base - 1):  # "before" is the background: fixed
             j = model.loop_state[s]
             stay = sum(int(((qq[:-1] == j) & (qq[1:] == j)).sum()) for qq in q)
             leave = sum(int(((qq[:-1] == j) & (qq[1:] != j)).sum()) for qq in q)
             a, b = self.stay_a[s], self.stay_b[s]
             loop[s] = (stay + a - 1) / (stay + leave + a + b - 2)
-        return EventHMM(model.name, list(model.state_names), means, stds, loop,
-                        model.min_duration, model.min_std, model.hidden_,
-                        model.agent_hidden_)
+        return EventHMM(
+            model.name,
+            list(model.state_names),
+            means,
+            stds,
+            loop,
+            model.min_duration,
+            model.min_std,
+            model.hidden_,
+            model.agent_hidden_,
+        )
 
 
-def fit_events(tracker: SentenceTracker, examples: Sequence[Example], n_iter: int = 8,
-               tol: float = 1e-3, priors: dict[str, EventPrior] | None = None,
-               ) -> tuple[SentenceTracker, list[float]]:
+def fit_events(
+    tracker: SentenceTracker,
+    examples: Sequence[Example],
+    n_iter: int = 8,
+    tol: float = 1e-3,
+    priors: dict[str, EventPrior] | None = None,
+) -> tuple[SentenceTracker, list[float]]:
     """Hard-EM fit of the event HMMs that the examples' forms use.
 
     Returns the fitted tracker (a copy) and J per iteration (the first entry is J
@@ -166,8 +199,9 @@ def fit_events(tracker: SentenceTracker, examples: Sequence[Example], n_iter: in
             for ev in prob.events:
                 agent = None if ev.agent is None else vit.path[:, comp[ev.agent]]
                 lat_a = None if ev.agent is None else prob.var_lat[ev.agent]
-                feats = features_along(lat_a, prob.var_lat[ev.patient], agent,
-                                       vit.path[:, comp[ev.patient]])
+                feats = features_along(
+                    lat_a, prob.var_lat[ev.patient], agent, vit.path[:, comp[ev.patient]]
+                )
                 X.setdefault(ev.model.name, []).append(feats)
                 Q.setdefault(ev.model.name, []).append(vit.path[:, ev.component])
         total += sum(priors[n].log_prob(m) for n, m in st.events.items() if n in priors)
@@ -182,8 +216,9 @@ def fit_events(tracker: SentenceTracker, examples: Sequence[Example], n_iter: in
     return st, history
 
 
-def synthetic_examples(n_clips: int, seed: int = 0, actions: Sequence[str] | None = None
-                       ) -> list[Example]:
+def synthetic_examples(
+    n_clips: int, seed: int = 0, actions: Sequence[str] | None = None
+) -> list[Example]:
     """Captioned synthetic clips (:mod:`tgg_cli.tracker.synthetic`), actions in turn."""
     from tgg_cli.tracker.predicates import ACTIONS
     from tgg_cli.tracker.synthetic import caption_form, generate_clip
@@ -209,5 +244,14 @@ def train_tracker(corpus_dir: str | Path, out: str | Path | None = None, seed: i
     examples, source = corpus_examples(Path(corpus_dir), seed=seed)
     st, history = fit_events(SentenceTracker(), examples)
     path = Path(out) if out is not None else DEFAULT_PATH
-    return st.save(path, extra={"training": {"clips": len(examples), "source": source,
-                                             "objective": history, "seed": seed}})
+    return st.save(
+        path,
+        extra={
+            "training": {
+                "clips": len(examples),
+                "source": source,
+                "objective": history,
+                "seed": seed,
+            }
+        },
+    )

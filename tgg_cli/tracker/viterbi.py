@@ -75,8 +75,9 @@ class ViterbiResult:
     max_marginal0: np.ndarray
 
 
-def _joint_emission(factors: Sequence[Factor], sizes: tuple[int, ...], t0: int,
-                    t1: int) -> np.ndarray:
+def _joint_emission(
+    factors: Sequence[Factor], sizes: tuple[int, ...], t0: int, t1: int
+) -> np.ndarray:
     """Sum the factors of frames [t0, t1) into an array, shape (t1 - t0, N)."""
     K = len(sizes)
     E = np.zeros((t1 - t0,) + sizes)
@@ -93,8 +94,9 @@ def _chunk_len(N: int, budget: int = 1 << 21) -> int:
     return int(max(1, min(4096, budget // max(N, 1))))
 
 
-def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor],
-                      n_frames: int) -> ViterbiResult:
+def factorial_viterbi(
+    components: Sequence[Component], factors: Sequence[Factor], n_frames: int
+) -> ViterbiResult:
     """Best joint path and frame-0 max-marginals of a factorial HMM.
 
     Backward max-product, ``beta_{t-1}(s) = max_{s''} [sum_k log A_k(s_k, s''_k)
@@ -114,27 +116,33 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
         raise ValueError("factorial_viterbi needs at least one frame")
     if max(sizes) > 255:
         raise ValueError("a component has more than 255 states")
-    static = [None if callable(c.log_trans) else np.asarray(c.log_trans, float)
-              for c in components]
+    static = [None if callable(c.log_trans) else np.asarray(c.log_trans, float) for c in components]
     # left-to-right chains (stay or advance one state): max over two successors only
-    band = [None if a is None or not _is_bidiagonal(a) else
-            (np.diag(a).copy()[:, None], np.diag(a, 1).copy()[:, None]) for a in static]
+    band = [
+        None
+        if a is None or not _is_bidiagonal(a)
+        else (np.diag(a).copy()[:, None], np.diag(a, 1).copy()[:, None])
+        for a in static
+    ]
     bps = [np.zeros((max(T - 1, 0), N), dtype=np.uint8) for _ in range(K)]
 
     beta = _outer_sum([np.asarray(c.log_final, float) for c in components], sizes)
     L = _chunk_len(N * max(sizes))
     t_hi = T
-    while t_hi > 1:                               # chunks from the end
+    while t_hi > 1:  # chunks from the end
         t_lo = max(1, t_hi - L)
-        E = _joint_emission(factors, sizes, t_lo, t_hi)            # frames t_lo..t_hi-1
-        A = [static[k] if static[k] is not None else
-             np.asarray(components[k].log_trans(t_lo, t_hi), float)  # type: ignore[operator]
-             for k in range(K)]
-        for t in range(t_hi - 1, t_lo - 1, -1):                    # t = successor frame
+        E = _joint_emission(factors, sizes, t_lo, t_hi)  # frames t_lo..t_hi-1
+        A = [
+            static[k]
+            if static[k] is not None
+            else np.asarray(components[k].log_trans(t_lo, t_hi), float)  # type: ignore[operator]
+            for k in range(K)
+        ]
+        for t in range(t_hi - 1, t_lo - 1, -1):  # t = successor frame
             G = E[t - t_lo] + beta
             for k in range(K):
                 n = sizes[k]
-                Gk = G.reshape(n, -1)                               # (s''_k, rest)
+                Gk = G.reshape(n, -1)  # (s''_k, rest)
                 bk = band[k]
                 if bk is not None:
                     out = Gk + bk[0]
@@ -142,7 +150,7 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
                     # back-pointer of a left-to-right chain: 1 = advance, 0 = stay
                     bps[k][t - 1].reshape(-1, n)[:, :-1] = (adv > out[:-1]).T
                     np.maximum(out[:-1], adv, out=out[:-1])
-                    G = out.T                                       # (rest, s_k)
+                    G = out.T  # (rest, s_k)
                     continue
                 Ak = A[k] if static[k] is not None else A[k][t - t_lo]
                 # (rest, 1, s''_k) + (1, s_k, s''_k) -> reduce s''_k -> (rest, s_k)
@@ -161,8 +169,9 @@ def factorial_viterbi(components: Sequence[Component], factors: Sequence[Factor]
     path = np.zeros((T, K), dtype=np.int64)
     path[0] = np.unravel_index(best, sizes)
     if T > 1:
-        path[1:] = _decode(bps, sizes, tuple(int(v) for v in path[0]), T,
-                           [b is not None for b in band])
+        path[1:] = _decode(
+            bps, sizes, tuple(int(v) for v in path[0]), T, [b is not None for b in band]
+        )
     return ViterbiResult(log_score, path, mm0)
 
 
@@ -185,8 +194,9 @@ def _outer_sum(vectors: Sequence[np.ndarray], sizes: tuple[int, ...]) -> np.ndar
     return out.reshape(-1)
 
 
-def _decode(bps: list[np.ndarray], sizes: tuple[int, ...], s0: tuple[int, ...],
-            T: int, banded: list[bool]) -> np.ndarray:
+def _decode(
+    bps: list[np.ndarray], sizes: tuple[int, ...], s0: tuple[int, ...], T: int, banded: list[bool]
+) -> np.ndarray:
     """Follow the back-pointers forwards from the frame-0 state ``s0``.
 
     Back-pointer k at frame t is laid out as (successors of components k+1..K-1,
@@ -221,20 +231,22 @@ def _decode(bps: list[np.ndarray], sizes: tuple[int, ...], s0: tuple[int, ...],
     return out
 
 
-def naive_viterbi(components: Sequence[Component], factors: Sequence[Factor],
-                  n_frames: int) -> ViterbiResult:
+def naive_viterbi(
+    components: Sequence[Component], factors: Sequence[Factor], n_frames: int
+) -> ViterbiResult:
     """The same answer as :func:`factorial_viterbi`, by building the N x N joint
     transition matrix at every frame.  For tests and the speed comparison only."""
     sizes = tuple(int(c.n) for c in components)
     N = int(np.prod(sizes))
     T = int(n_frames)
-    idx = np.array(np.unravel_index(np.arange(N), sizes))        # (K, N)
+    idx = np.array(np.unravel_index(np.arange(N), sizes))  # (K, N)
 
     def joint_trans(t: int) -> np.ndarray:
         M = np.zeros((N, N))
         for k, c in enumerate(components):
-            Ak = np.asarray(c.log_trans(t, t + 1)[0] if callable(c.log_trans) else c.log_trans,
-                            float)
+            Ak = np.asarray(
+                c.log_trans(t, t + 1)[0] if callable(c.log_trans) else c.log_trans, float
+            )
             M += Ak[idx[k][:, None], idx[k][None, :]]
         return M
 
@@ -244,7 +256,7 @@ def naive_viterbi(components: Sequence[Component], factors: Sequence[Factor],
             v += np.asarray(getattr(c, name), float)[idx[k]]
         return v
 
-    E = _joint_emission(factors, sizes, 0, T)                    # (T, N)
+    E = _joint_emission(factors, sizes, 0, T)  # (T, N)
     beta = joint_vec("log_final")
     bp = np.zeros((max(T - 1, 0), N), dtype=np.int64)
     for t in range(T - 1, 0, -1):
@@ -261,8 +273,9 @@ def naive_viterbi(components: Sequence[Component], factors: Sequence[Factor],
     return ViterbiResult(float(mm0[flat_path[0]]), path, mm0.reshape(sizes))
 
 
-def viterbi(log_startprob: np.ndarray, log_transmat: np.ndarray,
-            log_frameprob: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def viterbi(
+    log_startprob: np.ndarray, log_transmat: np.ndarray, log_frameprob: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Plain single-HMM Viterbi, vectorised over a batch of equal-length sequences.
 
     log_startprob : array, shape (n_states,)
@@ -277,12 +290,12 @@ def viterbi(log_startprob: np.ndarray, log_transmat: np.ndarray,
     if single:
         X = X[None]
     B, T, n = X.shape
-    AT = np.ascontiguousarray(np.asarray(log_transmat, float).T)   # [to, from]
+    AT = np.ascontiguousarray(np.asarray(log_transmat, float).T)  # [to, from]
     delta = np.asarray(log_startprob, float)[None, :] + X[:, 0]
     bp = np.empty((max(T - 1, 0), B, n), dtype=np.int32 if n > 255 else np.uint8)
     H = np.empty((B, n, n))
     for t in range(1, T):
-        np.add(delta[:, None, :], AT[None], out=H)        # (B, to, from): reduce the last axis
+        np.add(delta[:, None, :], AT[None], out=H)  # (B, to, from): reduce the last axis
         bp[t - 1] = H.argmax(axis=2)
         delta = H.max(axis=2)
         delta += X[:, t]

@@ -12,8 +12,7 @@ import numpy as np
 EYE_OFFSET = np.array([0.95, -0.75, 0.8])
 
 
-def eye_on(workspace: tuple[np.ndarray, np.ndarray] | None
-           ) -> tuple[np.ndarray, np.ndarray] | None:
+def eye_on(workspace: tuple[np.ndarray, np.ndarray] | None) -> tuple[np.ndarray, np.ndarray] | None:
     """(eye position, look target) for a 3-D view framed on the workspace box, world
     frame (x forward from the robot, y left, z up), or None without a workspace."""
     if workspace is None:
@@ -25,8 +24,9 @@ def eye_on(workspace: tuple[np.ndarray, np.ndarray] | None
     return target + EYE_OFFSET * size, target
 
 
-def default_blueprint(workspace: tuple[np.ndarray, np.ndarray] | None = None,
-                      t_end: float | None = None) -> Any:
+def default_blueprint(
+    workspace: tuple[np.ndarray, np.ndarray] | None = None, t_end: float | None = None
+) -> Any:
     """Camera image (detections, tracks) and depth on the left, the 3-D world in the
     middle, utterances and results, the grounding graph, the evidence intervals and
     the fact beliefs on the right.
@@ -39,41 +39,62 @@ def default_blueprint(workspace: tuple[np.ndarray, np.ndarray] | None = None,
     from rerun.blueprint.encodings import TextLogColumn, TimelineColumn
 
     camera = rrb.Vertical(
-        rrb.Spatial2DView(name="camera", origin="world/camera",
-                          contents=["world/camera/image/**"]),
-        rrb.Spatial2DView(name="depth [mm]", origin="world/camera",
-                          contents=["world/camera/depth/**"]),
+        rrb.Spatial2DView(name="camera", origin="world/camera", contents=["world/camera/image/**"]),
+        rrb.Spatial2DView(
+            name="depth [mm]", origin="world/camera", contents=["world/camera/depth/**"]
+        ),
     )
     eye = eye_on(workspace)
-    controls = rrb.EyeControls3D(position=eye[0], look_target=eye[1], eye_up=[0, 0, 1]) \
-        if eye is not None else None
+    controls = (
+        rrb.EyeControls3D(position=eye[0], look_target=eye[1], eye_up=[0, 0, 1])
+        if eye is not None
+        else None
+    )
     # the whole depth image as a cloud shows the floor and the robot's base; the 3-D
     # view has the workspace's cloud (world/cloud) instead
     # (nor the image's 2-D boxes and labels, drawn on the image plane)
-    world = rrb.Spatial3DView(name="world", origin="world",
-                              contents=["world/**", "- world/camera/depth",
-                                        "- world/camera/image/detections/**",
-                                        "- world/camera/image/tracks/**"],
-                              eye_controls=controls)
+    world = rrb.Spatial3DView(
+        name="world",
+        origin="world",
+        contents=[
+            "world/**",
+            "- world/camera/depth",
+            "- world/camera/image/detections/**",
+            "- world/camera/image/tracks/**",
+        ],
+        eye_controls=controls,
+    )
     axis = None
     if t_end is not None and t_end > 0:
-        axis = rrb.TimeAxis(view_range=rrb.TimeRange(
-            start=rrb.TimeRangeBoundary.absolute(seconds=0.0),
-            end=rrb.TimeRangeBoundary.absolute(seconds=float(t_end))))
+        axis = rrb.TimeAxis(
+            view_range=rrb.TimeRange(
+                start=rrb.TimeRangeBoundary.absolute(seconds=0.0),
+                end=rrb.TimeRangeBoundary.absolute(seconds=float(t_end)),
+            )
+        )
     text = rrb.TextLogView(
-        name="utterances & grounding", origin="/",
+        name="utterances & grounding",
+        origin="/",
         contents=["utterances/**", "grounding/parse/**", "grounding/result/**"],
         columns=rrb.TextLogColumns(
             timeline_columns=[TimelineColumn("time", visible=True)],
-            text_log_columns=[TextLogColumn("body", visible=True),
-                              TextLogColumn("entitypath", visible=False),
-                              TextLogColumn("loglevel", visible=False)]))
+            text_log_columns=[
+                TextLogColumn("body", visible=True),
+                TextLogColumn("entitypath", visible=False),
+                TextLogColumn("loglevel", visible=False),
+            ],
+        ),
+    )
     language = rrb.Vertical(
         text,
         rrb.GraphView(name="grounding graph", origin="grounding/graph"),
         rrb.StateTimelineView(name="evidence", origin="evidence", time_view=axis),
-        rrb.TimeSeriesView(name="fact beliefs P(σ(o))", origin="facts", axis_x=axis,
-                           axis_y=rrb.ScalarAxis(range=(0.0, 1.0))),
+        rrb.TimeSeriesView(
+            name="fact beliefs P(σ(o))",
+            origin="facts",
+            axis_x=axis,
+            axis_y=rrb.ScalarAxis(range=(0.0, 1.0)),
+        ),
         row_shares=[1.0, 1.5, 0.75, 0.9],
     )
     return rrb.Blueprint(

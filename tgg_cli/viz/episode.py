@@ -21,10 +21,15 @@ from tgg_cli.recording.types import FrameDetections
 FRAME_SOURCES = frozenset({"event", "scene"})
 
 
-def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
-                        detections: list[FrameDetections] | None = None,
-                        sims: Mapping[int, Any] | None = None,
-                        initial_state: Any | None = None) -> Path:
+def write_grounding_rrd(
+    rec_path: str | Path,
+    report: Any,
+    out: str | Path,
+    *,
+    detections: list[FrameDetections] | None = None,
+    sims: Mapping[int, Any] | None = None,
+    initial_state: Any | None = None,
+) -> Path:
     """Write ``out`` (.rrd) for a grounded recording and return its path.
 
     report : tgg_cli.grounding.GroundingReport (its ``steps``, and the ``frames`` of
@@ -47,8 +52,11 @@ def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
 
     rec = Recording(rec_path)
     world = rec.world_model()
-    frames = detections if detections is not None else (
-        list(getattr(report, "frames", None) or []) or rec.detections() or [])
+    frames = (
+        detections
+        if detections is not None
+        else (list(getattr(report, "frames", None) or []) or rec.detections() or [])
+    )
     frames = sorted(frames, key=lambda f: f.t)
     times = [f.t for f in frames]
     poses = playback.object_poses(world, frames) if frames and world else None
@@ -61,11 +69,18 @@ def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
             clauses = list(parse(step.utterance).clauses)
         except ParseError:
             clauses = []
-        log.log_parse(t, [f"{u} {c.mood}: {c.logical_form}"
-                          + (f"  asserts {', '.join(map(str, c.asserts))}" if c.asserts else "")
-                          for c in clauses] or [f"{u} not understood"])
-        log.log_result(t, f"{u} {result_text(step)}",
-                       level="INFO" if step.status == "ok" else "WARN")
+        log.log_parse(
+            t,
+            [
+                f"{u} {c.mood}: {c.logical_form}"
+                + (f"  asserts {', '.join(map(str, c.asserts))}" if c.asserts else "")
+                for c in clauses
+            ]
+            or [f"{u} not understood"],
+        )
+        log.log_result(
+            t, f"{u} {result_text(step)}", level="INFO" if step.status == "ok" else "WARN"
+        )
         log.log_grounding_graph(t, utterance_graph(step, clauses))
         _log_step_tracks(log, u, i, step, frames, times)
         _log_step_evidence(log, u, step)
@@ -76,9 +91,8 @@ def write_grounding_rrd(rec_path: str | Path, report: Any, out: str | Path, *,
             if not plan_logged:
                 plan_logged = _log_plan(log, step, (sims or {}).get(i), t)
     k0 = initial_state.facts() if initial_state is not None else None
-    t_end = max(rec.duration_s, times[-1] if times else 0.0, log.t_end)   # the plan's end too
-    log.log_beliefs(playback.belief_series(report.steps, [o.id for o in world], t_end,
-                                           initial=k0))
+    t_end = max(rec.duration_s, times[-1] if times else 0.0, log.t_end)  # the plan's end too
+    log.log_beliefs(playback.belief_series(report.steps, [o.id for o in world], t_end, initial=k0))
     return log.save(out)
 
 
@@ -90,8 +104,10 @@ def result_text(step: Any) -> str:
             why += f" — {step.question}"
         ev = step.evidence or {}
         if ev.get("t0") is not None:
-            why += f"  (evidence {ev['t0']:.1f}–{ev.get('t1', ev['t0']):.1f} s, " \
-                   f"{ev.get('source', '?')})"
+            why += (
+                f"  (evidence {ev['t0']:.1f}–{ev.get('t1', ev['t0']):.1f} s, "
+                f"{ev.get('source', '?')})"
+            )
         return why
     if step.mood == "imperative":
         what = f"→ {step.action} {', '.join(step.targets)}"
@@ -105,8 +121,11 @@ def result_text(step: Any) -> str:
     if step.facts:
         return "→ " + "; ".join(
             f"{'¬' if f.get('negated') else ''}{f['fact']}: "
-            + ", ".join(o for o, p in sorted(f["referent"].items(), key=lambda kv: -kv[1])
-                        if p >= 0.5) for f in step.facts)
+            + ", ".join(
+                o for o, p in sorted(f["referent"].items(), key=lambda kv: -kv[1]) if p >= 0.5
+            )
+            for f in step.facts
+        )
     return "→ " + (step.message or "nothing to update")
 
 
@@ -118,16 +137,22 @@ def _referent_of(step: Any, var: str) -> str | None:
     return best if ref[best] > 0 else None
 
 
-def _log_step_tracks(log: Any, u: str, i: int, step: Any, frames: list[FrameDetections],
-                     times: list[float]) -> None:
+def _log_step_tracks(
+    log: Any, u: str, i: int, step: Any, frames: list[FrameDetections], times: list[float]
+) -> None:
     """A step's tracker tracks: on the image (the evidence frames highlighted), and in
     3-D from the utterance on."""
     from tgg_cli.viz import playback
     from tgg_cli.viz.rerun_log import TRACK_PALETTE
 
     ev = step.evidence or {}
-    span = (float(ev["t0"]), float(ev["t1"])) if ev.get("source") in FRAME_SOURCES \
-        and ev.get("t0") is not None and ev.get("t1") is not None else None
+    span = (
+        (float(ev["t0"]), float(ev["t1"]))
+        if ev.get("source") in FRAME_SOURCES
+        and ev.get("t0") is not None
+        and ev.get("t1") is not None
+        else None
+    )
     in_3d, colours = {}, {}
     for k, (var, track) in enumerate(sorted((step.tracks or {}).items())):
         tf = playback.track_frames(track, frames, times)
@@ -148,7 +173,7 @@ def _log_step_evidence(log: Any, u: str, step: Any) -> None:
         return
     t0, t1 = float(ev["t0"]), float(ev.get("t1", ev["t0"]))
     source = str(ev.get("source", "evidence"))
-    if source == "fact":        # a fact stated earlier: from then until this utterance
+    if source == "fact":  # a fact stated earlier: from then until this utterance
         state = f"{u}: {ev.get('fact', 'fact')} (said at {ev.get('stated_at', t0):.1f} s)"
         t1 = max(t1, float(step.t))
     else:
@@ -182,8 +207,11 @@ def _log_sim_objects(log: Any, objs: Mapping[str, Any], res: Any, t0: float, hz:
         return
     step = max(1, int(round((times[-1] / max(times.size - 1, 1)) ** -1 / hz)))
     for k in range(0, times.size, step):
-        moved = [dataclasses.replace(objs[i], position=tuple(float(v) for v in p[k, :3]))
-                 for i, p in res.object_poses.items() if i in objs and k < len(p)]
+        moved = [
+            dataclasses.replace(objs[i], position=tuple(float(v) for v in p[k, :3]))
+            for i, p in res.object_poses.items()
+            if i in objs and k < len(p)
+        ]
         if moved:
             log.log_world(moved, t=t0 + float(times[k]))
 

@@ -33,22 +33,22 @@ from typing import Any
 
 from tgg_cli.language.forms import EVENTS, is_fact
 
-PHRASE_COLOUR = (70, 130, 230, 255)      # phrases (λ)
-TRUE_COLOUR = (40, 200, 80, 255)         # an object with a true correspondence
-TARGET_COLOUR = (255, 0, 255, 255)       # the chosen target(s) of a command
-FACT_COLOUR = (245, 150, 30, 255)        # a fact in K (Snack, Mine, ...)
-EVENT_COLOUR = (160, 90, 220, 255)       # an event the phrase describes, with its interval
-ACTION_COLOUR = (0, 170, 170, 255)       # actions, constraints, regions that are true
-FALSE_COLOUR = (150, 150, 150, 160)      # other candidates
-REFUSED_COLOUR = (230, 60, 60, 255)      # the root phrase of a refused utterance
+PHRASE_COLOUR = (70, 130, 230, 255)  # phrases (λ)
+TRUE_COLOUR = (40, 200, 80, 255)  # an object with a true correspondence
+TARGET_COLOUR = (255, 0, 255, 255)  # the chosen target(s) of a command
+FACT_COLOUR = (245, 150, 30, 255)  # a fact in K (Snack, Mine, ...)
+EVENT_COLOUR = (160, 90, 220, 255)  # an event the phrase describes, with its interval
+ACTION_COLOUR = (0, 170, 170, 255)  # actions, constraints, regions that are true
+FALSE_COLOUR = (150, 150, 150, 160)  # other candidates
+REFUSED_COLOUR = (230, 60, 60, 255)  # the root phrase of a refused utterance
 
-MEMBER = 0.5             # a statement's referent at least this is drawn as grounded
-MIN_CANDIDATE = 0.01     # a statement's objects below this are not drawn (but the best)
+MEMBER = 0.5  # a statement's referent at least this is drawn as grounded
+MIN_CANDIDATE = 0.01  # a statement's objects below this are not drawn (but the best)
 
-_ROW_DY = 60.0           # one row per phrase
-_INDENT = 40.0           # a child phrase is indented this much under its parent
-_CANDIDATES_DX = 200.0   # the first candidate sits this far right of its phrase
-_CANDIDATE_DX = 105.0    # horizontal spacing of candidates
+_ROW_DY = 60.0  # one row per phrase
+_INDENT = 40.0  # a child phrase is indented this much under its parent
+_CANDIDATES_DX = 200.0  # the first candidate sits this far right of its phrase
+_CANDIDATE_DX = 105.0  # horizontal spacing of candidates
 
 
 @dataclass
@@ -107,8 +107,9 @@ def _colour(symbol: str, true: bool, targets: set[str]) -> tuple[int, int, int, 
     return {"fact": FACT_COLOUR, "event": EVENT_COLOUR}.get(kind, ACTION_COLOUR)
 
 
-def _normalise(graph: dict[str, Any]) -> tuple[dict[str, dict[str, Any]],
-                                               dict[str, list[dict[str, Any]]], list[str]]:
+def _normalise(
+    graph: dict[str, Any],
+) -> tuple[dict[str, dict[str, Any]], dict[str, list[dict[str, Any]]], list[str]]:
     """Phrases by id, their candidates ({symbol, p, true, label}) and the root ids,
     from either graph form."""
     phrases_in = [p for p in (graph.get("phrases") or []) if isinstance(p, dict) and "id" in p]
@@ -123,19 +124,23 @@ def _normalise(graph: dict[str, Any]) -> tuple[dict[str, dict[str, Any]],
         if "phrase" in c:
             phrases.setdefault(str(c["phrase"]), {"id": str(c["phrase"])})
     cands: dict[str, list[dict[str, Any]]] = {pid: [] for pid in phrases}
-    for pid, p in phrases.items():           # the DCG's form: candidates per phrase
+    for pid, p in phrases.items():  # the DCG's form: candidates per phrase
         true = {str(s) for s in p.get("true") or []}
         for c in p.get("candidates") or []:
             if isinstance(c, dict) and "symbol" in c:
-                cands[pid].append({**c, "true": _truthy(c.get("true", False))
-                                   or str(c["symbol"]) in true})
-    for c in flat:                           # the flat form
+                cands[pid].append(
+                    {**c, "true": _truthy(c.get("true", False)) or str(c["symbol"]) in true}
+                )
+    for c in flat:  # the flat form
         pid = str(c.get("phrase", ""))
         if pid in cands and "symbol" in c:
             cands[pid].append(c)
     root = graph.get("root")
-    roots = [str(r) for r in (root if isinstance(root, list) else [root]) if r is not None
-             and str(r) in phrases]
+    roots = [
+        str(r)
+        for r in (root if isinstance(root, list) else [root])
+        if r is not None and str(r) in phrases
+    ]
     if not roots:
         child_ids = {str(ch) for p in phrases.values() for ch in p.get("children") or []}
         roots = [pid for pid in phrases if pid not in child_ids] or list(phrases)[:1]
@@ -156,8 +161,10 @@ def layout_grounding_graph(graph: dict[str, Any], max_candidates: int = 5) -> Gr
     """
     phrases, raw, roots = _normalise(graph)
     targets = {str(t) for t in graph.get("targets") or []}
-    children = {pid: [str(ch) for ch in (p.get("children") or []) if str(ch) in phrases]
-                for pid, p in phrases.items()}
+    children = {
+        pid: [str(ch) for ch in (p.get("children") or []) if str(ch) in phrases]
+        for pid, p in phrases.items()
+    }
 
     # candidates per phrase: one node per symbol (first wins), true ones first, then by p
     per_phrase: dict[str, list[dict[str, Any]]] = {}
@@ -174,7 +181,7 @@ def layout_grounding_graph(graph: dict[str, Any], max_candidates: int = 5) -> Gr
     seen: set[str] = set()
 
     def place(pid: str, d: int) -> None:
-        if pid in seen:             # shared child or a cycle: place once
+        if pid in seen:  # shared child or a cycle: place once
             return
         seen.add(pid)
         rows.append((pid, d))
@@ -183,7 +190,7 @@ def layout_grounding_graph(graph: dict[str, Any], max_candidates: int = 5) -> Gr
 
     for r in roots:
         place(r, 0)
-    for pid in phrases:             # anything unreachable (e.g. a cycle without a root)
+    for pid in phrases:  # anything unreachable (e.g. a cycle without a root)
         place(pid, 0)
     xy = {pid: (d * _INDENT, k * _ROW_DY) for k, (pid, d) in enumerate(rows)}
 
@@ -203,8 +210,13 @@ def layout_grounding_graph(graph: dict[str, Any], max_candidates: int = 5) -> Gr
             true = _truthy(c.get("true", False))
             prob = c.get("p")
             label = str(c["label"]) if c.get("label") else symbol_label(sym, prob)
-            out.add(nid, label, _colour(sym, true, targets),
-                    (x0 + k * _CANDIDATE_DX, y), 10.0 if true else 6.0)
+            out.add(
+                nid,
+                label,
+                _colour(sym, true, targets),
+                (x0 + k * _CANDIDATE_DX, y),
+                10.0 if true else 6.0,
+            )
             out.edges.append((pid, nid))
             if true:
                 out.true_nodes.append(nid)
@@ -226,11 +238,18 @@ def utterance_graph(step: Any, clauses: Sequence[Any]) -> dict[str, Any]:
     ``step.evidence``'s interval when the evidence is an event); a statement's root
     grounds the facts it asserts.
     """
-    out: dict[str, Any] = {"phrases": [], "root": [], "status": step.status,
-                           "targets": list(step.targets or [])}
+    out: dict[str, Any] = {
+        "phrases": [],
+        "root": [],
+        "status": step.status,
+        "targets": list(step.targets or []),
+    }
     ev = step.evidence or {}
-    span = f" {ev['t0']:.1f}–{ev['t1']:.1f} s" if ev.get("t0") is not None and \
-        ev.get("t1") is not None else ""
+    span = (
+        f" {ev['t0']:.1f}–{ev['t1']:.1f} s"
+        if ev.get("t0") is not None and ev.get("t1") is not None
+        else ""
+    )
     for ci, clause in enumerate(clauses):
         pre = f"c{ci}."
         if clause.mood == "imperative" and step.graph:
@@ -245,17 +264,20 @@ def utterance_graph(step: Any, clauses: Sequence[Any]) -> dict[str, Any]:
                 if ref and n["kind"] in ("NP", "PRO", "CONJ"):
                     # the objects it may refer to (an object with no chance is no candidate)
                     ranked = sorted(ref.items(), key=lambda kv: (-kv[1], kv[0]))
-                    n["candidates"] = [{"symbol": f"object:{o}", "p": round(float(p), 3)}
-                                       for k, (o, p) in enumerate(ranked)
-                                       if k == 0 or p >= MIN_CANDIDATE]
+                    n["candidates"] = [
+                        {"symbol": f"object:{o}", "p": round(float(p), 3)}
+                        for k, (o, p) in enumerate(ranked)
+                        if k == 0 or p >= MIN_CANDIDATE
+                    ]
                     n["true"] = [f"object:{o}" for o, p in ref.items() if p >= MEMBER]
         preds = list(clause.predicates)
         for n in nodes:
             v = n.get("var")
             if not v:
                 continue
-            if n["kind"] in ("NP", "PRO") and any(p.name == "Human" and p.args == (v,)
-                                                  for p in preds):
+            if n["kind"] in ("NP", "PRO") and any(
+                p.name == "Human" and p.args == (v,) for p in preds
+            ):
                 n.setdefault("candidates", []).insert(0, {"symbol": "person", "p": 1.0})
                 n.setdefault("true", []).append("person")
             if n["kind"] in ("NP", "PRO"):
@@ -269,25 +291,34 @@ def utterance_graph(step: Any, clauses: Sequence[Any]) -> dict[str, Any]:
                     if p.name in EVENTS and v in p.args:
                         sym = f"event:{'¬' if p.negated else ''}{p.name}"
                         seen = ev.get("source") == "event"
-                        n.setdefault("candidates", []).insert(0, {
-                            "symbol": sym, "p": 1.0, "label": p.name + (span if seen else "")})
+                        n.setdefault("candidates", []).insert(
+                            0, {"symbol": sym, "p": 1.0, "label": p.name + (span if seen else "")}
+                        )
                         if seen:
                             n.setdefault("true", []).append(sym)
         if clause.mood == "declarative" and clause.asserts:
             rid = f"{pre}S"
             facts = [f"fact:{'¬' if a.negated else ''}{a.name}" for a in clause.asserts]
             facts = list(dict.fromkeys(facts))
-            nodes.insert(0, {"id": rid, "kind": "S",
-                             "words": ["asserts"] + [f.split(":", 1)[1] for f in facts],
-                             "children": roots, "var": None,
-                             "candidates": [{"symbol": f, "p": 1.0} for f in facts],
-                             "true": facts if step.status == "ok" else []})
+            nodes.insert(
+                0,
+                {
+                    "id": rid,
+                    "kind": "S",
+                    "words": ["asserts"] + [f.split(":", 1)[1] for f in facts],
+                    "children": roots,
+                    "var": None,
+                    "candidates": [{"symbol": f, "p": 1.0} for f in facts],
+                    "true": facts if step.status == "ok" else [],
+                },
+            )
             roots = [rid]
         out["phrases"] += nodes
         out["root"] += roots
     if not out["phrases"]:
-        out["phrases"] = [{"id": "u", "kind": step.status, "words": [step.utterance],
-                           "children": []}]
+        out["phrases"] = [
+            {"id": "u", "kind": step.status, "words": [step.utterance], "children": []}
+        ]
         out["root"] = ["u"]
     return out
 
@@ -314,8 +345,7 @@ def _tree_nodes(tree: Any, pre: str) -> list[dict[str, Any]]:
 
     def visit(ph: Any) -> str:
         nid = f"{pre}{len(nodes)}"
-        node = {"id": nid, "kind": ph.kind, "words": list(ph.words), "var": ph.var,
-                "children": []}
+        node = {"id": nid, "kind": ph.kind, "words": list(ph.words), "var": ph.var, "children": []}
         nodes.append(node)
         node["children"] = [visit(c) for c in ph.children]
         return nid

@@ -24,10 +24,10 @@ from tgg_cli.knowledge.state import PRIOR
 from tgg_cli.recording.types import Detection, FrameDetections, WorldObject
 from tgg_cli.scene import Intrinsics
 
-HAND_MIN_P = 0.5          # a detection with P(hand) at least this is the hand
-WORKSPACE_MARGIN = 0.15   # [m] around the objects and detections, in x and y
-WORKSPACE_HEIGHT = 0.45   # [m] above the lowest object bottom
-WORKSPACE_BELOW = 0.03    # [m] below it (the table top itself)
+HAND_MIN_P = 0.5  # a detection with P(hand) at least this is the hand
+WORKSPACE_MARGIN = 0.15  # [m] around the objects and detections, in x and y
+WORKSPACE_HEIGHT = 0.45  # [m] above the lowest object bottom
+WORKSPACE_BELOW = 0.03  # [m] below it (the table top itself)
 
 
 # --- objects and the hand -------------------------------------------------------------
@@ -78,11 +78,12 @@ def object_poses(world: Sequence[WorldObject], frames: Sequence[FrameDetections]
         seen[k] = follower.missed_ < UNSEEN_FRAMES
         held[k] = follower.held_
         shown[k] = pos[k]
-        hands = np.array([d.centre for d in f.detections if d.cls.get("hand", 0.0) >= HAND_MIN_P],
-                         dtype=float).reshape(-1, 3)
+        hands = np.array(
+            [d.centre for d in f.detections if d.cls.get("hand", 0.0) >= HAND_MIN_P], dtype=float
+        ).reshape(-1, 3)
         if len(hands):
             prev = shown[k - 1] if k else pos[k]
-            for i in np.flatnonzero(held[k]):      # carried: with the hand nearest to it
+            for i in np.flatnonzero(held[k]):  # carried: with the hand nearest to it
                 shown[k, i] = hands[int(np.argmin(np.linalg.norm(hands - prev[i], axis=1)))]
     return ObjectPoses(times, [o.id for o in world], pos, seen, held, shown)
 
@@ -94,8 +95,9 @@ def hand_of(detections: Sequence[Detection]) -> Detection | None:
 
 
 # --- the workspace and the depth ------------------------------------------------------
-def workspace_bounds(world: Sequence[WorldObject], frames: Sequence[FrameDetections]
-                     ) -> tuple[np.ndarray, np.ndarray] | None:
+def workspace_bounds(
+    world: Sequence[WorldObject], frames: Sequence[FrameDetections]
+) -> tuple[np.ndarray, np.ndarray] | None:
     """The box the objects live in: (lo, hi), each shape (3,), world frame [m].
 
     x and y span the world objects and the non-hand detections (2nd to 98th
@@ -143,28 +145,40 @@ class WorkspaceCrop:
     to the same points); each pixel's ray in the world frame is computed once.
     """
 
-    def __init__(self, intrinsics: Intrinsics, world_from_camera: np.ndarray,
-                 bounds: tuple[np.ndarray, np.ndarray], step: int = 2) -> None:
+    def __init__(
+        self,
+        intrinsics: Intrinsics,
+        world_from_camera: np.ndarray,
+        bounds: tuple[np.ndarray, np.ndarray],
+        step: int = 2,
+    ) -> None:
         self.step = int(step)
         h = -(-intrinsics.height // self.step)
         w = -(-intrinsics.width // self.step)
-        K = Intrinsics(intrinsics.fx / step, intrinsics.fy / step, intrinsics.cx / step,
-                       intrinsics.cy / step, w, h)
+        K = Intrinsics(
+            intrinsics.fx / step,
+            intrinsics.fy / step,
+            intrinsics.cx / step,
+            intrinsics.cy / step,
+            w,
+            h,
+        )
         self.intrinsics_ = K
         T = np.asarray(world_from_camera, dtype=np.float64)
         u, v = np.meshgrid(np.arange(w, dtype=np.float64), np.arange(h, dtype=np.float64))
         rays = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u)], axis=-1)
-        self._rays = rays @ T[:3, :3].T          # (h, w, 3): world direction per metre of depth
+        self._rays = rays @ T[:3, :3].T  # (h, w, 3): world direction per metre of depth
         self._origin = T[:3, 3]
         self.lo, self.hi = (np.asarray(x, dtype=np.float64) for x in bounds)
 
     def __call__(self, depth_mm: np.ndarray) -> np.ndarray:
         """depth_mm : array, shape (H, W), uint16 millimetres (0 = no reading).
         Returns the subsampled depth, uint16 mm, 0 outside the workspace."""
-        d = np.asarray(depth_mm)[::self.step, ::self.step]
+        d = np.asarray(depth_mm)[:: self.step, :: self.step]
         if d.shape != self._rays.shape[:2]:
-            raise InputError(f"depth frame of shape {np.asarray(depth_mm).shape} does not "
-                             f"match the calibration")
+            raise InputError(
+                f"depth frame of shape {np.asarray(depth_mm).shape} does not match the calibration"
+            )
         p = self._rays * (d.astype(np.float64) / 1000.0)[..., None] + self._origin
         inside = (d > 0) & np.all((p >= self.lo) & (p <= self.hi), axis=-1)
         return np.where(inside, d, 0).astype(np.uint16)
@@ -184,8 +198,12 @@ class BeliefSeries:
     values: dict[tuple[str, str], list[float]] = field(default_factory=dict)
 
 
-def belief_series(steps: Sequence[Any], objects: Sequence[str], t_end: float,
-                  initial: Mapping[str, Mapping[str, float]] | None = None) -> BeliefSeries:
+def belief_series(
+    steps: Sequence[Any],
+    objects: Sequence[str],
+    t_end: float,
+    initial: Mapping[str, Mapping[str, float]] | None = None,
+) -> BeliefSeries:
     """Every fact's belief for every object, sampled at every utterance and at the end.
 
     steps : GroundingStep list; each K update in ``step.facts`` carries the fact's
@@ -197,7 +215,7 @@ def belief_series(steps: Sequence[Any], objects: Sequence[str], t_end: float,
     the fact is known).
     """
     K: dict[str, dict[str, float]] = {f: dict(b) for f, b in (initial or {}).items()}
-    updates = []            # (time, resolved-pending first, order, fact update)
+    updates = []  # (time, resolved-pending first, order, fact update)
     for i, s in enumerate(steps):
         late = s.resolved_at is not None
         t = float(s.resolved_at) if late else float(s.t)
@@ -214,10 +232,11 @@ def belief_series(steps: Sequence[Any], objects: Sequence[str], t_end: float,
         last = k == len(samples) - 1
         while j < len(updates) and (updates[j][0] <= t + 1e-9 or last):
             u = updates[j][3]
-            K.setdefault(u["fact"], {}).update({o: float(b) for o, b in
-                                                (u.get("belief") or u.get("referent", {})).items()})
+            K.setdefault(u["fact"], {}).update(
+                {o: float(b) for o, b in (u.get("belief") or u.get("referent", {})).items()}
+            )
             j += 1
-        if out.times and t <= out.times[-1] + 1e-9:     # the end at the last utterance
+        if out.times and t <= out.times[-1] + 1e-9:  # the end at the last utterance
             for key, vals in out.values.items():
                 vals[-1] = K.get(key[0], {}).get(key[1], vals[-1])
             continue
@@ -233,12 +252,15 @@ class TrackFrame:
     """One frame of a track: where its detection is."""
 
     t: float
-    box: tuple[float, float, float, float]       # image box x0, y0, x1, y1 [px]
-    centre: tuple[float, float, float]           # world frame [m]
+    box: tuple[float, float, float, float]  # image box x0, y0, x1, y1 [px]
+    centre: tuple[float, float, float]  # world frame [m]
 
 
-def track_frames(track: Sequence[tuple[float, int | None]], frames: Sequence[FrameDetections],
-                 times: Sequence[float] | None = None) -> list[TrackFrame]:
+def track_frames(
+    track: Sequence[tuple[float, int | None]],
+    frames: Sequence[FrameDetections],
+    times: Sequence[float] | None = None,
+) -> list[TrackFrame]:
     """The frames a track saw its detection in (unseen frames left out).
 
     track : [(t, detection index in the frame at t, or None)] as in ``GroundingStep.tracks``
@@ -255,6 +277,11 @@ def track_frames(track: Sequence[tuple[float, int | None]], frames: Sequence[Fra
         dets = frames[k].detections
         if 0 <= det < len(dets):
             d = dets[det]
-            out.append(TrackFrame(float(t), tuple(float(x) for x in d.box),  # type: ignore[arg-type]
-                                  tuple(float(x) for x in d.centre)))  # type: ignore[arg-type]
+            out.append(
+                TrackFrame(
+                    float(t),
+                    tuple(float(x) for x in d.box),  # type: ignore[arg-type]
+                    tuple(float(x) for x in d.centre),
+                )
+            )  # type: ignore[arg-type]
     return out

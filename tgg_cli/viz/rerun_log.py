@@ -62,16 +62,22 @@ COLOUR_RGBA = {
 }
 HAND_RGBA = (240, 170, 130, 255)
 UNKNOWN_RGBA = (170, 170, 170, 255)
-TARGET_RGBA = (255, 0, 255, 255)         # chosen target(s): bright magenta
-ROBOT_RGBA = (90, 90, 95, 255)           # robot links without a mesh colour
+TARGET_RGBA = (255, 0, 255, 255)  # chosen target(s): bright magenta
+ROBOT_RGBA = (90, 90, 95, 255)  # robot links without a mesh colour
 TABLE_RGBA = (160, 120, 80, 120)
 BIN_RGBA = (60, 60, 200, 160)
 DETECTION_3D_RGBA = (200, 200, 200, 140)  # raw 3-D detections: thin grey wireframes
-UNSEEN_ALPHA = 70                         # an object unseen (in the hand) is drawn faded
+UNSEEN_ALPHA = 70  # an object unseen (in the hand) is drawn faded
 # one colour per track (utterance x variable), distinct from the object colours
-TRACK_PALETTE = ((0, 200, 255, 255), (255, 140, 0, 255), (190, 90, 255, 255),
-                 (0, 230, 160, 255), (255, 90, 160, 255), (120, 160, 255, 255))
-ROUND_CLASSES = frozenset({"fruit"})      # drawn as spheres (ellipsoids)
+TRACK_PALETTE = (
+    (0, 200, 255, 255),
+    (255, 140, 0, 255),
+    (190, 90, 255, 255),
+    (0, 230, 160, 255),
+    (255, 90, 160, 255),
+    (120, 160, 255, 255),
+)
+ROUND_CLASSES = frozenset({"fruit"})  # drawn as spheres (ellipsoids)
 CYLINDER_CLASSES = frozenset({"cup", "can"})  # drawn as upright cylinders
 
 # media types rr.Asset3D reads from a file's suffix
@@ -150,11 +156,20 @@ class RerunLog:
         once :meth:`log_recording` has seen the detections
     """
 
-    def __init__(self, app_id: str = "tgg", recording_id: str | None = None, *,
-                 jpeg_quality: int | None = 90, max_fps: float | None = None,
-                 plan_hz: float = 10.0, max_candidates: int = 5, mesh_cell: float = 0.004,
-                 depth_range: tuple[float, float] | None = None, cloud_step: int = 2,
-                 blueprint: bool = True):
+    def __init__(
+        self,
+        app_id: str = "tgg",
+        recording_id: str | None = None,
+        *,
+        jpeg_quality: int | None = 90,
+        max_fps: float | None = None,
+        plan_hz: float = 10.0,
+        max_candidates: int = 5,
+        mesh_cell: float = 0.004,
+        depth_range: tuple[float, float] | None = None,
+        cloud_step: int = 2,
+        blueprint: bool = True,
+    ):
         if jpeg_quality is not None and not 1 <= int(jpeg_quality) <= 100:
             raise InputError(f"jpeg_quality must be in 1..100, got {jpeg_quality}")
         if max_fps is not None and max_fps <= 0:
@@ -162,8 +177,9 @@ class RerunLog:
         if plan_hz <= 0:
             raise InputError(f"plan_hz must be positive, got {plan_hz}")
         if depth_range is not None and not 0 <= depth_range[0] < depth_range[1]:
-            raise InputError(f"depth_range must be (near, far) with 0 <= near < far, got "
-                             f"{depth_range}")
+            raise InputError(
+                f"depth_range must be (near, far) with 0 <= near < far, got {depth_range}"
+            )
         if cloud_step < 0:
             raise InputError(f"cloud_step must be >= 0, got {cloud_step}")
         import rerun as rr
@@ -181,18 +197,19 @@ class RerunLog:
         batcher = rr.ChunkBatcherConfig.DEFAULT()
         batcher.flush_tick = timedelta(days=1)
         self.rec = rr.RecordingStream(app_id, recording_id=recording_id, batcher_config=batcher)
-        self.rec.set_log_time_enabled(False)     # one timeline only: "time"
+        self.rec.set_log_time_enabled(False)  # one timeline only: "time"
         self.rec.set_log_tick_enabled(False)
         self.blueprint = bool(blueprint)
         self.depth_range_: tuple[float, float] | None = (
-            (float(depth_range[0]), float(depth_range[1])) if depth_range is not None else None)
+            (float(depth_range[0]), float(depth_range[1])) if depth_range is not None else None
+        )
         self.workspace_: tuple[np.ndarray, np.ndarray] | None = None
         self._last_frame_t: float | None = None
-        self._t_max = 0.0                        # the latest time logged [s]
-        self._robot_links_: set[str] = set()     # links whose visuals are logged
-        self._series_named_: set[str] = set()    # fact series that got their name
-        self._shapes_: dict[str, Any] = {}       # object id -> its shape's archetype class
-        self.fallback_meshes_: list[str] = []    # meshes shown as boxes (unsupported type)
+        self._t_max = 0.0  # the latest time logged [s]
+        self._robot_links_: set[str] = set()  # links whose visuals are logged
+        self._series_named_: set[str] = set()  # fact series that got their name
+        self._shapes_: dict[str, Any] = {}  # object id -> its shape's archetype class
+        self.fallback_meshes_: list[str] = []  # meshes shown as boxes (unsupported type)
         self.saved_path_: Path | None = None
 
     @property
@@ -225,8 +242,9 @@ class RerunLog:
         return self._rr.escape_entity_path_part(str(name))
 
     # --- camera --------------------------------------------------------------
-    def log_camera(self, intrinsics: Intrinsics, world_from_camera: Any | None,
-                   t: float | None = None) -> None:
+    def log_camera(
+        self, intrinsics: Intrinsics, world_from_camera: Any | None, t: float | None = None
+    ) -> None:
         """The camera's pose and pinhole at ``world/camera`` (static unless t is given).
 
         world_from_camera : array, shape (4, 4), maps camera-frame points into the world
@@ -237,16 +255,25 @@ class RerunLog:
         static = self._time(t)
         if world_from_camera is not None:
             T = _as_pose(world_from_camera, "world_from_camera")
-            self._log("world/camera", rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
-                      static=static)
-        self._log("world/camera",
-                  rr.Pinhole(image_from_camera=intrinsics.K,
-                             resolution=[intrinsics.width, intrinsics.height],
-                             camera_xyz=rr.ViewCoordinates.RDF, image_plane_distance=0.25),
-                  static=static)
+            self._log(
+                "world/camera",
+                rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
+                static=static,
+            )
+        self._log(
+            "world/camera",
+            rr.Pinhole(
+                image_from_camera=intrinsics.K,
+                resolution=[intrinsics.width, intrinsics.height],
+                camera_xyz=rr.ViewCoordinates.RDF,
+                image_plane_distance=0.25,
+            ),
+            static=static,
+        )
 
-    def log_frame(self, t: float, color_rgb: np.ndarray | None,
-                  depth_mm: np.ndarray | None = None) -> bool:
+    def log_frame(
+        self, t: float, color_rgb: np.ndarray | None, depth_mm: np.ndarray | None = None
+    ) -> bool:
         """One RGB-D frame at time t.  Returns False when skipped by ``max_fps``.
 
         color_rgb : array, shape (H, W, 3), uint8, RGB order
@@ -267,21 +294,27 @@ class RerunLog:
             else:
                 import cv2
 
-                ok, buf = cv2.imencode(".jpg", np.ascontiguousarray(img[:, :, ::-1]),
-                                       [cv2.IMWRITE_JPEG_QUALITY, int(self.jpeg_quality)])
+                ok, buf = cv2.imencode(
+                    ".jpg",
+                    np.ascontiguousarray(img[:, :, ::-1]),
+                    [cv2.IMWRITE_JPEG_QUALITY, int(self.jpeg_quality)],
+                )
                 if not ok:
                     raise InputError("could not JPEG-encode a colour frame")
-                self._log("world/camera/image",
-                          rr.EncodedImage(contents=buf.tobytes(), media_type="image/jpeg"))
+                self._log(
+                    "world/camera/image",
+                    rr.EncodedImage(contents=buf.tobytes(), media_type="image/jpeg"),
+                )
         if depth_mm is not None:
             d = np.asarray(depth_mm)
             if d.ndim != 2 or d.dtype != np.uint16:
                 raise InputError(f"depth frame must be HxW uint16 [mm], got {d.shape} {d.dtype}")
             if self.depth_range_ is None:
                 self.depth_range_ = playback.depth_range(d)
-            self._log("world/camera/depth",
-                      rr.DepthImage(d, meter=1000.0, colormap="turbo",
-                                    depth_range=self.depth_range_))
+            self._log(
+                "world/camera/depth",
+                rr.DepthImage(d, meter=1000.0, colormap="turbo", depth_range=self.depth_range_),
+            )
         return True
 
     def log_cloud_camera(self, intrinsics: Intrinsics, world_from_camera: Any) -> None:
@@ -290,12 +323,18 @@ class RerunLog:
         rr = self._rr
         self._check_open()
         T = _as_pose(world_from_camera, "world_from_camera")
-        self._log("world/cloud", rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
-                  rr.Pinhole(image_from_camera=intrinsics.K,
-                             resolution=[intrinsics.width, intrinsics.height],
-                             camera_xyz=rr.ViewCoordinates.RDF, image_plane_distance=0.01,
-                             line_width=0.0),
-                  static=True)
+        self._log(
+            "world/cloud",
+            rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
+            rr.Pinhole(
+                image_from_camera=intrinsics.K,
+                resolution=[intrinsics.width, intrinsics.height],
+                camera_xyz=rr.ViewCoordinates.RDF,
+                image_plane_distance=0.01,
+                line_width=0.0,
+            ),
+            static=True,
+        )
 
     def log_cloud(self, t: float, depth_mm: np.ndarray) -> None:
         """The workspace's depth at time t (``world/cloud``; 0 outside it), which the 3-D
@@ -305,9 +344,16 @@ class RerunLog:
         d = np.asarray(depth_mm)
         if d.ndim != 2 or d.dtype != np.uint16:
             raise InputError(f"depth frame must be HxW uint16 [mm], got {d.shape} {d.dtype}")
-        self._log("world/cloud", rr.DepthImage(d, meter=1000.0, colormap="turbo",
-                                               depth_range=self.depth_range_,
-                                               point_fill_ratio=0.6))
+        self._log(
+            "world/cloud",
+            rr.DepthImage(
+                d,
+                meter=1000.0,
+                colormap="turbo",
+                depth_range=self.depth_range_,
+                point_fill_ratio=0.6,
+            ),
+        )
 
     def log_detections(self, t: float, detections: Iterable[Detection]) -> None:
         """Detections of one frame: labelled image boxes and their 3-D boxes (an empty
@@ -318,13 +364,25 @@ class RerunLog:
         boxes = np.array([d.box for d in dets], dtype=np.float64).reshape(-1, 4)
         labels = [detection_label(d) for d in dets]
         colours = [detection_colour(d) for d in dets]
-        self._log("world/camera/image/detections",
-                  rr.Boxes2D(array=boxes, array_format=rr.Box2DFormat.XYXY,
-                             labels=labels, colors=colours, show_labels=True))
-        self._log("world/detections",
-                  rr.Boxes3D(centers=np.array([d.centre for d in dets], float).reshape(-1, 3),
-                             sizes=np.array([d.extent for d in dets], float).reshape(-1, 3),
-                             colors=[DETECTION_3D_RGBA], radii=[0.001]))
+        self._log(
+            "world/camera/image/detections",
+            rr.Boxes2D(
+                array=boxes,
+                array_format=rr.Box2DFormat.XYXY,
+                labels=labels,
+                colors=colours,
+                show_labels=True,
+            ),
+        )
+        self._log(
+            "world/detections",
+            rr.Boxes3D(
+                centers=np.array([d.centre for d in dets], float).reshape(-1, 3),
+                sizes=np.array([d.extent for d in dets], float).reshape(-1, 3),
+                colors=[DETECTION_3D_RGBA],
+                radii=[0.001],
+            ),
+        )
 
     def log_hand(self, t: float, hand: Detection | None) -> None:
         """The person's hand at ``world/hand`` (a sphere at its detection's centre);
@@ -332,10 +390,17 @@ class RerunLog:
         rr = self._rr
         self._time(t)
         centres = [hand.centre] if hand is not None else []
-        self._log("world/hand", rr.Ellipsoids3D(
-            centers=np.array(centres, float).reshape(-1, 3),
-            half_sizes=np.full((len(centres), 3), 0.04), colors=[HAND_RGBA],
-            fill_mode="solid", labels=["hand"] if centres else [], show_labels=True))
+        self._log(
+            "world/hand",
+            rr.Ellipsoids3D(
+                centers=np.array(centres, float).reshape(-1, 3),
+                half_sizes=np.full((len(centres), 3), 0.04),
+                colors=[HAND_RGBA],
+                fill_mode="solid",
+                labels=["hand"] if centres else [],
+                show_labels=True,
+            ),
+        )
 
     # --- world ------------------------------------------------------------
     def log_scene(self) -> None:
@@ -345,16 +410,28 @@ class RerunLog:
         rr = self._rr
         self._check_open()
         cx, cy = scene.TABLE_CENTRE_XY
-        self._log("world/scene/table",
-                  rr.Boxes3D(centers=[[cx, cy, scene.TABLE_TOP_Z - scene.TABLE_THICKNESS / 2]],
-                             sizes=[[*scene.TABLE_SIZE_XY, scene.TABLE_THICKNESS]],
-                             colors=[TABLE_RGBA], fill_mode="solid", labels=["table"]),
-                  static=True)
+        self._log(
+            "world/scene/table",
+            rr.Boxes3D(
+                centers=[[cx, cy, scene.TABLE_TOP_Z - scene.TABLE_THICKNESS / 2]],
+                sizes=[[*scene.TABLE_SIZE_XY, scene.TABLE_THICKNESS]],
+                colors=[TABLE_RGBA],
+                fill_mode="solid",
+                labels=["table"],
+            ),
+            static=True,
+        )
         bx, by, bz = scene.BIN_CENTRE
-        self._log("world/scene/bin",
-                  rr.Boxes3D(centers=[[bx, by, bz + scene.BIN_SIZE[2] / 2]],
-                             sizes=[list(scene.BIN_SIZE)], colors=[BIN_RGBA], labels=["bin"]),
-                  static=True)
+        self._log(
+            "world/scene/bin",
+            rr.Boxes3D(
+                centers=[[bx, by, bz + scene.BIN_SIZE[2] / 2]],
+                sizes=[list(scene.BIN_SIZE)],
+                colors=[BIN_RGBA],
+                labels=["bin"],
+            ),
+            static=True,
+        )
 
     def _log_shape(self, obj: WorldObject) -> None:
         """An object's shape at the origin of ``world/objects/<id>`` (static): a sphere for
@@ -365,16 +442,31 @@ class RerunLog:
         ex = np.asarray(obj.extent, dtype=float)
         colour, label = [object_colour(obj)], [obj.id]
         if obj.cls in ROUND_CLASSES:
-            shape = rr.Ellipsoids3D(half_sizes=[ex / 2], colors=colour, labels=label,
-                                    fill_mode="solid")
+            shape = rr.Ellipsoids3D(
+                half_sizes=[ex / 2], colors=colour, labels=label, fill_mode="solid"
+            )
         elif obj.cls in CYLINDER_CLASSES:
-            shape = rr.Cylinders3D(lengths=[ex[2]], radii=[max(ex[0], ex[1]) / 2],
-                                   colors=colour, labels=label, fill_mode="solid")
+            shape = rr.Cylinders3D(
+                lengths=[ex[2]],
+                radii=[max(ex[0], ex[1]) / 2],
+                colors=colour,
+                labels=label,
+                fill_mode="solid",
+            )
         else:
             shape = rr.Boxes3D(sizes=[ex], colors=colour, labels=label, fill_mode="solid")
-        details = {k: v for k, v in (("class", obj.cls), ("colour", obj.colour),
-                                     ("size", obj.size), ("name", obj.name), ("on", obj.on),
-                                     ("description", object_label(obj))) if v}
+        details = {
+            k: v
+            for k, v in (
+                ("class", obj.cls),
+                ("colour", obj.colour),
+                ("size", obj.size),
+                ("name", obj.name),
+                ("on", obj.on),
+                ("description", object_label(obj)),
+            )
+            if v
+        }
         self._log(path, shape, rr.AnyValues(**details), static=True)
         self._shapes_[obj.id] = type(shape)
 
@@ -386,11 +478,13 @@ class RerunLog:
         for obj in objects:
             if obj.id not in self._shapes_:
                 self._log_shape(obj)
-            self._log(f"world/objects/{self._part(obj.id)}",
-                      rr.Transform3D(translation=obj.position), static=static)
+            self._log(
+                f"world/objects/{self._part(obj.id)}",
+                rr.Transform3D(translation=obj.position),
+                static=static,
+            )
 
-    def log_object_poses(self, objects: Sequence[WorldObject], poses: playback.ObjectPoses
-                         ) -> None:
+    def log_object_poses(self, objects: Sequence[WorldObject], poses: playback.ObjectPoses) -> None:
         """Each object's followed pose at every frame (one Transform3D column per object;
         a carried object at the hand, ``poses.shown``), its shape drawn faded while it is
         unseen (``poses.seen`` false)."""
@@ -407,8 +501,13 @@ class RerunLog:
             if oid not in self._shapes_:
                 self._log_shape(obj)
             path = f"world/objects/{self._part(oid)}"
-            self.rec.send_columns(path, indexes=[times], columns=rr.Transform3D.columns(
-                translation=np.asarray(poses.shown[:, i], dtype=np.float64)))
+            self.rec.send_columns(
+                path,
+                indexes=[times],
+                columns=rr.Transform3D.columns(
+                    translation=np.asarray(poses.shown[:, i], dtype=np.float64)
+                ),
+            )
             seen = np.asarray(poses.seen[:, i], bool)
             change = np.flatnonzero(np.r_[True, seen[1:] != seen[:-1]])
             if len(change) > 1 or not seen[0]:
@@ -418,10 +517,13 @@ class RerunLog:
                     alpha = 255 if seen[k] else UNSEEN_ALPHA
                     self._log(path, shape.from_fields(colors=[object_colour(obj, alpha)]))
 
-    def log_tracks(self, tracks: Mapping[str, Sequence[tuple[float, Sequence[float]]]],
-                   t: float | None = None,
-                   colours: Mapping[str, Sequence[int]] | None = None,
-                   lane: str | None = None) -> None:
+    def log_tracks(
+        self,
+        tracks: Mapping[str, Sequence[tuple[float, Sequence[float]]]],
+        t: float | None = None,
+        colours: Mapping[str, Sequence[int]] | None = None,
+        lane: str | None = None,
+    ) -> None:
         """Tracker tracks, one 3-D line strip per variable at ``world/tracks/<var>``
         (``world/tracks/<lane>/<var>`` with a lane, e.g. the utterance).
 
@@ -439,14 +541,24 @@ class RerunLog:
             pts = np.array([p for _, p in samples], dtype=np.float64).reshape(-1, 3)
             colour = (colours or {}).get(var, TRACK_PALETTE[k % len(TRACK_PALETTE)])
             where = f"{self._part(lane)}/{self._part(var)}" if lane else self._part(var)
-            self._log(f"world/tracks/{where}",
-                      rr.LineStrips3D([pts], colors=[colour], radii=[0.003],
-                                      labels=[str(var)], show_labels=False), static=static)
+            self._log(
+                f"world/tracks/{where}",
+                rr.LineStrips3D(
+                    [pts], colors=[colour], radii=[0.003], labels=[str(var)], show_labels=False
+                ),
+                static=static,
+            )
 
-    def log_image_track(self, lane: str, var: str, window: Sequence[float],
-                        frames: Sequence[playback.TrackFrame], label: str,
-                        colour: Sequence[int] = TRACK_PALETTE[0],
-                        highlight: tuple[float, float] | None = None) -> None:
+    def log_image_track(
+        self,
+        lane: str,
+        var: str,
+        window: Sequence[float],
+        frames: Sequence[playback.TrackFrame],
+        label: str,
+        colour: Sequence[int] = TRACK_PALETTE[0],
+        highlight: tuple[float, float] | None = None,
+    ) -> None:
         """A sentence-tracker track on the camera image, at
         ``world/camera/image/tracks/<lane>/<var>``: at every frame time of its ``window`` the
         box of the detection it follows (nothing while it is unseen), labelled; inside
@@ -463,30 +575,52 @@ class RerunLog:
             self._time(t)
             f = by_t.get(round(t, 6))
             if f is None:
-                self._log(path, rr.Boxes2D(array=np.zeros((0, 4)),
-                                           array_format=rr.Box2DFormat.XYXY))
+                self._log(
+                    path, rr.Boxes2D(array=np.zeros((0, 4)), array_format=rr.Box2DFormat.XYXY)
+                )
                 self._log(f"{path}/id", rr.Points2D(np.zeros((0, 2))))
                 continue
             on = highlight is not None and highlight[0] - 1e-6 <= t <= highlight[1] + 1e-6
             x0, y0, x1, y1 = f.box
             trail.append(((x0 + x1) / 2, (y0 + y1) / 2))
-            self._log(path, rr.Boxes2D(array=[f.box], array_format=rr.Box2DFormat.XYXY,
-                                       colors=[colour], radii=[2.5 if on else 1.0],
-                                       draw_order=20.0))
+            self._log(
+                path,
+                rr.Boxes2D(
+                    array=[f.box],
+                    array_format=rr.Box2DFormat.XYXY,
+                    colors=[colour],
+                    radii=[2.5 if on else 1.0],
+                    draw_order=20.0,
+                ),
+            )
             # the label at the box's top-left corner, away from the detection's label
-            self._log(f"{path}/id", rr.Points2D([(x0, y0)], colors=[colour], radii=[2.0],
-                                                labels=[label], show_labels=True,
-                                                draw_order=21.0))
-            self._log(f"{path}/trail", rr.LineStrips2D([trail], colors=[colour], radii=[0.8],
-                                                       draw_order=19.0))
+            self._log(
+                f"{path}/id",
+                rr.Points2D(
+                    [(x0, y0)],
+                    colors=[colour],
+                    radii=[2.0],
+                    labels=[label],
+                    show_labels=True,
+                    draw_order=21.0,
+                ),
+            )
+            self._log(
+                f"{path}/trail",
+                rr.LineStrips2D([trail], colors=[colour], radii=[0.8], draw_order=19.0),
+            )
         if window:
             step = (window[-1] - window[0]) / max(len(window) - 1, 1) or 1.0 / 15
             self._time(window[-1] + step)
             self._log(path, rr.Clear(recursive=True))
 
-    def log_target(self, t: float, targets: Sequence[str],
-                   objects: Iterable[WorldObject] | Mapping[str, WorldObject],
-                   action: str | None = None) -> None:
+    def log_target(
+        self,
+        t: float,
+        targets: Sequence[str],
+        objects: Iterable[WorldObject] | Mapping[str, WorldObject],
+        action: str | None = None,
+    ) -> None:
         """Highlight the chosen target(s) at ``world/target`` (bright boxes a little
         larger than the objects, where they are at t; the first one labelled with the
         action).  Raises InputError for an id not among objects."""
@@ -498,11 +632,16 @@ class RerunLog:
             raise InputError(f"target(s) {', '.join(missing)} not among the world's objects")
         chosen = [by_id[x] for x in targets]
         word = action or "target"
-        self._log("world/target",
-                  rr.Boxes3D(centers=np.array([o.position for o in chosen], float).reshape(-1, 3),
-                             sizes=np.array([o.extent for o in chosen], float).reshape(-1, 3) * 1.25,
-                             colors=[TARGET_RGBA] * len(chosen), radii=[0.004],
-                             labels=[f"{word} {', '.join(targets)}"] + [""] * (len(chosen) - 1)))
+        self._log(
+            "world/target",
+            rr.Boxes3D(
+                centers=np.array([o.position for o in chosen], float).reshape(-1, 3),
+                sizes=np.array([o.extent for o in chosen], float).reshape(-1, 3) * 1.25,
+                colors=[TARGET_RGBA] * len(chosen),
+                radii=[0.004],
+                labels=[f"{word} {', '.join(targets)}"] + [""] * (len(chosen) - 1),
+            ),
+        )
 
     # --- language and grounding ---------------------------------------------------
     def log_utterance(self, t: float, speaker: str, text: str, level: str = "INFO") -> None:
@@ -530,10 +669,18 @@ class RerunLog:
         rr = self._rr
         self._time(t)
         g = layout_grounding_graph(dict(graph), max_candidates=self.max_candidates)
-        self._log("grounding/graph",
-                  rr.GraphNodes(g.node_ids, labels=g.labels, colors=g.colours,
-                                positions=g.positions, radii=g.radii, show_labels=True),
-                  rr.GraphEdges(g.edges, graph_type="directed"))
+        self._log(
+            "grounding/graph",
+            rr.GraphNodes(
+                g.node_ids,
+                labels=g.labels,
+                colors=g.colours,
+                positions=g.positions,
+                radii=g.radii,
+                show_labels=True,
+            ),
+            rr.GraphEdges(g.edges, graph_type="directed"),
+        )
 
     def log_facts(self, t: float, facts: Mapping[str, Mapping[str, float]]) -> None:
         """Fact beliefs as time series: ``facts/<fact>/<obj>`` = P(fact(obj))."""
@@ -544,8 +691,11 @@ class RerunLog:
                 path = f"facts/{self._part(fact)}/{self._part(obj)}"
                 if path not in self._series_named_:
                     self._series_named_.add(path)
-                    self._log(path, rr.SeriesLines(names=f"{fact}({obj})",
-                                                   interpolation_mode="StepAfter"), static=True)
+                    self._log(
+                        path,
+                        rr.SeriesLines(names=f"{fact}({obj})", interpolation_mode="StepAfter"),
+                        static=True,
+                    )
                 self._log(path, rr.Scalars(float(p)))
 
     def log_beliefs(self, series: playback.BeliefSeries) -> None:
@@ -602,22 +752,42 @@ class RerunLog:
                 except InputError:
                     self._log_fallback_box(path, str(p))
                     continue
-                self._log(path, rr.Mesh3D(vertex_positions=m.vertices,
-                                          triangle_indices=m.triangles,
-                                          vertex_normals=m.normals,
-                                          albedo_factor=m.colour or ROBOT_RGBA), static=True)
+                self._log(
+                    path,
+                    rr.Mesh3D(
+                        vertex_positions=m.vertices,
+                        triangle_indices=m.triangles,
+                        vertex_normals=m.normals,
+                        albedo_factor=m.colour or ROBOT_RGBA,
+                    ),
+                    static=True,
+                )
             else:
                 self._log_fallback_box(path, str(p))
             self._robot_links_.add(link)
 
     def _log_fallback_box(self, path: str, mesh: str) -> None:
         self.fallback_meshes_.append(mesh)
-        self._log(path, self._rr.Boxes3D(centers=[[0, 0, 0]], sizes=[[0.06, 0.06, 0.06]],
-                                         colors=[ROBOT_RGBA], fill_mode="solid"), static=True)
+        self._log(
+            path,
+            self._rr.Boxes3D(
+                centers=[[0, 0, 0]],
+                sizes=[[0.06, 0.06, 0.06]],
+                colors=[ROBOT_RGBA],
+                fill_mode="solid",
+            ),
+            static=True,
+        )
 
-    def log_plan(self, t0: float, times: Sequence[float], q: np.ndarray,
-                 joint_names: Sequence[str], link_poses_fn: PoseFn,
-                 meshes: Iterable[tuple[str, str | os.PathLike, Any]]) -> int:
+    def log_plan(
+        self,
+        t0: float,
+        times: Sequence[float],
+        q: np.ndarray,
+        joint_names: Sequence[str],
+        link_poses_fn: PoseFn,
+        meshes: Iterable[tuple[str, str | os.PathLike, Any]],
+    ) -> int:
         """Animate Baxter along a joint trajectory.
 
         t0 : recording time at which the plan starts [s]
@@ -636,7 +806,9 @@ class RerunLog:
         times = np.asarray(times, dtype=np.float64).reshape(-1)
         q = np.asarray(q, dtype=np.float64)
         if q.ndim != 2 or q.shape[0] != times.size or q.shape[1] != len(joint_names):
-            raise InputError(f"plan: q has shape {q.shape}, expected ({times.size}, {len(joint_names)})")
+            raise InputError(
+                f"plan: q has shape {q.shape}, expected ({times.size}, {len(joint_names)})"
+            )
         if times.size == 0:
             return 0
         if np.any(np.diff(times) < 0) or not np.all(np.isfinite(times)):
@@ -654,23 +826,32 @@ class RerunLog:
         for t, i in steps:
             self._time(t)
             poses = link_poses_fn(q[i], list(joint_names))
-            if not self._robot_links_:      # no meshes given: show each link as axes
+            if not self._robot_links_:  # no meshes given: show each link as axes
                 for link in poses:
-                    self._log(f"world/robot/{self._part(link)}", rr.TransformAxes3D(0.05),
-                              static=True)
+                    self._log(
+                        f"world/robot/{self._part(link)}", rr.TransformAxes3D(0.05), static=True
+                    )
                     self._robot_links_.add(link)
             for link, T in poses.items():
                 if link not in self._robot_links_:
                     continue
                 T = _as_pose(T, f"pose of link {link}")
-                self._log(f"world/robot/{self._part(link)}",
-                          rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]))
+                self._log(
+                    f"world/robot/{self._part(link)}",
+                    rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]),
+                )
         return len(steps)
 
     # --- a whole recording ------------------------------------------------------
-    def log_recording(self, recording: Any, detections: Iterable[Any] | None = None,
-                      start: float | None = None, end: float | None = None,
-                      scene: bool = True, poses: playback.ObjectPoses | None = None) -> int:
+    def log_recording(
+        self,
+        recording: Any,
+        detections: Iterable[Any] | None = None,
+        start: float | None = None,
+        end: float | None = None,
+        scene: bool = True,
+        poses: playback.ObjectPoses | None = None,
+    ) -> int:
         """Everything a recording holds: calibration and camera pose, RGB-D frames
         (``start <= t <= end``, subject to ``max_fps``) with the workspace's point cloud,
         the utterances, the detections of every frame (``detections`` — FrameDetections —
@@ -696,13 +877,17 @@ class RerunLog:
         for u in recording.utterances():
             self.log_utterance(u.t, u.speaker, u.text)
         dets = recording.detections() if detections is None else detections
-        frames_d = sorted((fd for fd in dets or []
-                           if (start is None or fd.t >= start) and (end is None or fd.t <= end)),
-                          key=lambda fd: fd.t)
+        frames_d = sorted(
+            (
+                fd
+                for fd in dets or []
+                if (start is None or fd.t >= start) and (end is None or fd.t <= end)
+            ),
+            key=lambda fd: fd.t,
+        )
         self.workspace_ = playback.workspace_bounds(world, frames_d)
         crop = None
-        if K is not None and T is not None and self.workspace_ is not None \
-                and self.cloud_step > 0:
+        if K is not None and T is not None and self.workspace_ is not None and self.cloud_step > 0:
             crop = playback.WorkspaceCrop(K, T, self.workspace_, self.cloud_step)
             self.log_cloud_camera(crop.intrinsics_, T)
         n = 0
@@ -716,8 +901,9 @@ class RerunLog:
             self.log_detections(fd.t, fd.detections)
             self.log_hand(fd.t, playback.hand_of(fd.detections))
         if frames_d and world:
-            self.log_object_poses(world, poses if poses is not None
-                                  else playback.object_poses(world, frames_d))
+            self.log_object_poses(
+                world, poses if poses is not None else playback.object_poses(world, frames_d)
+            )
         else:
             self.log_world(world)
         return n
@@ -747,7 +933,6 @@ class RerunLog:
         return path
 
 
-
 def rrd_entity_paths(path: str | os.PathLike) -> dict[str, dict[str, Any]]:
     """Read an ``.rrd`` back with rerun's own reader (``rerun.chunk.RrdReader``).
 
@@ -762,9 +947,16 @@ def rrd_entity_paths(path: str | os.PathLike) -> dict[str, dict[str, Any]]:
     out: dict[str, dict[str, Any]] = {}
     try:
         for chunk in RrdReader(str(path)).stream():
-            e = out.setdefault(chunk.entity_path.lstrip("/"), {
-                "static": False, "temporal": False, "timelines": set(), "columns": set(),
-                "rows": 0})
+            e = out.setdefault(
+                chunk.entity_path.lstrip("/"),
+                {
+                    "static": False,
+                    "temporal": False,
+                    "timelines": set(),
+                    "columns": set(),
+                    "rows": 0,
+                },
+            )
             e["static"] |= bool(chunk.is_static)
             e["temporal"] |= not chunk.is_static
             e["timelines"] |= set(chunk.timeline_names)
@@ -794,10 +986,11 @@ def rrd_column(path: str | os.PathLike, entity: str, column: str) -> list[tuple[
             rb = chunk.to_record_batch()
             if column not in rb.schema.names:
                 continue
-            if "time" in rb.schema.names:      # durations in ns
+            if "time" in rb.schema.names:  # durations in ns
                 times: list[float | None] = [
                     None if v is None else v / 1e9
-                    for v in rb.column("time").cast(pa.int64()).to_pylist()]
+                    for v in rb.column("time").cast(pa.int64()).to_pylist()
+                ]
             else:
                 times = [None] * rb.num_rows
             rows += list(zip(times, rb.column(column).to_pylist(), strict=True))

@@ -10,6 +10,7 @@ output is deterministic. OUT defaults to standard output.
 
 Columns: task, text, action, colour, cls, in_domain (see README.md).
 """
+
 import re
 import sys
 from pathlib import Path

@@ -45,14 +45,18 @@ def detect_format(source: Path | None, color_dir: Path | None = None) -> str:
             return "tum"
         if lists or source.resolve().name.startswith("rgbd_dataset_"):
             missing = " and ".join(n for n in ("rgb.txt", "depth.txt") if n not in lists)
-            raise InputError(f"{source}: looks like a TUM RGB-D folder but has no {missing}; "
-                             f"give --format images --depth-scale 5000 to read its image "
-                             f"folders without the lists")
+            raise InputError(
+                f"{source}: looks like a TUM RGB-D folder but has no {missing}; "
+                f"give --format images --depth-scale 5000 to read its image "
+                f"folders without the lists"
+            )
         if color_dir is not None or _image_subfolders(source) is not None:
             return "images"
-        raise InputError(f"{source}: folder of no known layout (expected a TUM RGB-D folder with "
-                         f"rgb.txt and depth.txt, rgb|color/ and depth/ image folders, or a "
-                         f"ROS 2 bag folder with metadata.yaml)")
+        raise InputError(
+            f"{source}: folder of no known layout (expected a TUM RGB-D folder with "
+            f"rgb.txt and depth.txt, rgb|color/ and depth/ image folders, or a "
+            f"ROS 2 bag folder with metadata.yaml)"
+        )
     suffix = source.suffix.lower()
     if suffix == ".mcap":
         return "ros2"
@@ -60,8 +64,10 @@ def detect_format(source: Path | None, color_dir: Path | None = None) -> str:
         return "rosbag"
     if suffix in VIDEO_SUFFIXES:
         return "video"
-    raise InputError(f"{source}: unknown kind of file (expected a video {sorted(VIDEO_SUFFIXES)}, "
-                     f"a ROS 1 .bag, a ROS 2 .mcap bag, or a folder); use --format to say which")
+    raise InputError(
+        f"{source}: unknown kind of file (expected a video {sorted(VIDEO_SUFFIXES)}, "
+        f"a ROS 1 .bag, a ROS 2 .mcap bag, or a folder); use --format to say which"
+    )
 
 
 def _image_subfolders(folder: Path) -> tuple[Path, Path | None] | None:
@@ -72,11 +78,19 @@ def _image_subfolders(folder: Path) -> tuple[Path, Path | None] | None:
     return None
 
 
-def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
-                depth_dir: Path | None = None, fps: float | None = None,
-                depth_scale: float | None = None, color_topic: str | None = None,
-                depth_topic: str | None = None, keep_png: bool = False,
-                sync_tolerance: float | None = None) -> Source:
+def open_source(
+    fmt: str,
+    source: Path | None,
+    *,
+    color_dir: Path | None = None,
+    depth_dir: Path | None = None,
+    fps: float | None = None,
+    depth_scale: float | None = None,
+    color_topic: str | None = None,
+    depth_topic: str | None = None,
+    keep_png: bool = False,
+    sync_tolerance: float | None = None,
+) -> Source:
     """Build the source of kind ``fmt`` (validates its layout; loads no image).
 
     sync_tolerance : largest colour-depth time difference that still pairs [s] (None:
@@ -102,8 +116,14 @@ def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
             color_dir, depth_dir = found[0], depth_dir or found[1]
         if color_dir is None:
             raise InputError("--color DIR is needed for an image-folder source")
-        return ImageFolderSource(color_dir, depth_dir, fps=fps, depth_scale=depth_scale or 1000.0,
-                                 keep_png=keep_png, max_diff_s=sync_tolerance or 0.02)
+        return ImageFolderSource(
+            color_dir,
+            depth_dir,
+            fps=fps,
+            depth_scale=depth_scale or 1000.0,
+            keep_png=keep_png,
+            max_diff_s=sync_tolerance or 0.02,
+        )
     if fmt == "video":
         from tgg_cli.recording.sources.video import VideoSource
 
@@ -114,16 +134,20 @@ def open_source(fmt: str, source: Path | None, *, color_dir: Path | None = None,
         from tgg_cli.recording.sources.rosbag import RosbagSource, is_rosbag
 
         if source is None or not is_rosbag(source):
-            raise InputError(f"{source}: a ROS bag source must be a ROS 1 .bag file or a ROS 2 "
-                             f"bag folder (with metadata.yaml)")
-        return RosbagSource(source, color_topic=color_topic, depth_topic=depth_topic,
-                            max_diff_s=sync_tolerance)
+            raise InputError(
+                f"{source}: a ROS bag source must be a ROS 1 .bag file or a ROS 2 "
+                f"bag folder (with metadata.yaml)"
+            )
+        return RosbagSource(
+            source, color_topic=color_topic, depth_topic=depth_topic, max_diff_s=sync_tolerance
+        )
     from tgg_cli.recording.sources.ros2 import Ros2BagSource
 
     if source is None or source.is_dir():
         raise InputError(f"{source}: a ROS 2 source must be an .mcap file")
-    return Ros2BagSource(source, color_topic=color_topic, depth_topic=depth_topic,
-                         max_diff_s=sync_tolerance)
+    return Ros2BagSource(
+        source, color_topic=color_topic, depth_topic=depth_topic, max_diff_s=sync_tolerance
+    )
 
 
 __all__ = [

@@ -82,7 +82,7 @@ def png_passthrough(data: bytes, where) -> EncodedColor | None:
         if end + 4 > n:
             raise BadFrameError(f"{where}: truncated PNG (chunk {kind!r} cut short)")
         (crc,) = struct.unpack_from(">I", data, end)
-        if zlib.crc32(data[i + 4:end]) != crc:
+        if zlib.crc32(data[i + 4 : end]) != crc:
             raise BadFrameError(f"{where}: corrupt PNG (chunk {kind!r} fails its CRC)")
         if kind == b"IHDR":
             width, height, depth, colour_type = struct.unpack_from(">IIBB", data, i + 8)
@@ -108,7 +108,7 @@ def read_color_image(path: Path, keep_png: bool = False) -> np.ndarray | Encoded
         kept = png_passthrough(data, path)
         if kept is not None:
             return kept
-    fast = decode_png(data)   # RGB order; None: not a PNG the fast decoder takes
+    fast = decode_png(data)  # RGB order; None: not a PNG the fast decoder takes
     if fast is not None:
         return _png_to_rgb8(fast)
     return to_rgb8(_imdecode(data, path), path)
@@ -148,8 +148,10 @@ def read_depth_image(path: Path, units_per_metre: float = 1000.0) -> np.ndarray:
     if img is None or img.ndim != 2 or img.dtype != np.uint16:
         img = _imdecode(data, path)
     if img.ndim != 2 or img.dtype != np.uint16:
-        raise BadFrameError(f"{path}: depth must be a 16-bit single-channel image, got "
-                            f"{img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channels")
+        raise BadFrameError(
+            f"{path}: depth must be a 16-bit single-channel image, got "
+            f"{img.dtype} with {1 if img.ndim == 2 else img.shape[2]} channels"
+        )
     return depth_units_to_mm(img, units_per_metre)
 
 
@@ -157,7 +159,7 @@ def depth_units_to_mm(raw: np.ndarray, units_per_metre: float) -> np.ndarray:
     """Rescale integer depth readings to millimetres (rounded; 0 stays 0)."""
     if units_per_metre == 1000.0:
         return raw
-    if units_per_metre == 5000.0:   # TUM: mm = round(raw / 5), exact (raw / 5 is never x.5,
+    if units_per_metre == 5000.0:  # TUM: mm = round(raw / 5), exact (raw / 5 is never x.5,
         # and OpenCV's float product is within 0.002 of it; checked for all 65536 values)
         return cv2.addWeighted(raw, 0.2, raw, 0.0, 0.0)
     mm = np.rint(raw.astype(np.float64) * (1000.0 / units_per_metre))
@@ -193,7 +195,9 @@ def _imdecode(data: bytes, path: Path) -> np.ndarray:
     return img
 
 
-def associate(a_ns: np.ndarray, b_ns: np.ndarray, max_diff_ns: int = 20_000_000) -> list[tuple[int, int]]:
+def associate(
+    a_ns: np.ndarray, b_ns: np.ndarray, max_diff_ns: int = 20_000_000
+) -> list[tuple[int, int]]:
     """Pair two timestamp lists one to one, as TUM's ``associate.py`` does.
 
     All pairs closer than ``max_diff_ns`` are candidates; the closest are taken first,
@@ -235,8 +239,14 @@ def list_images(folder: Path) -> list[Path]:
         raise InputError(f"{folder}: no such folder")
     if not folder.is_dir():
         raise InputError(f"{folder}: not a folder")
-    files = sorted((p for p in folder.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES
-                    and not p.name.startswith(".")), key=natural_key)
+    files = sorted(
+        (
+            p
+            for p in folder.iterdir()
+            if p.suffix.lower() in IMAGE_SUFFIXES and not p.name.startswith(".")
+        ),
+        key=natural_key,
+    )
     if not files:
         raise InputError(f"{folder}: no images ({', '.join(sorted(IMAGE_SUFFIXES))})")
     return files

@@ -37,8 +37,15 @@ class ImageFolderSource(Source):
 
     kind = "images"
 
-    def __init__(self, color_dir: Path, depth_dir: Path | None = None, fps: float | None = None,
-                 depth_scale: float = 1000.0, max_diff_s: float = 0.02, keep_png: bool = False):
+    def __init__(
+        self,
+        color_dir: Path,
+        depth_dir: Path | None = None,
+        fps: float | None = None,
+        depth_scale: float = 1000.0,
+        max_diff_s: float = 0.02,
+        keep_png: bool = False,
+    ):
         self.color_dir = Path(color_dir)
         self.keep_png = keep_png
         self.depth_dir = Path(depth_dir) if depth_dir is not None else None
@@ -52,10 +59,14 @@ class ImageFolderSource(Source):
         self._unpaired = 0
         stamps = [stamp_from_name(p) for p in self.color_files_ + self.depth_files_]
         if fps is None and any(s is None for s in stamps):
-            bad = next(p for p, s in zip(self.color_files_ + self.depth_files_, stamps,
-                                         strict=True) if s is None)
-            raise InputError(f"{bad}: no timestamp in the file name (like 1305031102.175304.png); "
-                             f"give --fps")
+            bad = next(
+                p
+                for p, s in zip(self.color_files_ + self.depth_files_, stamps, strict=True)
+                if s is None
+            )
+            raise InputError(
+                f"{bad}: no timestamp in the file name (like 1305031102.175304.png); give --fps"
+            )
         if fps is not None:
             n = len(self.color_files_)
             if self.depth_files_:
@@ -64,18 +75,20 @@ class ImageFolderSource(Source):
             self.times_ = [round(i * 1e9 / fps) for i in range(n)]
             self.pairs_ = [(i, i if self.depth_files_ else None) for i in range(n)]
         else:
-            c_ns = np.asarray(stamps[:len(self.color_files_)], np.int64)
+            c_ns = np.asarray(stamps[: len(self.color_files_)], np.int64)
             order = np.argsort(c_ns, kind="stable")
             self.color_files_ = [self.color_files_[k] for k in order]
             c_ns = c_ns[order]
             if self.depth_files_:
-                d_ns = np.asarray(stamps[len(order):], np.int64)
+                d_ns = np.asarray(stamps[len(order) :], np.int64)
                 dorder = np.argsort(d_ns, kind="stable")
                 self.depth_files_ = [self.depth_files_[k] for k in dorder]
                 pairs = associate(c_ns, d_ns[dorder], round(max_diff_s * 1e9))
                 if not pairs:
-                    raise InputError(f"{self.color_dir} and {self.depth_dir}: no colour and "
-                                     f"depth images within {max_diff_s * 1000:.0f} ms")
+                    raise InputError(
+                        f"{self.color_dir} and {self.depth_dir}: no colour and "
+                        f"depth images within {max_diff_s * 1000:.0f} ms"
+                    )
                 self._unpaired = len(self.color_files_) + len(self.depth_files_) - 2 * len(pairs)
                 self.pairs_ = pairs
             else:
@@ -86,8 +99,10 @@ class ImageFolderSource(Source):
     def warnings(self) -> list[str]:
         if not self._unpaired:
             return []
-        return [f"{self._unpaired} images in {self.color_dir} / {self.depth_dir} had no partner "
-                f"and were left out"]
+        return [
+            f"{self._unpaired} images in {self.color_dir} / {self.depth_dir} had no partner "
+            f"and were left out"
+        ]
 
     def frames(self) -> Iterator[SourceFrame]:
         for (i, j), t_ns in zip(self.pairs_, self.times_, strict=True):

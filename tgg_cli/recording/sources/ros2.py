@@ -45,8 +45,9 @@ def _open(path: Path):
         raise InputError(f"{path}: not a readable MCAP file ({e})") from None
     if summary is None:
         f.close()
-        raise InputError(f"{path}: MCAP file has no summary (index); re-index it with "
-                         f"'mcap recover'")
+        raise InputError(
+            f"{path}: MCAP file has no summary (index); re-index it with 'mcap recover'"
+        )
     return f, reader, summary
 
 
@@ -60,8 +61,13 @@ class Ros2BagSource(Source):
 
     kind = "ros2"
 
-    def __init__(self, path: Path, color_topic: str | None = None, depth_topic: str | None = None,
-                 max_diff_s: float | None = None):
+    def __init__(
+        self,
+        path: Path,
+        color_topic: str | None = None,
+        depth_topic: str | None = None,
+        max_diff_s: float | None = None,
+    ):
         self.path = Path(path)
         self.max_diff_s = 0.05 if max_diff_s is None else float(max_diff_s)
         f, reader, summary = _open(self.path)
@@ -78,19 +84,24 @@ class Ros2BagSource(Source):
             if schema is not None:
                 types[ch.topic] = schema.name
                 ids[ch.topic] = cid
-        if any(s.name.startswith("tgg.") for s in summary.schemas.values()) or \
-                any(s.name.startswith("foxglove.") for s in summary.schemas.values()):
-            raise InputError(f"{self.path}: is a tgg/Foxglove recording, not a ROS 2 bag; "
-                             f"use it directly")
+        if any(s.name.startswith("tgg.") for s in summary.schemas.values()) or any(
+            s.name.startswith("foxglove.") for s in summary.schemas.values()
+        ):
+            raise InputError(
+                f"{self.path}: is a tgg/Foxglove recording, not a ROS 2 bag; use it directly"
+            )
         images = [t for t, ty in types.items() if ty in (IMAGE, COMPRESSED)]
         if not images:
             listing = ", ".join(f"{t} ({ty})" for t, ty in sorted(types.items())) or "none"
-            raise InputError(f"{self.path}: no sensor_msgs Image/CompressedImage topics "
-                             f"(topics: {listing})")
+            raise InputError(
+                f"{self.path}: no sensor_msgs Image/CompressedImage topics (topics: {listing})"
+            )
         for name, topic in (("--color-topic", color_topic), ("--depth-topic", depth_topic)):
             if topic is not None and topic not in images:
-                raise InputError(f"{self.path}: {name} {topic} is not an image topic here "
-                                 f"(image topics: {', '.join(sorted(images))})")
+                raise InputError(
+                    f"{self.path}: {name} {topic} is not an image topic here "
+                    f"(image topics: {', '.join(sorted(images))})"
+                )
         if depth_topic is None:
             depth = sorted(t for t in images if "depth" in t.lower() and t != color_topic)
             depth_topic = prefer_topic(depth, ("aligned", "image_rect_raw", "image_raw"))
@@ -114,18 +125,22 @@ class Ros2BagSource(Source):
                 t = read_message_index_times(f, summary.chunk_indexes, {ids[topic]})
             except ValueError:
                 t = np.zeros(0, np.int64)
-            if len(t) == 0:   # no message indexes: scan (no decoding)
+            if len(t) == 0:  # no message indexes: scan (no decoding)
                 f.seek(0)
-                t = np.asarray([m.log_time for _, _, m in
-                                make_reader(f).iter_messages(topics=[topic])], np.int64)
+                t = np.asarray(
+                    [m.log_time for _, _, m in make_reader(f).iter_messages(topics=[topic])],
+                    np.int64,
+                )
             return np.sort(t, kind="stable")
 
         self.color_ns_, self.depth_ns_ = times(color_topic), times(depth_topic)
         if color_topic and depth_topic:
             self.pairs_ = associate(self.color_ns_, self.depth_ns_, round(self.max_diff_s * 1e9))
             if not self.pairs_:
-                raise InputError(f"{self.path}: no {color_topic} and {depth_topic} messages "
-                                 f"within {self.max_diff_s * 1000:.0f} ms of each other")
+                raise InputError(
+                    f"{self.path}: no {color_topic} and {depth_topic} messages "
+                    f"within {self.max_diff_s * 1000:.0f} ms of each other"
+                )
         elif color_topic:
             self.pairs_ = [(i, None) for i in range(len(self.color_ns_))]
         else:
@@ -134,13 +149,20 @@ class Ros2BagSource(Source):
         self._info = None
 
     def warnings(self) -> list[str]:
-        out = [f"{self.path}: colour {self.color_topic or '(none)'}, depth "
-               f"{self.depth_topic or '(none)'}, camera info {self.info_topic or '(none)'}"]
-        unpaired = len(self.color_ns_) + len(self.depth_ns_) - (
-            2 * self.n_frames if self.color_topic and self.depth_topic else self.n_frames)
+        out = [
+            f"{self.path}: colour {self.color_topic or '(none)'}, depth "
+            f"{self.depth_topic or '(none)'}, camera info {self.info_topic or '(none)'}"
+        ]
+        unpaired = (
+            len(self.color_ns_)
+            + len(self.depth_ns_)
+            - (2 * self.n_frames if self.color_topic and self.depth_topic else self.n_frames)
+        )
         if unpaired:
-            out.append(f"{unpaired} image messages had no partner within "
-                       f"{self.max_diff_s * 1000:.0f} ms and were left out")
+            out.append(
+                f"{unpaired} image messages had no partner within "
+                f"{self.max_diff_s * 1000:.0f} ms and were left out"
+            )
         return out
 
     def frames(self) -> Iterator[SourceFrame]:
@@ -170,8 +192,9 @@ class Ros2BagSource(Source):
                         continue
                     n, slot = r
                     if channel.topic not in decoders:
-                        decoders[channel.topic] = factory.decoder_for(channel.message_encoding,
-                                                                      schema)
+                        decoders[channel.topic] = factory.decoder_for(
+                            channel.message_encoding, schema
+                        )
                     entry = pending.setdefault(n, [None, None, 0, None])
                     entry[slot] = (schema.name, decoders[channel.topic], msg.data, msg.log_time)
                     entry[2] += 1
@@ -206,11 +229,14 @@ class Ros2BagSource(Source):
                 if len(k) != 9 or k[0] <= 0:
                     continue
                 if (int(info.width), int(info.height)) not in ((width, height), (0, 0)):
-                    raise InputError(f"{self.path}: {self.info_topic} is for {info.width}x"
-                                     f"{info.height} images, the frames are {width}x{height}")
+                    raise InputError(
+                        f"{self.path}: {self.info_topic} is for {info.width}x"
+                        f"{info.height} images, the frames are {width}x{height}"
+                    )
                 dist = tuple(float(v) for v in info.d) or (0.0,) * 5
-                return Intrinsics(float(k[0]), float(k[4]), float(k[2]), float(k[5]),
-                                  width, height), dist
+                return Intrinsics(
+                    float(k[0]), float(k[4]), float(k[2]), float(k[5]), width, height
+                ), dist
         return None
 
 
@@ -239,20 +265,21 @@ def _decode(part, name: str, depth: bool) -> np.ndarray:
             return raw_depth_to_mm(buf, w, h, step, m.encoding, name, bool(m.is_bigendian))
         except Exception as e:
             raise BadFrameError(str(e)) from None
-    channels = {"rgb8": 3, "bgr8": 3, "rgba8": 4, "bgra8": 4, "mono8": 1, "8uc1": 1,
-                "8uc3": 3}.get(enc)
+    channels = {"rgb8": 3, "bgr8": 3, "rgba8": 4, "bgra8": 4, "mono8": 1, "8uc1": 1, "8uc3": 3}.get(
+        enc
+    )
     if channels is None:
         raise BadFrameError(f"{name}: unsupported colour encoding {m.encoding!r}")
     step = step or w * channels
     if len(buf) < step * h or step < w * channels:
         raise BadFrameError(f"{name}: image {w}x{h} does not match its {len(buf)} bytes")
-    arr = np.frombuffer(buf, np.uint8, count=step * h).reshape(h, step)[:, :w * channels]
+    arr = np.frombuffer(buf, np.uint8, count=step * h).reshape(h, step)[:, : w * channels]
     arr = arr.reshape(h, w, channels) if channels > 1 else arr.reshape(h, w)
     if enc in ("rgb8",):
         return np.ascontiguousarray(arr)
     if enc == "rgba8":
         return np.ascontiguousarray(arr[..., :3])
-    return to_rgb8(np.ascontiguousarray(arr), name)   # bgr8, bgra8, 8UC3 (BGR), mono8
+    return to_rgb8(np.ascontiguousarray(arr), name)  # bgr8, bgra8, 8UC3 (BGR), mono8
 
 
 def _decode_compressed(m, name: str, depth: bool) -> np.ndarray:
@@ -262,7 +289,7 @@ def _decode_compressed(m, name: str, depth: bool) -> np.ndarray:
         if "compresseddepth" in fmt:
             if "32fc1" in fmt:
                 raise BadFrameError(f"{name}: compressedDepth 32FC1 is not supported")
-            data = data[12:]   # compressed_depth_image_transport's ConfigHeader
+            data = data[12:]  # compressed_depth_image_transport's ConfigHeader
         img = imdecode(data)
         if img is None or img.ndim != 2 or img.dtype != np.uint16:
             raise BadFrameError(f"{name}: compressed depth is not a 16-bit single-channel image")

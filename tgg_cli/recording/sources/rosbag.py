@@ -47,7 +47,8 @@ DEFAULT_SYNC_S = 0.05
 def is_rosbag(path: Path) -> bool:
     """A ROS 1 ``.bag`` file or a ROS 2 bag folder (``metadata.yaml``)?"""
     return (path.is_file() and path.suffix.lower() == ".bag") or (
-        path.is_dir() and (path / "metadata.yaml").is_file())
+        path.is_dir() and (path / "metadata.yaml").is_file()
+    )
 
 
 class RosbagSource(Source):
@@ -60,8 +61,13 @@ class RosbagSource(Source):
 
     kind = "rosbag"
 
-    def __init__(self, path: Path, color_topic: str | None = None,
-                 depth_topic: str | None = None, max_diff_s: float | None = None):
+    def __init__(
+        self,
+        path: Path,
+        color_topic: str | None = None,
+        depth_topic: str | None = None,
+        max_diff_s: float | None = None,
+    ):
         from rosbags.highlevel import AnyReader
 
         self.path = Path(path)
@@ -76,24 +82,33 @@ class RosbagSource(Source):
         images = sorted(t for t, c in conns.items() if c.msgtype in (IMAGE, COMPRESSED))
         if not images:
             listing = ", ".join(f"{t} ({c.msgtype})" for t, c in sorted(conns.items())[:12])
-            raise InputError(f"{self.path}: no sensor_msgs Image/CompressedImage topics "
-                             f"(topics: {listing or 'none'})")
+            raise InputError(
+                f"{self.path}: no sensor_msgs Image/CompressedImage topics "
+                f"(topics: {listing or 'none'})"
+            )
         for name, topic in (("--color-topic", color_topic), ("--depth-topic", depth_topic)):
             if topic is not None and topic not in images:
-                raise InputError(f"{self.path}: {name} {topic} is not an image topic here "
-                                 f"(image topics: {', '.join(images)})")
+                raise InputError(
+                    f"{self.path}: {name} {topic} is not an image topic here "
+                    f"(image topics: {', '.join(images)})"
+                )
         if depth_topic is None:
-            depth_topic = prefer_topic(sorted(t for t in images if "depth" in t.lower()
-                                              and t != color_topic),
-                                       ("aligned", "image_rect_raw", "image_raw", "image/data"))
+            depth_topic = prefer_topic(
+                sorted(t for t in images if "depth" in t.lower() and t != color_topic),
+                ("aligned", "image_rect_raw", "image_raw", "image/data"),
+            )
         if color_topic is None:
-            color_topic = prefer_topic(sorted(t for t in images if "depth" not in t.lower()
-                                              and t != depth_topic),
-                                       ("color", "rgb", "image_raw", "image/data"))
+            color_topic = prefer_topic(
+                sorted(t for t in images if "depth" not in t.lower() and t != depth_topic),
+                ("color", "rgb", "image_raw", "image/data"),
+            )
         self.color_topic, self.depth_topic = color_topic, depth_topic
         infos = [t for t, c in conns.items() if c.msgtype == CAMERA_INFO]
-        self._info_topic = {role: _closest(topic, infos) for role, topic in
-                            (("color", color_topic), ("depth", depth_topic)) if topic}
+        self._info_topic = {
+            role: _closest(topic, infos)
+            for role, topic in (("color", color_topic), ("depth", depth_topic))
+            if topic
+        }
         # capture stamps of every image message (from the header, without decoding pixels)
         stamps: dict[str, list[int]] = {t: [] for t in (color_topic, depth_topic) if t}
         wanted = [conns[t] for t in stamps]
@@ -106,14 +121,19 @@ class RosbagSource(Source):
         self._c_order = np.argsort(self.color_ns_, kind="stable")
         self._d_order = np.argsort(self.depth_ns_, kind="stable")
         if color_topic and depth_topic:
-            pairs = associate(self.color_ns_[self._c_order], self.depth_ns_[self._d_order],
-                              round(self.max_diff_s * 1e9))
+            pairs = associate(
+                self.color_ns_[self._c_order],
+                self.depth_ns_[self._d_order],
+                round(self.max_diff_s * 1e9),
+            )
             if not pairs:
                 gap = _nearest_gap(self.color_ns_, self.depth_ns_)
-                raise InputError(f"{self.path}: no {color_topic} and {depth_topic} messages "
-                                 f"within {self.max_diff_s * 1000:.0f} ms of each other (the "
-                                 f"nearest are {gap * 1000:.0f} ms apart; raise "
-                                 f"--sync-tolerance)")
+                raise InputError(
+                    f"{self.path}: no {color_topic} and {depth_topic} messages "
+                    f"within {self.max_diff_s * 1000:.0f} ms of each other (the "
+                    f"nearest are {gap * 1000:.0f} ms apart; raise "
+                    f"--sync-tolerance)"
+                )
             self.pairs_ = [(int(self._c_order[i]), int(self._d_order[j])) for i, j in pairs]
         elif color_topic:
             self.pairs_ = [(int(i), None) for i in self._c_order]
@@ -121,25 +141,32 @@ class RosbagSource(Source):
             self.pairs_ = [(None, int(j)) for j in self._d_order]
         self.n_frames = len(self.pairs_)
         self._units = _depth_units(reader, conns, depth_topic)
-        self._calib = {role: _read_info(reader, conns[t]) for role, t in
-                       self._info_topic.items() if t}
+        self._calib = {
+            role: _read_info(reader, conns[t]) for role, t in self._info_topic.items() if t
+        }
         self._color_from_depth = _extrinsics(reader, conns, color_topic, depth_topic)
 
     def warnings(self) -> list[str]:
-        out = [f"{self.path}: colour {self.color_topic or '(none)'}, depth "
-               f"{self.depth_topic or '(none)'}, camera info "
-               f"{self._info_topic.get('color') or self._info_topic.get('depth') or '(none)'}"]
+        out = [
+            f"{self.path}: colour {self.color_topic or '(none)'}, depth "
+            f"{self.depth_topic or '(none)'}, camera info "
+            f"{self._info_topic.get('color') or self._info_topic.get('depth') or '(none)'}"
+        ]
         if self.color_topic and self.depth_topic:
             offs = [abs(int(self.depth_ns_[j]) - int(self.color_ns_[i])) for i, j in self.pairs_]
             dropped_c = len(self.color_ns_) - len(self.pairs_)
             dropped_d = len(self.depth_ns_) - len(self.pairs_)
-            out.append(f"paired {len(self.pairs_)} colour and depth images (offsets up to "
-                       f"{max(offs) / 1e6:.0f} ms, tolerance {self.max_diff_s * 1000:.0f} ms); "
-                       f"dropped {dropped_c} colour and {dropped_d} depth images without a "
-                       f"partner")
+            out.append(
+                f"paired {len(self.pairs_)} colour and depth images (offsets up to "
+                f"{max(offs) / 1e6:.0f} ms, tolerance {self.max_diff_s * 1000:.0f} ms); "
+                f"dropped {dropped_c} colour and {dropped_d} depth images without a "
+                f"partner"
+            )
         if self._needs_registration():
-            out.append("depth has its own intrinsics: registered to the colour camera with the "
-                       "bag's stream extrinsics")
+            out.append(
+                "depth has its own intrinsics: registered to the colour camera with the "
+                "bag's stream extrinsics"
+            )
         return out
 
     def _needs_registration(self) -> bool:
@@ -147,8 +174,11 @@ class RosbagSource(Source):
         if c is None or d is None or self.color_topic is None:
             return False
         kc, kd = c[0], d[0]
-        return not np.allclose([kc.fx, kc.fy, kc.cx, kc.cy, kc.width, kc.height],
-                               [kd.fx, kd.fy, kd.cx, kd.cy, kd.width, kd.height], atol=0.5)
+        return not np.allclose(
+            [kc.fx, kc.fy, kc.cx, kc.cy, kc.width, kc.height],
+            [kd.fx, kd.fy, kd.cx, kd.cy, kd.width, kd.height],
+            atol=0.5,
+        )
 
     def calibration(self, width: int, height: int):
         found = self._calib.get("color") if self.color_topic else self._calib.get("depth")
@@ -156,8 +186,10 @@ class RosbagSource(Source):
             return None
         k, dist = found
         if (k.width, k.height) not in ((width, height), (0, 0)):
-            raise InputError(f"{self.path}: the camera info is for {k.width}x{k.height} images, "
-                             f"the frames are {width}x{height}")
+            raise InputError(
+                f"{self.path}: the camera info is for {k.width}x{k.height} images, "
+                f"the frames are {width}x{height}"
+            )
         return Intrinsics(k.fx, k.fy, k.cx, k.cy, width, height), dist
 
     # -- frames ---------------------------------------------------------------------------
@@ -191,7 +223,7 @@ class RosbagSource(Source):
                     if entry[2] == need:
                         del pending[n]
                         ready[n] = self._frame(n, entry, register)
-                        while next_n in ready:          # in time order
+                        while next_n in ready:  # in time order
                             yield ready.pop(next_n)
                             next_n += 1
             except (RecordingError, struct.error) as e:
@@ -230,7 +262,7 @@ class RosbagSource(Source):
         if msgtype == COMPRESSED:
             fmt = str(m.format).lower()
             if depth and "compresseddepth" in fmt:
-                data = data[12:]             # compressed_depth_image_transport's ConfigHeader
+                data = data[12:]  # compressed_depth_image_transport's ConfigHeader
             img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
             if img is None:
                 raise BadFrameError(f"{name}: compressed image ({m.format}) cannot be decoded")
@@ -250,14 +282,21 @@ class RosbagSource(Source):
                 scaled = np.rint(mm.astype(np.float64) * (self._units * 1000.0))
                 mm = np.clip(scaled, 0, 65535).astype(np.uint16)
             return mm
-        channels = {"rgb8": 3, "bgr8": 3, "rgba8": 4, "bgra8": 4, "mono8": 1, "8uc1": 1,
-                    "8uc3": 3}.get(enc)
+        channels = {
+            "rgb8": 3,
+            "bgr8": 3,
+            "rgba8": 4,
+            "bgra8": 4,
+            "mono8": 1,
+            "8uc1": 1,
+            "8uc3": 3,
+        }.get(enc)
         if channels is None:
             raise BadFrameError(f"{name}: unsupported colour encoding {m.encoding!r}")
         step = step or w * channels
         if len(data) < step * h or step < w * channels:
             raise BadFrameError(f"{name}: image {w}x{h} does not match its {len(data)} bytes")
-        arr = np.frombuffer(data, np.uint8, count=step * h).reshape(h, step)[:, :w * channels]
+        arr = np.frombuffer(data, np.uint8, count=step * h).reshape(h, step)[:, : w * channels]
         arr = arr.reshape(h, w, channels) if channels > 1 else arr.reshape(h, w)
         if enc == "rgb8":
             return np.ascontiguousarray(arr)
@@ -279,8 +318,9 @@ class _Opened:
         try:
             self._r.open()
         except Exception as e:  # rosbags raises its own errors for damaged bags
-            raise InputError(f"{self._r.paths[0]}: not a readable ROS bag "
-                             f"({type(e).__name__}: {e})") from None
+            raise InputError(
+                f"{self._r.paths[0]}: not a readable ROS bag ({type(e).__name__}: {e})"
+            ) from None
         return self._r
 
     def __exit__(self, *exc) -> None:
@@ -290,9 +330,9 @@ class _Opened:
 def _stamp(raw: bytes, ros1: bool) -> int:
     """``header.stamp`` [ns] of a serialised Image / CompressedImage (its first field)."""
     try:
-        if ros1:                                  # uint32 seq, uint32 sec, uint32 nsec
+        if ros1:  # uint32 seq, uint32 sec, uint32 nsec
             _, sec, nsec = struct.unpack_from("<III", raw, 0)
-        else:                                     # CDR: 4-byte header, int32 sec, uint32 ns
+        else:  # CDR: 4-byte header, int32 sec, uint32 ns
             little = raw[1] == 1
             sec, nsec = struct.unpack_from("<iI" if little else ">iI", raw, 4)
     except (struct.error, IndexError):
@@ -331,8 +371,9 @@ def _read_info(reader, conn) -> tuple[Intrinsics, tuple] | None:
         if k.size != 9 or k[0] <= 0:
             continue
         d = tuple(float(v) for v in np.asarray(getattr(m, "d", getattr(m, "D", ())), float))
-        return Intrinsics(float(k[0]), float(k[4]), float(k[2]), float(k[5]), int(m.width),
-                          int(m.height)), (d or (0.0,) * 5)
+        return Intrinsics(
+            float(k[0]), float(k[4]), float(k[2]), float(k[5]), int(m.width), int(m.height)
+        ), (d or (0.0,) * 5)
     return None
 
 
@@ -340,7 +381,7 @@ def _depth_units(reader, conns, depth_topic: str | None) -> float | None:
     """RealSense's depth units [m per unit] of the depth topic's sensor, if recorded."""
     if depth_topic is None:
         return None
-    sensor = "/".join(depth_topic.split("/")[:3])          # /device_0/sensor_0
+    sensor = "/".join(depth_topic.split("/")[:3])  # /device_0/sensor_0
     conn = conns.get(f"{sensor}/option/Depth Units/value")
     if conn is None:
         return None
@@ -379,8 +420,13 @@ def _extrinsics(reader, conns, color_topic, depth_topic) -> np.ndarray:
     return np.linalg.inv(tc) @ td
 
 
-def register_depth(depth_mm: np.ndarray, k_depth: Intrinsics, k_color: Intrinsics,
-                   color_from_depth: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+def register_depth(
+    depth_mm: np.ndarray,
+    k_depth: Intrinsics,
+    k_color: Intrinsics,
+    color_from_depth: np.ndarray,
+    shape: tuple[int, int],
+) -> np.ndarray:
     """Depth (H, W) uint16 mm in the depth camera -> depth in the colour camera's pixels.
 
     Every reading is back-projected with ``k_depth``, moved into the colour camera by

@@ -62,8 +62,13 @@ class TumSource(Source):
 
     kind = "tum"
 
-    def __init__(self, folder: Path, depth_scale: float = 5000.0, max_diff_s: float = 0.02,
-                 keep_png: bool = False):
+    def __init__(
+        self,
+        folder: Path,
+        depth_scale: float = 5000.0,
+        max_diff_s: float = 0.02,
+        keep_png: bool = False,
+    ):
         self.folder = Path(folder)
         self.keep_png = keep_png
         self.depth_scale = depth_scale
@@ -72,17 +77,21 @@ class TumSource(Source):
         self.depth_ns_, self.depth_files_ = read_tum_list(self.folder / "depth.txt")
         self.pairs_ = associate(self.color_ns_, self.depth_ns_, round(max_diff_s * 1e9))
         if not self.pairs_:
-            raise InputError(f"{self.folder}: no colour and depth images within "
-                             f"{max_diff_s * 1000:.0f} ms of each other")
+            raise InputError(
+                f"{self.folder}: no colour and depth images within "
+                f"{max_diff_s * 1000:.0f} ms of each other"
+            )
         self.n_frames = len(self.pairs_)
 
     def warnings(self) -> list[str]:
         n_c, n_d = len(self.color_ns_), len(self.depth_ns_)
         if n_c == n_d == self.n_frames:
             return []
-        return [f"{self.folder}: paired {self.n_frames} frames; {n_c - self.n_frames} colour and "
-                f"{n_d - self.n_frames} depth images had no partner within "
-                f"{self.max_diff_s * 1000:.0f} ms"]
+        return [
+            f"{self.folder}: paired {self.n_frames} frames; {n_c - self.n_frames} colour and "
+            f"{n_d - self.n_frames} depth images had no partner within "
+            f"{self.max_diff_s * 1000:.0f} ms"
+        ]
 
     def frames(self) -> Iterator[SourceFrame]:
         for i, j in self.pairs_:

@@ -32,8 +32,13 @@ class VideoSource(Source):
 
     kind = "video"
 
-    def __init__(self, path: Path, depth_dir: Path | None = None, fps: float | None = None,
-                 depth_scale: float = 1000.0):
+    def __init__(
+        self,
+        path: Path,
+        depth_dir: Path | None = None,
+        fps: float | None = None,
+        depth_scale: float = 1000.0,
+    ):
         self.path = Path(path)
         self.depth_dir = Path(depth_dir) if depth_dir is not None else None
         self.depth_scale = depth_scale
@@ -59,8 +64,10 @@ class VideoSource(Source):
     def warnings(self) -> list[str]:
         out = list(self._late)
         if self.depth_files_ and self._count and self._count != len(self.depth_files_):
-            out.append(f"{self.path} has {self._count} frames and {self.depth_dir} "
-                       f"{len(self.depth_files_)} depth images; the extra ones are left out")
+            out.append(
+                f"{self.path} has {self._count} frames and {self.depth_dir} "
+                f"{len(self.depth_files_)} depth images; the extra ones are left out"
+            )
         return out
 
     def frames(self) -> Iterator[SourceFrame]:
@@ -73,8 +80,10 @@ class VideoSource(Source):
                 ok, bgr = cap.read()
                 if not ok:
                     if self._count and i < self._count - 1:
-                        self._late.append(f"{self.path}: stopped at frame {i} of {self._count}; "
-                                          f"the rest cannot be decoded")
+                        self._late.append(
+                            f"{self.path}: stopped at frame {i} of {self._count}; "
+                            f"the rest cannot be decoded"
+                        )
                     break
                 depth_path = self.depth_files_[i] if self.depth_files_ else None
 
@@ -87,4 +96,3 @@ class VideoSource(Source):
                 i += 1
         finally:
             cap.release()
-
