@@ -3,16 +3,16 @@
 The null hypothesis of an event reference ("the box I slid") is that no object of
 that description did that.  Every action of the person (pick up, put down, slide,
 move toward or away) moves its object or takes it into the hand, so the candidates
-are the objects seen to move (:func:`motion_intervals`, from following each object
-through the detections).  Each candidate's motion is then explained by the sentence
-tracker (:func:`classify_motion`): over the interval, padded by ``PAD`` seconds, the
-event HMM of each of the person's five actions is scored against the background
-(``SentenceTracker.explain``, the patient tied to that object), and the
-object did the described event when that event's log-likelihood ratio is above
-``safety.EVENT_THRESHOLD`` and within ``safety.RIVAL_EVENT_MARGIN`` of the best
-action's.  On the corpus's 96 seed clips the true action beats every other one by
-at least 12.7 nats and a wrong one trails the best by at least 12.7 nats
-(benchmarks/null_hypothesis.py, docs/model.md).
+are the objects seen to move (:func:`motions`, from following each object through
+the detections with the follower's hand model).  Each candidate's motion is then
+explained by the sentence tracker (:func:`classify_motion`): over the interval,
+padded by ``PAD`` seconds, the event HMM of each of the person's five actions is
+scored against the background (``SentenceTracker.explain``, the patient tied to that
+object), and the object did the described event when that event is possible for the
+motion (picking up and putting down need it in the hand), its log-likelihood ratio
+is above ``safety.EVENT_THRESHOLD`` and within ``safety.RIVAL_EVENT_MARGIN`` of the
+best possible action's.  Calibrated on the corpus's 96 seed clips
+(benchmarks/null_hypothesis.py, docs/model.md "Event references").
 """
 
 from __future__ import annotations
@@ -70,14 +70,17 @@ def motions(
     Every action of the person (pick up, put down, slide, move toward or away)
     moves the object or takes it out of view into the hand, so an object that
     stays where it is in the detections did none of them.  A motion is a run of
-    frames in which the object's followed centre (a running median over ``SMOOTH``
-    frames) moved more than ``MOVE_STEP`` in the last ``MOVE_LAG`` seconds or it is
-    unseen (``MISSED_FRAMES`` in a row) (runs closer than ``MERGE_GAP`` merged), kept when the
-    object ends ``MOVE_NET`` from where it started or was unseen for
-    ``HIDDEN_FRAMES`` frames in a row (carried: picked up and put back where it was).  A motion in which the object is carried
-    (unseen in the hand, or ``LIFTED`` above where it started) and then rests again
-    is two actions, taking it and putting it down: it is split in the middle of the
-    carry.
+    frames in which the object's followed centre (a running median over the
+    ``SMOOTH`` frames it was seen in) moved more than ``MOVE_STEP`` in the last
+    ``MOVE_LAG`` seconds or it is out of sight in the hand (``MISSED_FRAMES`` in a
+    row; the follower's ``held_``: an object occluded by the arm did not move by it),
+    runs closer than ``MERGE_GAP`` merged; it is kept when the object ends
+    ``MOVE_NET`` from where it started or was in the hand for ``HIDDEN_FRAMES`` frames
+    in a row (picked up and put back where it was).  A motion in which the object is
+    carried (in the hand while the holding hand is ``LIFTED`` above its lowest point,
+    or the object ``LIFTED`` above where it started) and then rests again is two
+    actions, taking it and putting it down: it is split in the middle of the carry.
+    A slide under the hand hides the object too, but the hand stays low.
 
     Returns object id -> [Motion] within [t0, t1].
     """
