@@ -10,7 +10,9 @@ one-sentence reason, question, evidence) or None when the reference is safe:
 * two objects that fit about equally (a singular reference) are ``ambiguous``,
   with a question that names them by what tells them apart;
 * a fact nothing is known to have, or that no object clearly has, is
-  ``no-referent``.
+  ``no-referent``;
+* a referent described by a static relation that no candidate stands in now ("the
+  can on the box" when no can is on a box) is ``no-referent`` (:func:`relation_verdict`).
 """
 
 from __future__ import annotations
