@@ -521,43 +521,11 @@ class TemporalGrounder:
 
     def _pronoun_verdict(self, clause: Clause, v: str) -> S.Verdict | None:
         """A pronoun needs an antecedent of its number ("it": one object, "them": several)."""
-        preds = [p for p in clause.predicates if p.args == (v,) and p.name == "Anaphor"]
-        if not preds:
+        if not any(p.args == (v,) and p.name == "Anaphor" for p in clause.predicates):
             return None
-        ante = self.discourse_.antecedent
-        word = "them" if pronoun_number(clause, v) == "plural" else "it"
-        if ante is None:
-            return S.Verdict(
-                "no-referent",
-                f"I do not know what {word!r} refers to: nothing was mentioned before",
-            )
-        number = pronoun_number(clause, v)
-        named = ante.objects()
-        mx = max(ante.referent.values(), default=0.0)
-        unsure = [o for o, w in ante.referent.items() if mx > 0 and 0.35 <= w / mx < 0.8]
-        if ante.plural and unsure:
-            return S.ambiguous_between(
-                sorted(unsure, key=lambda o: -ante.referent[o]) + named,
-                self.objects,
-                f"{word!r} may or may not take in {', '.join(sorted(unsure))}",
-                {"antecedent": {o: round(w, 3) for o, w in ante.referent.items()}},
-            )
-        if number == "plural" and len(named) < 2:
-            return S.Verdict(
-                "no-referent",
-                f"{word!r} needs several objects, but only "
-                f"{', '.join(named) or 'nothing'} was mentioned before",
-                None,
-                {"antecedent": named},
-            )
-        if number == "singular" and (ante.plural or len(named) > 1) and len(named) > 1:
-            return S.ambiguous_between(
-                named,
-                self.objects,
-                f"{word!r} could be any of {', '.join(named)}",
-                {"antecedent": named},
-            )
-        return None
+        return S.pronoun_verdict(
+            self.discourse_.antecedent, pronoun_number(clause, v), self.objects
+        )
 
     def _check_reference(
         self, v: str, clause: Clause, ref: R.Referents, set_vars: set[str]
@@ -612,24 +580,10 @@ class TemporalGrounder:
                     )
                 ]
             fits, first = [], None
-            for o in cands:
+            for o, holds, best in R.relation_fits(
+                p, v, cands, now, partners, self.tracker.relation_scale
+            ):
                 a = now[o]
-                holds, best = max(
-                    (
-                        (
-                            R.relation_holds(
-                                p.name,
-                                *((a, b) if p.args[0] == v else (b, a)),
-                                self.tracker.relation_scale,
-                            ),
-                            b,
-                        )
-                        for b in partners
-                        if not (isinstance(b, WorldObject) and b.id == o)
-                    ),
-                    key=lambda x: x[0],
-                    default=(0.0, None),
-                )
                 verdict = S.relation_verdict(
                     a,
                     p.name,

@@ -375,3 +375,27 @@ def relation_partners(clause: Clause, v: str) -> list[tuple[Predicate, str, str 
             other = p.args[1] if p.args[0] == v else p.args[0]
             out.append((p, other, fixed.get(other)))
     return out
+
+
+def relation_fits(
+    rel: Predicate,
+    v: str,
+    candidates: Sequence[str],
+    now: Mapping[str, WorldObject],
+    partners: Sequence[WorldObject | str],
+    scale: float,
+) -> list[tuple[str, float, WorldObject | str | None]]:
+    """For each candidate object of ``v``: P(``rel``) with its best partner where they
+    are now (:func:`relation_holds`; ``v`` is the relation's first or second
+    argument), and that partner (None when there is none but the object itself)."""
+    out = []
+    for o in candidates:
+        a = now[o]
+        scored = [
+            (relation_holds(rel.name, *((a, b) if rel.args[0] == v else (b, a)), scale), b)
+            for b in partners
+            if not (isinstance(b, WorldObject) and b.id == o)
+        ]
+        holds, best = max(scored, key=lambda x: x[0], default=(0.0, None))
+        out.append((o, holds, best))
+    return out

@@ -230,3 +230,39 @@ def relation_verdict(
             "p_relation": round(holds, 3),
         },
     )
+
+
+def pronoun_verdict(ante: Any, number: str, objects: Mapping[str, WorldObject]) -> Verdict | None:
+    """A pronoun of ``number`` ("singular": it, that one; "plural": them, those) against
+    its antecedent (``discourse.Antecedent`` or None): none → ``no-referent``; an
+    aggregate that may or may not take in an object (membership between 0.35 and 0.8
+    of the best) → a question; "them" for one object → ``no-referent``; "it" for
+    several → ``ambiguous``."""
+    word = "them" if number == "plural" else "it"
+    if ante is None:
+        return Verdict(
+            "no-referent", f"I do not know what {word!r} refers to: nothing was mentioned before"
+        )
+    named = ante.objects()
+    mx = max(ante.referent.values(), default=0.0)
+    unsure = [o for o, w in ante.referent.items() if mx > 0 and 0.35 <= w / mx < 0.8]
+    if ante.plural and unsure:
+        return ambiguous_between(
+            sorted(unsure, key=lambda o: -ante.referent[o]) + named,
+            objects,
+            f"{word!r} may or may not take in {', '.join(sorted(unsure))}",
+            {"antecedent": {o: round(w, 3) for o, w in ante.referent.items()}},
+        )
+    if number == "plural" and len(named) < 2:
+        return Verdict(
+            "no-referent",
+            f"{word!r} needs several objects, but only "
+            f"{', '.join(named) or 'nothing'} was mentioned before",
+            None,
+            {"antecedent": named},
+        )
+    if number == "singular" and len(named) > 1:
+        return ambiguous_between(
+            named, objects, f"{word!r} could be any of {', '.join(named)}", {"antecedent": named}
+        )
+    return None
