@@ -477,40 +477,6 @@ class TemporalGrounder:
             test, self._description(clause, test.variable), self.objects, singular=singular
         )
 
-    def _exclude(self, clause: Clause, ref: R.Referents) -> None:
-        """ "…, not the red one": the objects the excluded phrases single out are no
-        candidates for the targets (an excluded phrase that fits several objects
-        removes none of them: it does not say which)."""
-        gone: set[str] = set()
-        heads = [
-            p
-            for v in clause.target or []
-            for p in clause.predicates
-            if p.args == (v,) and p.name in CLASS_OF and not p.negated
-        ]
-        for x in getattr(clause, "excluded", None) or []:
-            d = ref.dists.get(x, {})
-            own = [p for p in clause.predicates if p.args == (x,)]
-            if not any(p.name in CLASS_OF for p in own):
-                # "not the green one": "one" stands for the target's noun
-                d = R.normalised(
-                    R.symbol_mask(d, [type(p)(p.name, (x,)) for p in heads], self.objects)
-                )
-            top = sorted(d.items(), key=lambda kv: -kv[1])
-            if (
-                top
-                and top[0][1] > 0
-                and (len(top) < 2 or top[1][1] < self.ambiguity_ratio * top[0][1])
-            ):
-                gone.add(top[0][0])
-        if not gone:
-            return
-        for v in clause.target or []:
-            for table in (ref.dists, ref.members):
-                if v in table:
-                    table[v] = {o: (0.0 if o in gone else p) for o, p in table[v].items()}
-            ref.dists[v] = R.normalised(ref.dists.get(v, {}))
-
     def _description(self, clause: Clause, v: str) -> str:
         """ "red box" / "object": the words of v's class, colour and size."""
         preds = [p for p in clause.predicates if p.args == (v,) and not p.negated]
@@ -848,7 +814,7 @@ class TemporalGrounder:
             return
         conj = R.conjunctions(clause.tree)
         set_vars = set_variables(clause) | set(conj)
-        self._exclude(clause, ref)
+        R.exclude(clause, ref, self.objects, self.ambiguity_ratio)
         verdict = (
             self._relations(clause, ref, t, clause.target[0])
             if len(clause.target or []) == 1

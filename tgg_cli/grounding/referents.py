@@ -399,3 +399,35 @@ def relation_fits(
         holds, best = max(scored, key=lambda x: x[0], default=(0.0, None))
         out.append((o, holds, best))
     return out
+
+
+def exclude(
+    clause: Clause, ref: Referents, objects: Mapping[str, WorldObject], ambiguity_ratio: float
+) -> None:
+    """ "…, not the red one": the objects the excluded phrases single out are no
+    candidates for the targets (an excluded phrase that fits several objects about
+    equally, the runner-up at least ``ambiguity_ratio`` of the best, removes none of
+    them: it does not say which).  ``ref``'s target tables are updated in place."""
+    gone: set[str] = set()
+    heads = [
+        p
+        for v in clause.target or []
+        for p in clause.predicates
+        if p.args == (v,) and p.name in CLASS_OF and not p.negated
+    ]
+    for x in getattr(clause, "excluded", None) or []:
+        d = ref.dists.get(x, {})
+        own = [p for p in clause.predicates if p.args == (x,)]
+        if not any(p.name in CLASS_OF for p in own):
+            # "not the green one": "one" stands for the target's noun
+            d = normalised(symbol_mask(d, [type(p)(p.name, (x,)) for p in heads], objects))
+        top = sorted(d.items(), key=lambda kv: -kv[1])
+        if top and top[0][1] > 0 and (len(top) < 2 or top[1][1] < ambiguity_ratio * top[0][1]):
+            gone.add(top[0][0])
+    if not gone:
+        return
+    for v in clause.target or []:
+        for table in (ref.dists, ref.members):
+            if v in table:
+                table[v] = {o: (0.0 if o in gone else p) for o, p in table[v].items()}
+        ref.dists[v] = normalised(ref.dists.get(v, {}))
