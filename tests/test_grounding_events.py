@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
-from tgg_cli.grounding.events import Explained, motion_intervals, one_hand
+from tgg_cli.grounding.events import Explained, motions, one_hand
 from tgg_cli.recording.types import Detection, FrameDetections, WorldObject
 
 FPS = 15.0
+
+
+def motion_intervals(world, frames, t0, t1):
+    """Each object's motions as (start, end) [s]."""
+    return {o: [(m.start, m.end) for m in ms] for o, ms in motions(world, frames, t0, t1).items()}
 
 
 def _det(c, cls="cup"):

@@ -55,13 +55,6 @@ class Motion(NamedTuple):
     in_hand: bool
 
 
-def motion_intervals(
-    world: list[WorldObject], frames: Sequence[FrameDetections], t0: float, t1: float
-) -> dict[str, list[tuple[float, float]]]:
-    """When each object moved: :func:`motions` as (start, end) [s]."""
-    return {o: [(m.start, m.end) for m in ms] for o, ms in motions(world, frames, t0, t1).items()}
-
-
 def motions(
     world: list[WorldObject], frames: Sequence[FrameDetections], t0: float, t1: float
 ) -> dict[str, list[Motion]]:

@@ -209,15 +209,8 @@ class ObjectFollower:
         # taken: out of sight with a hand at it, now or within REACH_FRAMES of going
         if len(hands):
             # (a hand already holding something takes nothing else: one object a hand)
-            d = np.linalg.norm(pos[:, None, :2] - hands[None, :, :2], axis=2)
-            up = hands[None, :, 2] - pos[:, None, 2]
-            near = d / (self.reach + 0.5 * self._size[:, None])
-            can = (
-                (near <= 1.0)
-                & (up >= -self.reach)
-                & (up <= REACH_ABOVE)
-                & (~busy & (speed <= GRASP_SPEED))[None, :]
-            )
+            d, can = self._within_reach(hands)
+            can &= (~busy & (speed <= GRASP_SPEED))[None, :]
             # a hand reaches for one object: the one it is nearest to, seen or not (one
             # the arm hides on the way is not it; of a stack, the top one)
             d3 = np.linalg.norm(pos[:, None, :] - hands[None], axis=2)
@@ -242,24 +235,31 @@ class ObjectFollower:
         busy = np.zeros(len(hands), bool)
         if not len(hands):
             return busy
+        d_xy, at = self._within_reach(hands)
         for i in np.flatnonzero(self.held_):
             if np.isfinite(self.hand_[i, 0]):
                 d = np.linalg.norm(hands - self.hand_[i], axis=1)
                 ok = d <= self.gate + self.gate_growth * self._hand_missed[i] + 0.1
-            else:
-                # in the hand from the start: the hand found at it
-                d = np.linalg.norm(hands[:, :2] - self.pos_[i, :2], axis=1)
-                up = hands[:, 2] - self.pos_[i, 2]
-                ok = (
-                    (d <= self.reach + 0.5 * self._size[i])
-                    & (up >= -self.reach)
-                    & (up <= REACH_ABOVE)
-                )
+            else:  # in the hand from the start: the hand found at it
+                d, ok = d_xy[i], at[i]
             j = int(np.argmin(np.where(ok, d, np.inf)))
             if ok[j]:
                 self.hand_[i], self._hand_missed[i] = hands[j], 0
                 busy[j] = True
         return busy
+
+    def _within_reach(self, hands: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Objects × hands: each hand's horizontal distance from each object's centre,
+        and whether it is where it could hold the object (within ``reach`` of its side
+        horizontally, not below it, at most ``REACH_ABOVE`` above its centre)."""
+        d = np.linalg.norm(self.pos_[:, None, :2] - hands[None, :, :2], axis=2)
+        up = hands[None, :, 2] - self.pos_[:, None, 2]
+        ok = (
+            (d <= self.reach + 0.5 * self._size[:, None])
+            & (up >= -self.reach)
+            & (up <= REACH_ABOVE)
+        )
+        return d, ok
 
     def objects(self) -> dict[str, WorldObject]:
         return {
